@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+# C is required: Debian's VTK is built with MPI and find_package(MPI C) must precede VTK.
+project(chromaplan VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHROMAPLAN_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(CHROMAPLAN_BUILD_GUI "Build views/ and the GUI executables (needs VTK, ImGui, GLFW, OSMesa)" ON)
+option(CHROMAPLAN_BUILD_TESTS "Build tests" ON)
+option(CHROMAPLAN_BUILD_BENCH "Build benchmarks" ON)
+option(CHROMAPLAN_SANITIZE "Build with ASan+UBSan" OFF)
+
+add_library(chromaplan_warnings INTERFACE)
+target_compile_options(chromaplan_warnings INTERFACE -Wall -Wextra)
+if(CHROMAPLAN_WERROR)
+  target_compile_options(chromaplan_warnings INTERFACE -Werror)
+endif()
+if(CHROMAPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio ml)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+if(CHROMAPLAN_BUILD_GUI)
+  add_subdirectory(views)
+endif()
+add_subdirectory(app)
+
+if(CHROMAPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

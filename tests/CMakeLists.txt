@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test file. tests/core -> label "core", tests/slow -> label "slow".
+function(chromaplan_add_gtest_dir dir label)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE chromaplan_core GTest::gtest_main chromaplan_warnings)
+    target_compile_definitions(${name} PRIVATE CHROMAPLAN_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                               CHROMAPLAN_CLI="$<TARGET_FILE:chromaplan>")
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+chromaplan_add_gtest_dir(core core)
+chromaplan_add_gtest_dir(slow slow)
+
+if(CHROMAPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+if(CHROMAPLAN_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/snapshot/CMakeLists.txt)
+  add_subdirectory(snapshot)
+endif()

@@ -1,0 +1,81 @@
+// The paper's heuristic constraints: 600 mm between landmarks and the 90-degree
+// rule for same-dimension single-color objects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "world/constraints.hpp"
+#include "world/world_io.hpp"
+
+namespace {
+cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+int indexOf(const cp::World& w, const std::string& id) {
+  for (size_t i = 0; i < w.objects.size(); ++i)
+    if (w.objects[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+TEST(Constraints, BundledWorldsSatisfyThem) {
+  namespace fs = std::filesystem;
+  for (auto& e : fs::recursive_directory_iterator(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds")) {
+    if (e.path().extension() != ".json") continue;
+    auto v = cp::checkConstraints(cp::loadWorld(e.path().string()));
+    EXPECT_TRUE(v.empty()) << e.path() << ": " << (v.empty() ? "" : v[0].message);
+  }
+}
+
+TEST(Constraints, DetectsObjectsCloserThan600mm) {
+  cp::World w = defaultWorld();
+  int b = indexOf(w, "beacon_pink_yellow");
+  int g = indexOf(w, "goal_yellow");
+  ASSERT_GE(b, 0);
+  // Put the beacon 0.55 m from the goal's side panel end (x 2.2..2.5, y 0.4):
+  // beacon radius 0.05, so the centre is 0.60 m from the panel end point.
+  w.objects[b].pose.x = 2.2;
+  w.objects[b].pose.y = 0.4 + 0.60;
+  auto v = cp::checkConstraints(w);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].rule, cp::ConstraintViolation::Rule::MinDistance);
+  EXPECT_NEAR(v[0].value, 0.55, 1e-6);
+  EXPECT_TRUE((v[0].objectA == b && v[0].objectB == g) || (v[0].objectA == g && v[0].objectB == b));
+  EXPECT_NE(v[0].message.find("beacon_pink_yellow"), std::string::npos);
+  // Just outside the limit passes.
+  w.objects[b].pose.y = 0.4 + 0.66;
+  EXPECT_TRUE(cp::checkConstraints(w).empty());
+}
+
+TEST(Constraints, NinetyDegreeRuleForSameDimensionSingleColorObjects) {
+  cp::World w = defaultWorld();
+  int blue = indexOf(w, "goal_blue");
+  // Move the blue goal to the north side line near the yellow end: from the
+  // yellow goal's viewing pose the two goals are well within 90 degrees.
+  w.objects[blue].pose = cp::Pose2{1.2, 1.6, -M_PI / 2};
+  auto v = cp::checkConstraints(w);
+  bool found = false;
+  for (const auto& x : v)
+    if (x.rule == cp::ConstraintViolation::Rule::SameDimensionAngle) {
+      found = true;
+      EXPECT_LT(x.value, M_PI / 2);
+    }
+  EXPECT_TRUE(found);
+  // Different dimensions: the rule does not apply.
+  for (auto& r : w.objects[blue].regions) r.width *= 0.5;
+  for (const auto& x : cp::checkConstraints(w)) EXPECT_NE(x.rule, cp::ConstraintViolation::Rule::SameDimensionAngle);
+}
+
+TEST(Constraints, TwoColorObjectsAreExemptFromTheAngleRule) {
+  cp::World w = defaultWorld();
+  // Beacons are two-band objects of identical size a few metres apart: never a violation.
+  for (const auto& x : cp::checkConstraints(w)) EXPECT_NE(x.rule, cp::ConstraintViolation::Rule::SameDimensionAngle);
+}
+
+TEST(Constraints, CanonicalViewPoseFacesTheObject) {
+  cp::World w = defaultWorld();
+  int g = indexOf(w, "goal_yellow");
+  cp::Pose2 p = cp::canonicalViewPose(w, g);
+  EXPECT_LT(p.x, 2.2);
+  EXPECT_NEAR(p.y, 0.0, 1e-6);
+  EXPECT_NEAR(p.theta, 0.0, 1e-6);
+}
