@@ -1,0 +1,176 @@
+#include "color/color_map.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace cp::color {
+
+double unknownBound2(const ModelParams& p) {
+  if (!(p.unknownBound > 0) || !std::isfinite(p.unknownBound)) return std::numeric_limits<double>::infinity();
+  return p.unknownBound * p.unknownBound;
+}
+
+namespace {
+
+// Per-color axis tables. q[ch][i] = (centre(i) - mean)^2 / var, computed with the
+// same operations as ReferenceEvaluator so d2 is bit-identical in both paths.
+struct AxisTables {
+  Label label;
+  double logScore;
+  std::array<std::array<double, ColorMap::kSide>, 3> q;
+  int lo[3], hi[3];  // cells with q <= bound2 on each axis (lo > hi: none)
+};
+
+std::vector<AxisTables> makeTables(const ColorModelSet& set, double bound2) {
+  std::vector<AxisTables> out;
+  for (size_t k = 1; k <= set.size(); ++k) {
+    const Label label = static_cast<Label>(k);
+    if (!set.inMap(label)) continue;
+    AxisTables t;
+    t.label = label;
+    t.logScore = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double mean = set.at(label).stats.mean(c), var = set.variance(label, c);
+      t.logScore -= 0.5 * std::log(var);
+      t.lo[c] = ColorMap::kSide;
+      t.hi[c] = -1;
+      for (int i = 0; i < ColorMap::kSide; ++i) {
+        const double d = ColorMap::cellCentre(i) - mean;
+        t.q[c][i] = d * d / var;
+        if (t.q[c][i] <= bound2) {
+          t.lo[c] = std::min(t.lo[c], i);
+          t.hi[c] = std::max(t.hi[c], i);
+        }
+      }
+    }
+    if (t.lo[0] <= t.hi[0] && t.lo[1] <= t.hi[1] && t.lo[2] <= t.hi[2]) out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+void buildColorMap(const ColorModelSet& set, ColorMap& map) {
+  const double bound2 = unknownBound2(set.params);
+  const std::vector<AxisTables> tables = makeTables(set, bound2);
+  map.clear();
+  if (tables.empty()) return;
+
+  constexpr int N = ColorMap::kSide;
+  std::array<double, N> best;
+  std::array<Label, N> lab;
+  std::array<int, kMaxColors> cand;
+  std::array<double, kMaxColors> partial;
+  uint8_t* out = map.data();
+
+  for (int iy = 0; iy < N; ++iy) {
+    for (int icb = 0; icb < N; ++icb) {
+      // Colors whose (y, cb) partial distance already exceeds the bound cannot
+      // win anywhere in this row: d2 only grows with the cr term.
+      int nc = 0, rowLo = N, rowHi = -1;
+      for (int k = 0; k < static_cast<int>(tables.size()); ++k) {
+        const AxisTables& t = tables[k];
+        if (iy < t.lo[0] || iy > t.hi[0] || icb < t.lo[1] || icb > t.hi[1]) continue;
+        const double s = t.q[0][iy] + t.q[1][icb];
+        if (!(s <= bound2)) continue;
+        cand[nc] = k;
+        partial[nc++] = s;
+        rowLo = std::min(rowLo, t.lo[2]);
+        rowHi = std::max(rowHi, t.hi[2]);
+      }
+      if (nc == 0) continue;
+      for (int i = rowLo; i <= rowHi; ++i) {
+        best[i] = -std::numeric_limits<double>::infinity();
+        lab[i] = 0;
+      }
+      // Colors are visited in label order with a strict '>' so exact ties keep the lowest label.
+      for (int j = 0; j < nc; ++j) {
+        const AxisTables& t = tables[cand[j]];
+        const double s = partial[j];
+        const double* q = t.q[2].data();
+        for (int i = t.lo[2]; i <= t.hi[2]; ++i) {
+          const double d2 = s + q[i];
+          const double score = t.logScore - 0.5 * d2;
+          const bool take = (d2 <= bound2) & (score > best[i]);
+          best[i] = take ? score : best[i];
+          lab[i] = take ? t.label : lab[i];
+        }
+      }
+      std::memcpy(out + ColorMap::cellIndex(iy, icb, rowLo), lab.data() + rowLo, static_cast<size_t>(rowHi - rowLo + 1));
+    }
+  }
+}
+
+ReferenceEvaluator::ReferenceEvaluator(const ColorModelSet& set) : bound2_(unknownBound2(set.params)) {
+  const double twoPi15 = std::pow(2.0 * M_PI, 1.5);
+  for (size_t k = 1; k <= set.size(); ++k) {
+    const Label label = static_cast<Label>(k);
+    if (!set.inMap(label)) continue;
+    Gauss g;
+    g.label = label;
+    double sigmaProd = 1.0;
+    g.logScore = 0;
+    for (int c = 0; c < 3; ++c) {
+      g.mean[c] = set.at(label).stats.mean(c);
+      g.var[c] = set.variance(label, c);
+      sigmaProd *= std::sqrt(g.var[c]);
+      g.logScore -= 0.5 * std::log(g.var[c]);
+    }
+    g.norm = 1.0 / (twoPi15 * sigmaProd);
+    colors_.push_back(g);
+  }
+}
+
+Label ReferenceEvaluator::label(int iy, int icb, int icr, double* margin) const {
+  const double x[3] = {ColorMap::cellCentre(iy), ColorMap::cellCentre(icb), ColorMap::cellCentre(icr)};
+  Label bestLabel = 0;
+  double bestP = -1, secondP = -1;
+  // Fallback ranking in the log domain, only used when every p underflows to 0.
+  double bestLog = -std::numeric_limits<double>::infinity(), secondLog = bestLog;
+  Label bestLogLabel = 0;
+  int qualified = 0;
+  for (const Gauss& g : colors_) {
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = x[c] - g.mean[c];
+      d2 += d * d / g.var[c];
+    }
+    if (!(d2 <= bound2_)) continue;
+    ++qualified;
+    const double p = g.norm * std::exp(-0.5 * d2);  // Eq. 2
+    if (p > bestP) {
+      secondP = bestP;
+      bestP = p;
+      bestLabel = g.label;
+    } else if (p > secondP) {
+      secondP = p;
+    }
+    const double lg = g.logScore - 0.5 * d2;
+    if (lg > bestLog) {
+      secondLog = bestLog;
+      bestLog = lg;
+      bestLogLabel = g.label;
+    } else if (lg > secondLog) {
+      secondLog = lg;
+    }
+  }
+  const bool underflow = qualified > 0 && bestP <= 0;
+  if (margin) {
+    if (qualified < 2) *margin = std::numeric_limits<double>::infinity();
+    else if (underflow || secondP <= 0) *margin = underflow ? bestLog - secondLog : std::numeric_limits<double>::infinity();
+    else *margin = std::log(bestP) - std::log(secondP);
+  }
+  return underflow ? bestLogLabel : bestLabel;
+}
+
+void buildColorMapReference(const ColorModelSet& set, ColorMap& map) {
+  ReferenceEvaluator ref(set);
+  for (int iy = 0; iy < ColorMap::kSide; ++iy)
+    for (int icb = 0; icb < ColorMap::kSide; ++icb)
+      for (int icr = 0; icr < ColorMap::kSide; ++icr) map.cell(iy, icb, icr) = ref.label(iy, icb, icr);
+}
+
+}  // namespace cp::color

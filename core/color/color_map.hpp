@@ -1,0 +1,81 @@
+// The 128x128x128 color map (7 bits per channel, one label byte per cell) and
+// its construction from a ColorModelSet.
+//
+// Cell (iy, icb, icr) holds channel values {2i, 2i+1}; it is represented by its
+// centre 2i + 0.5. Its label is the MAP color (equal priors, Eq. 2) among the
+// colors whose Mahalanobis distance at the centre is <= params.unknownBound,
+// else 0. Exact ties go to the lowest label.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "color/color_model.hpp"
+
+namespace cp::color {
+
+class ColorMap {
+ public:
+  static constexpr int kSide = 128;
+  static constexpr size_t kCells = size_t{1} << 21;  // 2,097,152
+
+  ColorMap() : table_(kCells, 0) {}
+
+  static size_t index(uint8_t y, uint8_t cb, uint8_t cr) {
+    return (size_t{y} >> 1 << 14) | (size_t{cb} >> 1 << 7) | (size_t{cr} >> 1);
+  }
+  static size_t cellIndex(int iy, int icb, int icr) {
+    return (static_cast<size_t>(iy) << 14) | (static_cast<size_t>(icb) << 7) | static_cast<size_t>(icr);
+  }
+  // The channel value that represents cell i (see header comment).
+  static double cellCentre(int i) { return 2.0 * i + 0.5; }
+
+  Label lookup(uint8_t y, uint8_t cb, uint8_t cr) const { return table_[index(y, cb, cr)]; }
+  Label& cell(int iy, int icb, int icr) { return table_[cellIndex(iy, icb, icr)]; }
+  Label cell(int iy, int icb, int icr) const { return table_[cellIndex(iy, icb, icr)]; }
+
+  uint8_t* data() { return table_.data(); }
+  const uint8_t* data() const { return table_.data(); }
+  void clear() { std::fill(table_.begin(), table_.end(), 0); }
+  bool operator==(const ColorMap& o) const { return table_ == o.table_; }
+  bool operator!=(const ColorMap& o) const { return !(*this == o); }
+
+ private:
+  std::vector<uint8_t> table_;
+};
+
+// Fast rebuild (UpdateColorMap): separable per-axis tables
+//   d2_k = qY_k[iy] + qCb_k[icb] + qCr_k[icr],  score_k = -sum(log sigma) - d2_k / 2,
+// visiting only cells inside each color's unknown-bound box. Labels are
+// identical to ReferenceEvaluator except where two colors' log-likelihoods differ
+// by rounding noise (see docs/color-maps.md, "Ties").
+void buildColorMap(const ColorModelSet& set, ColorMap& map);
+
+// Straightforward per-cell evaluation of Eq. 2 with exp(): the definition the
+// fast path is tested against, and the naive benchmark baseline.
+class ReferenceEvaluator {
+ public:
+  explicit ReferenceEvaluator(const ColorModelSet& set);
+  // Label of one cell. If margin != nullptr it receives log(p_best) - log(p_second)
+  // over the colors within the bound (infinity if fewer than two qualify).
+  Label label(int iy, int icb, int icr, double* margin = nullptr) const;
+  // d^2 bound in effect (infinity if disabled).
+  double boundSquared() const { return bound2_; }
+
+ private:
+  struct Gauss {
+    Label label;
+    double mean[3], var[3], norm;  // norm = 1 / ((2 pi)^1.5 * sigma_y sigma_cb sigma_cr)
+    double logScore;               // -sum log sigma: fallback when exp() underflows
+  };
+  std::vector<Gauss> colors_;
+  double bound2_;
+};
+
+void buildColorMapReference(const ColorModelSet& set, ColorMap& map);
+
+// Bound on d^2 implied by params (infinity if the bound is disabled).
+double unknownBound2(const ModelParams& params);
+
+}  // namespace cp::color

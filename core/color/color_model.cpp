@@ -1,0 +1,76 @@
+#include "color/color_model.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <stdexcept>
+
+#include "util/errors.hpp"
+
+namespace cp::color {
+
+Label ColorModelSet::add(const std::string& name, Rgb display) {
+  if (name.empty()) throw InputError("color name must not be empty");
+  if (find(name) != 0) throw InputError("duplicate color name '" + name + "'");
+  if (colors_.size() >= static_cast<size_t>(kMaxColors))
+    throw InputError("too many colors (max " + std::to_string(kMaxColors) + ") adding '" + name + "'");
+  ColorModel m;
+  m.name = name;
+  m.display = display;
+  colors_.push_back(std::move(m));
+  return static_cast<Label>(colors_.size());
+}
+
+Label ColorModelSet::find(const std::string& name) const {
+  for (size_t i = 0; i < colors_.size(); ++i)
+    if (colors_[i].name == name) return static_cast<Label>(i + 1);
+  return 0;
+}
+
+ColorModel& ColorModelSet::at(Label label) {
+  if (label == 0 || label > colors_.size()) throw std::out_of_range("color label out of range");
+  return colors_[label - 1];
+}
+
+const ColorModel& ColorModelSet::at(Label label) const {
+  if (label == 0 || label > colors_.size()) throw std::out_of_range("color label out of range");
+  return colors_[label - 1];
+}
+
+bool ColorModelSet::inMap(Label label) const {
+  const ColorModel& m = at(label);
+  return m.enabled && m.stats.count() > 0;
+}
+
+double ColorModelSet::variance(Label label, int ch) const {
+  return std::max(at(label).stats.variance(ch), params.varianceFloor);
+}
+
+double ColorModelSet::mahalanobis2(Label label, double y, double cb, double cr) const {
+  const ColorModel& m = at(label);
+  const double v[3] = {y, cb, cr};
+  double d2 = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double d = v[c] - m.stats.mean(c);
+    d2 += d * d / variance(label, c);
+  }
+  return d2;
+}
+
+Rgb defaultDisplayColor(const std::string& name) {
+  static const std::map<std::string, Rgb> known = {
+      {"white", {255, 255, 255}},  {"green", {0, 160, 0}},      {"field_green", {0, 160, 0}},
+      {"orange", {255, 128, 0}},   {"pink", {255, 105, 180}},   {"blue", {0, 80, 255}},
+      {"yellow", {255, 230, 0}},   {"robot_white", {200, 200, 220}}, {"red", {220, 0, 0}},
+      {"black", {40, 40, 40}},     {"cyan", {0, 220, 220}},     {"magenta", {220, 0, 220}}};
+  std::string lower;
+  for (char ch : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (auto it = known.find(lower); it != known.end()) return it->second;
+  // FNV-1a of the name -> a bright-ish color, stable across runs.
+  uint32_t h = 2166136261u;
+  for (char ch : name) h = (h ^ static_cast<uint8_t>(ch)) * 16777619u;
+  return {static_cast<uint8_t>(64 + (h & 0xBF)), static_cast<uint8_t>(64 + ((h >> 8) & 0xBF)),
+          static_cast<uint8_t>(64 + ((h >> 16) & 0xBF))};
+}
+
+}  // namespace cp::color

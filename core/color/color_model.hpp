@@ -1,0 +1,73 @@
+// The color model set: N named colors, each a 3D Gaussian with independent
+// channels in YCbCr (Sridharan & Stone, Eq. 2), equal priors. Label 0 is
+// unknown/background; label k (1..N) is colors()[k-1].
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "color/gauss_stats.hpp"
+#include "color/ycbcr.hpp"
+
+namespace cp::color {
+
+constexpr int kMaxColors = 31;
+using Label = uint8_t;
+
+struct Rgb {
+  uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb& o) const { return r == o.r && g == o.g && b == o.b; }
+};
+
+struct ColorModel {
+  std::string name;
+  Rgb display;        // color used for overlays/atlases
+  GaussStats stats;   // learnt pixels (YCbCr, 0..255 units)
+  bool enabled = true;  // takes part in the color map (RemoveFromMap clears it)
+  bool valid = true;    // last Valid() check passed (informational)
+};
+
+struct ModelParams {
+  // Unknown bound: a cell is labelled k only if its Mahalanobis distance to k is
+  // <= unknownBound. d^2 ~ chi^2(3) for the color's own pixels, so 3.5 keeps
+  // 99.3% of them while background far from every color stays 0. <= 0 or inf disables.
+  double unknownBound = 3.5;
+  // Variance floor per channel (units: code values^2). sigma >= 1.5 means a color
+  // learnt from near-constant pixels still spans +-5 code values (+-2.5 cells) at
+  // the default bound instead of a degenerate spike.
+  double varianceFloor = 2.25;
+};
+
+class ColorModelSet {
+ public:
+  // Adds a color and returns its label. Throws InputError on duplicates, empty
+  // names or more than kMaxColors colors.
+  Label add(const std::string& name, Rgb display);
+  Label find(const std::string& name) const;  // 0 if absent (case-sensitive)
+  size_t size() const { return colors_.size(); }
+
+  ColorModel& at(Label label);  // label 1..N; throws std::out_of_range otherwise
+  const ColorModel& at(Label label) const;
+  const std::vector<ColorModel>& colors() const { return colors_; }
+
+  // A color takes part in the map if enabled and it has at least one pixel.
+  bool inMap(Label label) const;
+  // Floored variance used everywhere the Gaussian is evaluated.
+  double variance(Label label, int ch) const;
+  // Squared Mahalanobis distance of (y,cb,cr) to a color (floored variances).
+  double mahalanobis2(Label label, double y, double cb, double cr) const;
+
+  ModelParams params;
+  YcbcrConvention convention = YcbcrConvention::kBt601Full;  // how pixels were converted
+
+ private:
+  std::vector<ColorModel> colors_;
+};
+
+// Display color for common robot-soccer names (white, green, orange, ...);
+// other names get a deterministic hash color.
+Rgb defaultDisplayColor(const std::string& name);
+
+}  // namespace cp::color

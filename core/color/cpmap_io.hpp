@@ -1,0 +1,23 @@
+// chromaplan's own color-map file (.cpmap): header, color records with their
+// Gaussian parameters, the 2 MiB table and a CRC-32. Byte layout in
+// docs/color-maps.md. Decoding validates everything and throws InputError
+// naming the file and the faulty field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "color/map_bundle.hpp"
+
+namespace cp::color {
+
+constexpr uint16_t kCpmapVersion = 1;
+
+std::vector<uint8_t> encodeCpmap(const MapBundle& bundle);
+MapBundle decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source);
+
+void saveCpmap(const std::string& path, const MapBundle& bundle);  // atomic
+MapBundle loadCpmap(const std::string& path);
+
+}  // namespace cp::color

@@ -1,0 +1,28 @@
+// File helpers shared by the color CLI subcommands: reading photos and label
+// masks, parsing class lists, guarding outputs. All failures are InputError
+// naming the file (CLI exit code 2).
+#pragma once
+
+#include <map>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace cp::color {
+
+// Any 8-bit image OpenCV can decode, returned as BGR (grey/BGRA converted).
+cv::Mat readImageBgr(const std::string& path);
+
+// Single-channel 8-bit label mask of the given size (a 3-channel mask is
+// accepted only if all channels are equal).
+cv::Mat readLabelMask(const std::string& path, cv::Size expected);
+
+// "1=white,2=green" -> {1:"white", 2:"green"}; values 1..255, names unique.
+std::map<int, std::string> parseClassList(const std::string& spec, const std::string& what);
+
+// Refuses to overwrite an existing file unless force; also checks the directory exists.
+void checkOutputPath(const std::string& path, bool force);
+
+// Encodes by extension (.png, .jpg, ...) and writes atomically.
+void writeImageFile(const std::string& path, const cv::Mat& image);
+
+}  // namespace cp::color

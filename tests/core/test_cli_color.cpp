@@ -1,0 +1,157 @@
+// Runs the real `chromaplan` binary on small generated photos: learn-regions,
+// segment, score, export, import. Checks exit codes (0 ok / 2 bad input) and
+// that no output file appears when the input is bad.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "color/cpmap_io.hpp"
+#include "color/synthetic.hpp"
+#include "util/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace cp::color;
+
+namespace {
+
+class CliColor : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / ("cli_color_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // A 160x120 photo: green floor, a white bar (x 20..59, y 10..29) and an
+    // orange block (x 100..139, y 60..99), pixels drawn from the soccer Gaussians.
+    const ColorModelSet s = soccerModelSet();
+    cv::Mat truth(120, 160, CV_8UC1, cv::Scalar(1));
+    truth(cv::Rect(20, 10, 40, 20)).setTo(2);
+    truth(cv::Rect(100, 60, 40, 40)).setTo(3);
+    cv::RNG rng(3);
+    cv::Mat ycc(truth.size(), CV_8UC3);
+    for (int i = 0; i < static_cast<int>(truth.total()); ++i) ycc.at<cv::Vec3b>(i) = samplePixel(s, truth.at<uint8_t>(i), rng);
+    cv::imwrite(p("img.png"), ycbcrToBgr(ycc));
+    cv::imwrite(p("mask.png"), truth);
+  }
+  std::string p(const std::string& name) const { return (dir_ / name).string(); }
+  int run(const std::string& args) const {
+    const std::string cmd = std::string(CHROMAPLAN_CLI) + " " + args + " >" + p("stdout.txt") + " 2>" + p("stderr.txt");
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+  std::string out() const { return cp::readFileText(p("stdout.txt")); }
+  std::string err() const { return cp::readFileText(p("stderr.txt")); }
+  std::string learnArgs() const {
+    return "learn-regions " + p("img.png") + " --region green:0,40,90,70 --region white:22,12,36,16 --region orange:102,62,36,36";
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(CliColor, HelpForEveryCommand) {
+  for (const char* c : {"learn-regions", "segment", "score", "export", "import"}) {
+    EXPECT_EQ(run(std::string(c) + " --help"), 0) << c;
+    EXPECT_NE(out().find("usage: chromaplan"), std::string::npos) << c;
+  }
+}
+
+TEST_F(CliColor, LearnSegmentScore) {
+  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0) << err();
+  const MapBundle b = loadCpmap(p("map.cpmap"));
+  ASSERT_EQ(b.set.size(), 3u);
+  EXPECT_EQ(b.set.at(2).name, "white");
+  EXPECT_NEAR(b.set.at(2).stats.mean(0), 215, 3);
+
+  // No silent overwrite; --force allows it.
+  const auto before = fs::last_write_time(p("map.cpmap"));
+  EXPECT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 2);
+  EXPECT_NE(err().find("--force"), std::string::npos);
+  EXPECT_EQ(fs::last_write_time(p("map.cpmap")), before);
+  EXPECT_EQ(run(learnArgs() + " --out " + p("map.cpmap") + " --force"), 0) << err();
+
+  ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("img.png") + " --out " + p("seg.png") + " --labels-out " + p("lab.png")), 0) << err();
+  const cv::Mat seg = cv::imread(p("seg.png")), lab = cv::imread(p("lab.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(seg.size(), cv::Size(160, 120));
+  EXPECT_EQ(seg.at<cv::Vec3b>(20, 40), cv::Vec3b(255, 255, 255));  // white bar in white
+  EXPECT_EQ(lab.at<uint8_t>(80, 120), 3);
+  ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("img.png") + " --blend 0.5 --out " + p("blend.png")), 0) << err();
+
+  ASSERT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") +
+                " --classes 1=green,2=white,3=orange --json"), 0) << err();
+  const auto j = nlohmann::json::parse(out());
+  EXPECT_GT(j["accuracy"].get<double>(), 0.95);
+  ASSERT_EQ(j["classes"].size(), 3u);
+  EXPECT_GT(j["classes"][1]["recall"].get<double>(), 0.9);
+  EXPECT_EQ(j["scored_pixels"].get<int>(), 160 * 120);
+  // Text output and ignored values: only class 2 scored.
+  ASSERT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 2=white"), 0);
+  EXPECT_NE(out().find("800 pixels"), std::string::npos) << out();
+}
+
+TEST_F(CliColor, LearnFromMaskAndRegionsJson) {
+  ASSERT_EQ(run("learn-regions " + p("img.png") + " --mask " + p("mask.png") + " --classes 1=green,2=white,3=orange --out " + p("m.cpmap")), 0) << err();
+  EXPECT_EQ(loadCpmap(p("m.cpmap")).set.at(3).name, "orange");
+  cp::writeFileAtomic(p("r.json"), R"({"regions":[{"color":"white","rect":[22,12,36,16],"image":"img.png"},
+                                                   {"color":"orange","rect":[102,62,36,36]}]})");
+  ASSERT_EQ(run("learn-regions --regions " + p("r.json") + " --out " + p("j.cpmap")), 0) << err();
+  const MapBundle b = loadCpmap(p("j.cpmap"));
+  EXPECT_EQ(b.set.at(1).name, "white");
+  EXPECT_EQ(b.set.at(2).stats.count(), 36u * 36u);
+}
+
+TEST_F(CliColor, BadInputExitsTwoAndWritesNothing) {
+  const std::string o = " --out " + p("bad.cpmap");
+  EXPECT_EQ(run("learn-regions " + p("missing.png") + " --region white:0,0,4,4" + o), 2);
+  EXPECT_NE(err().find("missing.png"), std::string::npos);
+  EXPECT_EQ(run("learn-regions " + p("img.png") + " --region white:150,100,40,40" + o), 2);
+  EXPECT_NE(err().find("outside"), std::string::npos);
+  EXPECT_EQ(run("learn-regions " + p("img.png") + " --region white:1,2,3" + o), 2);
+  EXPECT_EQ(run("learn-regions " + p("img.png") + " --mask " + p("mask.png") + " --classes 1=a,1=b" + o), 2);
+  EXPECT_EQ(run("learn-regions " + p("img.png") + o), 2);  // no regions
+  EXPECT_EQ(run("learn-regions " + p("img.png") + " --region white:0,0,4,4 --bogus 1" + o), 2);
+  EXPECT_FALSE(fs::exists(p("bad.cpmap")));
+
+  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
+  auto bytes = cp::readFileBytes(p("map.cpmap"));
+  bytes[bytes.size() / 2] ^= 1;
+  cp::writeFileAtomic(p("corrupt.cpmap"), bytes.data(), bytes.size());
+  EXPECT_EQ(run("segment " + p("corrupt.cpmap") + " " + p("img.png") + " --out " + p("seg.png")), 2);
+  EXPECT_NE(err().find("checksum"), std::string::npos);
+  EXPECT_FALSE(fs::exists(p("seg.png")));
+  EXPECT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 1=purple"), 2);
+  cp::writeFileAtomic(p("short.col"), std::string(1000, '\0'));
+  EXPECT_EQ(run("import " + p("short.col") + " --format col --out " + p("imp.cpmap")), 2);
+  EXPECT_NE(err().find("2097152"), std::string::npos);
+  EXPECT_EQ(run("import " + p("map.cpmap") + " --format rle --out " + p("imp.cpmap")), 2);
+  EXPECT_EQ(run("export " + p("corrupt.cpmap") + " --format col --out " + p("x.col")), 2);
+  EXPECT_FALSE(fs::exists(p("imp.cpmap")));
+  EXPECT_FALSE(fs::exists(p("x.col")));
+}
+
+TEST_F(CliColor, ExportImportEveryFormat) {
+  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
+  const MapBundle orig = loadCpmap(p("map.cpmap"));
+  for (const std::string f : {"col", "cmvision", "png", "json", "cpmap"}) {
+    ASSERT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + p("out." + f)), 0) << f << err();
+    EXPECT_GT(fs::file_size(p("out." + f)), 0u);
+    EXPECT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + p("out." + f)), 2) << f;  // exists
+  }
+  EXPECT_EQ(fs::file_size(p("out.col")), 2097152u);
+  EXPECT_FALSE(cv::imread(p("out.png")).empty());
+  for (const std::string f : {"col", "cmvision", "json", "cpmap"}) {
+    ASSERT_EQ(run("import " + p("out." + f) + " --format " + f + " --out " + p("in_" + f + ".cpmap")), 0) << f << err();
+    const MapBundle b = loadCpmap(p("in_" + f + ".cpmap"));
+    EXPECT_EQ(b.map.lookup(215, 128, 128) != 0, true) << f;
+    EXPECT_EQ(b.set.at(b.map.lookup(215, 128, 128)).name, "white") << f;
+    if (f == "cpmap" || f == "json") {
+      EXPECT_TRUE(b.map == orig.map) << f;
+    }
+  }
+  EXPECT_EQ(run("import " + p("out.col") + " --format col --names g,w,o --out " + p("names.cpmap")), 0) << err();
+  EXPECT_EQ(loadCpmap(p("names.cpmap")).set.at(2).name, "w");
+}

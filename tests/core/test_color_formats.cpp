@@ -1,0 +1,244 @@
+// Round trips through every file format and rejection of damaged files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "color/atlas.hpp"
+#include "color/cmvision_io.hpp"
+#include "color/col_io.hpp"
+#include "color/cpmap_io.hpp"
+#include "util/crc32.hpp"
+#include "color/stats_json.hpp"
+#include "color/synthetic.hpp"
+#include "util/errors.hpp"
+
+using namespace cp::color;
+using cp::crc32;
+
+namespace {
+
+MapBundle sampleBundle() {
+  ColorModelSet s = soccerModelSet();
+  s.at(3).valid = false;
+  s.at(5).enabled = false;
+  s.params.unknownBound = 3.25;
+  s.convention = YcbcrConvention::kBt601Limited;
+  s.at(1).stats.add(1.0 / 3, 2.0 / 7, 1e-3);  // non-round moments
+  return bundleFromSet(s);
+}
+
+template <class F>
+std::string inputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const cp::InputError& e) {
+    return e.what();
+  }
+  return "<no InputError>";
+}
+
+void rewriteCrc(std::vector<uint8_t>& b) {
+  const uint32_t c = crc32(b.data(), b.size() - 4);
+  for (int i = 0; i < 4; ++i) b[b.size() - 4 + i] = static_cast<uint8_t>(c >> (8 * i));
+}
+
+}  // namespace
+
+TEST(Crc32, CheckValue) {
+  EXPECT_EQ(crc32("123456789", 9), 0xCBF43926u);
+  EXPECT_EQ(crc32("56789", 5, crc32("1234", 4)), 0xCBF43926u);
+}
+
+TEST(Cpmap, RoundTripIsExact) {
+  const MapBundle a = sampleBundle();
+  const auto bytes = encodeCpmap(a);
+  const MapBundle b = decodeCpmap(bytes, "mem.cpmap");
+  EXPECT_TRUE(a.map == b.map);
+  ASSERT_EQ(a.set.size(), b.set.size());
+  EXPECT_EQ(b.set.params.unknownBound, 3.25);
+  EXPECT_EQ(b.set.params.varianceFloor, a.set.params.varianceFloor);
+  EXPECT_EQ(b.set.convention, YcbcrConvention::kBt601Limited);
+  for (size_t k = 1; k <= a.set.size(); ++k) {
+    const ColorModel &x = a.set.at(static_cast<Label>(k)), &y = b.set.at(static_cast<Label>(k));
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.display, y.display);
+    EXPECT_EQ(x.enabled, y.enabled);
+    EXPECT_EQ(x.valid, y.valid);
+    EXPECT_EQ(x.stats.count(), y.stats.count());
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(x.stats.mean(c), y.stats.mean(c));
+      EXPECT_DOUBLE_EQ(x.stats.variance(c), y.stats.variance(c));
+    }
+  }
+  EXPECT_EQ(encodeCpmap(b), bytes);  // stable re-encoding
+}
+
+TEST(Cpmap, FileRoundTripAndRejections) {
+  const auto dir = std::filesystem::path(CHROMAPLAN_TEST_BINARY_DIR) / "cpmap_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "a.cpmap").string();
+  saveCpmap(path, sampleBundle());
+  EXPECT_TRUE(loadCpmap(path).map == sampleBundle().map);
+
+  const auto good = encodeCpmap(sampleBundle());
+  auto truncated = std::vector<uint8_t>(good.begin(), good.end() - 100);
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(truncated, "t.cpmap"); }).find("t.cpmap: file has"), std::string::npos);
+  auto tiny = std::vector<uint8_t>(good.begin(), good.begin() + 20);
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(tiny, "t.cpmap"); }).find("too small"), std::string::npos);
+  auto magic = good;
+  magic[0] = 'X';
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(magic, "m.cpmap"); }).find("m.cpmap: bad magic"), std::string::npos);
+  auto flipped = good;
+  flipped[good.size() / 2] ^= 0x10;
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(flipped, "c.cpmap"); }).find("checksum"), std::string::npos);
+  auto longer = good;
+  longer.push_back(0);
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(longer, "l.cpmap"); }).find("header implies"), std::string::npos);
+  auto version = good;
+  version[8] = 9;
+  rewriteCrc(version);
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(version, "v.cpmap"); }).find("version 9"), std::string::npos);
+  auto badLabel = good;
+  badLabel[good.size() - 5] = 17;  // last table cell, only 5 colors
+  rewriteCrc(badLabel);
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(badLabel, "b.cpmap"); }).find("label 17"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { loadCpmap((dir / "missing.cpmap").string()); }).find("missing.cpmap"), std::string::npos);
+}
+
+TEST(Col, RoundTripKeepsLabelsByName) {
+  const MapBundle a = bundleFromSet(soccerModelSet());  // green white orange pink blue
+  const auto col = encodeCol(a);
+  ASSERT_EQ(col.size(), 2097152u);
+  EXPECT_EQ(col[ColorMap::index(110, 105, 100)], 1);  // FIELD_GREEN
+  EXPECT_EQ(col[ColorMap::index(215, 128, 128)], 2);  // WHITE
+  EXPECT_EQ(col[ColorMap::index(70, 175, 100)], 5);   // BLUE
+  const MapBundle b = decodeCol(col, "x.col");
+  ASSERT_EQ(b.set.size(), 7u);
+  size_t labelled = 0;
+  for (size_t i = 0; i < ColorMap::kCells; ++i) {
+    const Label la = a.map.data()[i], lb = b.map.data()[i];
+    ASSERT_EQ(la == 0, lb == 0) << i;
+    if (la) {
+      ++labelled;
+      ASSERT_EQ(a.set.at(la).name, b.set.at(lb).name) << i;
+    }
+  }
+  EXPECT_GT(labelled, 1000u);
+  EXPECT_EQ(encodeCol(b), col);  // exact bytes after a second trip
+}
+
+TEST(Col, UnmappableNamesAndBadFiles) {
+  ColorModelSet s = soccerModelSet();
+  s.add("teal", {0, 128, 128});
+  s.at(6).stats = GaussStats::fromMoments(10, {60, 60, 60}, {9, 9, 9});
+  const MapBundle b = bundleFromSet(s);
+  EXPECT_NE(inputErrorOf([&] { encodeCol(b); }).find("'teal'"), std::string::npos);
+  const auto col = encodeCol(b, ColUnmapped::kUndefined);
+  EXPECT_EQ(col[ColorMap::index(60, 60, 60)], 0);
+  EXPECT_NE(inputErrorOf([&] { decodeCol(std::vector<uint8_t>(100), "s.col"); }).find("s.col"), std::string::npos);
+  auto bad = col;
+  bad[5] = 8;
+  EXPECT_NE(inputErrorOf([&] { decodeCol(bad, "v.col"); }).find("label 8"), std::string::npos);
+  EXPECT_EQ(decodeCol(bad, "v.col", {"a", "b", "c", "d", "e", "f", "g", "h"}).set.at(8).name, "h");
+  EXPECT_EQ(utColNumber("Field_Green"), 1);
+  EXPECT_EQ(utColNumber("ROBOT WHITE"), 7);
+  EXPECT_EQ(utColNumber("teal"), -1);
+}
+
+TEST(Cmvision, BoxSemantics) {
+  const MapBundle a = bundleFromSet(soccerModelSet());
+  for (double k : {2.0, 3.0}) {
+    const std::string text = encodeCmvision(a, k);
+    EXPECT_NE(text.find("[Colors]"), std::string::npos);
+    EXPECT_NE(text.find("[Thresholds]"), std::string::npos);
+    const MapBundle b = decodeCmvision(text, "colors.txt");
+    ASSERT_EQ(b.set.size(), 5u);
+    // Boxes are mean +- k sigma; a cell is in a box if either of its two values
+    // is; overlaps go to the first color. Checked independently of the decoder.
+    int lo[5][3], hi[5][3];
+    for (int l = 0; l < 5; ++l) {
+      EXPECT_EQ(b.set.at(static_cast<Label>(l + 1)).name, a.set.at(static_cast<Label>(l + 1)).name);
+      EXPECT_EQ(b.set.at(static_cast<Label>(l + 1)).display, a.set.at(static_cast<Label>(l + 1)).display);
+      for (int c = 0; c < 3; ++c) {
+        const double m = a.set.at(static_cast<Label>(l + 1)).stats.mean(c), s = std::sqrt(a.set.variance(static_cast<Label>(l + 1), c));
+        lo[l][c] = std::max(0, static_cast<int>(std::lround(m - k * s)));
+        hi[l][c] = std::min(255, static_cast<int>(std::lround(m + k * s)));
+      }
+    }
+    for (int iy = 0; iy < 128; ++iy)
+      for (int icb = 0; icb < 128; ++icb)
+        for (int icr = 0; icr < 128; ++icr) {
+          const int v[3] = {iy, icb, icr};
+          Label want = 0;
+          for (int l = 0; l < 5 && !want; ++l) {
+            bool in = true;
+            for (int c = 0; c < 3; ++c) in = in && lo[l][c] <= 2 * v[c] + 1 && 2 * v[c] <= hi[l][c];
+            if (in) want = static_cast<Label>(l + 1);
+          }
+          ASSERT_EQ(b.map.cell(iy, icb, icr), want);
+        }
+    // Means of the well-separated colors keep their label.
+    EXPECT_EQ(b.map.lookup(215, 128, 128), 2);
+    EXPECT_EQ(b.map.lookup(140, 80, 200), 3);
+  }
+}
+
+TEST(Cmvision, ParsesHandWrittenAndRejectsMalformed) {
+  const std::string ok =
+      "# comment\n[Colors]\n(255,128,  0) 0.5000 3 Ball Orange\n(0,0,255) 0.5 1 Blue\n\n[Thresholds]\n"
+      "( 10:20, 30:40, 50:60)\n(0:255,0:255,0:255)\n";
+  const MapBundle b = decodeCmvision(ok, "c.txt");
+  EXPECT_EQ(b.set.at(1).name, "Ball Orange");
+  EXPECT_EQ(b.map.lookup(15, 35, 55), 1);  // overlap: first color wins
+  EXPECT_EQ(b.map.lookup(100, 35, 55), 2);
+  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2,3) 0.5 1 A\n", "c.txt"); }).find("1 [Colors] lines but 0"),
+            std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2) 0.5 1 A\n", "c.txt"); }).find("c.txt:2"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2,3) 0.5 1 A\n[Thresholds]\n(9:3,0:1,0:1)\n", "c.txt"); })
+                .find("c.txt:4"),
+            std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { decodeCmvision("", "e.txt"); }).find("no [Colors]"), std::string::npos);
+}
+
+TEST(StatsJson, RoundTripAndErrors) {
+  const MapBundle a = sampleBundle();
+  const auto j = nlohmann::json::parse(statsToJson(a.set).dump(2));
+  const ColorModelSet b = statsFromJson(j, "s.json");
+  ASSERT_EQ(b.size(), a.set.size());
+  EXPECT_EQ(b.convention, a.set.convention);
+  EXPECT_EQ(b.params.unknownBound, a.set.params.unknownBound);
+  for (size_t k = 1; k <= b.size(); ++k) {
+    const ColorModel &x = a.set.at(static_cast<Label>(k)), &y = b.at(static_cast<Label>(k));
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.enabled, y.enabled);
+    EXPECT_EQ(x.stats.count(), y.stats.count());
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(x.stats.mean(c), y.stats.mean(c));  // JSON doubles round-trip exactly
+      EXPECT_DOUBLE_EQ(x.stats.variance(c), y.stats.variance(c));
+    }
+  }
+  ColorMap m1, m2;
+  buildColorMap(a.set, m1);
+  buildColorMap(b, m2);
+  EXPECT_TRUE(m1 == m2);
+  auto bad = j;
+  bad["colors"][1]["mean"][2] = "x";
+  EXPECT_NE(inputErrorOf([&] { statsFromJson(bad, "s.json"); }).find("s.json: $.colors[1].mean"), std::string::npos);
+  bad = j;
+  bad.erase("unknown_bound");
+  EXPECT_NE(inputErrorOf([&] { statsFromJson(bad, "s.json"); }).find("unknown_bound: missing"), std::string::npos);
+}
+
+TEST(Atlas, ShowsDisplayColors) {
+  const MapBundle a = bundleFromSet(soccerModelSet());
+  const cv::Mat img = renderAtlas(a, 2);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.type(), CV_8UC3);
+  EXPECT_GE(img.cols, 4 * 256);
+  // Slice 13 is Y cell 108 (Y = 216): white's (Cb, Cr) = (128,128) -> cell (64, 64).
+  const int s = 13, ox = 6 + (s % 4) * (256 + 6), oy = 6 + (s / 4) * (256 + 18 + 6) + 18;
+  const cv::Vec3b px = img.at<cv::Vec3b>(oy + (127 - 64) * 2, ox + 64 * 2);
+  EXPECT_EQ(px, cv::Vec3b(255, 255, 255));
+}

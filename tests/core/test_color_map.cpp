@@ -1,0 +1,154 @@
+// The fast color-map build must equal straightforward per-cell evaluation of
+// Eq. 2 over all 2,097,152 cells, for several random model sets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "color/color_map.hpp"
+#include "color/synthetic.hpp"
+
+using namespace cp::color;
+
+namespace {
+
+struct Comparison {
+  size_t mismatches = 0;        // differ although the reference margin is clear
+  size_t nearTies = 0;          // cells whose top-two log-likelihoods differ by < eps
+  size_t nearTieMismatches = 0; // of those, how many differ (allowed)
+  size_t labelled = 0;          // non-zero cells (guards against trivially empty maps)
+};
+
+constexpr double kTieEps = 1e-9;  // nats; rounding noise is ~1e-14
+
+Comparison compareAllCells(const ColorModelSet& set) {
+  ColorMap fast;
+  buildColorMap(set, fast);
+  ReferenceEvaluator ref(set);
+  Comparison c;
+  for (int iy = 0; iy < 128; ++iy)
+    for (int icb = 0; icb < 128; ++icb)
+      for (int icr = 0; icr < 128; ++icr) {
+        double margin = 0;
+        const Label want = ref.label(iy, icb, icr, &margin);
+        const Label got = fast.cell(iy, icb, icr);
+        c.labelled += got != 0;
+        if (margin < kTieEps) {
+          ++c.nearTies;
+          c.nearTieMismatches += got != want;
+        } else if (got != want) {
+          ++c.mismatches;
+        }
+      }
+  return c;
+}
+
+}  // namespace
+
+TEST(ColorMap, IndexFormula) {
+  EXPECT_EQ(ColorMap::index(0, 0, 0), 0u);
+  EXPECT_EQ(ColorMap::index(255, 255, 255), ColorMap::kCells - 1);
+  EXPECT_EQ(ColorMap::index(3, 5, 7), (1u << 14) | (2u << 7) | 3u);
+  EXPECT_EQ(ColorMap::index(200, 17, 90), ColorMap::cellIndex(100, 8, 45));
+}
+
+TEST(ColorMap, EqualsReferenceOverAllCellsForRandomSets) {
+  const struct { int n; uint32_t seed; } cases[] = {{5, 1}, {5, 2}, {1, 3}, {8, 4}, {31, 5}};
+  for (const auto& tc : cases) {
+    ColorModelSet set = randomModelSet(tc.n, tc.seed);
+    const Comparison c = compareAllCells(set);
+    SCOPED_TRACE("n=" + std::to_string(tc.n) + " seed=" + std::to_string(tc.seed));
+    EXPECT_EQ(c.mismatches, 0u);
+    EXPECT_GT(c.labelled, 1000u);
+    // Near-ties are measure-zero in theory; more than a handful means the fast
+    // path computes a different quantity.
+    EXPECT_LE(c.nearTies, 16u);
+    RecordProperty("near_ties_" + std::to_string(tc.seed), static_cast<int>(c.nearTies));
+  }
+}
+
+TEST(ColorMap, EqualsReferenceWithBoundDisabledAndWideFloor) {
+  ColorModelSet set = randomModelSet(5, 11);
+  set.params.unknownBound = 0;  // disabled: every cell gets the MAP color
+  set.params.varianceFloor = 30;
+  const Comparison c = compareAllCells(set);
+  EXPECT_EQ(c.mismatches, 0u);
+  EXPECT_EQ(c.labelled, ColorMap::kCells);
+  EXPECT_LE(c.nearTies, 64u);
+}
+
+TEST(ColorMap, SoccerSetEqualsReference) {
+  const Comparison c = compareAllCells(soccerModelSet());
+  EXPECT_EQ(c.mismatches, 0u);
+  EXPECT_EQ(c.nearTieMismatches, 0u);
+}
+
+TEST(ColorMap, ExactTieGoesToLowestLabel) {
+  ColorModelSet set;
+  for (const char* n : {"a", "b"}) {
+    const Label l = set.add(n, {});
+    set.at(l).stats = GaussStats::fromMoments(10, {100, 100, 100}, {25, 25, 25});
+  }
+  ColorMap map;
+  buildColorMap(set, map);
+  ReferenceEvaluator ref(set);
+  size_t ones = 0, twos = 0;
+  for (size_t i = 0; i < ColorMap::kCells; ++i) {
+    ones += map.data()[i] == 1;
+    twos += map.data()[i] == 2;
+  }
+  EXPECT_GT(ones, 0u);
+  EXPECT_EQ(twos, 0u);
+  EXPECT_EQ(ref.label(50, 50, 50), 1);
+}
+
+TEST(ColorMap, UnknownBoundKeepsBackgroundUnknown) {
+  ColorModelSet set;
+  const Label l = set.add("orange", {});
+  set.at(l).stats = GaussStats::fromMoments(100, {140, 80, 200}, {16, 16, 16});  // sigma 4
+  ColorMap map;
+  buildColorMap(set, map);
+  EXPECT_EQ(map.lookup(140, 80, 200), l);
+  // 3 sigma along one axis is inside a 3.5 sigma bound, 4 sigma is outside.
+  EXPECT_EQ(map.lookup(152, 80, 200), l);
+  EXPECT_EQ(map.lookup(158, 80, 200), 0);
+  // Inside the per-axis box but outside the ellipsoid: 2.5 sigma on every axis (d = 4.3).
+  EXPECT_EQ(map.lookup(150, 70, 210), 0);
+  EXPECT_EQ(map.lookup(20, 128, 128), 0);
+  set.params.unknownBound = 5.0;
+  buildColorMap(set, map);
+  EXPECT_EQ(map.lookup(158, 80, 200), l);
+  set.params.unknownBound = 0;  // disabled
+  buildColorMap(set, map);
+  EXPECT_EQ(map.lookup(20, 128, 128), l);
+}
+
+TEST(ColorMap, DisabledAndEmptyColorsAreNotMapped) {
+  ColorModelSet set = soccerModelSet();
+  ColorMap map;
+  buildColorMap(set, map);
+  EXPECT_EQ(map.lookup(215, 128, 128), 2);
+  set.at(2).enabled = false;
+  buildColorMap(set, map);
+  for (size_t i = 0; i < ColorMap::kCells; ++i) ASSERT_NE(map.data()[i], 2);
+  set.at(2).enabled = true;
+  set.at(2).stats.reset();
+  buildColorMap(set, map);
+  EXPECT_NE(map.lookup(215, 128, 128), 2);
+  ColorModelSet empty;
+  buildColorMap(empty, map);
+  for (size_t i = 0; i < ColorMap::kCells; ++i) ASSERT_EQ(map.data()[i], 0);
+}
+
+TEST(ColorMap, VarianceFloorPreventsDegenerateColor) {
+  ColorModelSet set;
+  const Label l = set.add("flat", {});
+  for (int i = 0; i < 50; ++i) set.at(l).stats.add(100, 120, 140);  // zero variance
+  ColorMap map;
+  buildColorMap(set, map);
+  // sigma floor 1.5 at bound 3.5 reaches +-5 code values.
+  EXPECT_EQ(map.lookup(100, 120, 140), l);
+  EXPECT_EQ(map.lookup(104, 120, 140), l);
+  EXPECT_EQ(map.lookup(100, 116, 140), l);
+  EXPECT_EQ(map.lookup(110, 120, 140), 0);
+}
