@@ -16,16 +16,16 @@
 namespace cp {
 
 struct SimulatorConfig {
-  int supersample = 2;            // sub-samples per pixel per axis (mixed pixels at edges), 1..4
-  double gain = 1.0;              // camera gain applied before gamma
-  double gamma = 1.0 / 2.2;       // encoding gamma
+  int supersample = 2;       // sub-samples per pixel per axis (mixed pixels at edges), 1..4
+  double gain = 1.0;         // camera gain applied before gamma
+  double gamma = 1.0 / 2.2;  // encoding gamma
   double exposure = 1.0;
-  double noiseSigmaY = 3.0;       // sensor noise, 8-bit units (1 sd)
+  double noiseSigmaY = 3.0;  // sensor noise, 8-bit units (1 sd)
   double noiseSigmaC = 2.5;
-  double vignetting = 0.45;       // fractional luminance loss in the image corners
-  double vignetteChromaShift = 10; // Cb/Cr shift in the corners (8-bit units), ERS-7-like
-  double motionBlur = 1.0;        // scale of blur from the robot's velocities (0 disables)
-  bool clutter = true;            // render background clutter objects and the room beyond the walls
+  double vignetting = 0.45;                           // fractional luminance loss in the image corners
+  double vignetteChromaShift = 10;                    // Cb/Cr shift in the corners (8-bit units), ERS-7-like
+  double motionBlur = 1.0;                            // scale of blur from the robot's velocities (0 disables)
+  bool clutter = true;                                // render background clutter objects and the room beyond the walls
   Eigen::Vector3d roomReflectance{0.45, 0.42, 0.38};  // walls of the room around the field
   // --- added with the implementation (docs/simulator.md) ---
   Eigen::Vector3d floorReflectance{0.30, 0.27, 0.24};  // floor of the room beyond the carpet
@@ -36,15 +36,15 @@ struct SimulatorConfig {
   double shutterTime = 1.0 / 80;  // seconds the sensor integrates (motion blur length)
   double gaitPitch = 0.015;       // gait jitter amplitude (rms radians) while walking
   double gaitRoll = 0.02;
-  double lightCellSize = 0.25;    // metres: spacing of the per-region irradiance grid (fast path)
+  double lightCellSize = 0.25;  // metres: spacing of the per-region irradiance grid (fast path)
 };
 
 // The motion of the camera during the exposure, for blur and jitter.
 struct CameraMotion {
-  double forward = 0;     // m/s
-  double turn = 0;        // rad/s
-  double headPanRate = 0; // rad/s
-  double gaitPhase = 0;   // 0..1
+  double forward = 0;      // m/s
+  double turn = 0;         // rad/s
+  double headPanRate = 0;  // rad/s
+  double gaitPhase = 0;    // 0..1
   bool walking = false;
 };
 
