@@ -1,0 +1,68 @@
+#include "stream/sim_source.hpp"
+
+#include <sstream>
+
+namespace cp {
+
+namespace {
+uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+uint64_t simFrameSeed(uint64_t seed, uint64_t frameIndex) {
+  return splitmix64(splitmix64(seed) ^ (frameIndex * 0xD6E8FEB86659FD93ull + 0x632BE59BD9B4E019ull));
+}
+
+SimSource::SimSource(const World& world, const SimSourceConfig& cfg)
+    : world_(world), cfg_(cfg), robot_(cfg.robot, world.start), rng_(cfg.seed) {
+  const Illumination& il = cfg_.illumination.empty() ? world_.illuminations.at(0) : world_.illumination(cfg_.illumination);
+  illumination_ = il.name;
+  sim_ = std::make_unique<CameraSimulator>(world_, il, cfg_.simulator);
+}
+
+std::string SimSource::describe() const {
+  std::ostringstream ss;
+  ss << "simulator world=" << world_.name << " illumination=" << illumination_ << " seed=" << cfg_.seed;
+  return ss.str();
+}
+
+bool SimSource::next(Frame& out) {
+  const double fps = cfg_.robot.camera.fps > 0 ? cfg_.robot.camera.fps : 30.0;
+  const double dt = 1.0 / fps;
+  const double panBefore = robot_.head().pan;
+  OdometryDelta odo;
+  if (index_ > 0) odo = robot_.step(cmd_, dt, rng_);
+
+  CameraMotion motion;
+  if (index_ > 0) {
+    motion.forward = robot_.lastVelocity().forward;
+    motion.turn = robot_.lastVelocity().turn;
+    motion.headPanRate = (robot_.head().pan - panBefore) / dt;
+    motion.walking = robot_.walking();
+  }
+  motion.gaitPhase = robot_.gaitPhase();
+
+  const CameraPose pose = CameraPose::fromRobot(robot_.truePose(), robot_.head(), cfg_.robot.head);
+  const Camera camera(cfg_.robot.camera, pose);
+
+  out = Frame{};
+  out.index = index_;
+  out.timestamp = static_cast<double>(index_) * dt;
+  out.odometry = odo;
+  out.odometryPose = robot_.odometryPose();
+  out.head = robot_.head();
+  out.truePose = robot_.truePose();
+  out.cameraPose = pose;
+  // Frames without an image still carry odometry and ground truth: the planner
+  // asks for vision only when it needs it, which keeps runs far faster than real time.
+  if (renderImage_)
+    sim_->render(camera, motion, simFrameSeed(cfg_.seed, index_), out.image, cfg_.renderLabels ? &out.labels : nullptr);
+  ++index_;
+  return true;
+}
+
+}  // namespace cp

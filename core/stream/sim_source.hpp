@@ -1,0 +1,70 @@
+// The simulator in closed loop: a World, a RobotModel walking in it and a
+// CameraSimulator looking through the robot's head camera. Commands given via
+// command() apply to the following frames. Fully deterministic for a seed:
+// the robot's noise comes from std::mt19937_64(seed) and each frame's render
+// noise from frameSeed(seed, frame index).
+//
+// Frame 0 shows the start pose (zero odometry, timestamp 0); every further
+// next() first advances the robot by 1/fps seconds under the current command,
+// so frame i has timestamp i/fps.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "robot/robot.hpp"
+#include "sim/camera_simulator.hpp"
+#include "stream/frame.hpp"
+#include "world/world.hpp"
+
+namespace cp {
+
+struct SimSourceConfig {
+  RobotConfig robot;             // robot.camera gives the intrinsics (fps = frame rate)
+  SimulatorConfig simulator;
+  std::string illumination;      // preset name; empty = the world's first (default)
+  uint64_t seed = 1;
+  bool renderLabels = true;      // fill Frame::labels
+};
+
+// Per-frame render seed: a 64-bit mix of (seed, frame index).
+uint64_t simFrameSeed(uint64_t seed, uint64_t frameIndex);
+
+class SimSource : public FrameSource {
+ public:
+  // Throws InputError if the illumination name is unknown.
+  SimSource(const World& world, const SimSourceConfig& cfg = {});
+
+  bool next(Frame& out) override;  // never ends
+  bool acceptsCommands() const override { return true; }
+  void command(const WalkCommand& cmd) override { cmd_ = cmd; }
+  CameraIntrinsics intrinsics() const override { return cfg_.robot.camera; }
+  std::string describe() const override;
+
+  const RobotModel& robot() const { return robot_; }
+  const World& world() const { return world_; }
+  const CameraSimulator& simulator() const { return *sim_; }
+  const SimSourceConfig& config() const { return cfg_; }
+  const std::string& illuminationName() const { return illumination_; }
+  const WalkCommand& currentCommand() const { return cmd_; }
+  uint64_t framesProduced() const { return index_; }
+  // Whether next() renders the image (and labels). Off: the frame has odometry,
+  // head angles and true pose but an empty image. The noise of a rendered frame
+  // depends only on (seed, frame index), so skipping frames changes nothing else.
+  void setRenderImage(bool on) { renderImage_ = on; }
+
+ private:
+  World world_;
+  SimSourceConfig cfg_;
+  std::string illumination_;
+  RobotModel robot_;
+  std::unique_ptr<CameraSimulator> sim_;
+  std::mt19937_64 rng_;
+  WalkCommand cmd_;
+  uint64_t index_ = 0;
+  bool renderImage_ = true;
+};
+
+}  // namespace cp
