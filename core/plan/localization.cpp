@@ -1,0 +1,349 @@
+#include "plan/localization.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plan/recognition.hpp"
+
+namespace cp {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLutMax = 40.0;
+constexpr int kLutSize = 2048;
+
+double segDist(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const double t = l2 > 1e-12 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+}  // namespace
+
+ParticleFilter::ParticleFilter(const World& world, const ParticleFilterOptions& opt, uint64_t seed)
+    : opt_(opt), rng_(seed) {
+  opt_.numParticles = std::max(1, opt_.numParticles);
+  landmarkPts_.resize(world.objects.size());
+  for (size_t i = 0; i < world.objects.size(); ++i) landmarkPts_[i] = landmarkPoint(world, static_cast<int>(i));
+  buildDistanceField(world);
+  const double eps = std::clamp(opt_.lineOutlier, 1e-6, 1.0);
+  lineLut_.resize(kLutSize + 2);
+  for (int i = 0; i <= kLutSize + 1; ++i) {
+    const double q = kLutMax * i / kLutSize;
+    lineLut_[i] = std::log((1 - eps) * std::exp(-0.5 * q) + eps);
+  }
+  reset(world.start, 0.0, 0.0);
+}
+
+void ParticleFilter::buildDistanceField(const World& world) {
+  const int white = world.colorIndex("white");
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segs;
+  halfX_ = world.field.length / 2 + world.field.border;
+  halfY_ = world.field.width / 2 + world.field.border;
+  for (const PlacedRegion& r : world.placedRegions()) {
+    const WorldObject& o = world.objects[r.objectIndex];
+    if (o.kind == ObjectKind::Carpet) {
+      // The carpet's extent bounds relocalize() and the grid.
+      halfX_ = std::max(std::abs(r.u.x()) * r.width, std::abs(r.v.x()) * r.height) / 2;
+      halfY_ = std::max(std::abs(r.u.y()) * r.width, std::abs(r.v.y()) * r.height) / 2;
+      continue;
+    }
+    if ((o.kind != ObjectKind::Line && o.kind != ObjectKind::Border) || r.colorIndex != white) continue;
+    const Eigen::Vector2d c(r.center.x(), r.center.y());
+    if (std::abs(r.normal.z()) > 0.7) {
+      // Flat: centre line along the longer in-plane axis.
+      const bool alongU = r.width >= r.height;
+      const Eigen::Vector3d ax = alongU ? r.u : r.v;
+      const double len = alongU ? r.width : r.height;
+      const Eigen::Vector2d d(ax.x(), ax.y());
+      segs.emplace_back(c - d.normalized() * len / 2, c + d.normalized() * len / 2);
+    } else {
+      // Vertical (wall): its base along u.
+      const Eigen::Vector2d d(r.u.x(), r.u.y());
+      segs.emplace_back(c - d.normalized() * r.width / 2, c + d.normalized() * r.width / 2);
+    }
+  }
+  const double res = std::max(0.005, opt_.gridResolution);
+  const double margin = 0.3;
+  gx0_ = -halfX_ - margin;
+  gy0_ = -halfY_ - margin;
+  gw_ = static_cast<int>(std::ceil(2 * (halfX_ + margin) / res)) + 1;
+  gh_ = static_cast<int>(std::ceil(2 * (halfY_ + margin) / res)) + 1;
+  grid_.assign(static_cast<size_t>(gw_) * gh_, static_cast<float>(opt_.lineMaxDistance));
+  for (int j = 0; j < gh_; ++j)
+    for (int i = 0; i < gw_; ++i) {
+      const Eigen::Vector2d p(gx0_ + i * res, gy0_ + j * res);
+      double d = opt_.lineMaxDistance;
+      for (const auto& s : segs) d = std::min(d, segDist(p, s.first, s.second));
+      grid_[static_cast<size_t>(j) * gw_ + i] = static_cast<float>(d);
+    }
+}
+
+double ParticleFilter::lineLogLik(double q) const {
+  const double f = q * (kLutSize / kLutMax);
+  if (!(f < kLutSize)) return lineLut_[kLutSize];
+  const int i = static_cast<int>(f);
+  const double a = f - i;
+  return (1 - a) * lineLut_[i] + a * lineLut_[i + 1];
+}
+
+double ParticleFilter::lineDistance(double x, double y) const {
+  const double res = std::max(0.005, opt_.gridResolution);
+  const double fx = (x - gx0_) / res, fy = (y - gy0_) / res;
+  if (!(fx >= 0 && fy >= 0 && fx < gw_ - 1 && fy < gh_ - 1)) return opt_.lineMaxDistance;
+  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+  const double ax = fx - i, ay = fy - j;
+  const float* g = &grid_[static_cast<size_t>(j) * gw_ + i];
+  return (1 - ay) * ((1 - ax) * g[0] + ax * g[1]) + ay * ((1 - ax) * g[gw_] + ax * g[gw_ + 1]);
+}
+
+void ParticleFilter::reset(const Pose2& start, double sigmaXY, double sigmaTheta) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  wSlow_ = wFast_ = 0;
+  particles_.assign(static_cast<size_t>(opt_.numParticles), Particle{});
+  const double w = 1.0 / opt_.numParticles;
+  for (auto& p : particles_) {
+    p.pose = Pose2{start.x + sigmaXY * n01(rng_), start.y + sigmaXY * n01(rng_),
+                   wrapAngle(start.theta + sigmaTheta * n01(rng_))};
+    p.weight = w;
+  }
+}
+
+void ParticleFilter::relocalize() {
+  std::uniform_real_distribution<double> ux(-halfX_, halfX_), uy(-halfY_, halfY_), ut(-kPi, kPi);
+  wSlow_ = wFast_ = 0;
+  const double w = 1.0 / opt_.numParticles;
+  for (auto& p : particles_) {
+    p.pose = Pose2{ux(rng_), uy(rng_), ut(rng_)};
+    p.weight = w;
+  }
+}
+
+void ParticleFilter::predict(const OdometryDelta& odo) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double trans = std::hypot(odo.dx, odo.dy), rot = std::abs(odo.dtheta);
+  const bool moving = trans > 1e-9 || rot > 1e-9;
+  if (!moving) return;  // standing still: the robot does not slip
+  const double st = opt_.slipTranslation * trans + opt_.floorTranslation;
+  const double sr = opt_.slipRotation * rot + opt_.slipRotPerMetre * trans + opt_.floorRotation;
+  const double pKick = opt_.kickRatePerMetre * trans + opt_.kickRatePerRadian * rot;
+  for (auto& p : particles_) {
+    OdometryDelta d = odo;
+    d.dx += st * n01(rng_);
+    d.dy += st * n01(rng_);
+    d.dtheta += sr * n01(rng_);
+    if (u01(rng_) < pKick) {
+      d.dx += opt_.kickTranslation * n01(rng_);
+      d.dy += opt_.kickTranslation * n01(rng_);
+      d.dtheta += opt_.kickRotation * n01(rng_);
+    }
+    p.pose = compose(p.pose, d);
+  }
+}
+
+void ParticleFilter::predictLandmark(const Eigen::Vector2d& lm, const Pose2& p, double* bearing, double* distance) {
+  const double dx = lm.x() - p.x, dy = lm.y() - p.y;
+  *distance = std::hypot(dx, dy);
+  *bearing = wrapAngle(std::atan2(dy, dx) - p.theta);
+}
+
+double ParticleFilter::landmarkLogLik(const LandmarkObservation& o, const Pose2& p) const {
+  const double sb = std::max(1e-3, o.sigmaBearing), sd = std::max(1e-3, o.sigmaDistance);
+  const double eps = opt_.landmarkOutlier;
+  double best = 0;
+  auto one = [&](int obj) {
+    if (obj < 0 || obj >= static_cast<int>(landmarkPts_.size())) return;
+    double b, d;
+    predictLandmark(landmarkPts_[obj], p, &b, &d);
+    const double eb = wrapAngle(o.bearing - b) / sb, ed = (o.distance - d) / sd;
+    best = std::max(best, std::exp(-0.5 * (eb * eb + ed * ed)));
+  };
+  if (o.objectIndex >= 0)
+    one(o.objectIndex);
+  else
+    for (int c : o.candidates) one(c);  // ambiguous: the best-predicted candidate
+  return std::log((1 - eps) * best + eps);
+}
+
+bool ParticleFilter::update(const Observations& obs) {
+  std::vector<const LandmarkObservation*> lms;
+  for (const auto& o : obs.landmarks)
+    if (o.objectIndex >= 0 || !o.candidates.empty()) lms.push_back(&o);
+  const auto& pts = obs.lines.points;
+  if (lms.empty() && pts.empty()) return false;
+
+  std::vector<double> ptInvSigma2(pts.size());
+  for (size_t k = 0; k < pts.size(); ++k) {
+    const double s = std::max(1e-3, obs.lines.sigma(pts[k]));
+    ptInvSigma2[k] = 1.0 / (s * s);
+  }
+  std::vector<double> lw(particles_.size()), lik(particles_.size());
+  double maxLw = -1e300;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    const Pose2& p = particles_[i].pose;
+    double ll = 0;
+    for (const auto* o : lms) ll += landmarkLogLik(*o, p);
+    if (!pts.empty()) {
+      const double c = std::cos(p.theta), s = std::sin(p.theta);
+      double lsum = 0;
+      for (size_t k = 0; k < pts.size(); ++k) {
+        const double wx = p.x + c * pts[k].x() - s * pts[k].y(), wy = p.y + s * pts[k].x() + c * pts[k].y();
+        const double d = lineDistance(wx, wy);
+        lsum += lineLogLik(d * d * ptInvSigma2[k]);
+      }
+      ll += opt_.lineTemper * lsum;
+    }
+    lw[i] = std::log(std::max(1e-300, particles_[i].weight)) + ll;
+    lik[i] = ll;
+    maxLw = std::max(maxLw, lw[i]);
+  }
+  // Mean per-observation likelihood under the prior belief, in (outlier floor, 1].
+  const double nTerms = lms.size() + opt_.lineTemper * pts.size();
+  double avg = 0;
+  for (size_t i = 0; i < particles_.size(); ++i) avg += particles_[i].weight * std::exp(lik[i] / nTerms);
+  double sum = 0;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    particles_[i].weight = std::exp(lw[i] - maxLw);
+    sum += particles_[i].weight;
+  }
+  for (auto& p : particles_) p.weight /= sum;
+
+  if (wSlow_ <= 0) wSlow_ = wFast_ = avg;
+  wSlow_ += opt_.alphaSlow * (avg - wSlow_);
+  wFast_ += opt_.alphaFast * (avg - wFast_);
+  const double adaptive = std::min(opt_.maxInjectFraction, std::max(0.0, 1.0 - wFast_ / std::max(1e-12, wSlow_)));
+  if (adaptive >= opt_.minAdaptiveInject)
+    resample(&obs, adaptive);
+  else if (effectiveSampleSize() < opt_.resampleThreshold * particles_.size())
+    resample(&obs, opt_.injectFraction);
+  return true;
+}
+
+double ParticleFilter::effectiveSampleSize() const {
+  double s2 = 0;
+  for (const auto& p : particles_) s2 += p.weight * p.weight;
+  return s2 > 0 ? 1.0 / s2 : 0.0;
+}
+
+Pose2 ParticleFilter::sensorPose(const LandmarkObservation& o, const Pose2& est) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  // The candidate best explaining the observation from the estimate.
+  int obj = o.objectIndex;
+  if (obj < 0) {
+    double best = -1;
+    for (int c : o.candidates) {
+      if (c < 0 || c >= static_cast<int>(landmarkPts_.size())) continue;
+      double b, d;
+      predictLandmark(landmarkPts_[c], est, &b, &d);
+      const double eb = wrapAngle(o.bearing - b) / std::max(1e-3, o.sigmaBearing);
+      const double ed = (o.distance - d) / std::max(1e-3, o.sigmaDistance);
+      const double l = std::exp(-0.5 * (eb * eb + ed * ed));
+      if (l > best) {
+        best = l;
+        obj = c;
+      }
+    }
+  }
+  const Eigen::Vector2d lm = landmarkPts_[obj];
+  const double phi = std::atan2(est.y - lm.y(), est.x - lm.x()) + opt_.sensorResetSpread * n01(rng_);
+  const double d = std::max(0.05, o.distance + o.sigmaDistance * n01(rng_));
+  Pose2 p{lm.x() + d * std::cos(phi), lm.y() + d * std::sin(phi), 0};
+  p.theta = wrapAngle(std::atan2(lm.y() - p.y, lm.x() - p.x) - o.bearing - o.sigmaBearing * n01(rng_));
+  return p;
+}
+
+void ParticleFilter::resample(const Observations* obs, double injectFraction) {
+  const size_t n = particles_.size();
+  const Pose2 est = estimate();
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  // Low-variance (systematic) resampling.
+  std::vector<Particle> out(n);
+  const double step = 1.0 / n;
+  double r = u01(rng_) * step, c = particles_[0].weight;
+  size_t i = 0;
+  for (size_t m = 0; m < n; ++m) {
+    const double u = r + m * step;
+    while (u > c && i + 1 < n) c += particles_[++i].weight;
+    out[m].pose = particles_[i].pose;
+    out[m].weight = step;
+  }
+  // Recovery: replace a few particles (evenly spaced indices, so no bias) by draws from the
+  // landmark observations (sensor resetting) or, without landmarks, around the estimate.
+  std::vector<const LandmarkObservation*> lms;
+  if (obs)
+    for (const auto& o : obs->landmarks)
+      if ((o.objectIndex >= 0 || !o.candidates.empty()) && o.sigmaDistance < 0.5 * o.distance + 0.2)
+        lms.push_back(&o);
+  const size_t nInject = static_cast<size_t>(std::floor(injectFraction * n));
+  for (size_t k = 0; k < nInject; ++k) {
+    const size_t stride = n / nInject;
+    Particle& p = out[std::min(n - 1, k * stride + stride / 2)];
+    if (!lms.empty() && k % 4 != 3) {
+      p.pose = sensorPose(*lms[k % lms.size()], est);
+    } else {
+      p.pose = Pose2{est.x + opt_.injectSigmaXY * n01(rng_), est.y + opt_.injectSigmaXY * n01(rng_),
+                     wrapAngle(est.theta + opt_.injectSigmaTheta * n01(rng_))};
+    }
+    // Down-weighted until an observation confirms it, so injection does not drag the estimate.
+    p.weight = step * opt_.injectWeight;
+  }
+  injected_ += static_cast<int>(nInject);
+  if (nInject > 0) {
+    double sum = 0;
+    for (const auto& p : out) sum += p.weight;
+    for (auto& p : out) p.weight /= sum;
+  }
+  particles_.swap(out);
+  ++resamples_;
+}
+
+Pose2 ParticleFilter::weightedMean(const Pose2* centre, double radius, double angle) const {
+  double sx = 0, sy = 0, sc = 0, ss = 0, sw = 0;
+  for (const auto& p : particles_) {
+    if (centre && (std::hypot(p.pose.x - centre->x, p.pose.y - centre->y) > radius ||
+                   std::abs(wrapAngle(p.pose.theta - centre->theta)) > angle))
+      continue;
+    sx += p.weight * p.pose.x;
+    sy += p.weight * p.pose.y;
+    sc += p.weight * std::cos(p.pose.theta);
+    ss += p.weight * std::sin(p.pose.theta);
+    sw += p.weight;
+  }
+  if (sw <= 0) return centre ? *centre : Pose2{};
+  return Pose2{sx / sw, sy / sw, std::atan2(ss, sc)};
+}
+
+Pose2 ParticleFilter::estimate() const {
+  const Pose2 mean = weightedMean(nullptr, 0, 0);
+  // A concentrated cloud: the plain weighted mean.
+  double vxy = 0, vth = 0;
+  for (const auto& p : particles_) {
+    vxy += p.weight * (std::pow(p.pose.x - mean.x, 2) + std::pow(p.pose.y - mean.y, 2));
+    vth += p.weight * std::pow(wrapAngle(p.pose.theta - mean.theta), 2);
+  }
+  if (vxy < std::pow(opt_.modeRadius / 2, 2) && vth < std::pow(opt_.modeAngle / 2, 2)) return mean;
+  // A spread or multi-modal cloud (after a slip, an injection or relocalize()): mean shift from
+  // the weighted mean (first with a wide, then with the nominal kernel) so the estimate is a pose
+  // the particles support rather than an average between modes.
+  const double cxy = opt_.modeRadius, cth = opt_.modeAngle;
+  Pose2 c = mean;
+  for (int it = 0; it < 3; ++it) c = weightedMean(&c, 2 * cxy, 2 * cth);
+  for (int it = 0; it < 6; ++it) c = weightedMean(&c, cxy, cth);
+  return c;
+}
+
+Eigen::Matrix3d ParticleFilter::covariance() const {
+  const Pose2 m = estimate();
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  double sw = 0;
+  for (const auto& p : particles_) {
+    const Eigen::Vector3d d(p.pose.x - m.x, p.pose.y - m.y, wrapAngle(p.pose.theta - m.theta));
+    C += p.weight * d * d.transpose();
+    sw += p.weight;
+  }
+  return sw > 0 ? Eigen::Matrix3d(C / sw) : C;
+}
+
+}  // namespace cp

@@ -1,0 +1,111 @@
+// Monte-Carlo localization (particle filter) over the world model: odometry
+// motion model with noise proportional to the motion, landmark (bearing +
+// distance) and line-point likelihoods, low-variance resampling and a small
+// fraction of injected particles for recovery. Parameters: docs/localization.md.
+// Deterministic for a seed (own std::mt19937_64, single-threaded).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "plan/observation.hpp"
+#include "robot/robot.hpp"
+#include "world/world.hpp"
+
+namespace cp {
+
+struct ParticleFilterOptions {
+  int numParticles = 300;
+  // Motion noise (1 sd), slightly above cp::RobotConfig's slip defaults.
+  double slipTranslation = 0.10;    // m per m walked
+  double slipRotation = 0.12;       // rad per rad turned
+  double slipRotPerMetre = 0.06;    // rad of heading drift per m walked
+  double floorTranslation = 0.001;  // m per predict() while moving
+  double floorRotation = 0.002;     // rad per predict() while moving
+  // Slip events: a particle gets a large kick with this probability per metre/radian of motion.
+  double kickRatePerMetre = 0.1, kickRatePerRadian = 0.05;
+  double kickTranslation = 0.10, kickRotation = 0.25;
+  // Observation model.
+  double landmarkOutlier = 0.05;  // uniform floor of the per-landmark likelihood (relative to its peak)
+  double lineOutlier = 0.25;      // uniform floor of the per-point line likelihood
+  double lineTemper = 0.35;       // exponent on the joint line likelihood (points are correlated)
+  double lineMaxDistance = 0.5;   // distance-field cap (m)
+  double gridResolution = 0.02;   // distance-field cell (m)
+  // Resampling and recovery.
+  double resampleThreshold = 0.5;  // resample when ESS < threshold * N
+  double injectFraction = 0.02;    // of particles replaced at each resampling (baseline)
+  double injectSigmaXY = 0.25, injectSigmaTheta = 0.3;  // around the current estimate
+  // Adaptive injection (Augmented MCL): short/long-term averages of the per-observation
+  // likelihood; when the short one drops below the long one, up to maxInjectFraction of the
+  // particles are re-drawn, preferably from the current landmark observations
+  // (sensor resetting, Lenser & Veloso 2000), otherwise around the estimate.
+  double alphaSlow = 0.05, alphaFast = 0.2;
+  double maxInjectFraction = 0.15;
+  double minAdaptiveInject = 0.05;  // adaptive injection starts when wFast < (1 - this) * wSlow
+  double injectWeight = 0.2;        // weight of an injected particle relative to a resampled one
+  double sensorResetSpread = 0.3;
+  // estimate(): plain weighted mean while the cloud's sd is below half of these, else the
+  // mean of the heaviest mode (mean shift with this radius / angle).
+  double modeRadius = 0.35, modeAngle = 0.6;  // rad: spread of the viewing angle around the estimate's
+};
+
+struct Particle {
+  Pose2 pose;
+  double weight = 0;
+};
+
+class ParticleFilter {
+ public:
+  ParticleFilter(const World& world, const ParticleFilterOptions& opt, uint64_t seed);
+
+  // All particles drawn around `start` (Gaussian, sd sigmaXY per axis, sigmaTheta), equal weights.
+  void reset(const Pose2& start, double sigmaXY, double sigmaTheta);
+  // Spreads the particles uniformly over the carpet with uniform headings (lost robot).
+  void relocalize();
+  void predict(const OdometryDelta& odo);
+  // Weights the particles by the observations; resamples when the ESS falls below the threshold.
+  // Returns false (and changes nothing) if there was nothing usable to weight with.
+  bool update(const Observations& obs);
+
+  // Weighted mean (circular mean for theta); for a spread/multi-modal cloud the mean of its heaviest mode.
+  Pose2 estimate() const;
+  Eigen::Matrix3d covariance() const;  // x, y, theta (theta deviations wrapped about the mean)
+  const std::vector<Particle>& particles() const { return particles_; }
+  double effectiveSampleSize() const;
+  int resampleCount() const { return resamples_; }
+  int injectedCount() const { return injected_; }  // particles re-drawn so far (recovery)
+  double likelihoodFast() const { return wFast_; }
+  double likelihoodSlow() const { return wSlow_; }
+  const ParticleFilterOptions& options() const { return opt_; }
+
+  // Distance (m, capped at lineMaxDistance) from a world ground point to the nearest white line / wall base.
+  double lineDistance(double x, double y) const;
+  // Expected bearing/distance of a landmark object from a pose.
+  static void predictLandmark(const Eigen::Vector2d& lm, const Pose2& p, double* bearing, double* distance);
+
+ private:
+  void buildDistanceField(const World& world);
+  void resample(const Observations* obs, double injectFraction);
+  Pose2 sensorPose(const LandmarkObservation& o, const Pose2& est);
+  Pose2 weightedMean(const Pose2* centre, double radius, double angle) const;
+  double landmarkLogLik(const LandmarkObservation& o, const Pose2& p) const;
+
+  ParticleFilterOptions opt_;
+  std::mt19937_64 rng_;
+  std::vector<Particle> particles_;
+  std::vector<Eigen::Vector2d> landmarkPts_;  // per object index
+  // Distance field over the carpet.
+  double gx0_ = 0, gy0_ = 0;
+  int gw_ = 0, gh_ = 0;
+  std::vector<float> grid_;
+  // log((1-eps) exp(-q/2) + eps) tabulated over q = d^2/sigma^2 in [0, kLutMax].
+  std::vector<double> lineLut_;
+  double lineLogLik(double q) const;
+  double halfX_ = 2.5, halfY_ = 1.8;  // carpet half extents, for relocalize()
+  int resamples_ = 0, injected_ = 0;
+  double wSlow_ = 0, wFast_ = 0;
+};
+
+}  // namespace cp
