@@ -264,6 +264,9 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
       }
       const double u = r.x + 0.5 * r.width;
       const double tT = tanElev(cam.ray(u, vTop)), tB = tanElev(cam.ray(u, vBot));
+      // A goal stands on the floor: an unclipped bottom edge at or above the
+      // horizon is something raised (a beacon band of the goal's color), not a goal.
+      if (!clipB && tB > -0.01) continue;
       double dHeight = -1, dGround = -1, sH = 0, sG = 0;
       const double hpx = vBot - vTop;
       if (!clipT && !clipB && tT - tB > 1e-6) {

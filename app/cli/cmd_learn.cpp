@@ -1,0 +1,186 @@
+// `chromaplan learn`: a complete autonomous planned-learning run on the
+// simulator, or static-camera learning from a real camera with a known pose.
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/args.hpp"
+#include "cli/command.hpp"
+#include "plan/learning_run.hpp"
+#include "plan/run_outputs.hpp"
+#include "plan/static_learning.hpp"
+#include "stream/video_source.hpp"
+#include "util/atomic_file.hpp"
+#include "util/errors.hpp"
+#include "world/world_io.hpp"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: chromaplan learn WORLD [--illumination NAME] [--seed S] --out DIR [options]
+       chromaplan learn WORLD --camera DEVICE|VIDEO|IMAGES --camera-pose x,y,z,yaw,pitch,roll --out DIR
+
+Planned autonomous color learning (Sridharan & Stone, Algorithm 1) on the
+camera simulator: the robot plans its motion from the world model, finds each
+color's region, learns it as a YCbCr Gaussian and localizes with what it knows.
+
+With --camera, a fixed camera with a known pose (metres, degrees; yaw about z,
+pitch positive up) learns the colors of the regions it sees, with no planning.
+
+Writes into DIR: colormap.cpmap, colormap.col, colors.txt (CMVision),
+colormap_atlas.png, colors.json (statistics), run.cplog (replayable log, not in
+camera mode), plan.json, trajectory.csv, report.md, summary.json.
+
+Options:
+  --illumination NAME  illumination preset of the world (default: its first)
+  --seed S             random seed (default 1)
+  --no-recovery        the paper's behaviour: no recovery when a region is not found
+  --max-time SEC       robot-time budget (default 420)
+  --no-log             do not write run.cplog
+  --frames N           camera mode: frames to read (default 60)
+  --debug-dir DIR      write an annotated image of every target search into DIR
+  --force              replace the contents of an existing non-empty DIR
+  --quiet              no progress output
+
+Exit codes: 0 every color learnt and valid, 1 some color not learnt (the report
+says which and why; what was learnt is still written), 2 bad input,
+130 interrupted (Ctrl-C: the log and the latest valid color map are kept).
+)";
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void onSigint(int) { gInterrupted.store(true); }
+
+std::vector<double> parseNumbers(const std::string& s, size_t n, const std::string& opt) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw cp::cli::UsageError("--" + opt + ": '" + item + "' is not a number");
+    }
+  }
+  if (v.size() != n) throw cp::cli::UsageError("--" + opt + " expects " + std::to_string(n) + " comma-separated numbers");
+  return v;
+}
+
+void prepareOutDir(const std::string& out, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) throw cp::InputError(out + ": exists and is not a directory");
+    if (!fs::is_empty(out, ec) && !force)
+      throw cp::InputError(out + ": directory is not empty (use --force to replace its results)");
+  }
+  cp::ensureDirectory(out);
+}
+
+int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::string& out) {
+  auto pose = parseNumbers(*args.get("camera-pose"), 6, "camera-pose");
+  const double d2r = M_PI / 180;
+  cp::VideoSourceConfig vc;
+  vc.input = *args.get("camera");
+  vc.fixedCameraPose =
+      cp::CameraPose::fromEuler(Eigen::Vector3d(pose[0], pose[1], pose[2]), pose[3] * d2r, pose[4] * d2r, pose[5] * d2r);
+  cp::VideoSource src(vc);  // InputError on a bad path: before anything is written
+  prepareOutDir(out, args.has("force"));
+  cp::PlannerOptions po;
+  auto res = cp::learnStatic(world, src, *vc.fixedCameraPose, po, static_cast<int>(args.getInt("frames", 60)));
+  cp::color::MapBundle b{res.models, res.map};
+  std::vector<std::string> notes;
+  cp::writeColorMapExports(out, b, &notes);
+  nlohmann::json summary = {{"mode", "static-camera"}, {"world", world.name}, {"camera", vc.input},
+                            {"frames_read", res.framesRead}};
+  bool all = true;
+  for (const auto& c : res.colors) {
+    summary["colors"][c.name] = {{"learnt", c.learnt}, {"frames", c.framesUsed}, {"pixels", c.pixelsAccepted},
+                                 {"note", c.failure}};
+    all = all && c.learnt;
+  }
+  cp::writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
+  std::cout << cp::colorTable(res.colors);
+  for (const auto& n : notes) std::cout << "note: " << n << "\n";
+  return all ? cp::cli::kOk : cp::cli::kRuntimeFailure;
+}
+
+int run(const std::vector<std::string>& argv) {
+  cp::cli::Args args(argv, {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir"},
+                     {"no-recovery", "force", "quiet", "no-log"});
+  if (args.wantsHelp()) {
+    std::cout << kHelp;
+    return cp::cli::kOk;
+  }
+  if (args.positional().size() != 1) throw cp::cli::UsageError("expected exactly one WORLD file");
+  const auto out = args.get("out");
+  if (!out) throw cp::cli::UsageError("--out DIR is required");
+  // Validate every input before creating anything.
+  const cp::World world = cp::loadWorld(args.positional()[0]);
+  if (args.has("camera") != args.has("camera-pose"))
+    throw cp::cli::UsageError("--camera and --camera-pose go together");
+  if (args.has("camera")) return runCameraMode(world, args, *out);
+
+  cp::LearnRunOptions opt;
+  opt.sim.seed = static_cast<uint64_t>(args.getInt("seed", 1));
+  opt.sim.illumination = args.getOr("illumination", "");
+  const std::string illumination = world.illumination(opt.sim.illumination).name;  // InputError if unknown
+  opt.planner.recovery = !args.has("no-recovery");
+  opt.maxRobotTime = args.getDouble("max-time", 420);
+  opt.planner.debugDir = args.getOr("debug-dir", "");
+  if (!(opt.maxRobotTime > 0)) throw cp::cli::UsageError("--max-time must be positive");
+  prepareOutDir(*out, args.has("force"));
+  if (!args.has("no-log")) opt.logPath = *out + "/run.cplog";
+  opt.interrupt = &gInterrupted;
+  std::signal(SIGINT, onSigint);
+  const bool quiet = args.has("quiet");
+  double nextReport = 0;
+  opt.onFrame = [&](const cp::Frame& f, const cp::Planner& p) {
+    if (quiet || f.timestamp < nextReport) return;
+    nextReport = f.timestamp + 10;
+    const auto& s = p.state();
+    std::cerr << "[t=" << static_cast<int>(f.timestamp) << " s] " << cp::toString(s.phase) << " "
+              << (s.colorIndex >= 0 ? world.colors[s.colorIndex].name : "") << ": " << s.lastEvent << "\n";
+  };
+
+  cp::LearnRunResult res = cp::runLearning(world, opt);
+
+  cp::color::MapBundle b{res.models, res.map};
+  std::vector<std::string> notes;
+  cp::writeColorMapExports(*out, b, &notes);
+  cp::writeTrajectoryCsv(*out + "/trajectory.csv", res.trajectory);
+  cp::writePlanJson(*out + "/plan.json", res.plan);
+  cp::writeFileAtomic(*out + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed));
+  nlohmann::json summary = {{"world", world.name},           {"illumination", illumination},
+                            {"seed", opt.sim.seed},          {"recovery", opt.planner.recovery},
+                            {"success", res.success},        {"interrupted", res.interrupted},
+                            {"robot_time_s", res.robotTime}, {"wall_time_s", res.wallSeconds},
+                            {"frames", res.frames},          {"images", res.images},
+                            {"slip_events", res.slipEvents}, {"recoveries", res.recoveries}};
+  for (const auto& c : res.colors)
+    summary["colors"][c.name] = {{"learnt", c.learnt},        {"valid", c.valid},
+                                 {"time_to_learn_s", c.timeToLearn}, {"frames", c.framesUsed},
+                                 {"pixels_accepted", c.pixelsAccepted}, {"attempts", c.attempts},
+                                 {"note", c.failure}};
+  cp::writeFileAtomic(*out + "/summary.json", summary.dump(2) + "\n");
+
+  std::cout << cp::colorTable(res.colors);
+  std::cout << "robot time " << res.robotTime << " s, wall " << res.wallSeconds << " s ("
+            << static_cast<int>(res.wallSeconds > 0 ? res.robotTime / res.wallSeconds : 0) << "x real time), "
+            << res.recoveries << " recoveries; results in " << *out << "\n";
+  for (const auto& n : notes) std::cout << "note: " << n << "\n";
+  for (const auto& c : res.colors)
+    if (!c.learnt) std::cerr << "color '" << c.name << "' was not learnt: " << c.failure << "\n";
+  if (res.interrupted) {
+    std::cerr << "interrupted: kept the log and the latest valid color map\n";
+    return cp::cli::kInterrupted;
+  }
+  return res.success ? cp::cli::kOk : cp::cli::kRuntimeFailure;
+}
+
+}  // namespace
+
+CHROMAPLAN_COMMAND("learn", "planned autonomous color learning on the simulator (or a fixed camera)", run);

@@ -1,0 +1,128 @@
+#include "plan/learning_run.hpp"
+
+#include <chrono>
+#include <memory>
+
+#include "stream/log_source.hpp"
+#include "stream/run_log.hpp"
+
+namespace cp {
+
+namespace {
+
+void record(LearnRunResult& res, const Frame& f, const Planner& p, std::string& lastPhase, std::string& lastEvent) {
+  const PlannerState& s = p.state();
+  TrajectoryPoint tp;
+  tp.t = f.timestamp;
+  if (f.truePose) tp.truth = *f.truePose;
+  tp.estimate = p.localization().estimate();
+  tp.odometry = f.odometryPose;
+  tp.phase = toString(s.phase);
+  tp.color = s.colorIndex >= 0 ? p.world().colors[s.colorIndex].name : "";
+  // Keep the trajectory at 10 Hz: enough for plots, small files.
+  if (f.index % 3 == 0) res.trajectory.push_back(tp);
+  if (tp.phase != lastPhase || s.lastEvent != lastEvent) {
+    PlanEvent e;
+    e.t = f.timestamp;
+    e.phase = tp.phase;
+    e.color = tp.color;
+    if (s.targetRegion >= 0) {
+      const auto regions = p.world().placedRegions();
+      e.target = p.world().objects[regions[s.targetRegion].objectIndex].id;
+      e.targetPose = s.targetPose;
+    }
+    e.event = s.lastEvent;
+    res.plan.push_back(e);
+    lastPhase = tp.phase;
+    lastEvent = s.lastEvent;
+  }
+}
+
+void finish(LearnRunResult& res, const Planner& p) {
+  res.colors = p.progress();
+  res.models = p.models();
+  res.map = p.map();
+  res.recoveries = p.state().recoveries;
+  res.finalEstimate = p.localization().estimate();
+  res.success = !res.colors.empty();
+  for (const auto& c : res.colors) res.success = res.success && c.learnt && c.valid;
+}
+
+}  // namespace
+
+LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  LearnRunResult res;
+  PlannerOptions po = opt.planner;
+  po.robot = opt.sim.robot;
+  Planner planner(world, po, opt.sim.seed);
+  SimSource src(world, opt.sim);
+
+  std::unique_ptr<RunLogWriter> log;
+  if (!opt.logPath.empty()) {
+    RunLogMetadata meta;
+    meta.source = src.describe();
+    meta.world = world.name;
+    meta.intrinsics = src.intrinsics();
+    meta.extra["seed"] = std::to_string(opt.sim.seed);
+    meta.extra["illumination"] = src.illuminationName();
+    meta.extra["recovery"] = po.recovery ? "on" : "off";
+    meta.extra["kind"] = "learning-run";
+    log = std::make_unique<RunLogWriter>(opt.logPath, meta);
+  }
+
+  std::string lastPhase, lastEvent;
+  Frame f;
+  const double dt = 1.0 / opt.sim.robot.camera.fps;
+  while (true) {
+    src.setRenderImage(planner.wantsImage() || res.frames == 0);
+    if (!src.next(f)) break;
+    ++res.frames;
+    res.images += !f.image.empty();
+    WalkCommand cmd = planner.step(f);
+    src.command(cmd);
+    if (log) {
+      log->writeFrame(f);
+      log->writeEvent(planner.stateJson(f.timestamp));
+    }
+    record(res, f, planner, lastPhase, lastEvent);
+    if (opt.onFrame) opt.onFrame(f, planner);
+    res.robotTime = f.timestamp;
+    if (f.truePose) res.finalTruth = *f.truePose;
+    if (planner.done()) break;
+    if (opt.interrupt && opt.interrupt->load()) {
+      res.interrupted = true;
+      break;
+    }
+    if (f.timestamp + dt > opt.maxRobotTime) break;
+  }
+  res.slipEvents = src.robot().slipEvents();
+  finish(res, planner);
+  if (log) log->close();
+  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+LearnRunResult replayLearning(const World& world, const std::string& logPath, const PlannerOptions& opt,
+                              uint64_t seed) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  LearnRunResult res;
+  Planner planner(world, opt, seed);
+  LogSource src(logPath);
+  std::string lastPhase, lastEvent;
+  Frame f;
+  while (src.next(f)) {
+    ++res.frames;
+    res.images += !f.image.empty();
+    planner.step(f);
+    record(res, f, planner, lastPhase, lastEvent);
+    res.robotTime = f.timestamp;
+    if (f.truePose) res.finalTruth = *f.truePose;
+    if (planner.done()) break;
+  }
+  finish(res, planner);
+  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace cp

@@ -1,0 +1,543 @@
+#include "plan/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "color/segment.hpp"
+#include "color/ycbcr.hpp"
+#include "plan/learnability.hpp"
+#include "plan/model_projection.hpp"
+#include "plan/path_follower.hpp"
+#include "plan/recognition.hpp"
+
+namespace cp {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+color::Rgb toRgb(const std::array<uint8_t, 3>& d) { return color::Rgb{d[0], d[1], d[2]}; }
+}  // namespace
+
+const char* toString(PlannerPhase p) {
+  switch (p) {
+    case PlannerPhase::SelectColor: return "select-color";
+    case PlannerPhase::PlanTarget: return "plan-target";
+    case PlannerPhase::Walk: return "walk";
+    case PlannerPhase::Settle: return "settle";
+    case PlannerPhase::Search: return "search";
+    case PlannerPhase::Rotate: return "rotate";
+    case PlannerPhase::Learn: return "learn";
+    case PlannerPhase::Validate: return "validate";
+    case PlannerPhase::Done: return "done";
+  }
+  return "?";
+}
+
+Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
+    : world_(world), opt_(opt), regions_(world.placedRegions()), paths_(world), pf_(world, opt.localization, seed) {
+  // Model labels equal ground-truth labels: every palette color, in palette order.
+  for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
+  pf_.reset(world_.start, 0.02, 0.02);
+  for (size_t i = 0; i < world_.schedule.colors.size(); ++i) {
+    ColorProgress p;
+    p.name = world_.schedule.colors[i];
+    p.colorIndex = world_.colorIndex(p.name);
+    progress_.push_back(p);
+    state_.queue.push_back(p.colorIndex);
+  }
+}
+
+std::vector<bool> Planner::knownColors() const {
+  std::vector<bool> k(world_.colors.size(), false);
+  for (const auto& p : progress_)
+    if (p.learnt) k[p.colorIndex] = true;
+  return k;
+}
+
+ColorProgress& Planner::current() {
+  for (auto& p : progress_)
+    if (p.colorIndex == state_.colorIndex) return p;
+  throw std::logic_error("planner: no current color");
+}
+
+Camera Planner::estimatedCamera(const HeadAngles& head) const {
+  const auto& rc = opt_.robot;
+  return Camera(rc.camera, CameraPose::fromRobot(pf_.estimate(), head, rc.head));
+}
+
+// ---------------------------------------------------------------- planning ---
+
+bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& known) const {
+  return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
+}
+
+Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
+                                              const std::vector<bool>& known) const {
+  TargetChoice best;
+  best.cost = std::numeric_limits<double>::infinity();
+  best.reason = "no region of this color is learnable yet";
+  const auto& rc = opt_.robot;
+  const CameraIntrinsics& k = rc.camera;
+  const double camHeight = rc.head.neckHeight;
+  int considered = 0;
+
+  for (size_t ri = 0; ri < regions_.size(); ++ri) {
+    if (!regionLearnable(static_cast<int>(ri), colorIndex, known)) continue;
+    const PlacedRegion& r = regions_[ri];
+    const WorldObject& obj = world_.objects[r.objectIndex];
+    std::vector<std::pair<Pose2, HeadAngles>> poses;
+
+    if (obj.kind == ObjectKind::Carpet) {
+      // The ground: look down from wherever the robot stands.
+      Eigen::Vector2d p = paths_.nearestFree(Eigen::Vector2d(from.x, from.y));
+      poses.push_back({Pose2{p.x(), p.y(), from.theta}, HeadAngles{0, -0.75}});
+    } else {
+      // Distance at which the region fills a useful part of the image: the wider
+      // of 60% of the image width or 50% of its height, but never so far that it
+      // is shorter than 15% of the image height.
+      const double dw = k.fx() * r.width / (0.6 * k.width);
+      const double dh = k.fy() * r.height / (0.5 * k.height);
+      const double dmax = k.fy() * r.height / (0.15 * k.height);
+      const double d = std::clamp(std::min(std::max(dw, dh), dmax), opt_.minTargetDistance, opt_.maxTargetDistance);
+      std::vector<Eigen::Vector2d> dirs;
+      if (r.billboard) {
+        for (int a = 0; a < 16; ++a) dirs.emplace_back(std::cos(a * kPi / 8), std::sin(a * kPi / 8));
+      } else {
+        Eigen::Vector2d n = r.normal.head<2>().normalized();
+        dirs.push_back(n);
+        dirs.push_back(-n);  // regions are two-sided
+      }
+      for (const auto& dir : dirs)
+        for (double scale : {1.0, 0.8, 1.25}) {
+          const double dd = std::clamp(d * scale, opt_.minTargetDistance, opt_.maxTargetDistance);
+          const Eigen::Vector2d c = r.center.head<2>();
+          // The camera sits ahead of the body centre: stand back by the neck and lens offsets.
+          const double lens = rc.head.neckForward + rc.head.cameraForward;
+          const Eigen::Vector2d pos = c + dir * (dd + lens);
+          if (!paths_.free(pos)) continue;
+          const double yaw = std::atan2(c.y() - pos.y(), c.x() - pos.x());
+          const double tilt = std::atan2(r.center.z() - camHeight, dd);
+          poses.push_back({Pose2{pos.x(), pos.y(), yaw}, HeadAngles{0, std::clamp(tilt, rc.tiltMin, rc.tiltMax)}});
+        }
+    }
+
+    for (const auto& [pose, head] : poses) {
+      ++considered;
+      Camera cam(k, CameraPose::fromRobot(pose, head, rc.head));
+      ModelProjection mp = projectModel(world_, cam);
+      const int visible = mp.visibleArea(static_cast<int>(ri));
+      auto poly = projectRegionPolygon(r, cam);
+      if (poly.size() < 3 || visible < opt_.search.minArea) continue;
+      // Unoccluded: most of the in-image polygon must be visible.
+      cv::Mat full(k.height, k.width, CV_8UC1, cv::Scalar(0));
+      std::vector<cv::Point> pts;
+      for (const auto& p : poly) pts.emplace_back(cvRound(std::clamp(p.x, -1e4f, 1e4f)), cvRound(std::clamp(p.y, -1e4f, 1e4f)));
+      cv::fillConvexPoly(full, pts, cv::Scalar(255));
+      const int inImage = std::max(1, cv::countNonZero(full));
+      if (visible < 0.8 * inImage && obj.kind != ObjectKind::Carpet) continue;
+      // Paper's heuristic at planning time: another single-color object of the same
+      // dimensions and unknown color in view would be confused with the target.
+      bool ambiguous = false;
+      for (size_t oj = 0; oj < world_.objects.size() && !ambiguous; ++oj) {
+        const WorldObject& other = world_.objects[oj];
+        if (static_cast<int>(oj) == r.objectIndex || !other.landmark()) continue;
+        std::set<int> cols;
+        for (const auto& reg : other.regions) cols.insert(reg.colorIndex);
+        if (cols.size() != 1 || known[*cols.begin()]) continue;
+        const RegionDef& od = other.regions.front();
+        if (std::abs(od.width - r.width) > 0.02 || std::abs(od.height - r.height) > 0.02) continue;
+        for (size_t rj = 0; rj < regions_.size(); ++rj)
+          if (regions_[rj].objectIndex == static_cast<int>(oj) && mp.visibleArea(static_cast<int>(rj)) > 0.3 * visible)
+            ambiguous = true;
+      }
+      if (ambiguous) continue;
+      // Cost: motion (metres, with turning weighted as 0.25 m per radian), plus a
+      // small preference for larger views.
+      const double dist = std::hypot(pose.x - from.x, pose.y - from.y);
+      const double headingToGoal = dist > 0.05 ? std::atan2(pose.y - from.y, pose.x - from.x) : pose.theta;
+      const double turn = std::abs(wrapAngle(headingToGoal - from.theta)) + std::abs(wrapAngle(pose.theta - headingToGoal));
+      const double viewBonus = 0.3 * std::min(1.0, visible / (0.25 * k.width * k.height));
+      const double cost = dist + 0.25 * turn - viewBonus;
+      if (cost < best.cost) {
+        best.ok = true;
+        best.region = static_cast<int>(ri);
+        best.pose = pose;
+        best.head = head;
+        best.cost = cost;
+        best.reason.clear();
+      }
+    }
+  }
+  if (!best.ok && considered > 0) best.reason = "no pose sees a learnable region of this color centred and unoccluded";
+  return best;
+}
+
+int Planner::bestColorToLearn(const std::vector<int>& candidates, const Pose2& from, const std::vector<bool>& known,
+                              TargetChoice* choice) const {
+  int bestColor = -1;
+  TargetChoice bestChoice;
+  bestChoice.cost = std::numeric_limits<double>::infinity();
+  for (int c : candidates) {
+    TargetChoice t = bestTargetPose(c, from, known);
+    if (t.ok && t.cost < bestChoice.cost) {
+      bestChoice = t;
+      bestColor = c;
+    }
+  }
+  if (choice) *choice = bestChoice;
+  return bestColor;
+}
+
+// ---------------------------------------------------------------- execution ---
+
+void Planner::enter(PlannerPhase p, const std::string& event) {
+  state_.phase = p;
+  state_.phaseFrames = 0;
+  if (!event.empty()) state_.lastEvent = event;
+}
+
+void Planner::finishColor(bool success, const std::string& why, double now) {
+  ColorProgress& cp = current();
+  cp.endTime = now;
+  if (success) {
+    cp.learnt = cp.valid = true;
+    cp.gaveUp = false;
+    cp.failure.clear();
+    cp.timeToLearn = now - cp.startTime;
+  } else {
+    cp.gaveUp = true;
+    cp.failure = why;
+    // Recovery: re-plan the color order - give a failed color one more turn at the end.
+    if (opt_.recovery && std::find(requeued_.begin(), requeued_.end(), cp.colorIndex) == requeued_.end()) {
+      requeued_.push_back(cp.colorIndex);
+      state_.queue.push_back(cp.colorIndex);
+      ++state_.recoveries;
+    }
+  }
+  state_.queue.erase(std::find(state_.queue.begin(), state_.queue.end(), cp.colorIndex));
+  ++state_.orderIndex;
+  enter(PlannerPhase::SelectColor, (success ? "learnt " : "gave up on ") + cp.name + (why.empty() ? "" : ": " + why));
+  state_.colorIndex = -1;
+  state_.targetRegion = -1;
+}
+
+void Planner::rebuildMap(double now) {
+  color::buildColorMap(models_, map_);
+  state_.lastMapUpdate = now;
+}
+
+cv::Mat Planner::expectedMask(const HeadAngles& head, cv::Mat* all) const {
+  ModelProjection mp = projectModel(world_, estimatedCamera(head));
+  if (all) *all = mp.regionIds;
+  const PlacedRegion& r = regions_[state_.targetRegion];
+  if (world_.objects[r.objectIndex].kind == ObjectKind::Carpet) return mp.maskOfColor(r.colorIndex);
+  // Other regions of the same object and color (a goal's panels) belong to the same target.
+  cv::Mat m(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));
+  for (size_t i = 0; i < regions_.size(); ++i)
+    if (regions_[i].objectIndex == r.objectIndex && regions_[i].colorIndex == r.colorIndex)
+      m.setTo(255, mp.maskOfRegion(static_cast<int>(i)));
+  return m;
+}
+
+WalkCommand Planner::walk(const Pose2& est) {
+  // While walking, look ahead and slightly down and sweep the head: lines,
+  // goals and beacons for localization.
+  FollowResult f = followPath(state_.path, state_.waypoint, est, state_.targetPose.theta, opt_.robot,
+                              opt_.arriveDistance);
+  WalkCommand cmd = f.command;
+  const bool near = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y) < 0.3;
+  cmd.headTarget = near ? state_.targetHead : HeadAngles{0.5 * std::sin(lastTime_ * 1.4), -0.25};
+  return cmd;
+}
+
+bool Planner::wantsImage() const {
+  switch (state_.phase) {
+    case PlannerPhase::Walk: return state_.phaseFrames % opt_.walkVisionEvery == opt_.walkVisionEvery - 1;
+    case PlannerPhase::Settle: return state_.phaseFrames + 1 >= opt_.settleFrames;
+    case PlannerPhase::Rotate: return state_.phaseFrames % 3 == 2;
+    case PlannerPhase::Done: return false;
+    default: return true;
+  }
+}
+
+WalkCommand Planner::step(const Frame& frame) {
+  const double now = frame.timestamp;
+  lastTime_ = now;
+  lastHead_ = frame.head;
+  ++state_.phaseFrames;
+
+  // --- Localization: odometry every frame, vision when there is an image. ---
+  pf_.predict(frame.odometry);
+  state_.rotation += std::abs(frame.odometry.dtheta);
+  const std::vector<bool> known = knownColors();
+  bool haveImage = !frame.image.empty();
+  if (haveImage) {
+    color::segment(map_, frame.image, lastLabels_);
+    const auto& rc = opt_.robot;
+    Camera rel(rc.camera, CameraPose::fromRobot(Pose2{0, 0, 0}, frame.head, rc.head));
+    lastObs_ = recognizeObjects(world_, known, lastLabels_, rel);
+    pf_.update(lastObs_);
+  } else {
+    lastObs_ = Observations{};
+  }
+  const Pose2 est = pf_.estimate();
+
+  // --- Algorithm 1's end-of-turn test: Time[Color] and Ang_th. ---
+  if (state_.colorIndex >= 0 && state_.phase != PlannerPhase::Learn && state_.phase != PlannerPhase::Validate) {
+    if (now - state_.colorStartTime >= state_.timeLimit) {
+      finishColor(false, "time limit of " + std::to_string(static_cast<int>(state_.timeLimit)) + " s reached", now);
+    } else if (state_.rotation >= world_.schedule.rotationThreshold &&
+               (state_.phase == PlannerPhase::Rotate || state_.phase == PlannerPhase::Search)) {
+      finishColor(false, "rotation threshold reached without finding the region", now);
+    }
+  }
+
+  WalkCommand cmd;
+  cmd.headTarget = frame.head;
+
+  switch (state_.phase) {
+    case PlannerPhase::SelectColor: {
+      if (state_.queue.empty()) {
+        if (map_ == color::ColorMap()) rebuildMap(now);
+        enter(PlannerPhase::Done, "all colors had their turn");
+        break;
+      }
+      TargetChoice choice;
+      int c = bestColorToLearn(state_.queue, est, known, &choice);
+      if (c < 0) {
+        // Nothing learnable right now: the first queued color takes its turn and fails with a reason.
+        state_.colorIndex = state_.queue.front();
+        ColorProgress& p = current();
+        ++p.attempts;
+        if (p.startTime < 0) p.startTime = now;
+        TargetChoice t = bestTargetPose(state_.colorIndex, est, known);
+        finishColor(false, t.reason, now);
+        break;
+      }
+      state_.colorIndex = c;
+      ColorProgress& p = current();
+      ++p.attempts;
+      if (p.startTime < 0) p.startTime = now;
+      state_.colorStartTime = now;
+      for (size_t i = 0; i < world_.schedule.colors.size(); ++i)
+        if (world_.colorIndex(world_.schedule.colors[i]) == c) state_.timeLimit = world_.schedule.timeLimit[i];
+      state_.rotation = 0;
+      state_.searchFailures = 0;
+      state_.validationRetries = 0;
+      state_.learnCount = 0;
+      state_.targetRegion = choice.region;
+      state_.targetPose = choice.pose;
+      state_.targetHead = choice.head;
+      enter(PlannerPhase::PlanTarget, "next color: " + p.name);
+      [[fallthrough]];
+    }
+    case PlannerPhase::PlanTarget: {
+      if (state_.phaseFrames > 1 || state_.targetRegion < 0) {
+        // Re-planning (after slippage or recovery): keep the color, re-choose the pose from here.
+        TargetChoice t = bestTargetPose(state_.colorIndex, est, known);
+        if (!t.ok) {
+          finishColor(false, t.reason, now);
+          break;
+        }
+        state_.targetRegion = t.region;
+        state_.targetPose = t.pose;
+        state_.targetHead = t.head;
+      }
+      state_.path = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+      state_.waypoint = 0;
+      if (state_.path.empty()) {
+        finishColor(false, "no collision-free path to the target pose", now);
+        break;
+      }
+      enter(PlannerPhase::Walk, "walking " + std::to_string(paths_.pathLength(state_.path)).substr(0, 4) + " m to view " +
+                                    world_.objects[regions_[state_.targetRegion].objectIndex].id);
+      cmd = walk(est);
+      break;
+    }
+    case PlannerPhase::Walk: {
+      const double dist = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y);
+      const double e = std::abs(wrapAngle(state_.targetPose.theta - est.theta));
+      if (dist < opt_.arriveDistance && e < opt_.arriveAngle) {
+        enter(PlannerPhase::Settle, "arrived at target pose");
+        cmd.headTarget = state_.targetHead;
+        break;
+      }
+      // Monitored execution: re-plan every 3 s of walking so corrected estimates take effect.
+      if (state_.phaseFrames % 90 == 0) {
+        auto np = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+        if (!np.empty()) {
+          state_.path = np;
+          state_.waypoint = 0;
+        }
+      }
+      cmd = walk(est);
+      break;
+    }
+    case PlannerPhase::Settle: {
+      cmd.headTarget = state_.targetHead;
+      if (state_.phaseFrames >= opt_.settleFrames) enter(PlannerPhase::Search, "");
+      break;
+    }
+    case PlannerPhase::Search: {
+      cmd.headTarget = state_.targetHead;
+      if (!haveImage) break;
+      TargetSearchOptions so = opt_.search;
+      if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
+      lastExpected_ = expectedMask(frame.head);
+      state_.candidate = findTargetRegion(frame.image, lastLabels_, lastExpected_, so);
+      if (!opt_.debugDir.empty()) dumpSearch(frame);
+      if (state_.candidate.found) {
+        enter(PlannerPhase::Learn, "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");
+        state_.learnCount = 0;
+        state_.lastMapUpdate = now;  // UpdateColorMap runs every mapUpdateInterval from here
+        learnFrame(frame, now);
+      } else {
+        ++state_.searchFailures;
+        if (opt_.recovery && state_.searchFailures == 2) {
+          // Recovery 1: re-localize - widen the particle cloud so the landmarks
+          // already known can pull the estimate back after slippage.
+          pf_.reset(pf_.estimate(), 0.30, 0.40);
+          ++state_.recoveries;
+        }
+        state_.rotateTarget = state_.rotation + opt_.rotateStep;
+        enter(PlannerPhase::Rotate, "target region not found: " + state_.candidate.reason);
+      }
+      break;
+    }
+    case PlannerPhase::Learn: {
+      cmd.headTarget = state_.targetHead;
+      if (!haveImage) break;
+      // Track the region on each new frame (the robot stands still, the image jitters).
+      // Pixels already labelled with the color being learnt are candidates, not obstacles.
+      lastExpected_ = expectedMask(frame.head);
+      cv::Mat others = lastLabels_.clone();
+      others.setTo(0, lastLabels_ == state_.colorIndex + 1);
+      state_.candidate = findTargetRegion(frame.image, others, lastExpected_, opt_.search);
+      learnFrame(frame, now);
+      break;
+    }
+    case PlannerPhase::Validate: {
+      cmd.headTarget = state_.targetHead;
+      if (!haveImage) break;
+      lastExpected_ = expectedMask(frame.head);
+      cv::Mat core;
+      cv::erode(lastExpected_, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+      const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
+      const bool ok = models_.at(label).stats.count() > 0 &&
+                      color::isValid(map_, frame.image, core, label, opt_.validFraction);
+      if (ok) {
+        models_.at(label).valid = true;
+        finishColor(true, "", now);
+      } else {
+        color::removeFromMap(models_, label, map_);
+        models_.at(label).stats = color::GaussStats();
+        state_.lastMapUpdate = now;
+        if (state_.validationRetries < opt_.maxValidationRetries) {
+          ++state_.validationRetries;
+          enter(PlannerPhase::Search, "Valid() failed: removed from the map, searching again");
+        } else {
+          finishColor(false, "Valid() failed: the expected region is not labelled with the learnt color", now);
+        }
+      }
+      break;
+    }
+    case PlannerPhase::Rotate: {
+      // Rotate in place: slippage may have put the robot off target.
+      cmd.turn = 0.8;
+      cmd.headTarget = HeadAngles{0, std::max(state_.targetHead.tilt, -0.35)};
+      if (state_.rotation >= state_.rotateTarget) {
+        const double off = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y);
+        if (opt_.recovery && off > 2 * opt_.arriveDistance) {
+          // Recovery 2: the estimate says we are off target - go back to the pose with the known view.
+          ++state_.recoveries;
+          enter(PlannerPhase::PlanTarget, "off target by " + std::to_string(off).substr(0, 4) + " m: re-planning");
+          state_.phaseFrames = 2;  // forces a fresh target choice from the current estimate
+        } else {
+          // Turn back towards the target heading before searching again.
+          state_.path = {Eigen::Vector2d(est.x, est.y)};
+          state_.waypoint = 0;
+          if (std::abs(wrapAngle(state_.targetPose.theta - est.theta)) < opt_.arriveAngle * 2 || !opt_.recovery)
+            enter(PlannerPhase::Settle, "");
+          else {
+            state_.path = {Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y)};
+            enter(PlannerPhase::Walk, "turning back to the target heading");
+          }
+        }
+      }
+      break;
+    }
+    case PlannerPhase::Done:
+      break;
+  }
+  return cmd;
+}
+
+void Planner::learnFrame(const Frame& frame, double now) {
+  ColorProgress& p = current();
+  if (state_.candidate.found) {
+    color::LearnResult lr = color::learnGaussParams(models_, static_cast<color::Label>(state_.colorIndex + 1),
+                                                    frame.image, state_.candidate.mask, opt_.learn);
+    p.pixelsAccepted += lr.accepted;
+    p.pixelsCandidate += lr.candidate;
+    ++p.framesUsed;
+  }
+  ++state_.learnCount;
+  if (now - state_.lastMapUpdate >= opt_.mapUpdateInterval) rebuildMap(now);
+  if (state_.learnCount >= opt_.learnFrames) {
+    models_.at(static_cast<color::Label>(state_.colorIndex + 1)).enabled = true;
+    rebuildMap(now);
+    enter(PlannerPhase::Validate, "learnt Gaussian from " + std::to_string(p.pixelsAccepted) + " pixels");
+  }
+}
+
+void Planner::dumpSearch(const Frame& frame) {
+  // Debug aid: the frame with the expected region (magenta) and the best candidate box (yellow), 3x.
+  cv::Mat bgr = color::ycbcrToBgr(frame.image), over = bgr.clone(), big;
+  over.setTo(cv::Scalar(255, 0, 255), lastExpected_);
+  cv::addWeighted(bgr, 0.6, over, 0.4, 0, over);
+  cv::rectangle(over, state_.candidate.box, cv::Scalar(0, 255, 255));
+  cv::resize(over, big, cv::Size(), 3, 3, cv::INTER_NEAREST);
+  char name[96];
+  std::snprintf(name, sizeof name, "/search_%06.2f_%s.png", frame.timestamp,
+                state_.colorIndex >= 0 ? world_.colors[state_.colorIndex].name.c_str() : "none");
+  cv::imwrite(opt_.debugDir + name, big);
+}
+
+std::string Planner::stateJson(double time) const {
+  nlohmann::json j;
+  const Pose2 e = pf_.estimate();
+  j["t"] = time;
+  j["phase"] = toString(state_.phase);
+  j["color"] = state_.colorIndex >= 0 ? world_.colors[state_.colorIndex].name : "";
+  j["i"] = state_.orderIndex;
+  j["estimate"] = {e.x, e.y, e.theta};
+  if (state_.targetRegion >= 0) {
+    j["target_region"] = state_.targetRegion;
+    j["target_object"] = world_.objects[regions_[state_.targetRegion].objectIndex].id;
+    j["target_pose"] = {state_.targetPose.x, state_.targetPose.y, state_.targetPose.theta};
+    j["target_head"] = {state_.targetHead.pan, state_.targetHead.tilt};
+  }
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& p : state_.path) path.push_back({p.x(), p.y()});
+  j["path"] = path;
+  j["time_in_color"] = state_.colorIndex >= 0 ? time - state_.colorStartTime : 0.0;
+  j["time_limit"] = state_.timeLimit;
+  j["rotation"] = state_.rotation;
+  j["search_failures"] = state_.searchFailures;
+  j["recoveries"] = state_.recoveries;
+  if (state_.candidate.area > 0) {
+    const auto& b = state_.candidate.box;
+    const auto& x = state_.candidate.expectedBox;
+    j["candidate"] = {{"found", state_.candidate.found}, {"score", state_.candidate.score},
+                      {"box", {b.x, b.y, b.width, b.height}}, {"expected_box", {x.x, x.y, x.width, x.height}}};
+  }
+  j["event"] = state_.lastEvent;
+  return j.dump();
+}
+
+}  // namespace cp

@@ -1,0 +1,108 @@
+#include "plan/run_outputs.hpp"
+
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "color/atlas.hpp"
+#include "color/cmvision_io.hpp"
+#include "color/col_io.hpp"
+#include "color/cpmap_io.hpp"
+#include "color/file_io.hpp"
+#include "color/stats_json.hpp"
+#include "util/atomic_file.hpp"
+
+namespace cp {
+
+std::vector<std::string> writeColorMapExports(const std::string& dir, const color::MapBundle& b,
+                                              std::vector<std::string>* notes) {
+  std::vector<std::string> out;
+  auto path = [&](const char* name) { return dir + "/" + name; };
+  color::saveCpmap(path("colormap.cpmap"), b);
+  out.push_back(path("colormap.cpmap"));
+  std::vector<uint8_t> col = color::encodeCol(b, color::ColUnmapped::kUndefined);
+  writeFileAtomic(path("colormap.col"), col.data(), col.size());
+  out.push_back(path("colormap.col"));
+  if (notes)
+    for (size_t i = 1; i <= b.set.size(); ++i) {
+      const auto& c = b.set.at(static_cast<color::Label>(i));
+      if (b.set.inMap(static_cast<color::Label>(i)) && color::utColNumber(c.name) < 0)
+        notes->push_back("colormap.col: '" + c.name + "' has no UT Austin Villa number and is written as UNDEFINED");
+    }
+  writeFileAtomic(path("colors.txt"), color::encodeCmvision(b));
+  out.push_back(path("colors.txt"));
+  color::writeImageFile(path("colormap_atlas.png"), color::renderAtlas(b));
+  out.push_back(path("colormap_atlas.png"));
+  writeFileAtomic(path("colors.json"), color::statsToJson(b.set).dump(2) + "\n");
+  out.push_back(path("colors.json"));
+  return out;
+}
+
+void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryPoint>& t) {
+  std::ostringstream ss;
+  ss << "t,true_x,true_y,true_theta,est_x,est_y,est_theta,odo_x,odo_y,odo_theta,phase,color\n";
+  ss << std::setprecision(6);
+  for (const auto& p : t)
+    ss << p.t << ',' << p.truth.x << ',' << p.truth.y << ',' << p.truth.theta << ',' << p.estimate.x << ','
+       << p.estimate.y << ',' << p.estimate.theta << ',' << p.odometry.x << ',' << p.odometry.y << ','
+       << p.odometry.theta << ',' << p.phase << ',' << p.color << '\n';
+  writeFileAtomic(path, ss.str());
+}
+
+void writePlanJson(const std::string& path, const std::vector<PlanEvent>& plan) {
+  nlohmann::json arr = nlohmann::json::array();
+  for (const auto& e : plan) {
+    nlohmann::json j = {{"t", e.t}, {"phase", e.phase}, {"color", e.color}, {"event", e.event}};
+    if (!e.target.empty()) {
+      j["target"] = e.target;
+      j["target_pose"] = {e.targetPose.x, e.targetPose.y, e.targetPose.theta};
+    }
+    arr.push_back(j);
+  }
+  writeFileAtomic(path, arr.dump(1) + "\n");
+}
+
+std::string colorTable(const std::vector<ColorProgress>& colors) {
+  std::ostringstream ss;
+  ss << std::left << std::setw(10) << "color" << std::setw(8) << "learnt" << std::setw(7) << "valid" << std::right
+     << std::setw(14) << "time (s)" << std::setw(8) << "frames" << std::setw(10) << "pixels" << "  note\n";
+  for (const auto& c : colors) {
+    ss << std::left << std::setw(10) << c.name << std::setw(8) << (c.learnt ? "yes" : "no") << std::setw(7)
+       << (c.valid ? "yes" : "no") << std::right << std::setw(14) << std::fixed << std::setprecision(1)
+       << (c.learnt ? c.timeToLearn : 0.0) << std::setw(8) << c.framesUsed << std::setw(10) << c.pixelsAccepted << "  "
+       << c.failure << "\n";
+  }
+  return ss.str();
+}
+
+std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed) {
+  std::ostringstream md;
+  md << "# chromaplan learning run\n\n";
+  md << "- world: `" << world.name << "`" << (world.description.empty() ? "" : " — " + world.description) << "\n";
+  md << "- illumination: `" << illumination << "`, seed " << seed << "\n";
+  md << "- result: **" << (r.success ? "success: every color learnt and valid" : "incomplete") << "**"
+     << (r.interrupted ? " (interrupted)" : "") << "\n";
+  md << "- robot time: " << std::fixed << std::setprecision(1) << r.robotTime
+     << " s (the paper: under 300 s); wall time " << std::setprecision(2) << r.wallSeconds << " s ("
+     << std::setprecision(0) << (r.wallSeconds > 0 ? r.robotTime / r.wallSeconds : 0) << "x real time)\n";
+  md << "- frames: " << r.frames << " (" << r.images << " with images), slip events: " << r.slipEvents
+     << ", recoveries: " << r.recoveries << "\n";
+  md << std::setprecision(3) << "- final pose: true (" << r.finalTruth.x << ", " << r.finalTruth.y << ", "
+     << r.finalTruth.theta << "), estimated (" << r.finalEstimate.x << ", " << r.finalEstimate.y << ", "
+     << r.finalEstimate.theta << ")\n\n";
+  md << "## Colors\n\n| color | learnt | valid | time to learn (s) | frames | pixels accepted | pixels offered | note |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : r.colors)
+    md << "| " << c.name << " | " << (c.learnt ? "yes" : "no") << " | " << (c.valid ? "yes" : "no") << " | "
+       << std::setprecision(1) << (c.learnt ? c.timeToLearn : 0.0) << " | " << c.framesUsed << " | "
+       << c.pixelsAccepted << " | " << c.pixelsCandidate << " | " << c.failure << " |\n";
+  md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
+  for (const auto& e : r.plan)
+    if (e.phase == "plan-target" || e.phase == "learn" || e.phase == "select-color" || e.phase == "done" ||
+        e.phase == "rotate")
+      md << "| " << std::setprecision(1) << e.t << " | " << e.phase << " | " << e.color << " | " << e.target << " | "
+         << e.event << " |\n";
+  return md.str();
+}
+
+}  // namespace cp

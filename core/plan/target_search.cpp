@@ -1,0 +1,99 @@
+#include "plan/target_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace cp {
+
+double scoreCandidate(const cv::Rect& box, int area, const cv::Rect& eb, int expectedArea, double searchRadius) {
+  if (box.area() <= 0 || eb.area() <= 0 || area <= 0 || expectedArea <= 0) return 0;
+  auto agree = [](double a, double b) { return std::min(a, b) / std::max(a, b); };
+  const double sw = agree(box.width, eb.width), sh = agree(box.height, eb.height);
+  const double fill = agree(static_cast<double>(area) / box.area(), static_cast<double>(expectedArea) / eb.area());
+  const double dx = (box.x + box.width / 2.0) - (eb.x + eb.width / 2.0);
+  const double dy = (box.y + box.height / 2.0) - (eb.y + eb.height / 2.0);
+  const double shift = std::exp(-(dx * dx + dy * dy) / (2 * searchRadius * searchRadius));
+  // Square roots soften the product so one moderately off factor does not veto a good match.
+  return std::sqrt(sw * sh) * std::sqrt(fill) * shift;
+}
+
+CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabels, const cv::Mat& expectedMask,
+                                 const TargetSearchOptions& opt) {
+  CandidateRegion out;
+  out.expectedArea = cv::countNonZero(expectedMask);
+  if (out.expectedArea < opt.minArea) {
+    out.reason = "expected region too small or out of view (" + std::to_string(out.expectedArea) + " px)";
+    return out;
+  }
+  out.expectedBox = cv::boundingRect(expectedMask);
+
+  // Light smoothing: sensor noise would otherwise break the floating-range fill.
+  cv::Mat smooth;
+  cv::GaussianBlur(ycbcr, smooth, cv::Size(3, 3), 0.8);
+
+  // Fill mask (2 px larger, as floodFill wants): 1 = blocked (a known color), k >= 2 = component k.
+  cv::Mat fill(ycbcr.rows + 2, ycbcr.cols + 2, CV_8UC1, cv::Scalar(0));
+  cv::Mat inner = fill(cv::Rect(1, 1, ycbcr.cols, ycbcr.rows));
+  inner.setTo(1, knownLabels != 0);
+
+  // Seeds: a grid inside the eroded expected mask first, then around it.
+  cv::Mat core;
+  cv::erode(expectedMask, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  if (cv::countNonZero(core) == 0) core = expectedMask;
+  std::vector<cv::Point> seeds;
+  const cv::Rect& eb = out.expectedBox;
+  for (int y = eb.y + opt.seedStep / 2; y < eb.y + eb.height; y += opt.seedStep)
+    for (int x = eb.x + opt.seedStep / 2; x < eb.x + eb.width; x += opt.seedStep)
+      if (core.at<uint8_t>(y, x)) seeds.emplace_back(x, y);
+  if (seeds.empty()) seeds.emplace_back(eb.x + eb.width / 2, eb.y + eb.height / 2);
+  // Thin regions or too many seeds: keep an even subset.
+  if (static_cast<int>(seeds.size()) > opt.maxSeeds) {
+    std::vector<cv::Point> sub;
+    for (int k = 0; k < opt.maxSeeds; ++k) sub.push_back(seeds[k * seeds.size() / opt.maxSeeds]);
+    seeds.swap(sub);
+  }
+  const int r = static_cast<int>(opt.searchRadius);
+  const cv::Point c(eb.x + eb.width / 2, eb.y + eb.height / 2);
+  for (int dy = -r; dy <= r; dy += r)
+    for (int dx = -r; dx <= r; dx += r)
+      if (dx || dy) seeds.emplace_back(c.x + dx, c.y + dy);
+
+  const cv::Scalar diff(opt.lumaDiff, opt.chromaDiff, opt.chromaDiff);
+  int nextId = 2, bestId = -1;
+  double bestScore = 0;
+  cv::Rect bestBox;
+  int bestArea = 0;
+  for (const auto& s : seeds) {
+    if (s.x < 0 || s.y < 0 || s.x >= ycbcr.cols || s.y >= ycbcr.rows) continue;
+    if (inner.at<uint8_t>(s)) continue;  // known color or already in a component
+    if (nextId > 254) break;
+    cv::Rect box;
+    const int flags = 4 | cv::FLOODFILL_MASK_ONLY | (nextId << 8);
+    const int area = cv::floodFill(smooth, fill, s, cv::Scalar(), &box, diff, diff, flags);
+    const double sc = scoreCandidate(box, area, eb, out.expectedArea, opt.searchRadius);
+    if (sc > bestScore) {
+      bestScore = sc;
+      bestId = nextId;
+      bestBox = box;
+      bestArea = area;
+    }
+    ++nextId;
+  }
+  out.score = bestScore;
+  out.box = bestBox;
+  out.area = bestArea;
+  if (bestId < 0 || bestScore < opt.minScore) {
+    out.reason = bestId < 0 ? "no unknown-colored pixels near the expected region"
+                            : "best candidate scores " + std::to_string(bestScore) + " < " + std::to_string(opt.minScore);
+    return out;
+  }
+  cv::Mat comp = inner == bestId;
+  // Drop the boundary ring: edge pixels mix the target with its neighbours.
+  cv::erode(comp, out.mask, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  if (cv::countNonZero(out.mask) < opt.minArea / 2) out.mask = comp;
+  out.found = true;
+  return out;
+}
+
+}  // namespace cp
