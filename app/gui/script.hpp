@@ -1,0 +1,40 @@
+// Test hook for chromaplan-gui: a line-based script run between frames.
+//   load PATH | move OBJECT_ID DX DY | expect-violation [OBJECT_ID] | expect-no-violation
+//   save PATH | screenshot PATH | frames N | play | pause | undo | redo | top-down on|off | quit
+// Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cp::views {
+class Workbench;
+}
+
+namespace cp::gui {
+
+class Script {
+ public:
+  // Throws std::runtime_error if the file cannot be read.
+  explicit Script(const std::string& path);
+  // Runs commands until one needs frames to pass. Returns false when finished.
+  // `screenshotPath` is set when the caller must capture the frame just rendered.
+  bool step(views::Workbench& wb, std::string& screenshotPath);
+  bool failed() const { return failed_; }
+  bool quit() const { return quit_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Line {
+    int number;
+    std::vector<std::string> words;
+  };
+  std::vector<Line> lines_;
+  std::string path_;
+  size_t pc_ = 0;
+  int wait_ = 0;
+  bool failed_ = false, quit_ = false;
+  std::string error_;
+};
+
+}  // namespace cp::gui

@@ -1,0 +1,67 @@
+// One interface over the two places chromaplan draws into (Polyscope-style):
+//   - a GLFW window on a real display (chromaplan-gui), and
+//   - an OSMesa off-screen buffer with no X server at all (chromaplan-snapshot).
+// Everything above this interface (VTK views, ImGui panels, the Workbench) only
+// assumes "a compatibility-profile GL context is current" and is identical in both.
+//
+// ImGui renderer: both backends use ImGui's OpenGL2 renderer. The OpenGL3 renderer
+// in Debian's libimgui.a carries its own loader that dlopens libGL, which fails
+// under OSMesa; using GL2 everywhere keeps windowed and headless pixels alike.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cp::views {
+
+struct ContextOptions {
+  int width = 1600, height = 900;  // framebuffer size in pixels
+  std::string title = "chromaplan";
+  bool visible = true;             // GLFW only
+  bool vsync = true;               // GLFW only
+};
+
+// An RGBA8 image, rows top to bottom.
+struct RgbaImage {
+  int width = 0, height = 0;
+  std::vector<uint8_t> pixels;
+};
+
+class RenderContext {
+ public:
+  virtual ~RenderContext() = default;
+  virtual const char* name() const = 0;  // "glfw" / "osmesa"
+  virtual bool headless() const = 0;
+  virtual void makeCurrent() = 0;
+  // Platform side of ImGui (input, display size, time). The renderer side
+  // (OpenGL2) is set up by the caller, see imgui_setup.hpp.
+  virtual void initImGuiPlatform() = 0;
+  virtual void shutdownImGuiPlatform() = 0;
+  virtual void newImGuiFrame() = 0;  // call before ImGui::NewFrame()
+  virtual void pollEvents() = 0;
+  virtual bool shouldClose() const = 0;
+  virtual void requestClose() = 0;
+  virtual void swapBuffers() = 0;    // no-op off-screen (glFinish)
+  virtual int framebufferWidth() const = 0;
+  virtual int framebufferHeight() const = 0;
+  // Monitor content scale (HiDPI); 1 off-screen.
+  virtual float contentScale() const = 0;
+  // Native window handle (GLFWwindow*) or nullptr.
+  virtual void* nativeWindow() const { return nullptr; }
+
+  // Reads the default framebuffer's back buffer (glReadPixels), flipped to top-down.
+  RgbaImage readPixels() const;
+};
+
+// Implemented in chromaplan_views_glfw (backend/glfw_context.cpp). Throws std::runtime_error.
+std::unique_ptr<RenderContext> createGlfwContext(const ContextOptions& opt);
+// Implemented in chromaplan_views_osmesa (backend/osmesa_context.cpp). Only usable in a
+// binary that also links app/gui/osmesa_glx_overrides.cpp (VTK's GLEW needs them).
+std::unique_ptr<RenderContext> createOsmesaContext(const ContextOptions& opt);
+
+// Writes an RGBA image as PNG atomically (temp file in the same directory + rename).
+void writePngAtomic(const RgbaImage& img, const std::string& path);
+
+}  // namespace cp::views

@@ -1,0 +1,50 @@
+// Field 3D panel: the Field3D VTK view as an image, a toolbar and object dragging
+// in the top-down view (undoable).
+#include <imgui.h>
+
+#include "panels/panels.hpp"
+#include "workbench.hpp"
+
+namespace cp::views {
+
+void drawFieldPanel(Workbench& wb) {
+  if (!ImGui::Begin(panelTitle(Panel::Field), &wb.visible(Panel::Field))) {
+    ImGui::End();
+    return;
+  }
+  Field3DView& view = wb.field();
+  bool td = view.topDown();
+  if (ImGui::Checkbox("Top-down (T)", &td)) view.setTopDown(td);
+  ImGui::SameLine();
+  if (ImGui::Button("Reset camera")) view.resetCamera();
+  ImGui::SameLine();
+  const auto bad = wb.violatingObjects();
+  if (!bad.empty())
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%zu constraint violation(s)", wb.violations().size());
+  else
+    ImGui::TextDisabled(td ? "drag objects to move them" : "drag: orbit, right: pan, wheel: zoom");
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  view.drawImGui(avail, true);
+
+  static World before;  // world at drag start (one drag at a time)
+  if (auto d = view.takeDrag()) {
+    World& w = wb.mutableWorld();
+    if (d->object >= 0 && d->object < static_cast<int>(w.objects.size())) {
+      if (d->phase == Field3DView::Drag::Phase::Begin) {
+        before = w;
+        wb.select(d->object);
+      }
+      w.objects[d->object].pose.x = d->world.x();
+      w.objects[d->object].pose.y = d->world.y();
+      wb.worldChanged();
+      if (d->phase == Field3DView::Drag::Phase::End) {
+        World after = w;
+        w = before;
+        wb.edit("drag " + after.objects[d->object].id, [&](World& x) { x = after; });
+      }
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace cp::views

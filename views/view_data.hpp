@@ -1,0 +1,59 @@
+// Plain data the views draw. Deliberately independent of core/color, core/plan and
+// core/stream APIs (which are still moving): adapters fill these structs.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "world/world.hpp"
+
+namespace cp::views {
+
+using Rgb = std::array<uint8_t, 3>;
+
+// One learnt color as a 3D Gaussian with independent channels. Channel order Y, Cb, Cr.
+struct GaussianDisplay {
+  std::string name;
+  Rgb rgb{128, 128, 128};
+  std::array<double, 3> mean{0, 0, 0};
+  std::array<double, 3> var{0, 0, 0};
+  int samples = 0;     // pixels that went into it (0 = not learnt yet)
+  bool valid = true;   // Valid(Color) from Algorithm 1
+};
+
+// A color-space sample: a pixel's (Y, Cb, Cr) and the index of its label in the
+// palette passed alongside (-1 = unlabelled, drawn grey).
+struct ColorSample {
+  std::array<uint8_t, 3> ycbcr{0, 0, 0};
+  int label = -1;
+};
+
+// Things drawn over the 3D field besides the world itself.
+struct FieldOverlay {
+  std::optional<Pose2> robot;             // robot (estimated) pose marker
+  std::optional<Pose2> robotTruth;        // ground-truth pose (simulator), drawn fainter
+  std::optional<Pose2> target;            // planner's target pose
+  std::vector<Eigen::Vector2d> path;      // planned path polyline
+  std::vector<Pose2> trajectory;          // executed trajectory
+  std::vector<Pose2> particles;           // localization particles
+  std::vector<int> highlighted;           // object indices drawn red (constraint violations)
+  int selected = -1;                      // object index outlined (editor selection)
+};
+
+// What the Camera panel shows. Label images are CV_8UC1; a pixel value L > 0 is
+// drawn with labelPalette[L] (0 = nothing). Rectangles are in image pixels.
+struct CameraFrameView {
+  cv::Mat ycbcr;                          // CV_8UC3 (Y, Cb, Cr), BT.601 full range
+  cv::Mat segmentation;                   // CV_8UC1 labels from the current color map
+  cv::Mat groundTruth;                    // CV_8UC1 ground-truth labels
+  std::vector<Rgb> labelPalette;          // index = label value
+  std::optional<std::array<Eigen::Vector2d, 4>> expectedRegion;  // projected from the world model
+  std::optional<cv::Rect> foundRegion;    // TargetRegionFound's box
+  std::string caption;
+};
+
+}  // namespace cp::views

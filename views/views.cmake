@@ -1,0 +1,59 @@
+# views/: VTK scenes and ImGui panels that draw core state (issue 5).
+#
+# Libraries:
+#   chromaplan_views         VTK views rendered into textures + ImGui panels + the Workbench.
+#                            Backend-agnostic: it only needs *a* current GL context.
+#   chromaplan_views_glfw    RenderContext on a GLFW window (real display, normal libGL).
+#   chromaplan_views_osmesa  RenderContext on an OSMesa buffer (no X server).
+# The glX symbol overrides that make VTK's GLEW work under OSMesa are NOT here:
+# they live in app/gui/osmesa_glx_overrides.cpp, compiled only into chromaplan-snapshot.
+
+# Debian's VTK 9.1 is built with MPI: MPI (C) has to be found before VTK.
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonMath CommonTransforms
+  FiltersSources FiltersCore
+  RenderingCore RenderingOpenGL2
+  IOImage ImagingCore
+  TestingRendering)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(glfw3 3.3 REQUIRED)
+find_package(Freetype REQUIRED)
+
+find_path(CHROMAPLAN_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(CHROMAPLAN_IMGUI_LIBRARY imgui REQUIRED)
+# imgui.pc: "Requires: stb" - Debian builds ImGui against the shared libstb.
+find_library(CHROMAPLAN_STB_LIBRARY stb REQUIRED)
+find_path(CHROMAPLAN_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(CHROMAPLAN_OSMESA_LIBRARY OSMesa REQUIRED)
+
+# Debian's libimgui.a: core + all backends (+ imgui_freetype). Only the objects we
+# reference are pulled in, so the headless binary never pulls the GLFW backend.
+add_library(chromaplan_imgui INTERFACE)
+target_include_directories(chromaplan_imgui SYSTEM INTERFACE ${CHROMAPLAN_IMGUI_INCLUDE_DIR})
+target_link_libraries(chromaplan_imgui INTERFACE ${CHROMAPLAN_IMGUI_LIBRARY} ${CHROMAPLAN_STB_LIBRARY} Freetype::Freetype m)
+
+file(GLOB CHROMAPLAN_VIEWS_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_LIST_DIR}/*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vtk/*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/panels/*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scaffold/*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/backend/render_context.cpp)
+add_library(chromaplan_views STATIC ${CHROMAPLAN_VIEWS_SOURCES})
+target_include_directories(chromaplan_views PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_link_libraries(chromaplan_views
+  PUBLIC chromaplan_core chromaplan_imgui ${VTK_LIBRARIES}
+  PRIVATE chromaplan_warnings)
+vtk_module_autoinit(TARGETS chromaplan_views MODULES ${VTK_LIBRARIES})
+
+add_library(chromaplan_views_glfw STATIC ${CMAKE_CURRENT_LIST_DIR}/backend/glfw_context.cpp)
+target_link_libraries(chromaplan_views_glfw
+  PUBLIC chromaplan_views glfw OpenGL::GL
+  PRIVATE chromaplan_warnings)
+
+add_library(chromaplan_views_osmesa STATIC ${CMAKE_CURRENT_LIST_DIR}/backend/osmesa_context.cpp)
+target_include_directories(chromaplan_views_osmesa PRIVATE ${CHROMAPLAN_OSMESA_INCLUDE_DIR})
+# libOSMesa first: its gl* entry points must win over libGL's in the headless binary.
+target_link_libraries(chromaplan_views_osmesa
+  PUBLIC ${CHROMAPLAN_OSMESA_LIBRARY} chromaplan_views
+  PRIVATE chromaplan_warnings)

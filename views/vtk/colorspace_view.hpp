@@ -1,0 +1,45 @@
+// ColorSpace: the YCbCr cube (0..255 box, x = Cb, y = Cr, z = Y), sample points
+// colored by label and one translucent ellipsoid per Gaussian at k sigma.
+#pragma once
+
+#include <vector>
+
+#include "view_data.hpp"
+#include "vtk/vtk_texture_view.hpp"
+
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+
+namespace cp::views {
+
+class ColorSpaceView : public VtkTextureView {
+ public:
+  ColorSpaceView();
+  ~ColorSpaceView() override;
+
+  // `palette[label]` colors samples; label -1 or out of range is grey.
+  void setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette);
+  void setGaussians(const std::vector<GaussianDisplay>& g);
+  void setSigma(double k);
+  double sigma() const { return k_; }
+  void resetCamera();
+  // Axis labels are drawn by ImGui over the image (no VTK text rendering).
+  void drawAxisLabels(ImVec2 imageOrigin) const;
+
+  // Maps (Y, Cb, Cr) to scene coordinates.
+  static Eigen::Vector3d toScene(double y, double cb, double cr) { return {cb, cr, y}; }
+
+ protected:
+  void updateScene(int w, int h) override;
+
+ private:
+  void rebuildEllipsoids();
+  double k_ = 2.0;
+  bool ellipsoidsDirty_ = true;
+  std::vector<GaussianDisplay> gaussians_;
+  vtkSmartPointer<vtkPolyData> samples_;
+  vtkSmartPointer<vtkActor> boxActor_, samplesActor_;
+  std::vector<vtkSmartPointer<vtkActor>> ellipsoids_;
+};
+
+}  // namespace cp::views

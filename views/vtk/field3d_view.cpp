@@ -1,0 +1,275 @@
+#include "vtk/field3d_view.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "vtk/vtk_geometry.hpp"
+
+namespace cp::views {
+namespace {
+
+constexpr Rgb kRed{235, 40, 40};
+constexpr Rgb kSelected{255, 170, 0};
+constexpr Rgb kRobot{40, 200, 255};
+constexpr Rgb kRobotTruth{150, 150, 160};
+constexpr Rgb kTarget{230, 60, 230};
+constexpr Rgb kPath{255, 140, 0};
+constexpr Rgb kTrajectory{120, 200, 255};
+constexpr Rgb kParticle{255, 90, 90};
+
+Eigen::Vector3d ground(double x, double y, double z = 0) { return {x, y, z}; }
+
+// A triangular prism pointing along the pose heading.
+void poseMarker(ColoredGeometry& g, const Pose2& p, const Rgb& c, double len, double height, bool solid) {
+  const double cs = std::cos(p.theta), sn = std::sin(p.theta);
+  auto at = [&](double fx, double fy, double z) {
+    return ground(p.x + cs * fx - sn * fy, p.y + sn * fx + cs * fy, z);
+  };
+  const double w = len * 0.6;
+  std::vector<Eigen::Vector3d> bottom{at(len * 0.6, 0, 0.01), at(-len * 0.4, w / 2, 0.01),
+                                      at(-len * 0.4, -w / 2, 0.01)};
+  std::vector<Eigen::Vector3d> top{at(len * 0.6, 0, height), at(-len * 0.4, w / 2, height),
+                                   at(-len * 0.4, -w / 2, height)};
+  if (solid) {
+    g.polygon(top, c);
+    const Rgb side{static_cast<uint8_t>(c[0] * 0.6), static_cast<uint8_t>(c[1] * 0.6),
+                   static_cast<uint8_t>(c[2] * 0.6)};
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      g.polygon({bottom[i], bottom[j], top[j], top[i]}, side);
+    }
+  } else {
+    g.polyline(bottom, c, true);
+    g.polyline(top, c, true);
+    for (int i = 0; i < 3; ++i) g.polyline({bottom[i], top[i]}, c);
+  }
+}
+
+Rgb tint(const Rgb& a, const Rgb& b, double t) {
+  Rgb r;
+  for (int i = 0; i < 3; ++i) r[i] = static_cast<uint8_t>(std::lround(a[i] * (1 - t) + b[i] * t));
+  return r;
+}
+
+}  // namespace
+
+Field3DView::Field3DView() {
+  regions_ = vtkSmartPointer<vtkPolyData>::New();
+  outlines_ = vtkSmartPointer<vtkPolyData>::New();
+  overlayGeom_ = vtkSmartPointer<vtkPolyData>::New();
+  particles_ = vtkSmartPointer<vtkPolyData>::New();
+
+  ColoredGeometry groundGeom;
+  groundGeom.polygon({ground(-5, -4, -0.01), ground(5, -4, -0.01), ground(5, 4, -0.01), ground(-5, 4, -0.01)},
+                     Rgb{58, 58, 62});
+  auto groundPd = vtkSmartPointer<vtkPolyData>::New();
+  groundGeom.assign(groundPd);
+  groundActor_ = makeFlatActor(groundPd);
+  regionsActor_ = makeFlatActor(regions_);
+  outlinesActor_ = makeFlatActor(outlines_);
+  outlinesActor_->GetProperty()->SetLineWidth(3);
+  overlayActor_ = makeFlatActor(overlayGeom_);
+  overlayActor_->GetProperty()->SetLineWidth(2);
+  particlesActor_ = makeFlatActor(particles_);
+  particlesActor_->GetProperty()->SetPointSize(3);
+  for (auto* a : {groundActor_.Get(), regionsActor_.Get(), outlinesActor_.Get(), overlayActor_.Get(),
+                  particlesActor_.Get()})
+    ren_->AddActor(a);
+  resetCamera();
+}
+
+Field3DView::~Field3DView() = default;
+
+void Field3DView::setWorld(const World& w) {
+  world_ = w;
+  dirty_ = true;
+}
+
+void Field3DView::setOverlay(const FieldOverlay& o) {
+  overlay_ = o;
+  dirty_ = true;
+}
+
+void Field3DView::setTopDown(bool on) {
+  topDown_ = on;
+  resetCamera();
+}
+
+void Field3DView::resetCamera() {
+  vtkCamera* c = camera();
+  if (topDown_) {
+    c->ParallelProjectionOn();
+    c->SetFocalPoint(0, 0, 0);
+    c->SetPosition(0, 0, 12);
+    c->SetViewUp(0, 1, 0);
+    lastW_ = 0;  // parallel scale is fitted in updateScene
+  } else {
+    c->ParallelProjectionOff();
+    c->SetViewAngle(35);
+    c->SetFocalPoint(0, 0.1, 0);
+    c->SetPosition(0, -5.2, 4.6);
+    c->SetViewUp(0, 0, 1);
+  }
+  ren_->ResetCameraClippingRange();
+  dirty_ = true;
+}
+
+void Field3DView::orbit(double dx, double dy) {
+  if (topDown_)
+    pan(dx, dy);
+  else
+    VtkTextureView::orbit(dx, dy);
+}
+
+void Field3DView::updateScene(int w, int h) {
+  if (topDown_ && (w != lastW_ || h != lastH_)) {
+    const double halfX = world_.field.length / 2 + world_.field.border + 0.6;
+    const double halfY = world_.field.width / 2 + world_.field.border + 0.6;
+    const double aspect = static_cast<double>(w) / std::max(h, 1);
+    camera()->SetParallelScale(std::max(halfY, halfX / aspect));
+  }
+  lastW_ = w;
+  lastH_ = h;
+  double pos[3];
+  camera()->GetPosition(pos);
+  const Eigen::Vector3d eye(pos);
+  if (dirty_ || (eye - lastEye_).norm() > 1e-6) rebuild(eye);
+  lastEye_ = eye;
+  ren_->ResetCameraClippingRange(-5, 5, -4, 4, -0.1, 2.5);
+}
+
+void Field3DView::rebuild(const Eigen::Vector3d& eye) {
+  dirty_ = false;
+  std::vector<char> hot(world_.objects.size(), 0);
+  for (int i : overlay_.highlighted)
+    if (i >= 0 && i < static_cast<int>(hot.size())) hot[i] = 1;
+
+  ColoredGeometry regions, outlines;
+  for (const PlacedRegion& r : world_.placedRegions()) {
+    const auto corners = regionCorners(r, eye);
+    std::vector<Eigen::Vector3d> quad(corners.begin(), corners.end());
+    Rgb c{128, 128, 128};
+    if (r.colorIndex >= 0 && r.colorIndex < static_cast<int>(world_.colors.size()))
+      c = world_.colors[r.colorIndex].display;
+    const bool isHot = r.objectIndex >= 0 && r.objectIndex < static_cast<int>(hot.size()) && hot[r.objectIndex];
+    if (isHot) c = tint(c, kRed, 0.55);
+    regions.polygon(quad, c);
+    if (topDown_ && std::abs(r.normal.z()) < 0.5 && r.objectIndex >= 0 &&
+        world_.objects[r.objectIndex].kind != ObjectKind::Border) {
+      // Vertical regions are edge-on from above: draw their ground footprint.
+      Eigen::Vector3d n(r.normal.x(), r.normal.y(), 0);
+      if (r.billboard || n.norm() < 1e-6) {
+        const Eigen::Vector3d d = eye - r.center;
+        n = Eigen::Vector3d(d.x(), d.y(), 0);
+        if (n.norm() < 1e-6) n = Eigen::Vector3d(1, 0, 0);
+      }
+      n.normalize();
+      const Eigen::Vector3d along(-n.y(), n.x(), 0);
+      const double half = r.billboard ? std::max(r.width, 0.08) / 2 : r.width / 2;
+      const double depth = r.billboard ? half : 0.05;
+      const Eigen::Vector3d c0(r.center.x(), r.center.y(), 0.004 + 0.001 * r.regionIndex);
+      regions.polygon({c0 - along * half - n * depth, c0 + along * half - n * depth, c0 + along * half + n * depth,
+                       c0 - along * half + n * depth},
+                      c);
+    }
+    if (isHot)
+      outlines.polyline(quad, kRed, true);
+    else if (r.objectIndex == overlay_.selected)
+      outlines.polyline(quad, kSelected, true);
+  }
+  // Footprint marker for highlighted / selected objects (visible from above too).
+  for (int i = 0; i < static_cast<int>(world_.objects.size()); ++i) {
+    if (!hot[i] && i != overlay_.selected) continue;
+    const Pose2& p = world_.objects[i].pose;
+    std::vector<Eigen::Vector3d> ring;
+    for (int k = 0; k < 24; ++k) {
+      const double a = 2 * M_PI * k / 24;
+      ring.push_back(ground(p.x + 0.3 * std::cos(a), p.y + 0.3 * std::sin(a), 0.006));
+    }
+    outlines.polyline(ring, hot[i] ? kRed : kSelected, true);
+  }
+  regions.assign(regions_);
+  outlines.assign(outlines_);
+
+  ColoredGeometry ov, parts;
+  auto lifted = [](double x, double y) { return ground(x, y, 0.02); };
+  if (overlay_.path.size() >= 2) {
+    std::vector<Eigen::Vector3d> pl;
+    for (const auto& p : overlay_.path) pl.push_back(lifted(p.x(), p.y()));
+    ov.polyline(pl, kPath);
+  }
+  if (overlay_.trajectory.size() >= 2) {
+    std::vector<Eigen::Vector3d> pl;
+    for (const auto& p : overlay_.trajectory) pl.push_back(lifted(p.x, p.y));
+    ov.polyline(pl, kTrajectory);
+  }
+  if (overlay_.target) poseMarker(ov, *overlay_.target, kTarget, 0.3, 0.2, false);
+  if (overlay_.robotTruth) poseMarker(ov, *overlay_.robotTruth, kRobotTruth, 0.3, 0.2, false);
+  poseMarker(ov, overlay_.robot.value_or(world_.start), kRobot, 0.3, 0.2, true);
+  for (const auto& p : overlay_.particles) parts.vertex(ground(p.x, p.y, 0.03), kParticle);
+  ov.assign(overlayGeom_);
+  parts.assign(particles_);
+}
+
+Eigen::Vector2d Field3DView::imageToGround(ImVec2 p) const {
+  ren_->SetDisplayPoint(p.x, height() - p.y, 0);
+  ren_->DisplayToWorld();
+  double w[4];
+  ren_->GetWorldPoint(w);
+  if (w[3] != 0) return {w[0] / w[3], w[1] / w[3]};
+  return {w[0], w[1]};
+}
+
+int Field3DView::pickObject(const Eigen::Vector2d& g) const {
+  int best = -1;
+  double bestD = 0.3;
+  for (int i = 0; i < static_cast<int>(world_.objects.size()); ++i) {
+    const WorldObject& o = world_.objects[i];
+    if (o.kind == ObjectKind::Carpet || o.kind == ObjectKind::Line || o.kind == ObjectKind::Border) continue;
+    const double d = (Eigen::Vector2d(o.pose.x, o.pose.y) - g).norm();
+    if (d < bestD) {
+      bestD = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+bool Field3DView::handleMouse(ImVec2 pos, ImVec2 /*size*/) {
+  if (!topDown_ || !dragEnabled_) return false;
+  const Eigen::Vector2d g = imageToGround(pos);
+  if (dragObject_ < 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const int hit = pickObject(g);
+    if (hit >= 0) {
+      dragObject_ = hit;
+      const Pose2& p = world_.objects[hit].pose;
+      dragOffset_ = Eigen::Vector2d(p.x, p.y) - g;
+      pendingDrag_ = Drag{Drag::Phase::Begin, hit, g + dragOffset_};
+    }
+    return hit >= 0;
+  }
+  if (dragObject_ >= 0) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      pendingDrag_ = Drag{Drag::Phase::Move, dragObject_, g + dragOffset_};
+    } else {
+      pendingDrag_ = Drag{Drag::Phase::End, dragObject_, g + dragOffset_};
+      dragObject_ = -1;
+    }
+    return true;
+  }
+  return false;
+}
+
+std::optional<Field3DView::Drag> Field3DView::takeDrag() {
+  auto d = pendingDrag_;
+  pendingDrag_.reset();
+  return d;
+}
+
+}  // namespace cp::views

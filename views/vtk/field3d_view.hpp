@@ -1,0 +1,67 @@
+// Field3D: the world model as a 3D scene - carpet, lines, walls, goals, beacons and
+// every other object as flat colored quads (World::placedRegions), plus the robot,
+// target pose, planned path, trajectory and particles. Orbit/pan/zoom with the
+// mouse; top-down toggle (orthographic) in which objects can be dragged.
+#pragma once
+
+#include <optional>
+
+#include "view_data.hpp"
+#include "vtk/vtk_texture_view.hpp"
+#include "world/world.hpp"
+
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+
+namespace cp::views {
+
+class Field3DView : public VtkTextureView {
+ public:
+  Field3DView();
+  ~Field3DView() override;
+
+  void setWorld(const World& w);
+  void setOverlay(const FieldOverlay& o);
+  const FieldOverlay& overlay() const { return overlay_; }
+
+  bool topDown() const { return topDown_; }
+  void setTopDown(bool on);  // also resets the camera
+  void resetCamera();
+
+  // Dragging objects in the top-down view (the editor enables it).
+  struct Drag {
+    enum class Phase { Begin, Move, End } phase;
+    int object = -1;
+    Eigen::Vector2d world;  // where the object origin should go
+  };
+  void setDragEnabled(bool on) { dragEnabled_ = on; }
+  std::optional<Drag> takeDrag();
+  // Top-down only: image pixel (top-left origin) -> ground-plane point.
+  Eigen::Vector2d imageToGround(ImVec2 p) const;
+
+  void orbit(double dx, double dy) override;
+
+ protected:
+  void updateScene(int w, int h) override;
+  bool handleMouse(ImVec2 imagePos, ImVec2 imageSize) override;
+
+ private:
+  void rebuild(const Eigen::Vector3d& eye);
+  int pickObject(const Eigen::Vector2d& ground) const;
+
+  World world_;
+  FieldOverlay overlay_;
+  bool topDown_ = false;
+  bool dirty_ = true;
+  Eigen::Vector3d lastEye_{1e9, 1e9, 1e9};
+  int lastW_ = 0, lastH_ = 0;
+  bool dragEnabled_ = false;
+  int dragObject_ = -1;
+  Eigen::Vector2d dragOffset_{0, 0};
+  std::optional<Drag> pendingDrag_;
+
+  vtkSmartPointer<vtkPolyData> regions_, outlines_, overlayGeom_, particles_;
+  vtkSmartPointer<vtkActor> groundActor_, regionsActor_, outlinesActor_, overlayActor_, particlesActor_;
+};
+
+}  // namespace cp::views
