@@ -72,6 +72,21 @@ long Args::getInt(const std::string& opt, long fallback) const {
   return out;
 }
 
+uint64_t Args::getU64(const std::string& opt, uint64_t fallback) const {
+  auto v = get(opt);
+  if (!v) return fallback;
+  size_t used = 0;
+  uint64_t out = 0;
+  try {
+    if (!v->empty() && (*v)[0] != '-') out = std::stoull(*v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v->size())
+    throw UsageError("option --" + opt + " expects an unsigned integer, got '" + *v + "'");
+  return out;
+}
+
 double Args::getDouble(const std::string& opt, double fallback) const {
   auto v = get(opt);
   if (!v) return fallback;

@@ -2,6 +2,7 @@
 // `--flag value` / `--flag=value` options. Unknown options are a usage error.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -28,6 +29,8 @@ class Args {
   std::string getOr(const std::string& opt, const std::string& fallback) const;
   std::vector<std::string> getAll(const std::string& opt) const;
   long getInt(const std::string& opt, long fallback) const;
+  // Unsigned 64-bit (seeds): the whole range, decimal.
+  uint64_t getU64(const std::string& opt, uint64_t fallback) const;
   double getDouble(const std::string& opt, double fallback) const;
   const std::vector<std::string>& positional() const { return positional_; }
 

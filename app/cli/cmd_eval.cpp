@@ -97,7 +97,7 @@ int run(const std::vector<std::string>& argv) {
   if (pos.empty()) throw cp::cli::UsageError("expected at least one WORLD file or directory");
   opt.trials = static_cast<int>(args.getInt("trials", 10));
   opt.jobs = static_cast<int>(args.getInt("jobs", 1));
-  opt.seed = static_cast<uint64_t>(args.getInt("seed", 1));
+  opt.seed = args.getU64("seed", 1);
   opt.illumination = args.getOr("illumination", "");
   opt.measureLocalization = !args.has("no-localization");
   opt.withoutRecovery = !args.has("no-baseline");

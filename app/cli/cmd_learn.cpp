@@ -125,7 +125,7 @@ int run(const std::vector<std::string>& argv) {
   if (args.has("camera")) return runCameraMode(world, args, *out);
 
   cp::LearnRunOptions opt;
-  opt.sim.seed = static_cast<uint64_t>(args.getInt("seed", 1));
+  opt.sim.seed = args.getU64("seed", 1);
   opt.sim.illumination = args.getOr("illumination", "");
   const std::string illumination = world.illumination(opt.sim.illumination).name;  // InputError if unknown
   opt.planner.recovery = !args.has("no-recovery");

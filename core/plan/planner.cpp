@@ -273,7 +273,8 @@ WalkCommand Planner::step(const Frame& frame) {
 
   // --- Localization: odometry every frame, vision when there is an image. ---
   pf_.predict(frame.odometry);
-  state_.rotation += std::abs(frame.odometry.dtheta);
+  // RotationAngle counts the in-place search rotation only, not turns made while walking.
+  if (state_.phase == PlannerPhase::Rotate) state_.rotation += std::abs(frame.odometry.dtheta);
   const std::vector<bool> known = knownColors();
   bool haveImage = !frame.image.empty();
   if (haveImage) {
@@ -424,9 +425,18 @@ WalkCommand Planner::step(const Frame& frame) {
     case PlannerPhase::Validate: {
       cmd.headTarget = state_.targetHead;
       if (!haveImage) break;
+      // Valid(): the region expected for the color - re-found on this frame as
+      // in TargetRegionFound, so a small localization offset does not fail it -
+      // must come out mostly in the learnt color.
       lastExpected_ = expectedMask(frame.head);
+      cv::Mat others = lastLabels_.clone();
+      others.setTo(0, lastLabels_ == state_.colorIndex + 1);
+      TargetSearchOptions so = opt_.search;
+      if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
+      CandidateRegion again = findTargetRegion(frame.image, others, lastExpected_, so);
       cv::Mat core;
-      cv::erode(lastExpected_, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+      cv::erode(again.found ? again.mask : lastExpected_, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+      if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
       const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
       const bool ok = models_.at(label).stats.count() > 0 &&
                       color::isValid(map_, frame.image, core, label, opt_.validFraction);

@@ -71,7 +71,12 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
     cv::Rect box;
     const int flags = 4 | cv::FLOODFILL_MASK_ONLY | (nextId << 8);
     const int area = cv::floodFill(smooth, fill, s, cv::Scalar(), &box, diff, diff, flags);
-    const double sc = scoreCandidate(box, area, eb, out.expectedArea, opt.searchRadius);
+    double sc = scoreCandidate(box, area, eb, out.expectedArea, opt.searchRadius);
+    // Containment: a candidate reaching far outside the expected box (plus the
+    // search margin) is some other surface, however well its size matches.
+    const cv::Rect window(eb.x - r, eb.y - r, eb.width + 2 * r, eb.height + 2 * r);
+    const double inside = static_cast<double>((box & window).area()) / std::max(1, box.area());
+    sc *= inside;
     if (sc > bestScore) {
       bestScore = sc;
       bestId = nextId;
@@ -89,6 +94,15 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
     return out;
   }
   cv::Mat comp = inner == bestId;
+  // One surface of one color is homogeneous in chroma; a fill that leaked into a
+  // neighbouring surface through a soft edge is not. Reject it rather than learn a blend.
+  cv::Scalar mean, sd;
+  cv::meanStdDev(smooth, mean, sd, comp);
+  if (sd[1] > opt.maxChromaSd || sd[2] > opt.maxChromaSd || sd[0] > opt.maxLumaSd) {
+    out.reason = "best candidate is not one homogeneous color (sd Y/Cb/Cr " + std::to_string(sd[0]).substr(0, 4) + "/" +
+                 std::to_string(sd[1]).substr(0, 4) + "/" + std::to_string(sd[2]).substr(0, 4) + ")";
+    return out;
+  }
   // Drop the boundary ring: edge pixels mix the target with its neighbours.
   cv::erode(comp, out.mask, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   if (cv::countNonZero(out.mask) < opt.minArea / 2) out.mask = comp;

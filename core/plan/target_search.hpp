@@ -17,6 +17,10 @@ struct TargetSearchOptions {
   int lumaDiff = 7, chromaDiff = 4;
   int minArea = 40;            // smallest expected region worth learning from (pixels)
   double minScore = 0.40;      // score threshold for "found" (see scoreCandidate)
+  // Homogeneity of the accepted candidate (8-bit units, 1 sd over its pixels):
+  // chroma varies little over one colored surface even with vignetting; luma may
+  // vary more (shading, vignetting) on large regions.
+  double maxChromaSd = 9.0, maxLumaSd = 30.0;
 };
 
 struct CandidateRegion {
