@@ -7,10 +7,5 @@ bash scripts/install-deps.sh
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DCHROMAPLAN_BUILD_TESTS=OFF
 cmake --build build/release -j"$(nproc)"
 OUT=${OUT:-out/default}
-if build/release/app/chromaplan learn --help >/dev/null 2>&1; then
-  build/release/app/chromaplan learn worlds/default.json --seed 1 --out "$OUT" --force
-else
-  # Before the planner exists, the main job is a simulated run.
-  build/release/app/chromaplan simulate worlds/default.json --frames 300 --seed 1 --out "$OUT" --force
-fi
+build/release/app/chromaplan learn worlds/default.json --seed 1 --out "$OUT" --force
 echo "run: results in $OUT"

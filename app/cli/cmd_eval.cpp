@@ -13,10 +13,10 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 10] [--jobs N] [--seed S]
                        [--illumination NAME] [--shard i/N] [--no-localization]
-                       [--no-baseline] --json OUT.json --report OUT.md [--force]
+                       [--no-baseline] [--quiet] --json OUT.json --report OUT.md [--force]
        chromaplan eval merge RESULTS.json... --json OUT.json --report OUT.md [--force]
 
-Runs planned learning on each world (a directory means every *.json in it)
+Runs planned learning on each world (a directory means every *.json directly in it)
 for --trials trials. Each trial runs with recovery and, unless --no-baseline,
 again without it (the paper's behaviour); then drives to six test poses with
 the learnt map and with a supervised reference map to measure localization

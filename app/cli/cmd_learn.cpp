@@ -131,6 +131,7 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.recovery = !args.has("no-recovery");
   opt.maxRobotTime = args.getDouble("max-time", 420);
   opt.planner.debugDir = args.getOr("debug-dir", "");
+  if (!opt.planner.debugDir.empty()) cp::ensureDirectory(opt.planner.debugDir);
   if (!(opt.maxRobotTime > 0)) throw cp::cli::UsageError("--max-time must be positive");
   prepareOutDir(*out, args.has("force"));
   if (!args.has("no-log")) opt.logPath = *out + "/run.cplog";

@@ -31,7 +31,8 @@ const char* kHelp =
     "                    DIR/label_NNNNN.png\n"
     "  --verify          also check the stream: frame indices increase, timestamps do\n"
     "                    not decrease, images are 8-bit 3-channel of the recorded size,\n"
-    "                    labels match the image size\n"
+    "                    labels match the image size (frames without an image, as\n"
+    "                    planned runs record while walking, are allowed)\n"
     "  --help            this text\n"
     "\n"
     "A truncated or corrupt log: every intact record before the bad one is replayed,\n"
@@ -87,8 +88,10 @@ int run(const std::vector<std::string>& argv) {
         const std::string where = "record " + std::to_string(rec.recordIndex) + " (frame " + std::to_string(f.index) + ")";
         if (frames > 0 && f.index <= lastIndex) problems.push_back(where + ": frame index does not increase");
         if (frames > 0 && f.timestamp < lastTs) problems.push_back(where + ": timestamp decreases");
-        if (f.image.type() != CV_8UC3) problems.push_back(where + ": image is not 8-bit 3-channel YCbCr");
-        if (f.image.cols != meta.intrinsics.width || f.image.rows != meta.intrinsics.height)
+        // Planned runs record frames without images (odometry only) while the
+        // planner needs no vision; an empty image is valid, a malformed one is not.
+        if (!f.image.empty() && f.image.type() != CV_8UC3) problems.push_back(where + ": image is not 8-bit 3-channel YCbCr");
+        if (!f.image.empty() && (f.image.cols != meta.intrinsics.width || f.image.rows != meta.intrinsics.height))
           problems.push_back(where + ": image is " + std::to_string(f.image.cols) + "x" + std::to_string(f.image.rows) +
                              ", header says " + std::to_string(meta.intrinsics.width) + "x" +
                              std::to_string(meta.intrinsics.height));

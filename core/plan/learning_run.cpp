@@ -40,6 +40,10 @@ void record(LearnRunResult& res, const Frame& f, const Planner& p, std::string& 
 
 void finish(LearnRunResult& res, const Planner& p) {
   res.colors = p.progress();
+  for (auto& c : res.colors)
+    if (!c.learnt && c.failure.empty())
+      c.failure = c.attempts == 0 ? "the run ended before this color's turn (robot-time budget or interruption)"
+                                  : "the run ended during this color's turn (robot-time budget or interruption)";
   res.models = p.models();
   res.map = p.map();
   res.recoveries = p.state().recoveries;

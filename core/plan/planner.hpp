@@ -37,14 +37,14 @@ const char* toString(PlannerPhase p);
 struct PlannerOptions {
   bool recovery = true;           // beyond the paper: see the header comment
   double mapUpdateInterval = 5.0; // UpdateColorMap period while learning (robot seconds)
-  int learnFrames = 6;            // frames of the target region folded into the Gaussian
+  int learnFrames = 4;            // frames of the target region folded into the Gaussian
   int settleFrames = 8;           // frames to stand still before searching (head settles, blur fades)
   double arriveDistance = 0.07;   // metres
   double arriveAngle = 0.10;      // radians
   double rotateStep = 0.6;        // radians turned between searches when the target is not found
   double validFraction = color::kDefaultValidFraction;
   int maxValidationRetries = 1;   // re-learn attempts after a failed Valid()
-  int walkVisionEvery = 6;        // frames between images while walking (30 Hz / 6 = 5 Hz)
+  int walkVisionEvery = 10;       // frames between images while walking (30 Hz / 10 = 3 Hz)
   double minTargetDistance = 0.45, maxTargetDistance = 2.4;
   TargetSearchOptions search;
   color::LearnOptions learn;

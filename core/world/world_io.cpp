@@ -75,6 +75,20 @@ class Reader {
     return {number(v[0], path + "[0]"), number(v[1], path + "[1]")};
   }
 
+  // A typo such as "yaw" for "yaw_deg" must not silently fall back to a default.
+  void allowOnly(const json& obj, const std::string& path, std::initializer_list<const char*> keys) const {
+    if (!obj.is_object()) return;
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      bool ok = false;
+      for (const char* k : keys) ok |= it.key() == k;
+      if (!ok) {
+        std::string known;
+        for (const char* k : keys) known += (known.empty() ? "" : ", ") + std::string(k);
+        fail(path, "unknown field '" + it.key() + "' (expected one of: " + known + ")");
+      }
+    }
+  }
+
   static std::string typeName(const json& v) { return v.type_name(); }
   static std::string fmt(double d) {
     std::ostringstream ss;
@@ -88,6 +102,7 @@ class Reader {
 
 Illumination parseIllumination(const Reader& rd, const json& j, const std::string& path) {
   Illumination il;
+  rd.allowOnly(j, path, {"name", "ambient", "ambient_temperature_k", "intensity", "gradient", "lights"});
   il.name = rd.string(rd.member(j, path, "name"), path + ".name");
   il.ambient = rd.hasMember(j, "ambient") ? rd.nonNegative(j["ambient"], path + ".ambient") : il.ambient;
   il.ambientTemperature = rd.numberOr(j, path, "ambient_temperature_k", il.ambientTemperature);
@@ -100,6 +115,7 @@ Illumination parseIllumination(const Reader& rd, const json& j, const std::strin
     for (size_t i = 0; i < ls.size(); ++i) {
       const std::string lp = path + ".lights[" + std::to_string(i) + "]";
       Light l;
+      rd.allowOnly(ls[i], lp, {"position", "intensity", "temperature_k"});
       l.position = rd.vec3(rd.member(ls[i], lp, "position"), lp + ".position");
       l.intensity = rd.hasMember(ls[i], "intensity") ? rd.nonNegative(ls[i]["intensity"], lp + ".intensity") : 1.0;
       l.colorTemperature = rd.numberOr(ls[i], lp, "temperature_k", 5000);
@@ -132,6 +148,8 @@ World parseWorld(const std::string& text, const std::string& source) {
     if (v != 1) rd.fail("$.version", "unsupported version " + Reader::fmt(v) + " (this build reads version 1)");
   }
 
+  rd.allowOnly(j, "$", {"format", "version", "name", "description", "field", "colors", "learn", "start",
+                        "illumination", "objects"});
   World w;
   w.name = rd.hasMember(j, "name") ? rd.string(j["name"], "$.name") : source;
   if (rd.hasMember(j, "description")) w.description = rd.string(j["description"], "$.description");
@@ -139,6 +157,7 @@ World parseWorld(const std::string& text, const std::string& source) {
   if (rd.hasMember(j, "field")) {
     const json& f = j["field"];
     if (!f.is_object()) rd.fail("$.field", "expected an object");
+    rd.allowOnly(f, "$.field", {"length", "width", "border", "wall_height"});
     if (f.contains("length")) w.field.length = rd.positive(f["length"], "$.field.length");
     if (f.contains("width")) w.field.width = rd.positive(f["width"], "$.field.width");
     if (f.contains("border")) w.field.border = rd.nonNegative(f["border"], "$.field.border");
@@ -152,6 +171,7 @@ World parseWorld(const std::string& text, const std::string& source) {
   for (size_t i = 0; i < cols.size(); ++i) {
     const std::string p = "$.colors[" + std::to_string(i) + "]";
     ColorDef c;
+    rd.allowOnly(cols[i], p, {"name", "reflectance", "display", "background"});
     c.name = rd.string(rd.member(cols[i], p, "name"), p + ".name");
     if (c.name.empty()) rd.fail(p + ".name", "expected a non-empty name");
     if (w.colorIndex(c.name) >= 0) rd.fail(p + ".name", "duplicate color name '" + c.name + "'");
@@ -186,6 +206,7 @@ World parseWorld(const std::string& text, const std::string& source) {
 
   // Learning schedule.
   const json& learn = rd.member(j, "$", "learn");
+  rd.allowOnly(learn, "$.learn", {"colors", "time_limit_s", "rotation_threshold_deg"});
   const json& lc = rd.array(rd.member(learn, "$.learn", "colors"), "$.learn.colors");
   if (lc.empty()) rd.fail("$.learn.colors", "expected at least one color to learn");
   double defaultLimit = 60;
@@ -221,6 +242,7 @@ World parseWorld(const std::string& text, const std::string& source) {
 
   // Start pose.
   const json& st = rd.member(j, "$", "start");
+  rd.allowOnly(st, "$.start", {"x", "y", "theta_deg"});
   w.start.x = rd.number(rd.member(st, "$.start", "x"), "$.start.x");
   w.start.y = rd.number(rd.member(st, "$.start", "y"), "$.start.y");
   w.start.theta = deg2rad(rd.numberOr(st, "$.start", "theta_deg", 0));
@@ -252,6 +274,7 @@ World parseWorld(const std::string& text, const std::string& source) {
   for (size_t i = 0; i < objs.size(); ++i) {
     const std::string p = "$.objects[" + std::to_string(i) + "]";
     WorldObject o;
+    rd.allowOnly(objs[i], p, {"id", "kind", "pose", "regions"});
     o.id = rd.string(rd.member(objs[i], p, "id"), p + ".id");
     if (o.id.empty()) rd.fail(p + ".id", "expected a non-empty id");
     if (!ids.insert(o.id).second) rd.fail(p + ".id", "duplicate object id '" + o.id + "'");
@@ -260,6 +283,7 @@ World parseWorld(const std::string& text, const std::string& source) {
     if (!k) rd.fail(p + ".kind", "unknown kind '" + kind + "' (goal, beacon, line, border, carpet, ball, panel, furniture, clutter, other)");
     o.kind = *k;
     const json& pose = rd.member(objs[i], p, "pose");
+    rd.allowOnly(pose, p + ".pose", {"x", "y", "yaw_deg"});
     o.pose.x = rd.number(rd.member(pose, p + ".pose", "x"), p + ".pose.x");
     o.pose.y = rd.number(rd.member(pose, p + ".pose", "y"), p + ".pose.y");
     o.pose.theta = deg2rad(rd.numberOr(pose, p + ".pose", "yaw_deg", 0));
@@ -272,6 +296,7 @@ World parseWorld(const std::string& text, const std::string& source) {
     for (size_t r = 0; r < regs.size(); ++r) {
       const std::string rp = p + ".regions[" + std::to_string(r) + "]";
       RegionDef rg;
+      rd.allowOnly(regs[r], rp, {"color", "offset", "yaw_deg", "tilt_deg", "width", "height", "billboard"});
       auto [n, idx] = resolveColor(rd.member(regs[r], rp, "color"), rp + ".color");
       rg.color = n;
       rg.colorIndex = idx;

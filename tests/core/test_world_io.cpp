@@ -173,6 +173,18 @@ TEST(WorldIo, RejectsMissingAndMistypedFields) {
   expectError(j, {"$.objects[4].regions", "at least one region"});
 }
 
+TEST(WorldIo, RejectsUnknownFields) {
+  json j = defaultJson();
+  j["objects"][6]["regions"][0]["yaw"] = 30;  // a typo for yaw_deg
+  expectError(j, {"$.objects[6].regions[0]", "unknown field 'yaw'"});
+  j = defaultJson();
+  j["start"]["theta"] = 1;
+  expectError(j, {"$.start", "unknown field 'theta'"});
+  j = defaultJson();
+  j["lights"] = json::array();
+  expectError(j, {"$", "unknown field 'lights'"});
+}
+
 TEST(WorldIo, EveryBundledWorldLoads) {
   namespace fs = std::filesystem;
   int n = 0;
