@@ -194,6 +194,8 @@ bool ParticleFilter::update(const Observations& obs) {
       }
       ll += opt_.lineTemper * lsum;
     }
+    // The robot cannot stand beyond the walls: a pose off the carpet explains nothing.
+    if (std::abs(p.x) > halfX_ - 0.05 || std::abs(p.y) > halfY_ - 0.05) ll -= 20;
     lw[i] = std::log(std::max(1e-300, particles_[i].weight)) + ll;
     lik[i] = ll;
     maxLw = std::max(maxLw, lw[i]);
@@ -250,6 +252,9 @@ Pose2 ParticleFilter::sensorPose(const LandmarkObservation& o, const Pose2& est)
   const double d = std::max(0.05, o.distance + o.sigmaDistance * n01(rng_));
   Pose2 p{lm.x() + d * std::cos(phi), lm.y() + d * std::sin(phi), 0};
   p.theta = wrapAngle(std::atan2(lm.y() - p.y, lm.x() - p.x) - o.bearing - o.sigmaBearing * n01(rng_));
+  // A reset pose off the carpet is impossible: keep the robot inside, where the sighting also holds.
+  p.x = std::clamp(p.x, -halfX_ + 0.1, halfX_ - 0.1);
+  p.y = std::clamp(p.y, -halfY_ + 0.1, halfY_ - 0.1);
   return p;
 }
 

@@ -80,7 +80,10 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
                                               const std::vector<bool>& known) const {
   TargetChoice best;
   best.cost = std::numeric_limits<double>::infinity();
-  best.reason = "no region of this color is learnable yet";
+  bool any = false;
+  for (const auto& r : regions_) any |= r.colorIndex == colorIndex && world_.objects[r.objectIndex].labelled();
+  best.reason = any ? "no region of this color is learnable yet (each needs another color that is still unknown)"
+                    : "the world model has no region of this color";
   const auto& rc = opt_.robot;
   const CameraIntrinsics& k = rc.camera;
   const double camHeight = rc.head.neckHeight;
