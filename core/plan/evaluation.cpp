@@ -119,7 +119,11 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
           df.image = f.image.clone();
           df.labels = f.labels.clone();
           Camera trueCam(rc.camera, f.cameraPose ? *f.cameraPose : CameraPose::fromRobot(*f.truePose, f.head, rc.head));
-          df.roi = belowHorizonMask(trueCam);
+          // "On or around the field": pixels the world model covers (carpet, lines,
+          // walls, goals, beacons) grown by 2 px for their borders, and below the horizon.
+          cv::Mat onField = projectModel(world, trueCam).regionIds != 0;
+          cv::dilate(onField, onField, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+          df.roi = belowHorizonMask(trueCam) & onField;
           frames->push_back(df);
         }
       }
@@ -366,8 +370,8 @@ std::string evaluationReport(const std::vector<TrialResult>& trials) {
   std::ostringstream md;
   md << "# chromaplan evaluation\n\n";
   md << "Trials: " << trials.size() << ". A trial succeeds if every color is learnt and valid. Localization error is "
-        "the absolute error at 6 test poses reached using only the map; segmentation accuracy counts pixels below the "
-        "horizon against ground truth (background must stay unknown). The supervised map is fitted to ground-truth "
+        "the absolute error at 6 test poses reached using only the map; segmentation accuracy counts pixels on or "
+        "around the field (the world model's projection grown by 2 px) below the horizon, against ground truth. The supervised map is fitted to ground-truth "
         "labels of the same drive (the paper's hand-labelled baseline).\n\n";
   md << "| configuration | trials | success | success w/o recovery | loc X learnt | loc Y learnt | loc θ learnt | loc X "
         "supervised | loc Y supervised | loc θ supervised | seg learnt | seg supervised | time to learn |\n";

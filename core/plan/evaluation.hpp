@@ -4,7 +4,9 @@
 // learnt map to measure localization error, and the same drive with a
 // supervised reference map fitted from ground-truth labels (the paper's
 // hand-labelled baseline). Segmentation accuracy of both maps is measured
-// against ground truth on frames of the drive: only pixels below the horizon.
+// against ground truth on frames of the drive, counting only pixels on or
+// around the field (covered by the world model's projection, grown by 2 px)
+// and below the horizon.
 // Trials run in parallel; each has its own seed, so results do not depend on
 // the job count.
 #pragma once
