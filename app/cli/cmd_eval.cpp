@@ -84,7 +84,17 @@ int run(const std::vector<std::string>& argv) {
         throw cp::InputError(pos[i] + ": malformed JSON: " + e.what());
       }
       auto t = cp::trialsFromJson(j, pos[i]);
-      opt.trials = std::max(opt.trials, j.value("trials_per_world", 0));
+      // Shards of one sweep share its settings; refuse to merge different sweeps.
+      const int tpw = j.value("trials_per_world", 0);
+      const uint64_t seed = j.value("base_seed", uint64_t{0});
+      if (i == 1) {
+        opt.trials = tpw;
+        opt.seed = seed;
+      } else if (tpw != opt.trials || seed != opt.seed) {
+        throw cp::InputError(pos[i] + ": trials_per_world/base_seed (" + std::to_string(tpw) + "/" +
+                             std::to_string(seed) + ") differ from " + pos[1] + " (" + std::to_string(opt.trials) +
+                             "/" + std::to_string(opt.seed) + "): not shards of one sweep");
+      }
       all.insert(all.end(), t.begin(), t.end());
     }
     if (all.empty()) throw cp::cli::UsageError("eval merge needs at least one results file");

@@ -43,7 +43,8 @@ bool ColorModelSet::inMap(Label label) const {
 }
 
 double ColorModelSet::variance(Label label, int ch) const {
-  return std::max(at(label).stats.variance(ch), params.varianceFloor);
+  const double floor = ch == 0 ? std::max(params.varianceFloor, params.lumaVarianceFloor) : params.varianceFloor;
+  return std::max(at(label).stats.variance(ch), floor);
 }
 
 double ColorModelSet::mahalanobis2(Label label, double y, double cb, double cr) const {

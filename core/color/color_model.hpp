@@ -38,6 +38,10 @@ struct ModelParams {
   // learnt from near-constant pixels still spans +-5 code values (+-2.5 cells) at
   // the default bound instead of a degenerate spike.
   double varianceFloor = 2.25;
+  // Extra floor for Y only (0 = none). Luminance changes with illumination and
+  // viewing angle far more than chroma, so a Gaussian learnt from one view needs a
+  // wider Y spread to label the same surface elsewhere; the planner sets this.
+  double lumaVarianceFloor = 0;
 };
 
 class ColorModelSet {

@@ -77,6 +77,7 @@ std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
   const size_t offsetPos = w.out.size();
   w.u32(0);  // table offset, patched below
   w.u32(static_cast<uint32_t>(ColorMap::kCells));
+  w.f64(b.set.params.lumaVarianceFloor);  // version 2
   for (const ColorModel& c : b.set.colors()) {
     if (c.name.size() > kMaxName) throw InputError("color name '" + c.name + "' longer than 64 bytes");
     w.u8(static_cast<uint8_t>(c.name.size()));
@@ -114,8 +115,8 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
 
   Reader r{in, 8, body, source};
   const uint16_t version = r.u16("version");
-  if (version != kCpmapVersion)
-    throw InputError(source + ": unsupported version " + std::to_string(version) + " (expected 1)");
+  if (version != 1 && version != kCpmapVersion)
+    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 and 2)");
   MapBundle b;
   const uint8_t space = r.u8("color space");
   if (space > 1) throw InputError(source + ": unknown color space " + std::to_string(space));
@@ -131,6 +132,11 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
     throw InputError(source + ": variance floor must be positive");
   const uint32_t tableOffset = r.u32("table offset");
   const uint32_t tableSize = r.u32("table size");
+  if (version >= 2) {
+    b.set.params.lumaVarianceFloor = r.f64("luma variance floor");
+    if (!(b.set.params.lumaVarianceFloor >= 0) || !std::isfinite(b.set.params.lumaVarianceFloor))
+      throw InputError(source + ": luma variance floor must be non-negative");
+  }
   if (tableSize != ColorMap::kCells)
     throw InputError(source + ": table size " + std::to_string(tableSize) + " (expected 2097152)");
   for (int k = 0; k < n; ++k) {

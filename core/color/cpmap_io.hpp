@@ -12,7 +12,7 @@
 
 namespace cp::color {
 
-constexpr uint16_t kCpmapVersion = 1;
+constexpr uint16_t kCpmapVersion = 2;  // 2 adds the luma variance floor; 1 is still read
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& bundle);
 MapBundle decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source);

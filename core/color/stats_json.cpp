@@ -32,6 +32,7 @@ json statsToJson(const ColorModelSet& set) {
           {"channels", {"Y", "Cb", "Cr"}},
           {"unknown_bound", set.params.unknownBound},
           {"variance_floor", set.params.varianceFloor},
+          {"luma_variance_floor", set.params.lumaVarianceFloor},
           {"colors", colors}};
 }
 
@@ -60,6 +61,10 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
   set.params.unknownBound = number(field(j, "unknown_bound", root), root + ".unknown_bound");
   set.params.varianceFloor = number(field(j, "variance_floor", root), root + ".variance_floor");
   if (!(set.params.varianceFloor > 0)) throw InputError(root + ".variance_floor: must be positive");
+  if (j.contains("luma_variance_floor")) {
+    set.params.lumaVarianceFloor = number(j["luma_variance_floor"], root + ".luma_variance_floor");
+    if (!(set.params.lumaVarianceFloor >= 0)) throw InputError(root + ".luma_variance_floor: must be non-negative");
+  }
   const json& colors = field(j, "colors", root);
   if (!colors.is_array()) throw InputError(root + ".colors: expected an array");
   for (size_t i = 0; i < colors.size(); ++i) {

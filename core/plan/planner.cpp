@@ -42,6 +42,8 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
     : world_(world), opt_(opt), regions_(world.placedRegions()), paths_(world), pf_(world, opt.localization, seed) {
   // Model labels equal ground-truth labels: every palette color, in palette order.
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
+  models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
+  models_.params.unknownBound = opt_.unknownBound;
   pf_.reset(world_.start, 0.02, 0.02);
   for (size_t i = 0; i < world_.schedule.colors.size(); ++i) {
     ColorProgress p;
@@ -164,7 +166,7 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
       const double dist = std::hypot(pose.x - from.x, pose.y - from.y);
       const double headingToGoal = dist > 0.05 ? std::atan2(pose.y - from.y, pose.x - from.x) : pose.theta;
       const double turn = std::abs(wrapAngle(headingToGoal - from.theta)) + std::abs(wrapAngle(pose.theta - headingToGoal));
-      const double viewBonus = 0.3 * std::min(1.0, visible / (0.25 * k.width * k.height));
+      const double viewBonus = opt_.viewBonus * std::min(1.0, visible / (0.2 * k.width * k.height));
       const double cost = dist + 0.25 * turn - viewBonus;
       if (cost < best.cost) {
         best.ok = true;
@@ -231,6 +233,12 @@ void Planner::finishColor(bool success, const std::string& why, double now) {
 
 void Planner::rebuildMap(double now) {
   color::buildColorMap(models_, map_);
+  // A stricter map marks the pixels the target search must not enter: the
+  // learnt map's wider bound would otherwise let known colors claim the edges of
+  // a still-unknown region and fragment it.
+  color::ColorModelSet strict = models_;
+  strict.params.unknownBound = std::min(opt_.searchBlockBound, models_.params.unknownBound);
+  color::buildColorMap(strict, blockMap_);
   state_.lastMapUpdate = now;
 }
 
@@ -275,13 +283,23 @@ WalkCommand Planner::step(const Frame& frame) {
   ++state_.phaseFrames;
 
   // --- Localization: odometry every frame, vision when there is an image. ---
-  pf_.predict(frame.odometry);
+  // Odometry is folded in per frame but the particles move only when vision
+  // needs them (or every 10 frames): composing the increments first is exact
+  // for the mean and keeps the motion noise proportional to the motion.
+  const Pose2 acc = compose(Pose2{pendingOdo_.dx, pendingOdo_.dy, pendingOdo_.dtheta}, frame.odometry);
+  pendingOdo_ = OdometryDelta{acc.x, acc.y, acc.theta};
+  if (!frame.image.empty() || ++pendingFrames_ >= 10) {
+    pf_.predict(pendingOdo_);
+    pendingOdo_ = OdometryDelta{};
+    pendingFrames_ = 0;
+  }
   // RotationAngle counts the in-place search rotation only, not turns made while walking.
   if (state_.phase == PlannerPhase::Rotate) state_.rotation += std::abs(frame.odometry.dtheta);
   const std::vector<bool> known = knownColors();
   bool haveImage = !frame.image.empty();
   if (haveImage) {
     color::segment(map_, frame.image, lastLabels_);
+    color::segment(blockMap_, frame.image, lastBlock_);
     const auto& rc = opt_.robot;
     Camera rel(rc.camera, CameraPose::fromRobot(Pose2{0, 0, 0}, frame.head, rc.head));
     lastObs_ = recognizeObjects(world_, known, lastLabels_, rel);
@@ -393,7 +411,7 @@ WalkCommand Planner::step(const Frame& frame) {
       TargetSearchOptions so = opt_.search;
       if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
       lastExpected_ = expectedMask(frame.head);
-      state_.candidate = findTargetRegion(frame.image, lastLabels_, lastExpected_, so);
+      state_.candidate = findTargetRegion(frame.image, lastBlock_, lastExpected_, so);
       if (!opt_.debugDir.empty()) dumpSearch(frame);
       if (state_.candidate.found) {
         enter(PlannerPhase::Learn, "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");
@@ -414,13 +432,18 @@ WalkCommand Planner::step(const Frame& frame) {
       break;
     }
     case PlannerPhase::Learn: {
+      // Sweep the head a little between learning frames: the region then crosses
+      // different parts of the image, so the Gaussian also sees the vignetted
+      // corners instead of one fixed patch.
+      static constexpr double kSweep[] = {0.0, 0.12, -0.12, 0.06, -0.06, 0.0};
       cmd.headTarget = state_.targetHead;
+      if (opt_.learnHeadSweep) cmd.headTarget.pan += kSweep[(state_.learnCount + 1) % 6];
       if (!haveImage) break;
       // Track the region on each new frame (the robot stands still, the image jitters).
       // Pixels already labelled with the color being learnt are candidates, not obstacles.
       lastExpected_ = expectedMask(frame.head);
-      cv::Mat others = lastLabels_.clone();
-      others.setTo(0, lastLabels_ == state_.colorIndex + 1);
+      cv::Mat others = lastBlock_.clone();
+      others.setTo(0, lastBlock_ == state_.colorIndex + 1);
       state_.candidate = findTargetRegion(frame.image, others, lastExpected_, opt_.search);
       learnFrame(frame, now);
       break;
@@ -432,8 +455,8 @@ WalkCommand Planner::step(const Frame& frame) {
       // in TargetRegionFound, so a small localization offset does not fail it -
       // must come out mostly in the learnt color.
       lastExpected_ = expectedMask(frame.head);
-      cv::Mat others = lastLabels_.clone();
-      others.setTo(0, lastLabels_ == state_.colorIndex + 1);
+      cv::Mat others = lastBlock_.clone();
+      others.setTo(0, lastBlock_ == state_.colorIndex + 1);
       TargetSearchOptions so = opt_.search;
       if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
       CandidateRegion again = findTargetRegion(frame.image, others, lastExpected_, so);
@@ -447,9 +470,10 @@ WalkCommand Planner::step(const Frame& frame) {
         models_.at(label).valid = true;
         finishColor(true, "", now);
       } else {
+        // RemoveFromMap: disable the color, forget its statistics, rebuild both maps.
         color::removeFromMap(models_, label, map_);
         models_.at(label).stats = color::GaussStats();
-        state_.lastMapUpdate = now;
+        rebuildMap(now);
         if (state_.validationRetries < opt_.maxValidationRetries) {
           ++state_.validationRetries;
           enter(PlannerPhase::Search, "Valid() failed: removed from the map, searching again");

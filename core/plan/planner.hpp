@@ -37,7 +37,8 @@ const char* toString(PlannerPhase p);
 struct PlannerOptions {
   bool recovery = true;           // beyond the paper: see the header comment
   double mapUpdateInterval = 5.0; // UpdateColorMap period while learning (robot seconds)
-  int learnFrames = 4;            // frames of the target region folded into the Gaussian
+  int learnFrames = 6;            // frames of the target region folded into the Gaussian
+  bool learnHeadSweep = false;    // pan the head slightly between learning frames
   int settleFrames = 8;           // frames to stand still before searching (head settles, blur fades)
   double arriveDistance = 0.07;   // metres
   double arriveAngle = 0.10;      // radians
@@ -46,6 +47,16 @@ struct PlannerOptions {
   int maxValidationRetries = 1;   // re-learn attempts after a failed Valid()
   int walkVisionEvery = 10;       // frames between images while walking (30 Hz / 10 = 3 Hz)
   double minTargetDistance = 0.45, maxTargetDistance = 2.4;
+  // Metres of walking a full-image view of the target is worth: larger regions
+  // give Gaussians that generalise to other views, so a goal beats a small
+  // beacon band unless it is much farther away.
+  double viewBonus = 0.3;
+  // Y variance floor of learnt colors (see color::ModelParams::lumaVarianceFloor).
+  double lumaVarianceFloor = 64;
+  // Mahalanobis bound of the learnt map (see color::ModelParams::unknownBound).
+  double unknownBound = 3.5;
+  // Bound of the stricter map whose labels block the target search (see rebuildMap).
+  double searchBlockBound = 3.0;
   TargetSearchOptions search;
   color::LearnOptions learn;
   ParticleFilterOptions localization;
@@ -158,8 +169,11 @@ class Planner {
   std::vector<ColorProgress> progress_;  // indexed like world_.schedule.colors
   std::vector<int> requeued_;            // colors already re-queued once by recovery
   Observations lastObs_;
-  cv::Mat lastLabels_, lastExpected_;
+  cv::Mat lastLabels_, lastExpected_, lastBlock_;
+  color::ColorMap blockMap_;
   HeadAngles lastHead_;
+  OdometryDelta pendingOdo_;  // odometry not yet applied to the particles
+  int pendingFrames_ = 0;
   double lastTime_ = 0;
   double lastThetaOdo_ = 0;
   bool haveLastTheta_ = false;

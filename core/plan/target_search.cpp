@@ -26,7 +26,21 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
     out.reason = "expected region too small or out of view (" + std::to_string(out.expectedArea) + " px)";
     return out;
   }
-  out.expectedBox = cv::boundingRect(expectedMask);
+  // An occluder can split the expected region (a goal in front of a wall): match
+  // against its largest visible part, which is what one homogeneous fill can find.
+  cv::Mat expectedPart = expectedMask;
+  {
+    cv::Mat cc, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(expectedMask, cc, stats, centroids, 8, CV_32S);
+    if (n > 2) {
+      int best = 1;
+      for (int k = 2; k < n; ++k)
+        if (stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = k;
+      expectedPart = cc == best;
+      out.expectedArea = stats.at<int>(best, cv::CC_STAT_AREA);
+    }
+  }
+  out.expectedBox = cv::boundingRect(expectedPart);
 
   // Light smoothing: sensor noise would otherwise break the floating-range fill.
   cv::Mat smooth;
@@ -39,8 +53,8 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
 
   // Seeds: a grid inside the eroded expected mask first, then around it.
   cv::Mat core;
-  cv::erode(expectedMask, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-  if (cv::countNonZero(core) == 0) core = expectedMask;
+  cv::erode(expectedPart, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  if (cv::countNonZero(core) == 0) core = expectedPart;
   std::vector<cv::Point> seeds;
   const cv::Rect& eb = out.expectedBox;
   for (int y = eb.y + opt.seedStep / 2; y < eb.y + eb.height; y += opt.seedStep)
@@ -98,7 +112,23 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   // neighbouring surface through a soft edge is not. Reject it rather than learn a blend.
   cv::Scalar mean, sd;
   cv::meanStdDev(smooth, mean, sd, comp);
-  if (sd[1] > opt.maxChromaSd || sd[2] > opt.maxChromaSd || sd[0] > opt.maxLumaSd) {
+  auto heterogeneous = [&] { return sd[1] > opt.maxChromaSd || sd[2] > opt.maxChromaSd || sd[0] > opt.maxLumaSd; };
+  if (heterogeneous()) {
+    // The fill may have leaked into a similar neighbour (an orange poster touching
+    // a yellow goal): keep only its part near the expected region and look again.
+    cv::Mat near;
+    cv::dilate(expectedPart, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
+    cv::Mat clipped = comp & near;
+    if (cv::countNonZero(clipped) >= out.expectedArea / 2) {
+      cv::meanStdDev(smooth, mean, sd, clipped);
+      if (!heterogeneous()) {
+        comp = clipped;
+        out.area = cv::countNonZero(comp);
+        out.box = cv::boundingRect(comp);
+      }
+    }
+  }
+  if (heterogeneous()) {
     out.reason = "best candidate is not one homogeneous color (sd Y/Cb/Cr " + std::to_string(sd[0]).substr(0, 4) + "/" +
                  std::to_string(sd[1]).substr(0, 4) + "/" + std::to_string(sd[2]).substr(0, 4) + ")";
     return out;

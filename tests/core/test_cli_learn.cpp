@@ -1,0 +1,232 @@
+// `chromaplan learn` and `chromaplan eval`, run as the real binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kWorld = std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json";
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// One scratch directory per test, so ctest -j can run the tests in parallel.
+fs::path base() {
+  static std::map<std::string, fs::path> dirs;
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  auto it = dirs.find(name);
+  if (it != dirs.end()) return it->second;
+  fs::path p = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_cli_learn" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  dirs[name] = p;
+  return p;
+}
+
+Result run(const std::string& args) {
+  const std::string o = (base() / "stdout.txt").string(), e = (base() / "stderr.txt").string();
+  const std::string cmd = std::string("'") + CHROMAPLAN_CLI + "' " + args + " >'" + o + "' 2>'" + e + "'";
+  const int st = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = slurp(o);
+  r.err = slurp(e);
+  return r;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+const char* kPromised[] = {"colormap.cpmap", "colormap.col",  "colors.txt", "colormap_atlas.png", "colors.json",
+                           "run.cplog",      "plan.json",     "trajectory.csv", "report.md",      "summary.json"};
+
+TEST(CliLearn, DefaultWorldWritesEveryPromisedFileAndPrintsPerColorLines) {
+  const fs::path out = base() / "out";
+  const Result r = run("learn " + q(kWorld) + " --seed 3 --quiet --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  for (const char* f : kPromised) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+    if (fs::exists(out / f)) {
+      EXPECT_GT(fs::file_size(out / f), 0u) << f;
+    }
+  }
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_TRUE(s.value("success", false));
+  EXPECT_EQ(s.value("seed", 0), 3);
+  EXPECT_LT(s.value("robot_time_s", 1e9), 120.0);
+  for (const char* c : {"white", "green", "yellow", "blue", "pink"}) {
+    ASSERT_TRUE(s["colors"].contains(c)) << c;
+    EXPECT_TRUE(s["colors"][c].value("learnt", false)) << c;
+    EXPECT_TRUE(s["colors"][c].value("valid", false)) << c;
+    // One line per color in the table on stdout, starting with its name.
+    bool line = false;
+    std::istringstream in(r.out);
+    for (std::string l; std::getline(in, l);)
+      if (l.rfind(std::string(c) + " ", 0) == 0 && l.find("yes") != std::string::npos) line = true;
+    EXPECT_TRUE(line) << "no result line for " << c << " in:\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("robot time"), std::string::npos);
+  // plan.json is JSON with events; trajectory.csv has a header and rows; report names the world.
+  nlohmann::json plan;
+  EXPECT_NO_THROW(plan = nlohmann::json::parse(slurp(out / "plan.json")));
+  EXPECT_FALSE(plan.empty());
+  std::istringstream traj(slurp(out / "trajectory.csv"));
+  int rows = 0;
+  for (std::string l; std::getline(traj, l);) ++rows;
+  EXPECT_GT(rows, 10);
+  EXPECT_NE(slurp(out / "report.md").find("default"), std::string::npos);
+  // The log replays to the same map: `chromaplan replay` is not ours to test, but the
+  // log must at least be a chromaplan run log.
+  EXPECT_GT(fs::file_size(out / "run.cplog"), 1000u);
+}
+
+TEST(CliLearn, BadWorldExitsTwoAndCreatesNothing) {
+  const fs::path out = base() / "out";
+  const fs::path bad = base() / "bad.json";
+  std::ofstream(bad) << "{ \"name\": \"broken\", \"colors\": [ ";
+  Result r = run("learn " + q(bad) + " --out " + q(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(r.err.empty());
+  EXPECT_FALSE(fs::exists(out));
+  r = run("learn " + q(base() / "missing.json") + " --out " + q(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("learn " + q(kWorld) + " --illumination no_such_light --out " + q(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("learn " + q(kWorld));
+  EXPECT_EQ(r.code, 2) << "--out is required";
+}
+
+TEST(CliLearn, NonEmptyOutDirNeedsForce) {
+  const fs::path out = base() / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "precious";
+  Result r = run("learn " + q(kWorld) + " --quiet --out " + q(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("force"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out / "keep.txt"), "precious");
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  r = run("learn " + q(kWorld) + " --quiet --no-log --force --out " + q(out));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "run.cplog")) << "--no-log";
+}
+
+TEST(CliLearn, ColorWithNoRegionIsReportedWithExitOneAndTheMapIsStillWritten) {
+  nlohmann::json w = nlohmann::json::parse(slurp(kWorld));
+  w["colors"].push_back({{"name", "purple"}, {"reflectance", {0.4, 0.1, 0.5}}, {"display", {128, 0, 128}}});
+  w["learn"]["colors"].push_back("purple");
+  w["learn"]["time_limit_s"]["purple"] = 30;
+  const fs::path world = base() / "purple.json", out = base() / "out";
+  std::ofstream(world) << w.dump(2);
+  const Result r = run("learn " + q(world) + " --quiet --out " + q(out));
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("purple"), std::string::npos) << "stderr must name the color:\n" << r.err;
+  EXPECT_TRUE(fs::exists(out / "colormap.cpmap"));
+  EXPECT_TRUE(fs::exists(out / "colors.txt"));
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_FALSE(s.value("success", true));
+  ASSERT_TRUE(s["colors"].contains("purple"));
+  EXPECT_FALSE(s["colors"]["purple"].value("learnt", true));
+  const std::string why = s["colors"]["purple"].value("note", "");
+  EXPECT_FALSE(why.empty()) << "the summary says why purple was not learnt";
+  std::printf("  purple: %s\n", why.c_str());
+  // Every other color is still learnt.
+  for (const char* c : {"white", "green", "yellow", "blue", "pink"})
+    EXPECT_TRUE(s["colors"][c].value("learnt", false)) << c;
+}
+
+// ------------------------------------------------------------------ eval ---
+
+const std::string kEvalSmall = " --no-localization --no-baseline --quiet";
+
+nlohmann::json results(const fs::path& json) {
+  nlohmann::json j = nlohmann::json::parse(slurp(json));
+  nlohmann::json r = j.at("results");
+  for (auto& t : r) t.erase("wall_s");  // the only field that may differ between runs
+  std::sort(r.begin(), r.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return std::make_tuple(a.value("world_path", ""), a.value("illumination", ""), a.value("trial", 0)) <
+           std::make_tuple(b.value("world_path", ""), b.value("illumination", ""), b.value("trial", 0));
+  });
+  return r;
+}
+
+TEST(CliEval, OneTrialWritesResultsAndAReportBesideThePaper) {
+  const fs::path json = base() / "eval.json", md = base() / "eval.md";
+  const Result r = run("eval " + q(kWorld) + " --trials 1 --no-localization --quiet --json " + q(json) +
+                       " --report " + q(md));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  ASSERT_TRUE(j.contains("results"));
+  ASSERT_EQ(j["results"].size(), 1u);
+  const auto& t = j["results"][0];
+  EXPECT_EQ(t.value("world", ""), "default");
+  EXPECT_EQ(t.value("trial", -1), 0);
+  EXPECT_TRUE(t.value("success", false));
+  EXPECT_TRUE(t.value("ran_no_recovery", false)) << "baseline without recovery runs unless --no-baseline";
+  const std::string rep = slurp(md);
+  EXPECT_NE(rep.find("90.0"), std::string::npos) << "the paper's 90.0% success beside ours";
+  EXPECT_NE(rep.find("default"), std::string::npos);
+  EXPECT_NE(r.out.find("90.0"), std::string::npos) << "the report is printed too";
+  // Refuses to overwrite without --force.
+  EXPECT_EQ(run("eval " + q(kWorld) + " --trials 1" + kEvalSmall + " --json " + q(json) + " --report " + q(md)).code, 2);
+}
+
+TEST(CliEval, ShardsMergeToTheUnshardedResults) {
+  const fs::path all = base() / "all.json", s0 = base() / "s0.json", s1 = base() / "s1.json", m = base() / "m.json";
+  const std::string w = q(kWorld) + " --trials 2 --seed 7" + kEvalSmall;
+  ASSERT_EQ(run("eval " + w + " --json " + q(all) + " --report " + q(base() / "all.md")).code, 0);
+  ASSERT_EQ(run("eval " + w + " --shard 0/2 --json " + q(s0) + " --report " + q(base() / "s0.md")).code, 0);
+  ASSERT_EQ(run("eval " + w + " --shard 1/2 --json " + q(s1) + " --report " + q(base() / "s1.md")).code, 0);
+  EXPECT_EQ(results(s0).size(), 1u);
+  EXPECT_EQ(results(s1).size(), 1u);
+  const Result r = run("eval merge " + q(s0) + " " + q(s1) + " --quiet --json " + q(m) + " --report " + q(base() / "m.md"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json a = results(all), b = results(m);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a, b) << "unsharded:\n" << a.dump(1) << "\nmerged:\n" << b.dump(1);
+  // KNOWN BUG (reported; kept failing on purpose): `eval merge` writes the metadata of
+  // a default EvalOptions, not of the merged files: trials_per_world is
+  // max(10, files' value) = 10 instead of 2 (cmd_eval.cpp starts from opt.trials = 10),
+  // and base_seed is 1 instead of the shards' 7. The results and report are right.
+  const nlohmann::json mj = nlohmann::json::parse(slurp(m)), aj = nlohmann::json::parse(slurp(all));
+  EXPECT_EQ(mj.value("trials_per_world", 0), aj.value("trials_per_world", -1)) << "merged trials_per_world";
+  EXPECT_EQ(mj.value("base_seed", uint64_t{0}), aj.value("base_seed", uint64_t{1})) << "merged base_seed";
+  // Bad shard specs are usage errors.
+  EXPECT_EQ(run("eval " + w + " --shard 2/2 --json " + q(base() / "x.json") + " --report " + q(base() / "x.md")).code, 2);
+  EXPECT_EQ(run("eval " + w + " --shard 1 --json " + q(base() / "x.json") + " --report " + q(base() / "x.md")).code, 2);
+}
+
+TEST(CliEval, JobCountDoesNotChangeTheResults) {
+  const fs::path j1 = base() / "j1.json", j2 = base() / "j2.json";
+  const std::string w = q(kWorld) + " --trials 2" + kEvalSmall;
+  ASSERT_EQ(run("eval " + w + " --jobs 1 --json " + q(j1) + " --report " + q(base() / "j1.md")).code, 0);
+  ASSERT_EQ(run("eval " + w + " --jobs 2 --json " + q(j2) + " --report " + q(base() / "j2.md")).code, 0);
+  const nlohmann::json a = results(j1), b = results(j2);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a, b);
+  // The two trials have different seeds.
+  EXPECT_NE(a[0].value("seed", uint64_t{0}), a[1].value("seed", uint64_t{0}));
+}
+
+}  // namespace
