@@ -1,8 +1,6 @@
 // What the Run control panel plays and what snapshots render "at" a time: a run
-// as a sequence of states. The planner / log replayer will implement this (the
-// lead's later `chromaplan-snapshot --at/--after-color/--end` just picks a frame
-// of a RunTimeline built from a run log). Until then the GUI uses the scaffold
-// timeline in views/scaffold/ (fake data, clearly labelled as such).
+// as a sequence of states. views/recorded_run.hpp implements it from a live
+// learning run (runLearning's onFrame) or a replayed run log.
 #pragma once
 
 #include <memory>
@@ -11,17 +9,38 @@
 
 #include "view_data.hpp"
 
+namespace cp::color {
+class ColorModelSet;
+}
+
 namespace cp::views {
+
+// Per schedule color, at one frame (Colors panel, progress plots).
+struct ColorProgressView {
+  std::string name;
+  Rgb rgb{128, 128, 128};
+  bool learnt = false, valid = false, gaveUp = false, active = false;
+  int attempts = 0;
+  long long pixels = 0;        // pixels in the Gaussian
+  double timeToLearn = 0;
+};
 
 struct RunState {
   int frame = 0;
   double time = 0;            // seconds of robot time
-  std::string phase;          // e.g. "walking to target", "learning", "rotating"
+  std::string phase;          // planner phase (SelectColor, Walk, Search, Learn, ...)
   std::string currentColor;   // color being learnt
+  std::string event;          // planner's last event text
+  std::string target;         // target object id
+  double timeInColor = 0, timeLimit = 0;   // Time - Time_st, Time[Color]
+  double rotation = 0, rotationLimit = 0;  // RotationAngle, Ang_th (radians)
+  int colorsDone = 0, colorsTotal = 0;     // Algorithm 1's i, schedule size
+  int recoveries = 0;
   FieldOverlay field;         // robot, target, path, trajectory, particles
   CameraFrameView camera;     // the frame the robot saw
   std::vector<GaussianDisplay> gaussians;  // one per color in the world's schedule
   std::vector<ColorSample> samples;        // labels index `gaussians`
+  std::vector<ColorProgressView> progress; // one per schedule color
 };
 
 class RunTimeline {
@@ -30,9 +49,24 @@ class RunTimeline {
   virtual std::string describe() const = 0;
   virtual int frameCount() const = 0;
   virtual double fps() const { return 30.0; }
-  // Frame index of a named event, for --after-color NAME style lookups (-1 = none).
+  virtual double timeOf(int /*frame*/) const { return 0; }
+  // Frame index of a named event, for --after-color NAME style lookups (-1 = none):
+  // the first frame at which the color's turn has ended (learnt, or given up).
   virtual int frameAfterColor(const std::string& /*color*/) const { return -1; }
+  // A frame at which the color's pixels are being learnt (phase Learn, candidate found,
+  // image kept): the first such frame (-1 = none).
+  virtual int frameLearning(const std::string& /*color*/) const { return -1; }
+  // First frame with timestamp >= t (clamped).
+  virtual int frameAtTime(double /*t*/) const { return 0; }
+  // Next frame (> f) where the phase / the current color changes; -1 if none.
+  virtual int nextPhaseFrame(int /*f*/) const { return -1; }
+  virtual int nextColorFrame(int /*f*/) const { return -1; }
   virtual RunState state(int frame) const = 0;
+  // Color models (Gaussians + display colors) as they were at `frame`; null if unknown.
+  virtual std::shared_ptr<const color::ColorModelSet> modelsAt(int /*frame*/) const { return nullptr; }
+  // Pixel count per schedule color over time (for plots): series[color][sample], at times().
+  virtual const std::vector<std::vector<float>>* progressSeries() const { return nullptr; }
+  virtual const std::vector<float>* progressTimes() const { return nullptr; }
   // True for placeholder data (shown in the UI so nobody mistakes it for a run).
   virtual bool scaffold() const { return false; }
 };

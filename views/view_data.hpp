@@ -1,5 +1,5 @@
-// Plain data the views draw. Deliberately independent of core/color, core/plan and
-// core/stream APIs (which are still moving): adapters fill these structs.
+// Plain data the views draw. Independent of core/plan and core/stream: adapters
+// (views/recorded_run.cpp) fill these structs from the planner's state.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,15 +44,27 @@ struct FieldOverlay {
   int selected = -1;                      // object index outlined (editor selection)
 };
 
+// A landmark the vision front end recognised in the frame (observation box).
+struct DetectionBox {
+  cv::Rect box;
+  std::string label;    // object id, or "?" when ambiguous
+  Rgb rgb{255, 255, 255};
+};
+
 // What the Camera panel shows. Label images are CV_8UC1; a pixel value L > 0 is
 // drawn with labelPalette[L] (0 = nothing). Rectangles are in image pixels.
 struct CameraFrameView {
   cv::Mat ycbcr;                          // CV_8UC3 (Y, Cb, Cr), BT.601 full range
-  cv::Mat segmentation;                   // CV_8UC1 labels from the current color map
+  cv::Mat segmentation;                   // CV_8UC1 labels from the run's color map at that time
   cv::Mat groundTruth;                    // CV_8UC1 ground-truth labels
+  cv::Mat accepted;                       // CV_8UC1 candidate mask: pixels learnt from (nonzero)
   std::vector<Rgb> labelPalette;          // index = label value
-  std::optional<std::array<Eigen::Vector2d, 4>> expectedRegion;  // projected from the world model
+  std::vector<cv::Point2f> expectedRegion;  // target region projected from the world model
+  std::optional<cv::Rect> expectedBox;    // the projected region's bounding box (planner)
   std::optional<cv::Rect> foundRegion;    // TargetRegionFound's box
+  bool found = false;                     // foundRegion passed the score threshold
+  std::vector<DetectionBox> detections;   // recognised landmarks
+  int imageFrame = -1;                    // frame the image was taken at (may precede the state's frame)
   std::string caption;
 };
 

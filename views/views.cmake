@@ -37,7 +37,7 @@ file(GLOB CHROMAPLAN_VIEWS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/panels/*.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/scaffold/*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/backend/render_context.cpp)
 add_library(chromaplan_views STATIC ${CHROMAPLAN_VIEWS_SOURCES})
 target_include_directories(chromaplan_views PUBLIC ${CMAKE_CURRENT_LIST_DIR})

@@ -2,13 +2,22 @@
 
 #include <GL/gl.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
 
+#include "color/color_map.hpp"
+#include "color/map_bundle.hpp"
+#include "color/segment.hpp"
+#include "color/stats_json.hpp"
+#include "color/ycbcr.hpp"
 #include "panels/panels.hpp"
-#include "scaffold/scaffold_timeline.hpp"
+#include "plan/run_outputs.hpp"
+#include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "world/world_io.hpp"
 
@@ -34,6 +43,8 @@ std::optional<Layout> layoutFromString(const std::string& s) {
   if (s == "camera") return Layout::Camera;
   if (s == "colorspace") return Layout::ColorSpace;
   if (s == "editor") return Layout::Editor;
+  if (s == "run") return Layout::Run;
+  if (s == "export") return Layout::Export;
   return std::nullopt;
 }
 
@@ -44,6 +55,15 @@ Workbench::Workbench(const WorkbenchOptions& opt) : opt_(opt) {
     case Layout::Field: visible(Panel::Field) = true; break;
     case Layout::Camera: visible(Panel::Camera) = true; break;
     case Layout::ColorSpace: visible(Panel::ColorSpace) = true; break;
+    case Layout::Run:
+      visible(Panel::Field) = true;
+      visible(Panel::Camera) = true;
+      visible(Panel::RunControl) = true;
+      break;
+    case Layout::Export:
+      visible(Panel::ColorsTable) = true;
+      visible(Panel::Export) = true;
+      break;
     case Layout::Editor:
       visible(Panel::WorldEditor) = true;
       visible(Panel::Field) = true;
@@ -55,6 +75,7 @@ Workbench::Workbench(const WorkbenchOptions& opt) : opt_(opt) {
 
 Workbench::~Workbench() {
   if (cameraTex_) glDeleteTextures(1, &cameraTex_);
+  if (sliceTex_) glDeleteTextures(1, &sliceTex_);
 }
 
 // ---------------------------------------------------------------- world
@@ -69,13 +90,22 @@ void Workbench::setWorld(const World& w, const std::string& path) {
   worldChanged();
   dirty_ = false;
   field_.resetCamera();
-  setTimeline(std::make_unique<ScaffoldTimeline>(world_));
+  // A run belongs to the world it was recorded in: loading another world drops it.
+  job_.cancel();
+  job_.wait();
+  job_.take();
+  timeline_.reset();
+  frame_ = 0;
+  playing_ = false;
+  state_ = RunState();
+  applyState();
 }
 
 bool Workbench::loadWorldFile(const std::string& path, std::string* error) {
   try {
     setWorld(loadWorld(path), path);
     statusMessage = "loaded " + path;
+    if (autoRun_) startLearningRun(runReq_);
     return true;
   } catch (const std::exception& e) {
     lastError_ = e.what();
@@ -169,6 +199,49 @@ bool Workbench::redo() {
 
 // ---------------------------------------------------------------- run
 
+bool Workbench::startLearningRun(const LiveRunRequest& req) {
+  if (job_.running()) return false;
+  runReq_ = req;
+  playing_ = false;
+  const bool ok = job_.startLive(world_, req);
+  if (ok) statusMessage = "learning run started (seed " + std::to_string(req.seed) + ")";
+  return ok;
+}
+
+bool Workbench::startReplay(const std::string& logPath) {
+  if (job_.running()) return false;
+  playing_ = false;
+  const bool ok = job_.startReplay(world_, logPath);
+  if (ok) statusMessage = "replaying " + logPath;
+  return ok;
+}
+
+bool Workbench::pollJob() {
+  if (!job_.finished()) return false;
+  const std::string err = job_.error();
+  auto run = job_.take();
+  if (!run) {
+    statusMessage = err.empty() ? "run cancelled" : "run failed: " + err;
+    lastError_ = statusMessage;
+    return false;
+  }
+  statusMessage = run->describe();
+  setTimeline(std::move(run));
+  return true;
+}
+
+void Workbench::stepPhase() {
+  if (!timeline_) return;
+  const int f = timeline_->nextPhaseFrame(frame_);
+  setFrame(f >= 0 ? f : timeline_->frameCount() - 1);
+}
+
+void Workbench::stepColor() {
+  if (!timeline_) return;
+  const int f = timeline_->nextColorFrame(frame_);
+  setFrame(f >= 0 ? f : timeline_->frameCount() - 1);
+}
+
 void Workbench::setTimeline(std::unique_ptr<RunTimeline> t) {
   timeline_ = std::move(t);
   frame_ = -1;
@@ -181,11 +254,107 @@ void Workbench::setFrame(int f) {
   if (f == frame_) return;
   frame_ = f;
   state_ = timeline_->state(f);
+  applyState();
+}
+
+void Workbench::applyState() {
   cameraDirty_ = true;
   colorSpace_.setGaussians(state_.gaussians);
   std::vector<Rgb> palette;
   for (const auto& g : state_.gaussians) palette.push_back(g.rgb);
   colorSpace_.setSamples(state_.samples, palette);
+}
+
+std::shared_ptr<const color::ColorModelSet> Workbench::currentModels() const {
+  if (stream_ && loadedMap_) return std::shared_ptr<const color::ColorModelSet>(loadedMap_, &loadedMap_->set);
+  if (timeline_) return timeline_->modelsAt(frame_);
+  if (loadedMap_) return std::shared_ptr<const color::ColorModelSet>(loadedMap_, &loadedMap_->set);
+  return nullptr;
+}
+
+void Workbench::setCameraStream(std::unique_ptr<CameraStream> s) {
+  stream_ = std::move(s);
+  if (stream_) {
+    visible(Panel::Camera) = true;
+    statusMessage = "camera stream: " + stream_->describe();
+  }
+}
+
+// ---------------------------------------------------------------- export
+
+namespace {
+const char* const kExportFiles[] = {"colormap.cpmap", "colormap.col", "colors.txt", "colormap_atlas.png",
+                                    "colors.json"};
+}
+
+std::vector<std::string> Workbench::existingExportFiles(const std::string& dir) const {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const char* f : kExportFiles) {
+    const auto p = std::filesystem::path(dir) / f;
+    if (std::filesystem::exists(p, ec)) out.push_back(p.string());
+  }
+  return out;
+}
+
+bool Workbench::exportColorMaps(const std::string& dir, std::string* message) {
+  try {
+    color::MapBundle bundle;
+    if (stream_ && loadedMap_) {
+      bundle = *loadedMap_;
+    } else {
+      auto set = currentModels();
+      if (!set) throw InputError("nothing to export: no run or color map loaded");
+      bundle = color::bundleFromSet(*set);
+    }
+    ensureDirectory(dir);
+    std::vector<std::string> notes;
+    const auto written = writeColorMapExports(dir, bundle, &notes);
+    std::string m = "wrote " + std::to_string(written.size()) + " files to " + dir;
+    if (timeline_ && !stream_) m += " (models at t " + std::to_string(state_.time).substr(0, 5) + " s)";
+    for (const auto& n : notes) m += "; " + n;
+    statusMessage = m;
+    if (message) *message = m;
+    return true;
+  } catch (const std::exception& e) {
+    statusMessage = std::string("export failed: ") + e.what();
+    if (message) *message = statusMessage;
+    return false;
+  }
+}
+
+bool Workbench::exportStatsJson(const std::string& path, std::string* message) {
+  try {
+    auto set = currentModels();
+    if (!set) throw InputError("nothing to export: no run or color map loaded");
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) ensureDirectory(parent.string());
+    writeFileAtomic(path, color::statsToJson(*set).dump(2) + "\n");
+    statusMessage = "wrote " + path;
+    if (message) *message = statusMessage;
+    return true;
+  } catch (const std::exception& e) {
+    statusMessage = std::string("export failed: ") + e.what();
+    if (message) *message = statusMessage;
+    return false;
+  }
+}
+
+void Workbench::requestScreenshot(const std::string& path, std::optional<Panel> panel) {
+  screenshot_ = ScreenshotRequest{path};
+  screenshotPanel_ = panel;
+}
+
+std::optional<ScreenshotRequest> Workbench::takeScreenshotRequest() {
+  auto r = std::move(screenshot_);
+  screenshot_.reset();
+  return r;
+}
+
+void Workbench::promptOverwrite(const std::string& what, std::function<void()> action) {
+  overwriteWhat_ = what;
+  overwriteAction_ = std::move(action);
+  overwritePrompt_ = true;
 }
 
 void Workbench::advance(double dt) {
@@ -218,26 +387,24 @@ unsigned int Workbench::cameraTexture() {
   if (!cameraDirty_ && cameraTex_) return cameraTex_;
   cameraDirty_ = false;
   const CameraOverlayOptions& ov = cameraOverlay_;
-  const auto& pal = state_.camera.labelPalette;
-  std::vector<uint8_t> rgba(static_cast<size_t>(img.cols) * img.rows * 4);
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) {
-      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
-      Rgb c = ycbcrToRgb({p[0], p[1], p[2]});
-      auto blend = [&](const cv::Mat& labels, float alpha) {
-        if (labels.empty() || labels.size() != img.size()) return;
-        const int l = labels.at<uint8_t>(y, x);
-        if (l <= 0 || l >= static_cast<int>(pal.size())) return;
-        for (int k = 0; k < 3; ++k) c[k] = static_cast<uint8_t>(std::lround(c[k] * (1 - alpha) + pal[l][k] * alpha));
-      };
-      if (ov.groundTruth) blend(state_.camera.groundTruth, 1.0f);
-      if (ov.segmentation) blend(state_.camera.segmentation, ov.segmentationAlpha);
-      uint8_t* d = &rgba[(static_cast<size_t>(y) * img.cols + x) * 4];
-      d[0] = c[0];
-      d[1] = c[1];
-      d[2] = c[2];
-      d[3] = 255;
-    }
+  const CameraFrameView& cam = state_.camera;
+  // Core conversions: YCbCr -> BGR, label images through the run's models (display colors).
+  cv::Mat bgr = color::ycbcrToBgr(img);
+  const auto set = currentModels();
+  if (set) {
+    if (ov.groundTruth && cam.groundTruth.size() == img.size()) bgr = color::renderLabels(*set, cam.groundTruth, bgr, 1.0);
+    if (ov.segmentation && cam.segmentation.size() == img.size())
+      bgr = color::renderLabels(*set, cam.segmentation, bgr, ov.segmentationAlpha);
+  }
+  if (ov.accepted && cam.accepted.size() == img.size()) {
+    cv::Mat tint(bgr.size(), CV_8UC3, cv::Scalar(255, 255, 0));  // cyan (BGR)
+    cv::Mat blended;
+    cv::addWeighted(bgr, 0.45, tint, 0.55, 0, blended);
+    blended.copyTo(bgr, cam.accepted);
+  }
+  cv::Mat rgba;
+  cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
+  if (!rgba.isContinuous()) rgba = rgba.clone();
   if (!cameraTex_) glGenTextures(1, &cameraTex_);
   glBindTexture(GL_TEXTURE_2D, cameraTex_);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -246,11 +413,51 @@ unsigned int Workbench::cameraTexture() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, img.cols, img.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, img.cols, img.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
   glBindTexture(GL_TEXTURE_2D, 0);
   cameraTexW_ = img.cols;
   cameraTexH_ = img.rows;
   return cameraTex_;
+}
+
+unsigned int Workbench::mapSliceTexture(int y) {
+  const auto set = currentModels();
+  if (!set) return 0;
+  y = std::clamp(y, 0, 255);
+  const bool newModels = set.get() != sliceModels_ || !sliceMap_;
+  if (!newModels && y == sliceY_ && sliceTex_) return sliceTex_;
+  if (newModels) {
+    if (!sliceMap_) sliceMap_ = std::make_unique<color::ColorMap>();
+    if (stream_ && loadedMap_)
+      *sliceMap_ = loadedMap_->map;
+    else
+      color::buildColorMap(*set, *sliceMap_);
+    sliceModels_ = set.get();
+  }
+  sliceY_ = y;
+  const int n = color::ColorMap::kSide;
+  std::vector<uint8_t> rgba(static_cast<size_t>(n) * n * 4);
+  for (int icr = 0; icr < n; ++icr)
+    for (int icb = 0; icb < n; ++icb) {
+      const color::Label l = sliceMap_->cell(y >> 1, icb, icr);
+      uint8_t* d = &rgba[(static_cast<size_t>(n - 1 - icr) * n + icb) * 4];  // Cr up
+      if (l > 0 && l <= set->size()) {
+        const auto& c = set->at(l).display;
+        d[0] = c.r, d[1] = c.g, d[2] = c.b;
+      } else {
+        d[0] = d[1] = d[2] = 28;
+      }
+      d[3] = 255;
+    }
+  if (!sliceTex_) glGenTextures(1, &sliceTex_);
+  glBindTexture(GL_TEXTURE_2D, sliceTex_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return sliceTex_;
 }
 
 // ---------------------------------------------------------------- frame
@@ -299,6 +506,11 @@ void Workbench::handleShortcuts() {
     redo();
   if (!io.KeyCtrl && ImGui::IsKeyPressed(' ', false)) playing_ = !playing_;
   if (!io.KeyCtrl && ImGui::IsKeyPressed('T', false)) field_.setTopDown(!field_.topDown());
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) setFrame(frame_ + 1);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) setFrame(frame_ - 1);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) stepPhase();
+  if (!io.KeyCtrl && ImGui::IsKeyPressed('C', false)) stepColor();
+  if (io.KeyCtrl && ImGui::IsKeyPressed('R', false)) openRunDialog();
 }
 
 void Workbench::drawMenuBar() {
@@ -333,9 +545,14 @@ void Workbench::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Run")) {
+    if (ImGui::MenuItem("Run learning...", "Ctrl+R", false, !job_.running())) openRunDialog();
+    if (ImGui::MenuItem("Cancel run", nullptr, false, job_.running())) job_.cancel();
+    ImGui::Separator();
     if (ImGui::MenuItem(playing_ ? "Pause" : "Play", "Space")) playing_ = !playing_;
     if (ImGui::MenuItem("Step", "Right")) setFrame(frame_ + 1);
     if (ImGui::MenuItem("Back", "Left")) setFrame(frame_ - 1);
+    if (ImGui::MenuItem("Next phase", "P")) stepPhase();
+    if (ImGui::MenuItem("Next color", "C")) stepColor();
     if (ImGui::MenuItem("Restart")) setFrame(0);
     ImGui::EndMenu();
   }
@@ -344,7 +561,59 @@ void Workbench::drawMenuBar() {
   ImGui::EndMainMenuBar();
 }
 
+void Workbench::drawRunDialog() {
+  if (runDialog_) {
+    ImGui::OpenPopup("Run learning");
+    runDialog_ = false;
+  }
+  if (!ImGui::BeginPopupModal("Run learning", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  int seed = static_cast<int>(runReq_.seed);
+  ImGui::SetNextItemWidth(160);
+  if (ImGui::InputInt("seed", &seed)) runReq_.seed = static_cast<uint64_t>(std::max(0, seed));
+  const char* cur = runReq_.illumination.empty() ? "(world default)" : runReq_.illumination.c_str();
+  ImGui::SetNextItemWidth(220);
+  if (ImGui::BeginCombo("illumination", cur)) {
+    if (ImGui::Selectable("(world default)", runReq_.illumination.empty())) runReq_.illumination.clear();
+    for (const auto& il : world_.illuminations)
+      if (ImGui::Selectable(il.name.c_str(), runReq_.illumination == il.name)) runReq_.illumination = il.name;
+    ImGui::EndCombo();
+  }
+  ImGui::Checkbox("recovery (beyond the paper)", &runReq_.recovery);
+  ImGui::SetNextItemWidth(320);
+  ImGui::InputText("run log (optional)", runLogBuf_, sizeof runLogBuf_);
+  if (!violations_.empty())
+    ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "the world violates %zu constraint(s)", violations_.size());
+  if (ImGui::Button("Start")) {
+    LiveRunRequest r = runReq_;
+    r.logPath = runLogBuf_;
+    startLearningRun(r);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void Workbench::drawModals() {
+  drawRunDialog();
+  if (overwritePrompt_) {
+    ImGui::OpenPopup("Overwrite?");
+    overwritePrompt_ = false;
+  }
+  if (ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(overwriteWhat_.c_str());
+    if (ImGui::Button("Overwrite")) {
+      if (overwriteAction_) overwriteAction_();
+      overwriteAction_ = nullptr;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      overwriteAction_ = nullptr;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
   if (openPrompt_) {
     ImGui::OpenPopup("Unsaved changes");
     openPrompt_ = false;
@@ -412,6 +681,15 @@ void Workbench::placePanels() {
     case Layout::Field: layoutPanel(Panel::Field, X, Y, W, H); break;
     case Layout::Camera: layoutPanel(Panel::Camera, X, Y, W, H); break;
     case Layout::ColorSpace: layoutPanel(Panel::ColorSpace, X, Y, W, H); break;
+    case Layout::Run:
+      layoutPanel(Panel::Field, X, Y, W * 0.55f, H * 0.70f);
+      layoutPanel(Panel::Camera, X + W * 0.55f, Y, W * 0.45f, H * 0.70f);
+      layoutPanel(Panel::RunControl, X, Y + H * 0.70f, W, H * 0.30f);
+      break;
+    case Layout::Export:
+      layoutPanel(Panel::ColorsTable, X, Y, W * 0.55f, H);
+      layoutPanel(Panel::Export, X + W * 0.55f, Y, W * 0.45f, H);
+      break;
     case Layout::Editor:
       layoutPanel(Panel::WorldEditor, X, Y, W * 0.36f, H);
       layoutPanel(Panel::Field, X + W * 0.36f, Y, W * 0.64f, H);
@@ -420,6 +698,37 @@ void Workbench::placePanels() {
 }
 
 void Workbench::drawFrame() {
+  pollJob();
+  if (stream_) {
+    if (auto v = stream_->takeFrame()) {
+      state_.camera = std::move(*v);
+      state_.samples.clear();
+      const cv::Mat& im = state_.camera.ycbcr;
+      for (int y = 2; y < im.rows; y += 4)
+        for (int x = 2; x < im.cols; x += 4) {
+          const cv::Vec3b p = im.at<cv::Vec3b>(y, x);
+          const int l = state_.camera.segmentation.empty() ? 0 : state_.camera.segmentation.at<uint8_t>(y, x);
+          state_.samples.push_back({{p[0], p[1], p[2]}, l > 0 ? l - 1 : -1});
+        }
+      state_.gaussians.clear();
+      if (loadedMap_)
+        for (size_t i = 0; i < loadedMap_->set.size(); ++i) {
+          const auto label = static_cast<color::Label>(i + 1);
+          const auto& m = loadedMap_->set.at(label);
+          GaussianDisplay g;
+          g.name = m.name;
+          g.rgb = {m.display.r, m.display.g, m.display.b};
+          g.samples = static_cast<int>(m.stats.count());
+          g.valid = m.valid;
+          for (int c = 0; c < 3; ++c) {
+            g.mean[c] = m.stats.mean(c);
+            g.var[c] = loadedMap_->set.variance(label, c);
+          }
+          state_.gaussians.push_back(g);
+        }
+      applyState();
+    }
+  }
   handleShortcuts();
   if (opt_.menuBar) drawMenuBar();
   syncFieldOverlay();
@@ -439,6 +748,16 @@ void Workbench::drawFrame() {
     e.draw(*this);
   }
   drawModals();
+  if (screenshot_ && screenshotPanel_) {
+    if (ImGuiWindow* w = ImGui::FindWindowByName(panelTitle(*screenshotPanel_))) {
+      const float s = ImGui::GetIO().DisplayFramebufferScale.x;
+      screenshot_->x = static_cast<int>(w->Pos.x * s);
+      screenshot_->y = static_cast<int>(w->Pos.y * s);
+      screenshot_->w = static_cast<int>(w->Size.x * s);
+      screenshot_->h = static_cast<int>(w->Size.y * s);
+    }
+    screenshotPanel_.reset();
+  }
 }
 
 }  // namespace cp::views

@@ -11,7 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "color/map_bundle.hpp"
 #include "edit_history.hpp"
+#include "run/camera_stream.hpp"
+#include "run/recorded_run.hpp"
+#include "run/run_job.hpp"
 #include "run_timeline.hpp"
 #include "vtk/colorspace_view.hpp"
 #include "vtk/field3d_view.hpp"
@@ -24,8 +28,9 @@ enum class Panel { Field, Camera, ColorSpace, ColorsTable, RunControl, WorldEdit
 const char* panelTitle(Panel p);
 
 // Which panels a frame shows and how they are placed.
-enum class Layout { All, Field, Camera, ColorSpace, Editor };
-std::optional<Layout> layoutFromString(const std::string& s);  // all|field|camera|colorspace|editor
+enum class Layout { All, Field, Camera, ColorSpace, Editor, Run, Export };
+// all|field|camera|colorspace|editor|run (field + camera + run control)|export (colors + export)
+std::optional<Layout> layoutFromString(const std::string& s);
 
 struct WorkbenchOptions {
   Layout layout = Layout::All;
@@ -41,6 +46,14 @@ struct CameraOverlayOptions {
   bool groundTruth = false;
   bool expectedRegion = true;
   bool foundRegion = true;
+  bool accepted = true;     // candidate mask (pixels learnt from)
+  bool detections = true;   // recognised landmark boxes
+};
+
+// A PNG of the framebuffer (or a panel of it) the executable writes after rendering.
+struct ScreenshotRequest {
+  std::string path;
+  int x = 0, y = 0, w = 0, h = 0;  // crop in framebuffer pixels; w == 0: whole frame
 };
 
 class Workbench {
@@ -72,8 +85,22 @@ class Workbench {
   bool undo();
   bool redo();
   const EditHistory& history() const { return history_; }
+  // Start a learning run (runRequest()) whenever a world is loaded (the interactive GUI).
+  void setAutoRun(bool on) { autoRun_ = on; }
 
   // ---- run timeline
+  // Learning run / log replay on the worker thread; the timeline is replaced when it ends.
+  bool startLearningRun(const LiveRunRequest& req);
+  bool startReplay(const std::string& logPath);
+  const RunJob& job() const { return job_; }
+  RunJob& job() { return job_; }
+  void cancelRun() { job_.cancel(); }
+  // Takes a finished job's run (called by drawFrame; public for headless callers).
+  bool pollJob();
+  LiveRunRequest& runRequest() { return runReq_; }
+  void openRunDialog() { runDialog_ = true; }
+  void stepPhase();
+  void stepColor();
   void setTimeline(std::unique_ptr<RunTimeline> t);
   const RunTimeline* timeline() const { return timeline_.get(); }
   int frame() const { return frame_; }
@@ -82,6 +109,25 @@ class Workbench {
   void setPlaying(bool p) { playing_ = p; }
   void advance(double dtSeconds);  // moves the frame while playing
   const RunState& runState() const { return state_; }
+  // Color models at the current frame (run) or of the loaded map (camera stream).
+  std::shared_ptr<const color::ColorModelSet> currentModels() const;
+
+  // ---- live camera stream (--camera) and a loaded color map (--map)
+  void setCameraStream(std::unique_ptr<CameraStream> s);
+  CameraStream* cameraStream() { return stream_.get(); }
+  void setMapBundle(std::shared_ptr<const color::MapBundle> m) { loadedMap_ = std::move(m); }
+  std::shared_ptr<const color::MapBundle> mapBundle() const { return loadedMap_; }
+
+  // ---- export (Export panel): atomic writes, refuses to overwrite unless asked
+  // Files writeColorMapExports + stats would create in `dir` that already exist.
+  std::vector<std::string> existingExportFiles(const std::string& dir) const;
+  bool exportColorMaps(const std::string& dir, std::string* message);
+  bool exportStatsJson(const std::string& path, std::string* message);
+  void requestScreenshot(const std::string& path, std::optional<Panel> panel = std::nullopt);
+  std::optional<ScreenshotRequest> takeScreenshotRequest();
+  char* exportDirBuffer() { return exportDir_; }
+  size_t exportDirBufferSize() const { return sizeof exportDir_; }
+  void promptOverwrite(const std::string& what, std::function<void()> action);
 
   // ---- frame
   void drawFrame();  // between ImGui::NewFrame() and ImGui::Render()
@@ -96,6 +142,11 @@ class Workbench {
   CameraOverlayOptions& cameraOverlay() { return cameraOverlay_; }
   const WorkbenchOptions& options() const { return opt_; }
   unsigned int cameraTexture();  // uploads the composited camera image when needed
+  // Color-map slice at luma Y (128x128 cells, x = Cb, y = Cr) of the models at the
+  // current frame, each cell in its label's display color; 0 if no models.
+  unsigned int mapSliceTexture(int y);
+  bool showMapSlice = false;
+  int mapSliceY = 128;
   void invalidateCamera() { cameraDirty_ = true; }
   std::string statusMessage;
 
@@ -107,6 +158,8 @@ class Workbench {
   void drawMenuBar();
   void drawModals();
   void syncFieldOverlay();
+  void drawRunDialog();
+  void applyState();
 
   WorkbenchOptions opt_;
   World world_;
@@ -122,6 +175,19 @@ class Workbench {
   bool playing_ = false;
   double playAccum_ = 0;
   RunState state_;
+  RunJob job_;
+  LiveRunRequest runReq_;
+  bool runDialog_ = false;
+  bool autoRun_ = false;
+  char runLogBuf_[512] = {0};
+  std::unique_ptr<CameraStream> stream_;
+  std::shared_ptr<const color::MapBundle> loadedMap_;
+  char exportDir_[512] = "export";
+  std::optional<ScreenshotRequest> screenshot_;
+  std::optional<Panel> screenshotPanel_;
+  std::string overwriteWhat_;
+  std::function<void()> overwriteAction_;
+  bool overwritePrompt_ = false;
 
   Field3DView field_;
   ColorSpaceView colorSpace_;
@@ -131,6 +197,10 @@ class Workbench {
   unsigned int cameraTex_ = 0;
   bool cameraDirty_ = true;
   int cameraTexW_ = 0, cameraTexH_ = 0;
+  unsigned int sliceTex_ = 0;
+  const void* sliceModels_ = nullptr;
+  int sliceY_ = -1;
+  std::unique_ptr<color::ColorMap> sliceMap_;
 
   enum class Pending { None, Quit, Open } pending_ = Pending::None;
   std::string pendingPath_;

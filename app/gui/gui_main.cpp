@@ -1,9 +1,14 @@
 // chromaplan-gui: the windowed workbench (GLFW + ImGui OpenGL2 renderer + VTK).
 //
-//   chromaplan-gui [WORLD] [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]
+//   chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]
+//                  [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]
+//                  [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]
 //
-// --script runs the test hook in script.hpp; --benchmark-frames plays N frames with
-// all panels open (vsync off) and prints the median frame time.
+// A WORLD starts a learning run (seed 1 unless --seed) on a worker thread; a LOG is
+// replayed through the planner (its world found via the log's metadata or --world).
+// --camera shows a live/video/image-folder stream, segmented with --map if given.
+// --script runs the test hook in script.hpp; --benchmark-frames plays N frames of a
+// real run with all panels open (vsync off) and prints the median and p90 frame time.
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -15,6 +20,7 @@
 #include <vector>
 
 #include "backend/render_context.hpp"
+#include "color/cpmap_io.hpp"
 #include "imgui_session.hpp"
 #include "script.hpp"
 #include "workbench.hpp"
@@ -22,15 +28,34 @@
 namespace {
 
 struct Args {
-  std::string world, script;
+  std::string world, script, worldOpt, camera, map;
   int w = 1600, h = 900;
   int benchmark = 0;
-  bool noIni = false;
+  uint64_t seed = 1;
+  bool noIni = false, noRun = false;
 };
 
 void usage() {
   std::fprintf(stderr,
-               "usage: chromaplan-gui [WORLD] [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n");
+               "usage: chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]\n"
+               "                      [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]\n"
+               "                      [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n");
+}
+
+bool isLog(const std::string& p) { return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0; }
+
+cp::views::RgbaImage crop(const cp::views::RgbaImage& img, const cp::views::ScreenshotRequest& r) {
+  if (r.w <= 0 || r.h <= 0) return img;
+  const int x0 = std::clamp(r.x, 0, img.width), y0 = std::clamp(r.y, 0, img.height);
+  const int x1 = std::clamp(r.x + r.w, 0, img.width), y1 = std::clamp(r.y + r.h, 0, img.height);
+  cp::views::RgbaImage out;
+  out.width = std::max(1, x1 - x0);
+  out.height = std::max(1, y1 - y0);
+  out.pixels.assign(static_cast<size_t>(out.width) * out.height * 4, 0);
+  for (int y = y0; y < y1; ++y)
+    std::copy_n(&img.pixels[(static_cast<size_t>(y) * img.width + x0) * 4], static_cast<size_t>(x1 - x0) * 4,
+                &out.pixels[static_cast<size_t>(y - y0) * out.width * 4]);
+  return out;
 }
 
 bool parse(int argc, char** argv, Args& a) {
@@ -45,6 +70,16 @@ bool parse(int argc, char** argv, Args& a) {
       if (std::sscanf(argv[++i], "%dx%d", &a.w, &a.h) != 2 || a.w < 64 || a.h < 64) return false;
     } else if (s == "--no-ini") {
       a.noIni = true;
+    } else if (s == "--no-run") {
+      a.noRun = true;
+    } else if (s == "--world" && i + 1 < argc) {
+      a.worldOpt = argv[++i];
+    } else if (s == "--camera" && i + 1 < argc) {
+      a.camera = argv[++i];
+    } else if (s == "--map" && i + 1 < argc) {
+      a.map = argv[++i];
+    } else if (s == "--seed" && i + 1 < argc) {
+      a.seed = std::strtoull(argv[++i], nullptr, 10);
     } else if (!s.empty() && s[0] != '-' && a.world.empty()) {
       a.world = s;
     } else {
@@ -54,13 +89,15 @@ bool parse(int argc, char** argv, Args& a) {
   return true;
 }
 
-std::string defaultWorld() {
+std::string sourceDir() {
 #ifdef CHROMAPLAN_SOURCE_DIR
-  return std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json";
+  return CHROMAPLAN_SOURCE_DIR;
 #else
-  return "worlds/default.json";
+  return ".";
 #endif
 }
+
+std::string defaultWorld() { return sourceDir() + "/worlds/default.json"; }
 
 }  // namespace
 
@@ -84,11 +121,28 @@ int main(int argc, char** argv) {
     {
       cp::views::Workbench wb;
       std::string err;
-      const std::string world = a.world.empty() ? defaultWorld() : a.world;
+      const bool log = isLog(a.world);
+      std::string world = a.world.empty() ? defaultWorld() : a.world;
+      if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", sourceDir()});
       if (!wb.loadWorldFile(world, &err)) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
+      if (!a.map.empty()) wb.setMapBundle(std::make_shared<cp::color::MapBundle>(cp::color::loadCpmap(a.map)));
+      if (!a.camera.empty()) wb.setCameraStream(std::make_unique<cp::views::CameraStream>(a.camera, wb.mapBundle()));
+      wb.runRequest().seed = a.seed;
       std::unique_ptr<cp::gui::Script> script;
       if (!a.script.empty()) script = std::make_unique<cp::gui::Script>(a.script);
-      if (a.benchmark > 0) wb.setPlaying(true);
+      if (log) {
+        wb.startReplay(a.world);
+      } else if (a.camera.empty() && !a.noRun && (!script || a.benchmark > 0)) {
+        wb.startLearningRun(wb.runRequest());  // on the worker thread; the GUI stays responsive
+      }
+      // Worlds opened later (File > Open) start their own run, except in scripted/camera modes.
+      wb.setAutoRun(!script && a.benchmark == 0 && a.camera.empty() && !a.noRun);
+      if (a.benchmark > 0) {  // measure with the real run loaded
+        wb.job().wait();
+        wb.pollJob();
+        if (!wb.timeline()) std::fprintf(stderr, "chromaplan-gui: benchmark without a run: %s\n", wb.statusMessage.c_str());
+        wb.setPlaying(true);
+      }
 
       auto* win = static_cast<GLFWwindow*>(ctx->nativeWindow());
       std::vector<double> frameMs;
@@ -113,7 +167,7 @@ int main(int argc, char** argv) {
         const double dt = std::chrono::duration<double>(t0 - last).count();
         last = t0;
         wb.advance(a.benchmark > 0 || script ? 1.0 / 30.0 : dt);
-        if (a.benchmark > 0 && !wb.playing()) {  // loop the run while benchmarking
+        if (a.benchmark > 0 && !wb.playing() && wb.timeline()) {  // loop the run while benchmarking
           wb.setFrame(0);
           wb.setPlaying(true);
         }
@@ -123,6 +177,14 @@ int main(int argc, char** argv) {
         if (!shot.empty()) {
           cp::views::writePngAtomic(ctx->readPixels(), shot);
           std::printf("screenshot %s\n", shot.c_str());
+        }
+        if (auto req = wb.takeScreenshotRequest()) {
+          try {
+            cp::views::writePngAtomic(crop(ctx->readPixels(), *req), req->path);
+            wb.statusMessage = "wrote " + req->path;
+          } catch (const std::exception& e) {
+            wb.statusMessage = std::string("snapshot failed: ") + e.what();
+          }
         }
         ctx->swapBuffers();
         ++frames;

@@ -26,6 +26,15 @@ Script::Script(const std::string& path) : path_(path) {
 
 bool Script::step(views::Workbench& wb, std::string& shot) {
   if (failed_ || quit_) return false;
+  if (waitRun_) {
+    if (wb.job().running() || wb.job().finished()) return true;  // drawFrame() takes the finished run
+    waitRun_ = false;
+    if (!wb.timeline() || wb.timeline()->frameCount() <= 0) {
+      failed_ = true;
+      error_ = path_ + ": learning run produced no run: " + wb.statusMessage;
+      return false;
+    }
+  }
   if (wait_ > 0) {
     --wait_;
     return true;
@@ -76,6 +85,33 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       if (!wb.redo()) return fail("nothing to redo");
     } else if (c == "top-down" && need(2)) {
       wb.field().setTopDown(w[1] == "on");
+    } else if (c == "run-learning" && (need(1) || need(2))) {
+      views::LiveRunRequest r = wb.runRequest();
+      if (need(2)) r.seed = std::strtoull(w[1].c_str(), nullptr, 10);
+      if (!wb.startLearningRun(r)) return fail("a run is already in progress");
+      waitRun_ = true;
+      return true;
+    } else if (c == "replay" && need(2)) {
+      if (!wb.startReplay(w[1])) return fail("a run is already in progress");
+      waitRun_ = true;
+      return true;
+    } else if (c == "expect-run" && (need(1) || need(2))) {
+      const auto* t = wb.timeline();
+      if (!t || t->frameCount() <= 0 || t->scaffold()) return fail("no real run loaded");
+      if (need(2) && t->frameAfterColor(w[1]) < 0) return fail("color '" + w[1] + "' never finished in the run");
+    } else if (c == "frame" && need(2)) {
+      wb.setFrame(w[1] == "end" && wb.timeline() ? wb.timeline()->frameCount() - 1 : std::atoi(w[1].c_str()));
+    } else if (c == "next-phase" && need(1)) {
+      const int before = wb.frame();
+      wb.stepPhase();
+      if (wb.frame() <= before) return fail("next-phase did not advance");
+    } else if (c == "next-color" && need(1)) {
+      const int before = wb.frame();
+      wb.stepColor();
+      if (wb.frame() <= before) return fail("next-color did not advance");
+    } else if (c == "export" && need(2)) {
+      std::string msg;
+      if (!wb.exportColorMaps(w[1], &msg)) return fail(msg);
     } else if (c == "quit" && need(1)) {
       quit_ = true;
       return false;

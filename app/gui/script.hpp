@@ -1,6 +1,8 @@
 // Test hook for chromaplan-gui: a line-based script run between frames.
 //   load PATH | move OBJECT_ID DX DY | expect-violation [OBJECT_ID] | expect-no-violation
 //   save PATH | screenshot PATH | frames N | play | pause | undo | redo | top-down on|off | quit
+//   run-learning [SEED] | replay LOG   (start on the worker thread; frames pass until it ends)
+//   expect-run [COLOR] | frame N|end | next-phase | next-color | export DIR
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once
 
@@ -33,6 +35,7 @@ class Script {
   std::string path_;
   size_t pc_ = 0;
   int wait_ = 0;
+  bool waitRun_ = false;
   bool failed_ = false, quit_ = false;
   std::string error_;
 };

@@ -1,14 +1,18 @@
 // chromaplan-snapshot: renders the GUI's panels/views headlessly (OSMesa, no X
 // server) and writes a PNG atomically. Deterministic: fixed layout, no imgui.ini,
-// fixed frame time, no wall-clock text.
+// fixed frame time, no wall-clock text, and a run is a pure function of (world, seed).
 //
-//   chromaplan-snapshot WORLD [--view all|field|camera|colorspace|editor]
-//                       [--size WxH] [--frame N|end] [--top-down] [--select ID] --out FILE.png
+//   chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]
+//                       [--view all|field|camera|colorspace|editor|run|export] [--size WxH]
+//                       [--seed N] [--illumination NAME] [--no-recovery] [--no-run]
+//                       [--world WORLD] [--top-down] [--select ID] [--export DIR] [--map-slice Y] --out FILE.png
 //
-// Run-state source: today the frame indexes the scaffold RunTimeline. When run
-// logs exist, add --run LOG plus --at/--after-color/--end: build a RunTimeline
-// from the log, call Workbench::setTimeline(), and map the option to a frame
-// (RunTimeline::frameAfterColor covers --after-color). See resolveFrame().
+// WORLD: runs the learning (seed 1 unless --seed) synchronously and shows the chosen
+// frame of the RecordedRun. --after-color C: the first frame after C's turn ended;
+// --learning C: the first frame whose pixels were learnt for C (camera overlays). LOG (*.cplog): replays it through the planner (its world
+// from the log metadata, or --world). Without a frame option: frame 0. --no-run
+// renders the world alone (editor snapshots). --export DIR writes the color-map
+// exports of the chosen frame into DIR first (as the Export panel's button does).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +20,7 @@
 #include <string>
 
 #include "backend/render_context.hpp"
+#include "run/recorded_run.hpp"
 #include "imgui_session.hpp"
 #include "workbench.hpp"
 
@@ -23,16 +28,29 @@ namespace {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: chromaplan-snapshot WORLD [--view all|field|camera|colorspace|editor] [--size WxH]\n"
-               "                           [--frame N|end] [--after-color NAME] [--top-down] [--select ID]\n"
-               "                           --out FILE.png\n");
+               "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
+               "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
+               "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
+               "                           [--world WORLD] [--top-down] [--select ID] [--export DIR] [--map-slice Y] --out FILE.png\n");
 }
 
 struct Args {
-  std::string world, view = "all", out, frame = "0", afterColor, select;
+  std::string world, view = "all", out, frame = "0", afterColor, select, at, learning, worldOpt, illumination, exportDir;
   int w = 1280, h = 720;
-  bool topDown = false;
+  uint64_t seed = 1;
+  int mapSlice = -1;
+  bool topDown = false, noRun = false, recovery = true;
 };
+
+bool isLog(const std::string& p) { return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0; }
+
+std::string sourceDir() {
+#ifdef CHROMAPLAN_SOURCE_DIR
+  return CHROMAPLAN_SOURCE_DIR;
+#else
+  return ".";
+#endif
+}
 
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
@@ -52,6 +70,33 @@ bool parse(int argc, char** argv, Args& a) {
       if (!value(a.afterColor)) return false;
     } else if (s == "--select") {
       if (!value(a.select)) return false;
+    } else if (s == "--at") {
+      if (!value(a.at)) return false;
+    } else if (s == "--map-slice") {
+      std::string v;
+      if (!value(v)) return false;
+      a.mapSlice = std::atoi(v.c_str());
+      if (a.mapSlice < 0 || a.mapSlice > 255) return false;
+    } else if (s == "--export") {
+      if (!value(a.exportDir)) return false;
+    } else if (s == "--learning") {
+      if (!value(a.learning)) return false;
+    } else if (s == "--end") {
+      a.frame = "end";
+    } else if (s == "--world") {
+      if (!value(a.worldOpt)) return false;
+    } else if (s == "--illumination") {
+      if (!value(a.illumination)) return false;
+    } else if (s == "--seed") {
+      std::string v;
+      if (!value(v)) return false;
+      char* e = nullptr;
+      a.seed = std::strtoull(v.c_str(), &e, 10);
+      if (!e || *e) return false;
+    } else if (s == "--no-recovery") {
+      a.recovery = false;
+    } else if (s == "--no-run") {
+      a.noRun = true;
     } else if (s == "--top-down") {
       a.topDown = true;
     } else if (s == "--size") {
@@ -77,6 +122,8 @@ int resolveFrame(const cp::views::Workbench& wb, const Args& a) {
   const auto* t = wb.timeline();
   if (!t) return 0;
   if (!a.afterColor.empty()) return t->frameAfterColor(a.afterColor);
+  if (!a.learning.empty()) return t->frameLearning(a.learning);
+  if (!a.at.empty()) return t->frameAtTime(std::atof(a.at.c_str()));
   if (a.frame == "end") return t->frameCount() - 1;
   return std::atoi(a.frame.c_str());
 }
@@ -107,17 +154,49 @@ int main(int argc, char** argv) {
     {
       cp::views::Workbench wb(wo);
       std::string err;
-      if (!wb.loadWorldFile(a.world, &err)) {
+      const bool log = isLog(a.world);
+      const std::string world = log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", sourceDir()}) : a.world;
+      if (!wb.loadWorldFile(world, &err)) {
         std::fprintf(stderr, "chromaplan-snapshot: %s\n", err.c_str());
         return 1;
       }
+      if (log) {
+        wb.setTimeline(cp::views::recordReplay(wb.world(), a.world));
+      } else if (!a.noRun) {
+        cp::views::LiveRunRequest req;
+        req.seed = a.seed;
+        req.illumination = a.illumination;
+        req.recovery = a.recovery;
+        wb.runRequest() = req;
+        wb.setTimeline(cp::views::recordLearningRun(wb.world(), req));
+      }
+      if (wb.timeline()) {
+        wb.statusMessage = wb.timeline()->describe();
+        if (const auto* rr = dynamic_cast<const cp::views::RecordedRun*>(wb.timeline()))
+          std::printf("%s\nrecorded: %d frames, %zu images kept, %.1f MB\n", rr->describe().c_str(), rr->frameCount(),
+                      rr->imageCount(), rr->memoryBytes() / 1e6);
+      }
       const int frame = resolveFrame(wb, a);
       if (frame < 0) {
-        std::fprintf(stderr, "chromaplan-snapshot: color '%s' is not in the run\n", a.afterColor.c_str());
+        std::fprintf(stderr, "chromaplan-snapshot: color '%s' was not %s in the run\n",
+                     (a.afterColor.empty() ? a.learning : a.afterColor).c_str(),
+                     a.afterColor.empty() ? "learnt from" : "finished");
         return 1;
       }
       wb.setFrame(frame);
       if (a.topDown) wb.field().setTopDown(true);
+      if (a.mapSlice >= 0) {
+        wb.showMapSlice = true;
+        wb.mapSliceY = a.mapSlice;
+      }
+      if (!a.exportDir.empty()) {
+        std::snprintf(wb.exportDirBuffer(), wb.exportDirBufferSize(), "%s", a.exportDir.c_str());
+        std::string msg;
+        if (!wb.exportColorMaps(a.exportDir, &msg)) {
+          std::fprintf(stderr, "chromaplan-snapshot: %s\n", msg.c_str());
+          return 1;
+        }
+      }
       if (!a.select.empty()) {
         const int i = wb.objectIndex(a.select);
         if (i < 0) {
@@ -136,7 +215,10 @@ int main(int argc, char** argv) {
       cp::views::writePngAtomic(ctx->readPixels(), a.out);
     }
     std::printf("wrote %s (%dx%d, view %s, frame %s)\n", a.out.c_str(), a.w, a.h, a.view.c_str(),
-                a.afterColor.empty() ? a.frame.c_str() : a.afterColor.c_str());
+                !a.afterColor.empty() ? ("after " + a.afterColor).c_str()
+                : !a.learning.empty() ? ("learning " + a.learning).c_str()
+                : !a.at.empty()       ? ("at " + a.at + " s").c_str()
+                                      : a.frame.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "chromaplan-snapshot: %s\n", e.what());

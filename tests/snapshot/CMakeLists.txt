@@ -1,9 +1,12 @@
 # Screenshot regression tests (label "snapshot") and GUI-under-Xvfb tests (label "views").
 #
-#   chromaplan_add_snapshot_test(NAME n WORLD w VIEW v SIZE WxH BASELINE b.png
+#   chromaplan_add_snapshot_test(NAME n (WORLD w | LOG) VIEW v SIZE WxH BASELINE b.png
 #                                [THRESHOLD t] [ARGS extra snapshot args...]
 #                                [EXPECT_DIFFERENT] [PERTURB])
-# renders WORLD with chromaplan-snapshot (no X server) and compares it against
+# renders WORLD (a path relative to the source tree; chromaplan-snapshot runs the
+# learning with seed 1 unless ARGS say otherwise) or, with LOG, the run log written
+# by the snapshot.make_log fixture (`chromaplan learn worlds/default.json --seed 1`)
+# with chromaplan-snapshot (no X server) and compares it against
 # tests/baselines/BASELINE with vtkImageDifference. On failure <n>.actual.png and
 # <n>.diff.png are left in this build directory and the update command is printed.
 # EXPECT_DIFFERENT / PERTURB make negative tests: the comparison must reject.
@@ -21,7 +24,10 @@ vtk_module_autoinit(TARGETS chromaplan-image-compare MODULES VTK::IOImage VTK::I
 set(CHROMAPLAN_BASELINE_DIR ${PROJECT_SOURCE_DIR}/tests/baselines)
 
 function(chromaplan_add_snapshot_test)
-  cmake_parse_arguments(S "EXPECT_DIFFERENT;PERTURB" "NAME;WORLD;VIEW;SIZE;BASELINE;THRESHOLD" "ARGS" ${ARGN})
+  cmake_parse_arguments(S "EXPECT_DIFFERENT;PERTURB;LOG" "NAME;WORLD;VIEW;SIZE;BASELINE;THRESHOLD" "ARGS" ${ARGN})
+  if(S_LOG)
+    set(S_WORLD ${CHROMAPLAN_SNAPSHOT_LOG})
+  endif()
   if(NOT S_THRESHOLD)
     set(S_THRESHOLD 0.15)
   endif()
@@ -39,32 +45,68 @@ function(chromaplan_add_snapshot_test)
     COMMAND ${CMAKE_COMMAND}
       -DSNAPSHOT=$<TARGET_FILE:chromaplan-snapshot>
       -DCOMPARE=$<TARGET_FILE:chromaplan-image-compare>
-      -DWORLD=${PROJECT_SOURCE_DIR}/${S_WORLD}
+      -DWORLD=${S_WORLD}
       -DVIEW=${S_VIEW} -DSIZE=${S_SIZE} "-DEXTRA=${extra}"
       -DBASELINE=${CHROMAPLAN_BASELINE_DIR}/${S_BASELINE}
       -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -DNAME=${S_NAME}
       -DTHRESHOLD=${S_THRESHOLD} -DMODE=${mode} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_snapshot_test.cmake)
   set_tests_properties(snapshot.${S_NAME} PROPERTIES LABELS snapshot TIMEOUT 120)
+  if(S_LOG)
+    set_tests_properties(snapshot.${S_NAME} PROPERTIES FIXTURES_REQUIRED snapshot_log)
+  endif()
 endfunction()
 
-# One line per test.
-chromaplan_add_snapshot_test(NAME all_default        WORLD worlds/default.json VIEW all        SIZE 1280x720 BASELINE all_default.png ARGS --frame 250)
+# Fixture: a run log of the default world (seed 1) for the replay snapshots.
+set(CHROMAPLAN_SNAPSHOT_LOG ${CMAKE_CURRENT_BINARY_DIR}/run_default/run.cplog)
+add_test(NAME snapshot.make_log
+  COMMAND ${CMAKE_COMMAND} -DCHROMAPLAN=$<TARGET_FILE:chromaplan> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_default -P ${CMAKE_CURRENT_SOURCE_DIR}/make_run_log.cmake)
+set_tests_properties(snapshot.make_log PROPERTIES LABELS snapshot TIMEOUT 120 FIXTURES_SETUP snapshot_log)
+
+# One line per test. Runs: worlds/default.json, seed 1 (~20 s robot time, 5 colors).
+# Points of the run are named by planner events, not times, so planner tuning that
+# shifts the timing keeps the tests meaningful (the pixels still change: update the
+# baselines): start (frame 0), --after-color green (the first color), --learning blue
+# (mid-run: blue's pixels being learnt; the camera shows expected/found/accepted), --end.
+chromaplan_add_snapshot_test(NAME all_green          WORLD worlds/default.json VIEW all        SIZE 1280x720 BASELINE all_green.png ARGS --after-color green)
+chromaplan_add_snapshot_test(NAME all_end            WORLD worlds/default.json VIEW all        SIZE 1280x720 BASELINE all_end.png ARGS --end)
 chromaplan_add_snapshot_test(NAME field_default      WORLD worlds/default.json VIEW field      SIZE 640x480  BASELINE field_default.png)
-chromaplan_add_snapshot_test(NAME field_topdown      WORLD worlds/default.json VIEW field      SIZE 640x480  BASELINE field_topdown.png ARGS --top-down --frame 150)
-chromaplan_add_snapshot_test(NAME camera_default     WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_default.png ARGS --frame 60)
-chromaplan_add_snapshot_test(NAME colorspace_end     WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_end.png ARGS --frame end)
-chromaplan_add_snapshot_test(NAME editor_violation   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation.png ARGS --select beacon_blue_pink)
+chromaplan_add_snapshot_test(NAME field_mid          WORLD worlds/default.json VIEW field      SIZE 640x480  BASELINE field_mid.png ARGS --learning blue)
+chromaplan_add_snapshot_test(NAME field_topdown_end  WORLD worlds/default.json VIEW field      SIZE 640x480  BASELINE field_topdown_end.png ARGS --top-down --end)
+chromaplan_add_snapshot_test(NAME camera_green       WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_green.png ARGS --after-color green)
+chromaplan_add_snapshot_test(NAME camera_learn_blue  WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_learn_blue.png ARGS --learning blue)
+chromaplan_add_snapshot_test(NAME camera_learn_pink  WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_learn_pink.png ARGS --learning pink)
+chromaplan_add_snapshot_test(NAME camera_end         WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_end.png ARGS --end)
+chromaplan_add_snapshot_test(NAME colorspace_green   WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_green.png ARGS --after-color green)
+chromaplan_add_snapshot_test(NAME colorspace_end     WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_end.png ARGS --end)
+chromaplan_add_snapshot_test(NAME editor_violation   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation.png ARGS --select beacon_blue_pink --no-run)
+chromaplan_add_snapshot_test(NAME editor_violation_green WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_green.png ARGS --select beacon_blue_pink --after-color green)
+chromaplan_add_snapshot_test(NAME editor_violation_end   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_end.png ARGS --select beacon_blue_pink --end)
+# Replays of the fixture's run log (the planner re-run over the logged frames). The
+# camera replay shares the live run's baseline: replaying must reproduce the live pixels.
+chromaplan_add_snapshot_test(NAME replay_all_end     LOG VIEW all        SIZE 1280x720 BASELINE replay_all_end.png ARGS --end)
+chromaplan_add_snapshot_test(NAME replay_camera_pink LOG VIEW camera     SIZE 640x480  BASELINE camera_learn_pink.png ARGS --learning pink)
 # Negative tests: the comparison must reject these.
 chromaplan_add_snapshot_test(NAME negative_other_world WORLD worlds/swapped_pink_blue.json VIEW field SIZE 640x480 BASELINE field_default.png EXPECT_DIFFERENT)
 chromaplan_add_snapshot_test(NAME negative_3x3_block   WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_default.png PERTURB)
+chromaplan_add_snapshot_test(NAME negative_other_time  WORLD worlds/default.json VIEW camera SIZE 640x480 BASELINE camera_learn_blue.png EXPECT_DIFFERENT ARGS --learning pink)
+chromaplan_add_snapshot_test(NAME negative_other_seed  WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_mid.png EXPECT_DIFFERENT ARGS --learning blue --seed 7)
 
 # Refresh every baseline (normal snapshot tests only) from the current build.
 add_custom_target(update-baselines
   COMMAND ${CMAKE_COMMAND} -E env CHROMAPLAN_UPDATE_BASELINES=1
           ${CMAKE_CTEST_COMMAND} --test-dir ${PROJECT_BINARY_DIR} -L snapshot -E "negative_" --output-on-failure
-  DEPENDS chromaplan-snapshot chromaplan-image-compare
+  DEPENDS chromaplan chromaplan-snapshot chromaplan-image-compare
   USES_TERMINAL)
+
+# ---- RecordedRun without GL (label "views"): determinism, memory bound, lookups, replay == live
+find_package(GTest REQUIRED)
+add_executable(test_recorded_run test_recorded_run.cpp)
+target_link_libraries(test_recorded_run PRIVATE chromaplan_views GTest::gtest_main chromaplan_warnings)
+target_compile_definitions(test_recorded_run PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(test_recorded_run PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
 
 # ---- GUI under a real (virtual) display: label "views"
 find_program(CHROMAPLAN_XVFB_RUN xvfb-run)
@@ -81,5 +123,6 @@ if(CHROMAPLAN_XVFB_RUN)
   endfunction()
   chromaplan_add_gui_test(gui_move_violation moved-json)
   chromaplan_add_gui_test(gui_smoke screenshot)
+  chromaplan_add_gui_test(gui_run run)
   chromaplan_add_gui_test(gui_benchmark benchmark)
 endif()

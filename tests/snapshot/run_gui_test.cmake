@@ -1,8 +1,9 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
-#            NAME, CHECK (none|moved-json|screenshot|benchmark).
+#            NAME, CHECK (none|moved-json|screenshot|run|benchmark).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
+file(REMOVE_RECURSE "${OUTDIR}/${NAME}_export")
 set(ENV{XDG_CONFIG_HOME} "${OUTDIR}/xdg")
 if(CHECK STREQUAL "benchmark")
   set(args --benchmark-frames 120)
@@ -36,6 +37,16 @@ if(CHECK STREQUAL "moved-json")
     message(FATAL_ERROR "saved y = ${y}, expected 1.25")
   endif()
   message(STATUS "saved world has beacon_blue_pink at y = ${y}")
+elseif(CHECK STREQUAL "run")
+  foreach(f colormap.cpmap colormap.col colors.txt colormap_atlas.png colors.json)
+    if(NOT EXISTS "${OUTDIR}/${NAME}_export/${f}")
+      message(FATAL_ERROR "export did not write ${OUTDIR}/${NAME}_export/${f}")
+    endif()
+  endforeach()
+  file(SIZE "${OUTDIR}/${NAME}.png" sz)
+  if(sz LESS 20000)
+    message(FATAL_ERROR "screenshot ${OUTDIR}/${NAME}.png looks blank (${sz} bytes)")
+  endif()
 elseif(CHECK STREQUAL "screenshot")
   set(png "${OUTDIR}/${NAME}.png")
   if(NOT EXISTS "${png}")

@@ -8,6 +8,7 @@ file(REMOVE "${actual}" "${diff}")
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY
           "${SNAPSHOT}" "${WORLD}" --view ${VIEW} --size ${SIZE} ${EXTRA} --out "${actual}"
+  WORKING_DIRECTORY "${SOURCE_DIR}"  # WORLD is relative: the editor shows the same path on every checkout
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "chromaplan-snapshot failed (${rc})")

@@ -1,6 +1,10 @@
-// Export panel. STUB: the color-map exporters (.col, CMVision colors.txt, ...) are
-// being written in core/color; this panel only lists what will be offered.
+// Export panel: the color models at the current frame (or the loaded map for a
+// camera stream) through core's exporters (writeColorMapExports: .cpmap, .col,
+// CMVision colors.txt, atlas PNG, colors.json), a stats JSON, and PNG snapshots
+// of a view. Every file is written atomically; existing files need confirmation.
 #include <imgui.h>
+
+#include <filesystem>
 
 #include "panels/panels.hpp"
 #include "workbench.hpp"
@@ -12,12 +16,64 @@ void drawExportPanel(Workbench& wb) {
     ImGui::End();
     return;
   }
-  ImGui::TextDisabled("Color-map export: waiting for core/color (stub)");
-  ImGui::BeginDisabled();
-  ImGui::Button("UT Austin .col");
+  const bool have = wb.currentModels() != nullptr;
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("directory", wb.exportDirBuffer(), wb.exportDirBufferSize());
+  const std::string dir = wb.exportDirBuffer();
+  ImGui::BeginDisabled(!have || dir.empty());
+  if (ImGui::Button("Color maps")) {
+    const auto existing = wb.existingExportFiles(dir);
+    if (existing.empty())
+      wb.exportColorMaps(dir, nullptr);
+    else
+      wb.promptOverwrite(std::to_string(existing.size()) + " export file(s) already exist in " + dir +
+                             " (e.g. " + existing.front() + ").\nOverwrite them?",
+                         [&wb, dir] { wb.exportColorMaps(dir, nullptr); });
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("colormap.cpmap, colormap.col (UT Austin), colors.txt (CMVision), atlas PNG, colors.json");
   ImGui::SameLine();
-  ImGui::Button("CMVision colors.txt");
+  if (ImGui::Button("Stats JSON")) {
+    const std::string path = (std::filesystem::path(dir) / "color_stats.json").string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+      wb.exportStatsJson(path, nullptr);
+    else
+      wb.promptOverwrite(path + " exists. Overwrite?", [&wb, path] { wb.exportStatsJson(path, nullptr); });
+  }
   ImGui::EndDisabled();
+  ImGui::SameLine();
+  static const struct {
+    const char* label;
+    Panel panel;
+    const char* file;
+  } kShots[] = {{"Field PNG", Panel::Field, "field.png"},
+                {"Camera PNG", Panel::Camera, "camera.png"},
+                {"Color space PNG", Panel::ColorSpace, "colorspace.png"}};
+  ImGui::BeginDisabled(dir.empty());
+  for (const auto& s : kShots) {
+    if (ImGui::Button(s.label)) {
+      const std::string path = (std::filesystem::path(dir) / s.file).string();
+      auto shoot = [&wb, path, p = s.panel] {
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+        wb.requestScreenshot(path, p);
+      };
+      std::error_code ec;
+      if (std::filesystem::exists(path, ec))
+        wb.promptOverwrite(path + " exists. Overwrite?", shoot);
+      else
+        shoot();
+    }
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  ImGui::EndDisabled();
+  if (!have)
+    ImGui::TextDisabled("nothing to export yet: run learning or open a log / color map");
+  else if (wb.timeline())
+    ImGui::TextDisabled("exports the models at frame %d (t %.2f s)", wb.frame(), wb.runState().time);
+  if (!wb.statusMessage.empty()) ImGui::TextWrapped("%s", wb.statusMessage.c_str());
   ImGui::End();
 }
 

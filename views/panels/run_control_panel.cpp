@@ -1,19 +1,49 @@
-// Run control: play/pause/step and a timeline slider over the current RunTimeline.
+// Run control: start a learning run (worker thread, progress bar), play/pause,
+// step frame / phase / color, and a timeline slider over the RecordedRun; the
+// planner's phase, color, timers, rotation and last event at the current frame.
 #include <imgui.h>
+
+#include <cmath>
 
 #include "panels/panels.hpp"
 #include "workbench.hpp"
 
 namespace cp::views {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+void bar(const char* label, double value, double limit, const char* unit) {
+  const float frac = limit > 0 ? static_cast<float>(std::min(1.0, std::max(0.0, value / limit))) : 0.0f;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s %.1f / %.1f %s", label, value, limit, unit);
+  ImGui::ProgressBar(frac, ImVec2(200, 0), buf);
+}
+}  // namespace
+
 void drawRunControlPanel(Workbench& wb) {
   if (!ImGui::Begin(panelTitle(Panel::RunControl), &wb.visible(Panel::RunControl))) {
     ImGui::End();
     return;
   }
+  const RunJob& job = wb.job();
+  if (job.running()) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "learning: %s", job.status().c_str());
+    ImGui::ProgressBar(job.progress(), ImVec2(-90, 0), buf);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(-1, 0))) wb.cancelRun();
+  } else {
+    if (ImGui::Button("Run learning...")) wb.openRunDialog();
+    ImGui::SameLine();
+    ImGui::TextDisabled("seed %llu%s%s", static_cast<unsigned long long>(wb.runRequest().seed),
+                        wb.runRequest().recovery ? ", recovery" : "",
+                        wb.runRequest().illumination.empty() ? "" : (", " + wb.runRequest().illumination).c_str());
+  }
   const RunTimeline* t = wb.timeline();
   if (!t) {
-    ImGui::TextDisabled("no run loaded");
+    ImGui::TextDisabled(wb.cameraStream() ? "live camera stream (no run)" : "no run loaded");
+    if (!wb.statusMessage.empty()) ImGui::TextDisabled("%s", wb.statusMessage.c_str());
     ImGui::End();
     return;
   }
@@ -25,22 +55,43 @@ void drawRunControlPanel(Workbench& wb) {
   ImGui::SameLine();
   if (ImGui::Button(">")) wb.setFrame(wb.frame() + 1);
   ImGui::SameLine();
+  if (ImGui::Button("phase>")) wb.stepPhase();
+  ImGui::SameLine();
+  if (ImGui::Button("color>")) wb.stepColor();
+  ImGui::SameLine();
   if (ImGui::Button(">|")) wb.setFrame(t->frameCount() - 1);
   ImGui::SameLine();
   int f = wb.frame();
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderInt("##timeline", &f, 0, t->frameCount() - 1, "frame %d")) wb.setFrame(f);
+  char fmt[64];
+  std::snprintf(fmt, sizeof fmt, "frame %%d  (%.2f s)", t->timeOf(f));
+  if (ImGui::SliderInt("##timeline", &f, 0, t->frameCount() - 1, fmt)) wb.setFrame(f);
   const RunState& s = wb.runState();
-  ImGui::Text("t = %.2f s   color: %s   %s", s.time, s.currentColor.empty() ? "-" : s.currentColor.c_str(),
-              s.phase.c_str());
+  ImGui::Text("t = %.2f s   %s   color %s (%d/%d done)   target %s", s.time, s.phase.c_str(),
+              s.currentColor.empty() ? "-" : s.currentColor.c_str(), s.colorsDone, s.colorsTotal,
+              s.target.empty() ? "-" : s.target.c_str());
+  bar("time", s.timeInColor, s.timeLimit, "s");
+  ImGui::SameLine();
+  bar("rotation", s.rotation * 180 / kPi, s.rotationLimit * 180 / kPi, "deg");
+  if (s.recoveries > 0) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "recoveries %d", s.recoveries);
+  }
   if (s.field.robot)
-    ImGui::Text("robot  x %.2f  y %.2f  theta %.0f deg", s.field.robot->x, s.field.robot->y,
-                s.field.robot->theta * 180 / 3.14159265358979);
+    ImGui::Text("estimate x %.2f y %.2f th %.0f deg", s.field.robot->x, s.field.robot->y,
+                s.field.robot->theta * 180 / kPi);
+  if (s.field.robotTruth) {
+    ImGui::SameLine();
+    const double ex = s.field.robot ? std::hypot(s.field.robot->x - s.field.robotTruth->x,
+                                                  s.field.robot->y - s.field.robotTruth->y)
+                                    : 0;
+    ImGui::TextDisabled("  truth x %.2f y %.2f (error %.2f m)", s.field.robotTruth->x, s.field.robotTruth->y, ex);
+  }
+  ImGui::TextWrapped("event: %s", s.event.empty() ? "-" : s.event.c_str());
   if (t->scaffold())
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "SCAFFOLD: %s", t->describe().c_str());
   else
     ImGui::TextDisabled("%s", t->describe().c_str());
-  if (!wb.statusMessage.empty()) ImGui::TextDisabled("%s", wb.statusMessage.c_str());
   ImGui::End();
 }
 

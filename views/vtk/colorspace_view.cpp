@@ -64,39 +64,50 @@ void ColorSpaceView::setSamples(const std::vector<ColorSample>& samples, const s
 }
 
 void ColorSpaceView::setGaussians(const std::vector<GaussianDisplay>& g) {
+  auto same = [](const GaussianDisplay& a, const GaussianDisplay& b) {
+    return a.name == b.name && a.rgb == b.rgb && a.mean == b.mean && a.var == b.var && a.samples == b.samples &&
+           a.valid == b.valid;
+  };
+  if (g.size() == gaussians_.size() && std::equal(g.begin(), g.end(), gaussians_.begin(), same)) return;
   gaussians_ = g;
   ellipsoidsDirty_ = true;
 }
 
-void ColorSpaceView::setSigma(double k) {
-  if (k != k_) ellipsoidsDirty_ = true;
-  k_ = k;
+void ColorSpaceView::setShell(int k, bool on) {
+  if (k < 1 || k > 3 || shells_[k - 1] == on) return;
+  shells_[k - 1] = on;
+  ellipsoidsDirty_ = true;
 }
 
 void ColorSpaceView::rebuildEllipsoids() {
   ellipsoidsDirty_ = false;
   for (auto& a : ellipsoids_) ren_->RemoveActor(a);
   ellipsoids_.clear();
+  // Inner shells opaque-ish, outer ones fainter; an invalid color is drawn faint.
+  static const double kOpacity[3] = {0.55, 0.28, 0.13};
   for (const GaussianDisplay& gd : gaussians_) {
-    if (gd.samples <= 0 && gd.var[0] <= 0 && gd.var[1] <= 0 && gd.var[2] <= 0) continue;
-    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-    sphere->SetRadius(1.0);
-    sphere->SetThetaResolution(24);
-    sphere->SetPhiResolution(16);
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    const Eigen::Vector3d m = toScene(gd.mean[0], gd.mean[1], gd.mean[2]);
-    auto sd = [&](int ch) { return std::max(1.0, k_ * std::sqrt(std::max(gd.var[ch], 0.0))); };
-    actor->SetPosition(m.x(), m.y(), m.z());
-    actor->SetScale(sd(1), sd(2), sd(0));
-    actor->GetProperty()->SetColor(gd.rgb[0] / 255.0, gd.rgb[1] / 255.0, gd.rgb[2] / 255.0);
-    actor->GetProperty()->SetOpacity(gd.valid ? 0.45 : 0.15);
-    actor->GetProperty()->SetAmbient(0.35);
-    actor->GetProperty()->SetDiffuse(0.75);
-    ren_->AddActor(actor);
-    ellipsoids_.push_back(actor);
+    if (gd.samples <= 0) continue;
+    for (int k = 1; k <= 3; ++k) {
+      if (!shells_[k - 1]) continue;
+      auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+      sphere->SetRadius(1.0);
+      sphere->SetThetaResolution(24);
+      sphere->SetPhiResolution(16);
+      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      mapper->SetInputConnection(sphere->GetOutputPort());
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      const Eigen::Vector3d m = toScene(gd.mean[0], gd.mean[1], gd.mean[2]);
+      auto sd = [&](int ch) { return std::max(0.5, k * std::sqrt(std::max(gd.var[ch], 0.0))); };
+      actor->SetPosition(m.x(), m.y(), m.z());
+      actor->SetScale(sd(1), sd(2), sd(0));
+      actor->GetProperty()->SetColor(gd.rgb[0] / 255.0, gd.rgb[1] / 255.0, gd.rgb[2] / 255.0);
+      actor->GetProperty()->SetOpacity(kOpacity[k - 1] * (gd.valid ? 1.0 : 0.4));
+      actor->GetProperty()->SetAmbient(0.35);
+      actor->GetProperty()->SetDiffuse(0.75);
+      ren_->AddActor(actor);
+      ellipsoids_.push_back(actor);
+    }
   }
 }
 

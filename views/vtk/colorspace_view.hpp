@@ -20,8 +20,9 @@ class ColorSpaceView : public VtkTextureView {
   // `palette[label]` colors samples; label -1 or out of range is grey.
   void setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette);
   void setGaussians(const std::vector<GaussianDisplay>& g);
-  void setSigma(double k);
-  double sigma() const { return k_; }
+  // Ellipsoid shells drawn at 1, 2 and 3 sigma (each can be toggled).
+  void setShell(int k, bool on);  // k = 1..3
+  bool shell(int k) const { return shells_[k - 1]; }
   void resetCamera();
   // Axis labels are drawn by ImGui over the image (no VTK text rendering).
   void drawAxisLabels(ImVec2 imageOrigin) const;
@@ -34,7 +35,7 @@ class ColorSpaceView : public VtkTextureView {
 
  private:
   void rebuildEllipsoids();
-  double k_ = 2.0;
+  bool shells_[3] = {true, true, true};
   bool ellipsoidsDirty_ = true;
   std::vector<GaussianDisplay> gaussians_;
   vtkSmartPointer<vtkPolyData> samples_;

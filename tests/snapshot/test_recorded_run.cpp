@@ -1,0 +1,88 @@
+// RecordedRun (views/run/recorded_run.hpp) without any GL: a live learning run is
+// recorded deterministically and with bounded memory, lookups find the planner's
+// events, and a replay of the run's own log reproduces it frame by frame.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run/recorded_run.hpp"
+#include "world/world_io.hpp"
+
+namespace cp::views {
+namespace {
+
+World defaultWorld() { return loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+
+TEST(RecordedRun, LiveRunIsDeterministicBoundedAndSearchable) {
+  const World w = defaultWorld();
+  LiveRunRequest req;
+  req.seed = 1;
+  auto a = recordLearningRun(w, req);
+  auto b = recordLearningRun(w, req);
+  ASSERT_GT(a->frameCount(), 30);
+  ASSERT_EQ(a->frameCount(), b->frameCount());
+  for (int f = 0; f < a->frameCount(); ++f) {
+    const auto& x = a->frames()[f];
+    const auto& y = b->frames()[f];
+    ASSERT_EQ(x.phase, y.phase) << f;
+    ASSERT_EQ(x.estimate.x, y.estimate.x) << f;
+    ASSERT_EQ(x.estimate.theta, y.estimate.theta) << f;
+  }
+  // Memory: particles subsampled, images only on some frames.
+  int imageFrames = 0, kept = 0;
+  for (const auto& f : a->frames()) {
+    EXPECT_LE(f.particles.size(), 100u);
+    imageFrames += f.hadImage;
+    kept += f.image >= 0;
+    if (f.image >= 0) {
+      EXPECT_TRUE(f.hadImage);
+    }
+  }
+  EXPECT_LT(kept, imageFrames);
+  EXPECT_LT(a->memoryBytes(), 60u * 1000 * 1000);
+  // Every scheduled color that was learnt has an "after" frame and a learning frame.
+  for (const auto& c : a->result.colors) {
+    if (!c.learnt) continue;
+    const int after = a->frameAfterColor(c.name), during = a->frameLearning(c.name);
+    EXPECT_GE(after, 0) << c.name;
+    EXPECT_GE(during, 0) << c.name;
+    EXPECT_LT(during, after) << c.name;
+    const RunState s = a->state(during);
+    EXPECT_FALSE(s.camera.ycbcr.empty()) << c.name;
+    EXPECT_FALSE(s.camera.accepted.empty()) << c.name;
+    EXPECT_TRUE(s.camera.foundRegion.has_value()) << c.name;
+    EXPECT_EQ(s.currentColor, c.name);
+  }
+  EXPECT_EQ(a->frameAfterColor("no-such-color"), -1);
+  // Phase stepping walks forward and ends.
+  int f = 0, steps = 0;
+  while ((f = a->nextPhaseFrame(f)) >= 0) ++steps;
+  EXPECT_GT(steps, 5);
+  EXPECT_EQ(a->frameAtTime(1e9), a->frameCount() - 1);
+  const RunState end = a->state(a->frameCount() - 1);
+  EXPECT_EQ(end.gaussians.size(), w.schedule.colors.size());
+  EXPECT_FALSE(end.samples.empty());
+}
+
+TEST(RecordedRun, ReplayOfItsOwnLogMatches) {
+  const World w = defaultWorld();
+  const auto dir = std::filesystem::temp_directory_path() / "chromaplan_recorded_run_test";
+  std::filesystem::create_directories(dir);
+  LiveRunRequest req;
+  req.seed = 3;
+  req.logPath = (dir / "run.cplog").string();
+  auto live = recordLearningRun(w, req);
+  auto replay = recordReplay(w, req.logPath);
+  EXPECT_EQ(replay->frameCount(), live->frameCount());
+  EXPECT_EQ(replay->logMismatches(), 0);
+  EXPECT_GT(replay->loggedEvents(), 0);
+  const int n = std::min(replay->frameCount(), live->frameCount());
+  for (int f = 0; f < n; ++f) ASSERT_EQ(replay->frames()[f].phase, live->frames()[f].phase) << f;
+  EXPECT_TRUE(replay->result.map == live->result.map);
+  EXPECT_EQ(findWorldForLog(req.logPath, "", {CHROMAPLAN_SOURCE_DIR}),
+            (std::filesystem::path(CHROMAPLAN_SOURCE_DIR) / "worlds" / "default.json").lexically_normal().string());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cp::views

@@ -1,0 +1,512 @@
+#include "run/recorded_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "color/segment.hpp"
+#include "plan/model_projection.hpp"
+#include "stream/log_source.hpp"
+#include "stream/run_log.hpp"
+#include "util/errors.hpp"
+#include "world/world_io.hpp"
+
+namespace cp::views {
+
+namespace {
+
+bool sameModels(const color::ColorModelSet& a, const color::ColorModelSet& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const auto& x = a.colors()[i];
+    const auto& y = b.colors()[i];
+    if (x.enabled != y.enabled || x.valid != y.valid || x.stats.count() != y.stats.count()) return false;
+    for (int c = 0; c < 3; ++c)
+      if (x.stats.mean(c) != y.stats.mean(c) || x.stats.variance(c) != y.stats.variance(c)) return false;
+  }
+  return true;
+}
+
+bool showsCandidate(PlannerPhase p) {
+  return p == PlannerPhase::Search || p == PlannerPhase::Learn || p == PlannerPhase::Rotate;
+}
+
+bool showsTarget(PlannerPhase p) {
+  return p != PlannerPhase::SelectColor && p != PlannerPhase::Done;
+}
+
+}  // namespace
+
+RecordedRun::RecordedRun(const World& world, const RecorderOptions& opt)
+    : world_(world), opt_(opt), regions_(world.placedRegions()) {
+  paletteToSchedule_.assign(world_.colors.size(), -1);
+  for (const auto& name : world_.schedule.colors) {
+    const int ci = world_.colorIndex(name);
+    if (ci >= 0) paletteToSchedule_[ci] = static_cast<int>(schedule_.size());
+    schedule_.push_back(ci);
+  }
+}
+
+void RecordedRun::capture(const Frame& f, const Planner& p) {
+  const PlannerState& s = p.state();
+  RecordedFrame r;
+  r.index = static_cast<int>(frames_.size());
+  r.time = f.timestamp;
+  r.truth = f.truePose;
+  const ParticleFilter& pf = p.localization();
+  r.estimate = pf.estimate();
+  const auto& parts = pf.particles();
+  const size_t step = std::max<size_t>(1, (parts.size() + opt_.maxParticles - 1) / std::max(1, opt_.maxParticles));
+  for (size_t i = 0; i < parts.size(); i += step) r.particles.push_back(parts[i].pose);
+  r.phase = s.phase;
+  r.colorIndex = s.colorIndex;
+  r.orderIndex = s.orderIndex;
+  r.recoveries = s.recoveries;
+  r.event = s.lastEvent;
+  r.timeInColor = s.colorIndex >= 0 ? f.timestamp - s.colorStartTime : 0.0;
+  r.timeLimit = s.timeLimit;
+  r.rotation = s.rotation;
+  r.targetRegion = s.targetRegion;
+  r.targetPose = s.targetPose;
+  r.path = s.path;
+  r.hadImage = !f.image.empty();
+  const bool fresh = r.hadImage && s.candidate.area > 0 && showsCandidate(s.phase) &&
+                     (s.phase != PlannerPhase::Rotate || s.phaseFrames == 0);
+  if (fresh) {
+    r.candidateValid = true;
+    r.candidateFound = s.candidate.found;
+    r.candidateBox = s.candidate.box;
+    r.expectedBox = s.candidate.expectedBox;
+  }
+  if (s.targetRegion >= 0 && s.targetRegion < static_cast<int>(regions_.size()) && showsTarget(s.phase) &&
+      s.phase != PlannerPhase::PlanTarget && s.phase != PlannerPhase::Walk)
+    r.expectedPolygon = projectRegionPolygon(regions_[s.targetRegion], p.estimatedCamera(f.head));
+  if (r.hadImage) {
+    for (const auto& lm : p.lastObservations().landmarks) {
+      DetectionBox d;
+      d.box = lm.box;
+      d.label = lm.objectIndex >= 0 && lm.objectIndex < static_cast<int>(world_.objects.size())
+                    ? world_.objects[lm.objectIndex].id
+                    : "?";
+      if (lm.colorIndex >= 0 && lm.colorIndex < static_cast<int>(world_.colors.size()))
+        d.rgb = world_.colors[lm.colorIndex].display;
+      r.detections.push_back(d);
+    }
+  }
+  // Models: deduplicated (they change only while learning).
+  if (models_.empty() || !sameModels(*models_.back(), p.models()))
+    models_.push_back(std::make_shared<const color::ColorModelSet>(p.models()));
+  r.models = static_cast<int>(models_.size()) - 1;
+  const auto& prog = p.progress();
+  for (size_t i = 0; i < schedule_.size(); ++i) {
+    ColorProgressView v;
+    v.name = world_.schedule.colors[i];
+    if (schedule_[i] >= 0) v.rgb = world_.colors[schedule_[i]].display;
+    if (i < prog.size()) {
+      v.learnt = prog[i].learnt;
+      v.valid = prog[i].valid;
+      v.gaveUp = prog[i].gaveUp;
+      v.attempts = prog[i].attempts;
+      v.timeToLearn = prog[i].timeToLearn;
+    }
+    v.active = schedule_[i] >= 0 && schedule_[i] == s.colorIndex;
+    if (schedule_[i] >= 0 && static_cast<size_t>(schedule_[i]) < p.models().size())
+      v.pixels = static_cast<long long>(p.models().at(static_cast<color::Label>(schedule_[i] + 1)).stats.count());
+    r.progress.push_back(v);
+  }
+  // Images: every imageEvery-th image frame, frame 0, and every frame pixels were learnt from.
+  if (r.hadImage) {
+    const bool learning = fresh && r.candidateFound && s.phase == PlannerPhase::Learn;
+    if (imageFrames_ % std::max(1, opt_.imageEvery) == 0 || learning || frames_.empty()) {
+      RecordedImage im;
+      im.frame = r.index;
+      im.ycbcr = f.image.clone();
+      color::segment(p.map(), f.image, im.segmentation);  // the run's map at this moment
+      if (!f.labels.empty()) im.groundTruth = f.labels.clone();
+      if (fresh && !s.candidate.mask.empty() && s.candidate.mask.size() == f.image.size())
+        im.accepted = s.candidate.mask.clone();
+      r.image = static_cast<int>(images_.size());
+      images_.push_back(std::move(im));
+    }
+    ++imageFrames_;
+  }
+  fps_ = p.options().robot.camera.fps > 0 ? p.options().robot.camera.fps : 30.0;
+  frames_.push_back(std::move(r));
+}
+
+void RecordedRun::attachLoggedEvent(const std::string& json) {
+  if (frames_.empty()) return;
+  ++loggedEvents_;
+  RecordedFrame& r = frames_.back();
+  try {
+    const auto j = nlohmann::json::parse(json);
+    r.loggedPhase = j.value("phase", std::string());
+    if (r.loggedPhase != toString(r.phase)) {
+      ++logMismatches_;
+      diverged_ = true;
+    }
+    if (!diverged_) return;
+    // Once diverged, the planner that replays differs from the one that recorded the log (its frames
+    // came from a closed loop with the recording planner's commands). What the robot
+    // did is the log's record: take the state fields from it. Models, segmentation
+    // and particles stay the replay's.
+    for (int p = 0; p <= static_cast<int>(PlannerPhase::Done); ++p)
+      if (r.loggedPhase == toString(static_cast<PlannerPhase>(p))) r.phase = static_cast<PlannerPhase>(p);
+    r.colorIndex = world_.colorIndex(j.value("color", std::string()));
+    r.orderIndex = j.value("i", r.orderIndex);
+    r.event = j.value("event", r.event);
+    r.timeInColor = j.value("time_in_color", r.timeInColor);
+    r.timeLimit = j.value("time_limit", r.timeLimit);
+    r.rotation = j.value("rotation", r.rotation);
+    r.recoveries = j.value("recoveries", r.recoveries);
+    if (j.contains("estimate") && j["estimate"].size() == 3)
+      r.estimate = Pose2{j["estimate"][0].get<double>(), j["estimate"][1].get<double>(), j["estimate"][2].get<double>()};
+    const int target = j.value("target_region", -1);
+    if (target != r.targetRegion) r.expectedPolygon.clear();
+    r.targetRegion = target;
+    if (j.contains("target_pose") && j["target_pose"].size() == 3)
+      r.targetPose = Pose2{j["target_pose"][0].get<double>(), j["target_pose"][1].get<double>(),
+                           j["target_pose"][2].get<double>()};
+    r.path.clear();
+    if (j.contains("path"))
+      for (const auto& q : j["path"]) r.path.emplace_back(q[0].get<double>(), q[1].get<double>());
+    r.candidateValid = false;
+    if (j.contains("candidate") && showsCandidate(r.phase) && r.hadImage) {
+      const auto& c = j["candidate"];
+      auto rect = [](const nlohmann::json& b) {
+        return cv::Rect(b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>());
+      };
+      r.candidateValid = true;
+      r.candidateFound = c.value("found", false);
+      r.candidateBox = rect(c["box"]);
+      r.expectedBox = rect(c["expected_box"]);
+    }
+  } catch (const std::exception&) {
+    // An event that is not a planner state: keep the replayed state.
+  }
+}
+
+void RecordedRun::finish() {
+  series_.assign(schedule_.size(), {});
+  seriesTimes_.clear();
+  for (size_t i = 0; i < frames_.size(); i += 3) {
+    seriesTimes_.push_back(static_cast<float>(frames_[i].time));
+    for (size_t c = 0; c < schedule_.size(); ++c)
+      series_[c].push_back(static_cast<float>(frames_[i].progress[c].pixels));
+  }
+}
+
+size_t RecordedRun::memoryBytes() const {
+  size_t b = frames_.size() * sizeof(RecordedFrame);
+  for (const auto& f : frames_)
+    b += f.particles.size() * sizeof(Pose2) + f.path.size() * sizeof(Eigen::Vector2d) +
+         f.progress.size() * sizeof(ColorProgressView) + f.event.size();
+  for (const auto& im : images_)
+    for (const cv::Mat* m : {&im.ycbcr, &im.segmentation, &im.groundTruth, &im.accepted})
+      b += m->total() * m->elemSize();
+  return b;
+}
+
+double RecordedRun::timeOf(int frame) const {
+  if (frames_.empty()) return 0;
+  return frames_[std::clamp(frame, 0, frameCount() - 1)].time;
+}
+
+int RecordedRun::frameAfterColor(const std::string& color) const {
+  int pos = -1;
+  for (size_t i = 0; i < world_.schedule.colors.size(); ++i)
+    if (world_.schedule.colors[i] == color) pos = static_cast<int>(i);
+  if (pos < 0) return -1;
+  for (const auto& f : frames_) {
+    const auto& p = f.progress[pos];
+    if ((p.learnt || p.gaveUp) && !p.active) return f.index;
+  }
+  return -1;
+}
+
+int RecordedRun::frameLearning(const std::string& color) const {
+  const int ci = world_.colorIndex(color);
+  if (ci < 0) return -1;
+  for (const auto& f : frames_)
+    if (f.phase == PlannerPhase::Learn && f.colorIndex == ci && f.candidateFound && f.image >= 0 &&
+        !images_[f.image].accepted.empty())
+      return f.index;
+  return -1;
+}
+
+int RecordedRun::frameAtTime(double t) const {
+  auto it = std::lower_bound(frames_.begin(), frames_.end(), t,
+                             [](const RecordedFrame& f, double v) { return f.time < v - 1e-9; });
+  if (it == frames_.end()) return std::max(0, frameCount() - 1);
+  return it->index;
+}
+
+int RecordedRun::nextPhaseFrame(int f) const {
+  if (f < 0 || f >= frameCount()) return -1;
+  for (int i = f + 1; i < frameCount(); ++i)
+    if (frames_[i].phase != frames_[f].phase) return i;
+  return -1;
+}
+
+int RecordedRun::nextColorFrame(int f) const {
+  if (f < 0 || f >= frameCount()) return -1;
+  // The next frame where a new color's turn begins (SelectColor picked a different one).
+  for (int i = f + 1; i < frameCount(); ++i)
+    if (frames_[i].colorIndex != frames_[f].colorIndex && frames_[i].colorIndex >= 0) return i;
+  return -1;
+}
+
+std::shared_ptr<const color::ColorModelSet> RecordedRun::modelsAt(int frame) const {
+  if (frames_.empty()) return nullptr;
+  return models_[frames_[std::clamp(frame, 0, frameCount() - 1)].models];
+}
+
+RunState RecordedRun::state(int frame) const {
+  RunState st;
+  if (frames_.empty()) return st;
+  frame = std::clamp(frame, 0, frameCount() - 1);
+  const RecordedFrame& r = frames_[frame];
+  st.frame = frame;
+  st.time = r.time;
+  st.phase = toString(r.phase);
+  st.currentColor = r.colorIndex >= 0 ? world_.colors[r.colorIndex].name : "";
+  st.event = r.event;
+  st.timeInColor = r.timeInColor;
+  st.timeLimit = r.timeLimit;
+  st.rotation = r.rotation;
+  st.rotationLimit = world_.schedule.rotationThreshold;
+  st.colorsDone = r.orderIndex;
+  st.colorsTotal = static_cast<int>(schedule_.size());
+  st.recoveries = r.recoveries;
+  if (r.targetRegion >= 0 && r.targetRegion < static_cast<int>(regions_.size()))
+    st.target = world_.objects[regions_[r.targetRegion].objectIndex].id;
+  st.progress = r.progress;
+
+  FieldOverlay& o = st.field;
+  o.robot = r.estimate;
+  o.robotTruth = r.truth;
+  if (r.targetRegion >= 0 && showsTarget(r.phase)) o.target = r.targetPose;
+  o.path = r.path;
+  o.particles = r.particles;
+  for (int i = 0; i <= frame; i += 3) o.trajectory.push_back(frames_[i].truth ? *frames_[i].truth : frames_[i].estimate);
+
+  const color::ColorModelSet& set = *models_[r.models];
+  for (size_t i = 0; i < schedule_.size(); ++i) {
+    GaussianDisplay g;
+    g.name = world_.schedule.colors[i];
+    const int ci = schedule_[i];
+    if (ci < 0 || static_cast<size_t>(ci) >= set.size()) {
+      st.gaussians.push_back(g);
+      continue;
+    }
+    const auto label = static_cast<color::Label>(ci + 1);
+    const color::ColorModel& m = set.at(label);
+    g.rgb = world_.colors[ci].display;
+    g.samples = static_cast<int>(m.stats.count());
+    g.valid = m.valid;
+    if (g.samples > 0)
+      for (int c = 0; c < 3; ++c) {
+        g.mean[c] = m.stats.mean(c);
+        g.var[c] = set.variance(label, c);
+      }
+    st.gaussians.push_back(g);
+  }
+
+  // Camera: the latest kept image at or before this frame, with that frame's overlays.
+  auto it = std::upper_bound(images_.begin(), images_.end(), frame,
+                             [](int v, const RecordedImage& im) { return v < im.frame; });
+  CameraFrameView& cam = st.camera;
+  cam.labelPalette.push_back({0, 0, 0});
+  for (const auto& c : world_.colors) cam.labelPalette.push_back(c.display);
+  if (it != images_.begin()) {
+    const RecordedImage& im = *std::prev(it);
+    const RecordedFrame& at = frames_[im.frame];
+    cam.ycbcr = im.ycbcr;
+    cam.segmentation = im.segmentation;
+    cam.groundTruth = im.groundTruth;
+    cam.accepted = im.accepted;
+    cam.imageFrame = im.frame;
+    cam.expectedRegion = at.expectedPolygon;
+    if (at.candidateValid) {
+      cam.expectedBox = at.expectedBox;
+      cam.foundRegion = at.candidateBox;
+      cam.found = at.candidateFound;
+    }
+    cam.detections = at.detections;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "image of frame %d (t %.2f s)%s", im.frame, at.time,
+                  im.frame == frame ? "" : ", latest kept");
+    cam.caption = buf;
+    // Color-space samples: an even grid over the image, labelled by the segmentation.
+    const int n = im.ycbcr.rows * im.ycbcr.cols;
+    const int stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n) / opt_.maxSamples))));
+    for (int y = stride / 2; y < im.ycbcr.rows; y += stride)
+      for (int x = stride / 2; x < im.ycbcr.cols; x += stride) {
+        const cv::Vec3b p = im.ycbcr.at<cv::Vec3b>(y, x);
+        ColorSample s;
+        s.ycbcr = {p[0], p[1], p[2]};
+        const int l = im.segmentation.empty() ? 0 : im.segmentation.at<uint8_t>(y, x);
+        s.label = l > 0 && l - 1 < static_cast<int>(paletteToSchedule_.size()) ? paletteToSchedule_[l - 1] : -1;
+        st.samples.push_back(s);
+      }
+  }
+  return st;
+}
+
+// ---------------------------------------------------------------- builders
+
+namespace {
+
+std::string describeRun(const char* kind, const World& w, const LearnRunResult& res, const std::string& extra) {
+  int learnt = 0;
+  for (const auto& c : res.colors) learnt += c.learnt && c.valid;
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%s: world %s, %s; %d frames, %.1f s robot time, %d/%zu colors learnt%s", kind,
+                w.name.c_str(), extra.c_str(), res.frames, res.robotTime, learnt, res.colors.size(),
+                res.interrupted ? " (interrupted)" : "");
+  return buf;
+}
+
+}  // namespace
+
+std::unique_ptr<RecordedRun> recordLearningRun(const World& world, const LiveRunRequest& req,
+                                               const RunProgressFn& progress, const std::atomic<bool>* cancel) {
+  auto run = std::make_unique<RecordedRun>(world);
+  LearnRunOptions opt;
+  opt.sim.seed = req.seed;
+  opt.sim.illumination = req.illumination;
+  opt.planner.recovery = req.recovery;
+  opt.maxRobotTime = req.maxRobotTime;
+  opt.logPath = req.logPath;
+  opt.interrupt = cancel;
+  const float total = std::max<size_t>(1, world.schedule.colors.size());
+  RecordedRun* r = run.get();
+  opt.onFrame = [&](const Frame& f, const Planner& p) {
+    r->capture(f, p);
+    if (progress && f.index % 10 == 0) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "t %.1f s, %d/%d colors", f.timestamp, p.state().orderIndex,
+                    static_cast<int>(total));
+      progress(std::min(1.0f, p.state().orderIndex / total), buf);
+    }
+  };
+  const std::string illum = world.illumination(req.illumination).name;  // InputError if unknown
+  run->result = runLearning(world, opt);
+  run->finish();
+  run->setDescription(describeRun("learning run", world, run->result,
+                                  "seed " + std::to_string(req.seed) + ", illumination " + illum + ", recovery " +
+                                      (req.recovery ? "on" : "off")));
+  if (progress) progress(1.0f, "done");
+  return run;
+}
+
+std::unique_ptr<RecordedRun> recordReplay(const World& world, const std::string& logPath,
+                                          const RunProgressFn& progress, const std::atomic<bool>* cancel) {
+  auto run = std::make_unique<RecordedRun>(world);
+  LogSource src(logPath);
+  const auto& extra = src.metadata().extra;
+  auto meta = [&](const char* key, const std::string& def) {
+    if (!extra.contains(key)) return def;
+    const auto& v = extra[key];
+    return v.is_string() ? v.get<std::string>() : v.dump();
+  };
+  uint64_t seed = 1;
+  try {
+    seed = std::stoull(meta("seed", "1"));
+  } catch (const std::exception&) {
+    throw InputError(logPath + ": metadata: bad seed '" + meta("seed", "") + "'");
+  }
+  PlannerOptions po;
+  po.recovery = meta("recovery", "on") != "off";
+  Planner planner(world, po, seed);
+  LearnRunResult& res = run->result;
+  Frame f;
+  bool done = false;
+  const uint64_t size = std::max<uint64_t>(1, src.reader().fileSize());
+  while (src.next(f)) {
+    if (!src.eventsBeforeLastFrame().empty()) run->attachLoggedEvent(src.eventsBeforeLastFrame().back());
+    ++res.frames;
+    res.images += !f.image.empty();
+    planner.step(f);
+    run->capture(f, planner);
+    res.robotTime = f.timestamp;
+    if (f.truePose) res.finalTruth = *f.truePose;
+    if (progress && f.index % 10 == 0) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "replaying t %.1f s", f.timestamp);
+      (void)size;
+      progress(std::min(1.0f, planner.state().orderIndex / std::max(1.0f, float(world.schedule.colors.size()))), buf);
+    }
+    if (planner.done()) {
+      done = true;
+      break;
+    }
+    if (cancel && cancel->load()) {
+      res.interrupted = true;
+      break;
+    }
+  }
+  if (done) {
+    Frame tail;
+    if (!src.next(tail) && !src.eventsBeforeLastFrame().empty())
+      run->attachLoggedEvent(src.eventsBeforeLastFrame().back());
+  } else if (!res.interrupted && !src.eventsBeforeLastFrame().empty()) {
+    run->attachLoggedEvent(src.eventsBeforeLastFrame().back());
+  }
+  res.colors = planner.progress();
+  res.models = planner.models();
+  res.map = planner.map();
+  res.recoveries = planner.state().recoveries;
+  res.finalEstimate = planner.localization().estimate();
+  res.success = !res.colors.empty();
+  for (const auto& c : res.colors) res.success = res.success && c.learnt && c.valid;
+  run->finish();
+  std::string extraText = "log " + std::filesystem::path(logPath).filename().string() + ", seed " +
+                          std::to_string(seed) + ", recovery " + (po.recovery ? "on" : "off");
+  if (run->loggedEvents() > 0)
+    extraText += run->logMismatches() == 0 ? ", matches the logged planner state"
+                                           : ", planner differs from the recording one in " +
+                                                 std::to_string(run->logMismatches()) +
+                                                 " frames (state shown from the log, models re-learnt)";
+  if (!src.metadata().world.empty() && src.metadata().world != world.name)
+    extraText += " (log recorded in world '" + src.metadata().world + "')";
+  run->setDescription(describeRun("replayed run", world, res, extraText));
+  if (progress) progress(1.0f, "done");
+  return run;
+}
+
+std::string findWorldForLog(const std::string& logPath, const std::string& explicitWorld,
+                            const std::vector<std::string>& searchDirs) {
+  namespace fs = std::filesystem;
+  if (!explicitWorld.empty()) return explicitWorld;
+  RunLogReader reader(logPath);
+  const std::string name = reader.metadata().world;
+  if (name.empty()) throw InputError(logPath + ": the log names no world; pass --world FILE");
+  std::vector<fs::path> dirs;
+  dirs.push_back(fs::path(logPath).parent_path());
+  for (const auto& d : searchDirs) {
+    dirs.push_back(fs::path(d));
+    dirs.push_back(fs::path(d) / "worlds");
+  }
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    const fs::path cand = d / (name + ".json");
+    if (fs::is_regular_file(cand, ec)) return cand.lexically_normal().string();
+  }
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) continue;
+    for (const auto& e : fs::directory_iterator(d, ec)) {
+      if (e.path().extension() != ".json") continue;
+      try {
+        if (loadWorld(e.path().string()).name == name) return e.path().lexically_normal().string();
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  throw InputError(logPath + ": world '" + name + "' not found (looked for worlds/" + name +
+                   ".json); pass --world FILE");
+}
+
+}  // namespace cp::views
