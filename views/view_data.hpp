@@ -42,6 +42,8 @@ struct FieldOverlay {
   std::vector<Pose2> particles;           // localization particles
   std::vector<int> highlighted;           // object indices drawn red (constraint violations)
   int selected = -1;                      // object index outlined (editor selection)
+  int selectedColor = -1;                 // World::colors index whose regions are outlined (-1 = none)
+  int targetRegion = -1;                  // World::placedRegions() index of the planner's target (-1 = none)
 };
 
 // A landmark the vision front end recognised in the frame (observation box).

@@ -87,6 +87,7 @@ void Workbench::setWorld(const World& w, const std::string& path) {
   history_.clear();
   pendingBefore_.reset();
   selected_ = -1;
+  selectedColor_ = -1;
   worldChanged();
   dirty_ = false;
   field_.resetCamera();
@@ -259,10 +260,30 @@ void Workbench::setFrame(int f) {
 
 void Workbench::applyState() {
   cameraDirty_ = true;
+  // Samples and ellipsoids index state_.gaussians: find the selected color there by name.
+  int highlight = -1;
+  if (selectedColor_ >= 0 && selectedColor_ < static_cast<int>(world_.colors.size()))
+    for (size_t i = 0; i < state_.gaussians.size(); ++i)
+      if (state_.gaussians[i].name == world_.colors[selectedColor_].name) highlight = static_cast<int>(i);
+  // -2: a color is selected but has no Gaussian (not scheduled): every sample is dimmed.
+  colorSpace_.setHighlight(selectedColor_ < 0 ? -1 : (highlight >= 0 ? highlight : -2));
   colorSpace_.setGaussians(state_.gaussians);
   std::vector<Rgb> palette;
   for (const auto& g : state_.gaussians) palette.push_back(g.rgb);
   colorSpace_.setSamples(state_.samples, palette);
+}
+
+void Workbench::selectColor(int colorIndex) {
+  if (colorIndex < 0 || colorIndex >= static_cast<int>(world_.colors.size())) colorIndex = -1;
+  if (colorIndex == selectedColor_) return;
+  selectedColor_ = colorIndex;
+  applyState();
+}
+
+int Workbench::colorIndex(const std::string& name) const {
+  for (size_t i = 0; i < world_.colors.size(); ++i)
+    if (world_.colors[i].name == name) return static_cast<int>(i);
+  return -1;
 }
 
 std::shared_ptr<const color::ColorModelSet> Workbench::currentModels() const {
@@ -376,6 +397,7 @@ void Workbench::syncFieldOverlay() {
   FieldOverlay o = state_.field;
   o.highlighted = violatingObjects();
   o.selected = selected_;
+  o.selectedColor = selectedColor_;
   field_.setOverlay(o);
 }
 
@@ -392,9 +414,17 @@ unsigned int Workbench::cameraTexture() {
   cv::Mat bgr = color::ycbcrToBgr(img);
   const auto set = currentModels();
   if (set) {
-    if (ov.groundTruth && cam.groundTruth.size() == img.size()) bgr = color::renderLabels(*set, cam.groundTruth, bgr, 1.0);
+    // A selected color: only its label (value = World::colors index + 1) is drawn.
+    auto only = [&](const cv::Mat& labels) {
+      if (selectedColor_ < 0) return labels;
+      cv::Mat m = labels.clone();
+      m.setTo(0, labels != selectedColor_ + 1);
+      return m;
+    };
+    if (ov.groundTruth && cam.groundTruth.size() == img.size())
+      bgr = color::renderLabels(*set, only(cam.groundTruth), bgr, 1.0);
     if (ov.segmentation && cam.segmentation.size() == img.size())
-      bgr = color::renderLabels(*set, cam.segmentation, bgr, ov.segmentationAlpha);
+      bgr = color::renderLabels(*set, only(cam.segmentation), bgr, ov.segmentationAlpha);
   }
   if (ov.accepted && cam.accepted.size() == img.size()) {
     cv::Mat tint(bgr.size(), CV_8UC3, cv::Scalar(255, 255, 0));  // cyan (BGR)

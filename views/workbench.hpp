@@ -73,6 +73,11 @@ class Workbench {
   int objectIndex(const std::string& id) const;
   int selected() const { return selected_; }
   void select(int objectIndex) { selected_ = objectIndex; }
+  // Workbench-wide selected color (World::colors index, -1 = none): emphasised in the
+  // Color space view, the only label in the Camera segmentation, outlined in Field 3D.
+  int selectedColor() const { return selectedColor_; }
+  void selectColor(int colorIndex);
+  int colorIndex(const std::string& name) const;  // -1 if the world has no such color
 
   // One discrete edit: snapshot for undo, apply, re-check constraints.
   void edit(const std::string& what, const std::function<void(World&)>& f);
@@ -169,6 +174,7 @@ class Workbench {
   EditHistory history_;
   std::optional<World> pendingBefore_;
   int selected_ = -1;
+  int selectedColor_ = -1;
 
   std::unique_ptr<RunTimeline> timeline_;
   int frame_ = 0;

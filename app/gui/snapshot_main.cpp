@@ -5,7 +5,7 @@
 //   chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]
 //                       [--view all|field|camera|colorspace|editor|run|export] [--size WxH]
 //                       [--seed N] [--illumination NAME] [--no-recovery] [--no-run]
-//                       [--world WORLD] [--top-down] [--select ID] [--export DIR] [--map-slice Y] --out FILE.png
+//                       [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice Y] --out FILE.png
 //
 // WORLD: runs the learning (seed 1 unless --seed) synchronously and shows the chosen
 // frame of the RecordedRun. --after-color C: the first frame after C's turn ended;
@@ -31,11 +31,11 @@ void usage() {
                "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
                "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
                "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
-               "                           [--world WORLD] [--top-down] [--select ID] [--export DIR] [--map-slice Y] --out FILE.png\n");
+               "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice Y] --out FILE.png\n");
 }
 
 struct Args {
-  std::string world, view = "all", out, frame = "0", afterColor, select, at, learning, worldOpt, illumination, exportDir;
+  std::string world, view = "all", out, frame = "0", afterColor, select, selectColor, at, learning, worldOpt, illumination, exportDir;
   int w = 1280, h = 720;
   uint64_t seed = 1;
   int mapSlice = -1;
@@ -70,6 +70,8 @@ bool parse(int argc, char** argv, Args& a) {
       if (!value(a.afterColor)) return false;
     } else if (s == "--select") {
       if (!value(a.select)) return false;
+    } else if (s == "--select-color") {
+      if (!value(a.selectColor)) return false;
     } else if (s == "--at") {
       if (!value(a.at)) return false;
     } else if (s == "--map-slice") {
@@ -204,6 +206,14 @@ int main(int argc, char** argv) {
           return 1;
         }
         wb.select(i);
+      }
+      if (!a.selectColor.empty()) {
+        const int c = wb.colorIndex(a.selectColor);
+        if (c < 0) {
+          std::fprintf(stderr, "chromaplan-snapshot: no color '%s'\n", a.selectColor.c_str());
+          return 1;
+        }
+        wb.selectColor(c);
       }
       // A few frames so auto-sized ImGui items settle; the last one is captured.
       for (int f = 0; f < 3; ++f) {

@@ -80,6 +80,9 @@ chromaplan_add_snapshot_test(NAME camera_learn_pink  WORLD worlds/default.json V
 chromaplan_add_snapshot_test(NAME camera_end         WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_end.png ARGS --end)
 chromaplan_add_snapshot_test(NAME colorspace_green   WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_green.png ARGS --after-color green)
 chromaplan_add_snapshot_test(NAME colorspace_end     WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_end.png ARGS --end)
+# Workbench color selection (Colors table click): Camera shows only yellow's label, Color
+# space dims the other colors, Field 3D outlines yellow's regions and dims the rest.
+chromaplan_add_snapshot_test(NAME all_select_yellow  WORLD worlds/default.json VIEW all        SIZE 1280x720 BASELINE all_select_yellow.png ARGS --end --select-color yellow)
 chromaplan_add_snapshot_test(NAME editor_violation   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation.png ARGS --select beacon_blue_pink --no-run)
 chromaplan_add_snapshot_test(NAME editor_violation_green WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_green.png ARGS --select beacon_blue_pink --after-color green)
 chromaplan_add_snapshot_test(NAME editor_violation_end   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_end.png ARGS --select beacon_blue_pink --end)

@@ -1,6 +1,7 @@
 // Colors panel: per schedule color the Gaussian at the current frame (mean,
 // sigma, pixel count), validity and turn outcome, and a plot of the pixels
-// learnt per color over the run with a marker at the current time.
+// learnt per color over the run with a marker at the current time. Clicking a
+// row selects that color workbench-wide (Workbench::selectColor).
 #include <imgui.h>
 
 #include <algorithm>
@@ -69,7 +70,8 @@ void drawColorsTablePanel(Workbench& wb) {
     ImGui::TableSetupColumn("N");
     ImGui::TableSetupColumn("State");
     ImGui::TableHeadersRow();
-    for (const ColorDef& c : w.colors) {
+    for (int ci = 0; ci < static_cast<int>(w.colors.size()); ++ci) {
+      const ColorDef& c = w.colors[ci];
       const GaussianDisplay* g = nullptr;
       const ColorProgressView* p = nullptr;
       for (size_t i = 0; i < gs.size(); ++i)
@@ -83,7 +85,10 @@ void drawColorsTablePanel(Workbench& wb) {
                          ImVec4(c.display[0] / 255.f, c.display[1] / 255.f, c.display[2] / 255.f, 1),
                          ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
       ImGui::SameLine();
-      ImGui::TextUnformatted(c.name.c_str());
+      // Clicking a row selects the color in every panel (again: deselects).
+      const bool sel = wb.selectedColor() == ci;
+      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns))
+        wb.selectColor(sel ? -1 : ci);
       ImGui::TableNextColumn();
       if (g && g->samples > 0)
         ImGui::Text("%.0f %.0f %.0f", g->mean[0], g->mean[1], g->mean[2]);

@@ -286,7 +286,10 @@ RunState RecordedRun::state(int frame) const {
   FieldOverlay& o = st.field;
   o.robot = r.estimate;
   o.robotTruth = r.truth;
-  if (r.targetRegion >= 0 && showsTarget(r.phase)) o.target = r.targetPose;
+  if (r.targetRegion >= 0 && showsTarget(r.phase)) {
+    o.target = r.targetPose;
+    o.targetRegion = r.targetRegion;
+  }
   o.path = r.path;
   o.particles = r.particles;
   for (int i = 0; i <= frame; i += 3) o.trajectory.push_back(frames_[i].truth ? *frames_[i].truth : frames_[i].estimate);

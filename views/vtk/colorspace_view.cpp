@@ -15,6 +15,16 @@
 
 namespace cp::views {
 
+namespace {
+// Towards the background (0.10, 0.10, 0.12): what is not the selected color.
+Rgb dimmed(const Rgb& c) {
+  const Rgb bg{26, 26, 31};
+  Rgb r;
+  for (int i = 0; i < 3; ++i) r[i] = static_cast<uint8_t>((c[i] + 3 * bg[i]) / 4);
+  return r;
+}
+}  // namespace
+
 ColorSpaceView::ColorSpaceView() {
   ColoredGeometry box;
   const Rgb grey{110, 110, 120};
@@ -56,8 +66,9 @@ void ColorSpaceView::resetCamera() {
 void ColorSpaceView::setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette) {
   ColoredGeometry g;
   for (const ColorSample& s : samples) {
-    const Rgb c = (s.label >= 0 && s.label < static_cast<int>(palette.size())) ? palette[s.label]
-                                                                                 : Rgb{150, 150, 150};
+    Rgb c = (s.label >= 0 && s.label < static_cast<int>(palette.size())) ? palette[s.label]
+                                                                           : Rgb{150, 150, 150};
+    if (highlight_ != -1 && s.label != highlight_) c = dimmed(c);
     g.vertex(toScene(s.ycbcr[0], s.ycbcr[1], s.ycbcr[2]), c);
   }
   g.assign(samples_);
@@ -73,6 +84,12 @@ void ColorSpaceView::setGaussians(const std::vector<GaussianDisplay>& g) {
   ellipsoidsDirty_ = true;
 }
 
+void ColorSpaceView::setHighlight(int label) {
+  if (label == highlight_) return;
+  highlight_ = label;
+  ellipsoidsDirty_ = true;
+}
+
 void ColorSpaceView::setShell(int k, bool on) {
   if (k < 1 || k > 3 || shells_[k - 1] == on) return;
   shells_[k - 1] = on;
@@ -85,8 +102,11 @@ void ColorSpaceView::rebuildEllipsoids() {
   ellipsoids_.clear();
   // Inner shells opaque-ish, outer ones fainter; an invalid color is drawn faint.
   static const double kOpacity[3] = {0.55, 0.28, 0.13};
-  for (const GaussianDisplay& gd : gaussians_) {
+  for (size_t gi = 0; gi < gaussians_.size(); ++gi) {
+    const GaussianDisplay& gd = gaussians_[gi];
     if (gd.samples <= 0) continue;
+    // Selection: the selected color's shells a little stronger, the others faint.
+    const double emphasis = highlight_ == -1 ? 1.0 : (static_cast<int>(gi) == highlight_ ? 1.4 : 0.2);
     for (int k = 1; k <= 3; ++k) {
       if (!shells_[k - 1]) continue;
       auto sphere = vtkSmartPointer<vtkSphereSource>::New();
@@ -102,7 +122,7 @@ void ColorSpaceView::rebuildEllipsoids() {
       actor->SetPosition(m.x(), m.y(), m.z());
       actor->SetScale(sd(1), sd(2), sd(0));
       actor->GetProperty()->SetColor(gd.rgb[0] / 255.0, gd.rgb[1] / 255.0, gd.rgb[2] / 255.0);
-      actor->GetProperty()->SetOpacity(kOpacity[k - 1] * (gd.valid ? 1.0 : 0.4));
+      actor->GetProperty()->SetOpacity(std::min(1.0, kOpacity[k - 1] * (gd.valid ? 1.0 : 0.4) * emphasis));
       actor->GetProperty()->SetAmbient(0.35);
       actor->GetProperty()->SetDiffuse(0.75);
       ren_->AddActor(actor);

@@ -20,6 +20,11 @@ class ColorSpaceView : public VtkTextureView {
   // `palette[label]` colors samples; label -1 or out of range is grey.
   void setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette);
   void setGaussians(const std::vector<GaussianDisplay>& g);
+  // Emphasised label (index into the Gaussians / sample palette): its ellipsoid and
+  // samples keep their colors, all others are dimmed. -1 = none (default); any other
+  // negative value dims everything. Applies to the ellipsoids and the next setSamples.
+  void setHighlight(int label);
+  int highlight() const { return highlight_; }
   // Ellipsoid shells drawn at 1, 2 and 3 sigma (each can be toggled).
   void setShell(int k, bool on);  // k = 1..3
   bool shell(int k) const { return shells_[k - 1]; }
@@ -37,6 +42,7 @@ class ColorSpaceView : public VtkTextureView {
   void rebuildEllipsoids();
   bool shells_[3] = {true, true, true};
   bool ellipsoidsDirty_ = true;
+  int highlight_ = -1;
   std::vector<GaussianDisplay> gaussians_;
   vtkSmartPointer<vtkPolyData> samples_;
   vtkSmartPointer<vtkActor> boxActor_, samplesActor_;

@@ -16,6 +16,8 @@ namespace {
 
 constexpr Rgb kRed{235, 40, 40};
 constexpr Rgb kSelected{255, 170, 0};
+constexpr Rgb kSelectedColor{255, 255, 255};  // outline of the selected color's regions
+constexpr Rgb kGround{58, 58, 62};
 constexpr Rgb kRobot{40, 200, 255};
 constexpr Rgb kRobotTruth{150, 150, 160};
 constexpr Rgb kTarget{230, 60, 230};
@@ -67,7 +69,7 @@ Field3DView::Field3DView() {
 
   ColoredGeometry groundGeom;
   groundGeom.polygon({ground(-5, -4, -0.01), ground(5, -4, -0.01), ground(5, 4, -0.01), ground(-5, 4, -0.01)},
-                     Rgb{58, 58, 62});
+                     kGround);
   auto groundPd = vtkSmartPointer<vtkPolyData>::New();
   groundGeom.assign(groundPd);
   groundActor_ = makeFlatActor(groundPd);
@@ -150,15 +152,23 @@ void Field3DView::rebuild(const Eigen::Vector3d& eye) {
   for (int i : overlay_.highlighted)
     if (i >= 0 && i < static_cast<int>(hot.size())) hot[i] = 1;
 
-  ColoredGeometry regions, outlines;
-  for (const PlacedRegion& r : world_.placedRegions()) {
+  ColoredGeometry regions, outlines, ov;
+  const auto placed = world_.placedRegions();
+  for (int ri = 0; ri < static_cast<int>(placed.size()); ++ri) {
+    const PlacedRegion& r = placed[ri];
     const auto corners = regionCorners(r, eye);
     std::vector<Eigen::Vector3d> quad(corners.begin(), corners.end());
+    const bool isColor = overlay_.selectedColor >= 0 && r.colorIndex == overlay_.selectedColor;
+    const bool isTarget = ri == overlay_.targetRegion;
+    std::vector<Eigen::Vector3d> footprint;
     Rgb c{128, 128, 128};
     if (r.colorIndex >= 0 && r.colorIndex < static_cast<int>(world_.colors.size()))
       c = world_.colors[r.colorIndex].display;
     const bool isHot = r.objectIndex >= 0 && r.objectIndex < static_cast<int>(hot.size()) && hot[r.objectIndex];
     if (isHot) c = tint(c, kRed, 0.55);
+    // A selected color: its regions outlined (below), every other region dimmed.
+    if (overlay_.selectedColor >= 0 && !isColor) c = tint(c, kGround, 0.6);
+    if (isTarget) c = tint(c, kTarget, 0.3);  // the planner's candidate region
     regions.polygon(quad, c);
     if (topDown_ && std::abs(r.normal.z()) < 0.5 && r.objectIndex >= 0 &&
         world_.objects[r.objectIndex].kind != ObjectKind::Border) {
@@ -174,14 +184,34 @@ void Field3DView::rebuild(const Eigen::Vector3d& eye) {
       const double half = r.billboard ? std::max(r.width, 0.08) / 2 : r.width / 2;
       const double depth = r.billboard ? half : 0.05;
       const Eigen::Vector3d c0(r.center.x(), r.center.y(), 0.004 + 0.001 * r.regionIndex);
-      regions.polygon({c0 - along * half - n * depth, c0 + along * half - n * depth, c0 + along * half + n * depth,
-                       c0 - along * half + n * depth},
-                      c);
+      footprint = {c0 - along * half - n * depth, c0 + along * half - n * depth, c0 + along * half + n * depth,
+                   c0 - along * half + n * depth};
+      regions.polygon(footprint, c);
     }
     if (isHot)
       outlines.polyline(quad, kRed, true);
     else if (r.objectIndex == overlay_.selected)
       outlines.polyline(quad, kSelected, true);
+    else if (isColor)
+      outlines.polyline(quad, kSelectedColor, true);
+    if (isColor && !footprint.empty()) outlines.polyline(footprint, kSelectedColor, true);
+    if (isTarget) {
+      // Candidate region: magenta outline just in front of the quad (towards the eye);
+      // the fill is tinted (above) and so is its footprint from above.
+      Eigen::Vector3d toEye = eye - r.center;
+      Eigen::Vector3d n = r.normal;
+      if (r.billboard || n.norm() < 1e-9) n = toEye;
+      n.normalize();
+      if (n.dot(toEye) < 0) n = -n;
+      std::vector<Eigen::Vector3d> front;
+      for (const auto& p : quad) front.push_back(p + n * 0.006);
+      ov.polyline(front, kTarget, true);
+      if (!footprint.empty()) {
+        std::vector<Eigen::Vector3d> fp;
+        for (const auto& p : footprint) fp.push_back(p + Eigen::Vector3d(0, 0, 0.004));
+        ov.polyline(fp, kTarget, true);
+      }
+    }
   }
   // Footprint marker for highlighted / selected objects (visible from above too).
   for (int i = 0; i < static_cast<int>(world_.objects.size()); ++i) {
@@ -197,7 +227,7 @@ void Field3DView::rebuild(const Eigen::Vector3d& eye) {
   regions.assign(regions_);
   outlines.assign(outlines_);
 
-  ColoredGeometry ov, parts;
+  ColoredGeometry parts;
   auto lifted = [](double x, double y) { return ground(x, y, 0.02); };
   if (overlay_.path.size() >= 2) {
     std::vector<Eigen::Vector3d> pl;
