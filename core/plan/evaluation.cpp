@@ -16,18 +16,14 @@
 #include "plan/path_follower.hpp"
 #include "plan/recognition.hpp"
 #include "util/errors.hpp"
+#include "util/hash.hpp"
 #include "world/world_io.hpp"
 
 namespace cp {
 
 namespace {
 
-uint64_t splitmix(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+uint64_t splitmix(uint64_t x) { return splitmix64(x); }
 
 struct MeanSd {
   double mean = 0, sd = 0;

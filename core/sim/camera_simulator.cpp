@@ -3,6 +3,7 @@
 // vignetting, gain/exposure, clipping, gamma, BT.601 full-range YCbCr, chroma
 // shift, counter-based sensor noise). See docs/simulator.md.
 #include "sim/camera_simulator.hpp"
+#include "util/hash.hpp"
 
 #include <algorithm>
 #include <array>
@@ -33,13 +34,6 @@ struct V3 {
 struct V2 {
   float x, y;
 };
-
-inline uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // Planck spectral radiance (arbitrary units) at wavelength `nm` for temperature `k`.
 double planck(double nm, double k) {

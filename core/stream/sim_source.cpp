@@ -2,16 +2,9 @@
 
 #include <sstream>
 
-namespace cp {
+#include "util/hash.hpp"
 
-namespace {
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-}  // namespace
+namespace cp {
 
 uint64_t simFrameSeed(uint64_t seed, uint64_t frameIndex) {
   return splitmix64(splitmix64(seed) ^ (frameIndex * 0xD6E8FEB86659FD93ull + 0x632BE59BD9B4E019ull));

@@ -1,0 +1,17 @@
+// splitmix64: a fast, well-mixed 64-bit hash used to derive independent seeds
+// (per frame, per trial) from one user seed, so results never depend on the
+// order or the thread in which work runs.
+#pragma once
+
+#include <cstdint>
+
+namespace cp {
+
+inline uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace cp
