@@ -38,7 +38,9 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& va
   }
 }
 
-bool Args::has(const std::string& opt) const { return flags_.count(opt) || values_.count(opt); }
+bool Args::has(const std::string& opt) const {
+  return flags_.count(opt) || values_.count(opt);
+}
 
 std::optional<std::string> Args::get(const std::string& opt) const {
   auto it = values_.find(opt);

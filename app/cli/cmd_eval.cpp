@@ -50,8 +50,7 @@ std::vector<std::string> expandWorlds(const std::vector<std::string>& in) {
 
 void checkOut(const std::string& path, bool force) {
   std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !force)
-    throw cp::InputError(path + ": exists (use --force to overwrite)");
+  if (std::filesystem::exists(path, ec) && !force) throw cp::InputError(path + ": exists (use --force to overwrite)");
 }
 
 int writeResults(const std::vector<cp::TrialResult>& trials, const cp::EvalOptions& opt, const cp::cli::Args& args) {
@@ -69,7 +68,8 @@ int run(const std::vector<std::string>& argv) {
     std::cout << kHelp;
     return cp::cli::kOk;
   }
-  if (!args.get("json") || !args.get("report")) throw cp::cli::UsageError("--json OUT and --report OUT.md are required");
+  if (!args.get("json") || !args.get("report"))
+    throw cp::cli::UsageError("--json OUT and --report OUT.md are required");
   checkOut(*args.get("json"), args.has("force"));
   checkOut(*args.get("report"), args.has("force"));
   auto pos = args.positional();
@@ -127,7 +127,8 @@ int run(const std::vector<std::string>& argv) {
   const auto worlds = expandWorlds(pos);
   const bool quiet = args.has("quiet");
   auto trials = cp::runEvaluation(worlds, opt, [&](int done, int total) {
-    if (!quiet) std::cerr << "\reval: " << done << "/" << total << " trials" << (done == total ? "\n" : "") << std::flush;
+    if (!quiet)
+      std::cerr << "\reval: " << done << "/" << total << " trials" << (done == total ? "\n" : "") << std::flush;
   });
   return writeResults(trials, opt, args);
 }

@@ -48,7 +48,8 @@ int run(const std::vector<std::string>& argv) {
   const double k = args.getDouble("sigma", 2.0);
   if (!(k > 0)) throw cp::cli::UsageError("--sigma must be > 0");
   const std::string unmapped = args.getOr("col-unmapped", "error");
-  if (unmapped != "error" && unmapped != "undefined") throw cp::cli::UsageError("--col-unmapped must be error or undefined");
+  if (unmapped != "error" && unmapped != "undefined")
+    throw cp::cli::UsageError("--col-unmapped must be error or undefined");
   const long scale = args.getInt("scale", 2);
   if (scale < 1 || scale > 8) throw cp::cli::UsageError("--scale must be 1..8");
   checkOutputPath(*out, args.has("force"));

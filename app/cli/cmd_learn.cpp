@@ -50,7 +50,9 @@ says which and why; what was learnt is still written), 2 bad input,
 )";
 
 std::atomic<bool> gInterrupted{false};
-extern "C" void onSigint(int) { gInterrupted.store(true); }
+extern "C" void onSigint(int) {
+  gInterrupted.store(true);
+}
 
 std::vector<double> parseNumbers(const std::string& s, size_t n, const std::string& opt) {
   std::vector<double> v;
@@ -65,7 +67,8 @@ std::vector<double> parseNumbers(const std::string& s, size_t n, const std::stri
       throw cp::cli::UsageError("--" + opt + ": '" + item + "' is not a number");
     }
   }
-  if (v.size() != n) throw cp::cli::UsageError("--" + opt + " expects " + std::to_string(n) + " comma-separated numbers");
+  if (v.size() != n)
+    throw cp::cli::UsageError("--" + opt + " expects " + std::to_string(n) + " comma-separated numbers");
   return v;
 }
 
@@ -85,8 +88,8 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
   const double d2r = M_PI / 180;
   cp::VideoSourceConfig vc;
   vc.input = *args.get("camera");
-  vc.fixedCameraPose =
-      cp::CameraPose::fromEuler(Eigen::Vector3d(pose[0], pose[1], pose[2]), pose[3] * d2r, pose[4] * d2r, pose[5] * d2r);
+  vc.fixedCameraPose = cp::CameraPose::fromEuler(Eigen::Vector3d(pose[0], pose[1], pose[2]), pose[3] * d2r,
+                                                 pose[4] * d2r, pose[5] * d2r);
   cp::VideoSource src(vc);  // InputError on a bad path: before anything is written
   prepareOutDir(out, args.has("force"));
   cp::PlannerOptions po;
@@ -94,12 +97,12 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
   cp::color::MapBundle b{res.models, res.map};
   std::vector<std::string> notes;
   cp::writeColorMapExports(out, b, &notes);
-  nlohmann::json summary = {{"mode", "static-camera"}, {"world", world.name}, {"camera", vc.input},
-                            {"frames_read", res.framesRead}};
+  nlohmann::json summary = {
+      {"mode", "static-camera"}, {"world", world.name}, {"camera", vc.input}, {"frames_read", res.framesRead}};
   bool all = true;
   for (const auto& c : res.colors) {
-    summary["colors"][c.name] = {{"learnt", c.learnt}, {"frames", c.framesUsed}, {"pixels", c.pixelsAccepted},
-                                 {"note", c.failure}};
+    summary["colors"][c.name] = {
+        {"learnt", c.learnt}, {"frames", c.framesUsed}, {"pixels", c.pixelsAccepted}, {"note", c.failure}};
     all = all && c.learnt;
   }
   cp::writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
@@ -162,9 +165,12 @@ int run(const std::vector<std::string>& argv) {
                             {"frames", res.frames},          {"images", res.images},
                             {"slip_events", res.slipEvents}, {"recoveries", res.recoveries}};
   for (const auto& c : res.colors)
-    summary["colors"][c.name] = {{"learnt", c.learnt},        {"valid", c.valid},
-                                 {"time_to_learn_s", c.timeToLearn}, {"frames", c.framesUsed},
-                                 {"pixels_accepted", c.pixelsAccepted}, {"attempts", c.attempts},
+    summary["colors"][c.name] = {{"learnt", c.learnt},
+                                 {"valid", c.valid},
+                                 {"time_to_learn_s", c.timeToLearn},
+                                 {"frames", c.framesUsed},
+                                 {"pixels_accepted", c.pixelsAccepted},
+                                 {"attempts", c.attempts},
                                  {"note", c.failure}};
   cp::writeFileAtomic(*out + "/summary.json", summary.dump(2) + "\n");
 

@@ -45,8 +45,9 @@ const char* kHelp =
     "Colors are learnt in label order; each one rejects pixels close to the colors\n"
     "learnt before it, as in the paper's LearnGaussParams.\n";
 
-const std::set<std::string> kValueOpts = {"region", "regions", "mask", "classes", "out", "colors", "display",
-                                          "ycbcr", "unknown-bound", "variance-floor", "reject-distance"};
+const std::set<std::string> kValueOpts = {"region",        "regions",        "mask",           "classes",
+                                          "out",           "colors",         "display",        "ycbcr",
+                                          "unknown-bound", "variance-floor", "reject-distance"};
 
 struct Attached {
   std::string value;
@@ -118,9 +119,10 @@ int run(const std::vector<std::string>& argv) {
   std::vector<Job> jobs;
   for (const Attached& a : attachedOptions(argv, "region")) {
     const auto colon = a.value.rfind(':');
-    if (colon == std::string::npos || colon == 0) throw cp::InputError("--region " + a.value + ": expected COLOR:x,y,w,h");
-    jobs.push_back({a.value.substr(0, colon), a.image, parseRect(a.value.substr(colon + 1), "--region " + a.value), "", 0,
-                    "--region " + a.value});
+    if (colon == std::string::npos || colon == 0)
+      throw cp::InputError("--region " + a.value + ": expected COLOR:x,y,w,h");
+    jobs.push_back({a.value.substr(0, colon), a.image, parseRect(a.value.substr(colon + 1), "--region " + a.value), "",
+                    0, "--region " + a.value});
   }
   if (auto rf = args.get("regions")) {
     nlohmann::json j;
@@ -134,7 +136,8 @@ int run(const std::vector<std::string>& argv) {
     for (size_t i = 0; i < j["regions"].size(); ++i) {
       const auto& r = j["regions"][i];
       const std::string p = *rf + ": $.regions[" + std::to_string(i) + "]";
-      if (!r.is_object() || !r.contains("color") || !r["color"].is_string()) throw cp::InputError(p + ".color: expected a string");
+      if (!r.is_object() || !r.contains("color") || !r["color"].is_string())
+        throw cp::InputError(p + ".color: expected a string");
       if (!r.contains("rect") || !r["rect"].is_array() || r["rect"].size() != 4)
         throw cp::InputError(p + ".rect: expected [x,y,w,h]");
       int v[4];
@@ -166,7 +169,8 @@ int run(const std::vector<std::string>& argv) {
     if (!args.has("classes")) throw cp::cli::UsageError("--mask needs --classes VALUE=NAME,...");
     classes = parseClassList(*args.get("classes"), "--classes");
     for (const Attached& m : masks)
-      for (const auto& [value, name] : classes) jobs.push_back({name, m.image, {}, m.value, value, "--mask " + m.value});
+      for (const auto& [value, name] : classes)
+        jobs.push_back({name, m.image, {}, m.value, value, "--mask " + m.value});
   }
   if (jobs.empty()) throw cp::cli::UsageError("no regions given (use --region, --regions or --mask)");
   if (images.empty()) throw cp::cli::UsageError("no images given");
@@ -205,14 +209,17 @@ int run(const std::vector<std::string>& argv) {
 
   // Load and validate every input before learning anything.
   std::vector<cv::Mat> ycbcr;
-  for (const std::string& path : images) ycbcr.push_back(toYcbcr(readImageBgr(path), ChannelOrder::kBgr, set.convention));
+  for (const std::string& path : images)
+    ycbcr.push_back(toYcbcr(readImageBgr(path), ChannelOrder::kBgr, set.convention));
   std::map<std::pair<std::string, int>, cv::Mat> maskCache;
   // Per color: (image index, candidate mask) in the order given.
   std::vector<std::vector<std::pair<int, cv::Mat>>> work(set.size() + 1);
   for (const Job& j : jobs) {
     std::vector<int> targets;
-    if (j.image >= 0) targets.push_back(j.image);
-    else for (int k = 0; k < static_cast<int>(images.size()); ++k) targets.push_back(k);
+    if (j.image >= 0)
+      targets.push_back(j.image);
+    else
+      for (int k = 0; k < static_cast<int>(images.size()); ++k) targets.push_back(k);
     for (int k : targets) {
       cv::Mat mask = cv::Mat::zeros(ycbcr[k].size(), CV_8UC1);
       if (j.maskPath.empty()) {
@@ -242,7 +249,8 @@ int run(const std::vector<std::string>& argv) {
     if (c.stats.count())
       std::cout << "; mean Y,Cb,Cr = " << c.stats.mean(0) << "," << c.stats.mean(1) << "," << c.stats.mean(2);
     std::cout << "\n";
-    if (total.accepted == 0) std::cerr << "warning: color '" << c.name << "' learnt no pixels and stays out of the map\n";
+    if (total.accepted == 0)
+      std::cerr << "warning: color '" << c.name << "' learnt no pixels and stays out of the map\n";
   }
   saveCpmap(*out, bundleFromSet(set));
   std::cout << "wrote " << *out << "\n";

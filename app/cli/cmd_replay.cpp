@@ -85,12 +85,14 @@ int run(const std::vector<std::string>& argv) {
       if (rec.type != LogRecordType::Frame) continue;
       const Frame& f = rec.frame;
       if (verify) {
-        const std::string where = "record " + std::to_string(rec.recordIndex) + " (frame " + std::to_string(f.index) + ")";
+        const std::string where =
+            "record " + std::to_string(rec.recordIndex) + " (frame " + std::to_string(f.index) + ")";
         if (frames > 0 && f.index <= lastIndex) problems.push_back(where + ": frame index does not increase");
         if (frames > 0 && f.timestamp < lastTs) problems.push_back(where + ": timestamp decreases");
         // Planned runs record frames without images (odometry only) while the
         // planner needs no vision; an empty image is valid, a malformed one is not.
-        if (!f.image.empty() && f.image.type() != CV_8UC3) problems.push_back(where + ": image is not 8-bit 3-channel YCbCr");
+        if (!f.image.empty() && f.image.type() != CV_8UC3)
+          problems.push_back(where + ": image is not 8-bit 3-channel YCbCr");
         if (!f.image.empty() && (f.image.cols != meta.intrinsics.width || f.image.rows != meta.intrinsics.height))
           problems.push_back(where + ": image is " + std::to_string(f.image.cols) + "x" + std::to_string(f.image.rows) +
                              ", header says " + std::to_string(meta.intrinsics.width) + "x" +

@@ -49,7 +49,8 @@ int run(const std::vector<std::string>& argv) {
   std::vector<std::pair<std::string, int>> scored;  // (name, map label)
   for (const auto& [value, name] : classes) {
     int label;
-    if (name == "unknown" || name == "background") label = 0;
+    if (name == "unknown" || name == "background")
+      label = 0;
     else if (!(label = b.set.find(name)))
       throw cp::InputError("--classes: '" + name + "' is not a color of " + args.positional()[0]);
     if (value == 0) throw cp::InputError("--classes: mask value 0 is reserved for ignored pixels");
@@ -81,11 +82,17 @@ int run(const std::vector<std::string>& argv) {
   auto ratio = [](int64_t a, int64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; };
   const double accuracy = ratio(correct, total);
   if (args.has("json")) {
-    nlohmann::json j = {{"image", imagePath}, {"accuracy", accuracy}, {"scored_pixels", total},
-                        {"ignored_pixels", ignored}, {"classes", nlohmann::json::array()}};
+    nlohmann::json j = {{"image", imagePath},
+                        {"accuracy", accuracy},
+                        {"scored_pixels", total},
+                        {"ignored_pixels", ignored},
+                        {"classes", nlohmann::json::array()}};
     for (const auto& [name, l] : scored)
-      j["classes"].push_back({{"name", name}, {"label", l}, {"precision", ratio(tp[l], predicted[l])},
-                              {"recall", ratio(tp[l], actual[l])}, {"support", actual[l]}});
+      j["classes"].push_back({{"name", name},
+                              {"label", l},
+                              {"precision", ratio(tp[l], predicted[l])},
+                              {"recall", ratio(tp[l], actual[l])},
+                              {"support", actual[l]}});
     std::cout << j.dump() << "\n";
   } else {
     std::cout << std::fixed << std::setprecision(4);

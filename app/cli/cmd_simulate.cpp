@@ -90,7 +90,8 @@ int run(const std::vector<std::string>& argv) {
     } catch (const std::exception&) {
       ok = false;
     }
-    if (!ok || used != seedText.size()) throw UsageError("--seed expects a non-negative integer, got '" + seedText + "'");
+    if (!ok || used != seedText.size())
+      throw UsageError("--seed expects a non-negative integer, got '" + seedText + "'");
   }
   double walkForward = 0.10, walkTurnDeg = 20;
   if (auto w = args.get("walk")) {
@@ -146,12 +147,8 @@ int run(const std::vector<std::string>& argv) {
   meta.source = sim.describe();
   meta.intrinsics = sim.intrinsics();
   meta.world = world.name;
-  meta.extra = {{"tool", "chromaplan simulate"},
-                {"world_file", worldPath},
-                {"seed", std::to_string(seed)},
-                {"illumination", sim.illuminationName()},
-                {"frames", frames},
-                {"walk_forward_m_s", walkForward},
+  meta.extra = {{"tool", "chromaplan simulate"},          {"world_file", worldPath}, {"seed", std::to_string(seed)},
+                {"illumination", sim.illuminationName()}, {"frames", frames},        {"walk_forward_m_s", walkForward},
                 {"walk_turn_deg_s", walkTurnDeg}};
   RunLogWriter log(logPath, meta);
 
@@ -181,7 +178,9 @@ int run(const std::vector<std::string>& argv) {
     sim.command(cmd);
     log.writeEvent(nlohmann::json({{"frame", i},
                                    {"command",
-                                    {{"forward", cmd.forward}, {"turn", cmd.turn}, {"pan", cmd.headTarget.pan},
+                                    {{"forward", cmd.forward},
+                                     {"turn", cmd.turn},
+                                     {"pan", cmd.headTarget.pan},
                                      {"tilt", cmd.headTarget.tilt}}}})
                        .dump());
     const auto r0 = std::chrono::steady_clock::now();
@@ -223,30 +222,34 @@ int run(const std::vector<std::string>& argv) {
     for (size_t i = 0; i < world.colors.size(); ++i)
       fractions[world.colors[i].name] = static_cast<double>(labelCounts[i + 1]) / labelPixels;
   }
-  nlohmann::json summary = {
-      {"world", world.name},
-      {"world_file", worldPath},
-      {"illumination", sim.illuminationName()},
-      {"seed", std::to_string(seed)},
-      {"frames", frames},
-      {"fps", fps},
-      {"duration_s", static_cast<double>(frames - 1) / fps},
-      {"walk", {{"forward_m_s", walkForward}, {"turn_deg_s", walkTurnDeg}}},
-      {"start_pose", poseJson(world.start)},
-      {"final_true_pose", poseJson(tp)},
-      {"final_odometry_pose", poseJson(op)},
-      {"odometry_drift",
-       {{"dx", op.x - tp.x},
-        {"dy", op.y - tp.y},
-        {"distance", std::hypot(op.x - tp.x, op.y - tp.y)},
-        {"dtheta_deg", wrapAngle(op.theta - tp.theta) * 180 / kPi}}},
-      {"slip_events", robot.slipEvents()},
-      {"label_pixel_fractions", fractions},
-      {"log", {{"path", "run.cplog"}, {"frames", log.framesWritten()}, {"events", log.eventsWritten()},
-               {"bytes", log.bytesWritten()}}},
-      {"timing",
-       {{"wall_s", wall}, {"render_s", renderSeconds}, {"render_ms_per_frame", 1000 * renderSeconds / frames},
-        {"frames_per_s", frames / std::max(wall, 1e-9)}}}};
+  nlohmann::json summary = {{"world", world.name},
+                            {"world_file", worldPath},
+                            {"illumination", sim.illuminationName()},
+                            {"seed", std::to_string(seed)},
+                            {"frames", frames},
+                            {"fps", fps},
+                            {"duration_s", static_cast<double>(frames - 1) / fps},
+                            {"walk", {{"forward_m_s", walkForward}, {"turn_deg_s", walkTurnDeg}}},
+                            {"start_pose", poseJson(world.start)},
+                            {"final_true_pose", poseJson(tp)},
+                            {"final_odometry_pose", poseJson(op)},
+                            {"odometry_drift",
+                             {{"dx", op.x - tp.x},
+                              {"dy", op.y - tp.y},
+                              {"distance", std::hypot(op.x - tp.x, op.y - tp.y)},
+                              {"dtheta_deg", wrapAngle(op.theta - tp.theta) * 180 / kPi}}},
+                            {"slip_events", robot.slipEvents()},
+                            {"label_pixel_fractions", fractions},
+                            {"log",
+                             {{"path", "run.cplog"},
+                              {"frames", log.framesWritten()},
+                              {"events", log.eventsWritten()},
+                              {"bytes", log.bytesWritten()}}},
+                            {"timing",
+                             {{"wall_s", wall},
+                              {"render_s", renderSeconds},
+                              {"render_ms_per_frame", 1000 * renderSeconds / frames},
+                              {"frames_per_s", frames / std::max(wall, 1e-9)}}}};
   writeFileAtomic((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
   std::cout << "simulated " << frames << " frames of " << world.name << " into " << out << " (" << std::fixed
             << std::setprecision(2) << wall << " s)\n";

@@ -21,8 +21,8 @@ std::string snapshotBinary() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return "";
-  for (const fs::path& p : {self.parent_path() / "gui" / "chromaplan-snapshot",
-                            self.parent_path() / "chromaplan-snapshot"}) {
+  for (const fs::path& p :
+       {self.parent_path() / "gui" / "chromaplan-snapshot", self.parent_path() / "chromaplan-snapshot"}) {
     if (fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0) return p.string();
   }
   return "";

@@ -3,8 +3,8 @@
 
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "world/constraints.hpp"
 #include "util/errors.hpp"
+#include "world/constraints.hpp"
 #include "world/world_io.hpp"
 
 namespace {

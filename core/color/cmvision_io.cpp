@@ -49,7 +49,8 @@ std::string encodeCmvision(const MapBundle& b, double k) {
     if (!c.enabled) continue;
     const YuvBox box = boxForColor(b, label, k);
     if (box.lo[0] > box.hi[0]) continue;  // no cells: CMVision cannot express an empty box
-    std::snprintf(buf, sizeof buf, "(%3d,%3d,%3d) 0.5000 4 %s\n", c.display.r, c.display.g, c.display.b, c.name.c_str());
+    std::snprintf(buf, sizeof buf, "(%3d,%3d,%3d) 0.5000 4 %s\n", c.display.r, c.display.g, c.display.b,
+                  c.name.c_str());
     colors << buf;
     std::snprintf(buf, sizeof buf, "(%3d:%3d,%3d:%3d,%3d:%3d)\n", box.lo[0], box.hi[0], box.lo[1], box.hi[1], box.lo[2],
                   box.hi[2]);
@@ -116,7 +117,8 @@ MapBundle decodeCmvision(const std::string& text, const std::string& source) {
       YuvBox box;
       int used = 0;
       if (std::sscanf(t.c_str(), " ( %d : %d , %d : %d , %d : %d ) %n", &box.lo[0], &box.hi[0], &box.lo[1], &box.hi[1],
-                      &box.lo[2], &box.hi[2], &used) != 6 || used == 0 || static_cast<size_t>(used) != t.size())
+                      &box.lo[2], &box.hi[2], &used) != 6 ||
+          used == 0 || static_cast<size_t>(used) != t.size())
         throw InputError(where + ": [Thresholds] line must be '(ylo:yhi, ulo:uhi, vlo:vhi)'");
       for (int ch = 0; ch < 3; ++ch)
         if (box.lo[ch] < 0 || box.hi[ch] > 255 || box.lo[ch] > box.hi[ch])

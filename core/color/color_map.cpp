@@ -99,7 +99,8 @@ void buildColorMap(const ColorModelSet& set, ColorMap& map) {
           lab[i] = take ? t.label : lab[i];
         }
       }
-      std::memcpy(out + ColorMap::cellIndex(iy, icb, rowLo), lab.data() + rowLo, static_cast<size_t>(rowHi - rowLo + 1));
+      std::memcpy(out + ColorMap::cellIndex(iy, icb, rowLo), lab.data() + rowLo,
+                  static_cast<size_t>(rowHi - rowLo + 1));
     }
   }
 }
@@ -159,9 +160,12 @@ Label ReferenceEvaluator::label(int iy, int icb, int icr, double* margin) const 
   }
   const bool underflow = qualified > 0 && bestP <= 0;
   if (margin) {
-    if (qualified < 2) *margin = std::numeric_limits<double>::infinity();
-    else if (underflow || secondP <= 0) *margin = underflow ? bestLog - secondLog : std::numeric_limits<double>::infinity();
-    else *margin = std::log(bestP) - std::log(secondP);
+    if (qualified < 2)
+      *margin = std::numeric_limits<double>::infinity();
+    else if (underflow || secondP <= 0)
+      *margin = underflow ? bestLog - secondLog : std::numeric_limits<double>::infinity();
+    else
+      *margin = std::log(bestP) - std::log(secondP);
   }
   return underflow ? bestLogLabel : bestLabel;
 }

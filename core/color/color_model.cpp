@@ -60,10 +60,10 @@ double ColorModelSet::mahalanobis2(Label label, double y, double cb, double cr) 
 
 Rgb defaultDisplayColor(const std::string& name) {
   static const std::map<std::string, Rgb> known = {
-      {"white", {255, 255, 255}},  {"green", {0, 160, 0}},      {"field_green", {0, 160, 0}},
-      {"orange", {255, 128, 0}},   {"pink", {255, 105, 180}},   {"blue", {0, 80, 255}},
-      {"yellow", {255, 230, 0}},   {"robot_white", {200, 200, 220}}, {"red", {220, 0, 0}},
-      {"black", {40, 40, 40}},     {"cyan", {0, 220, 220}},     {"magenta", {220, 0, 220}}};
+      {"white", {255, 255, 255}}, {"green", {0, 160, 0}},           {"field_green", {0, 160, 0}},
+      {"orange", {255, 128, 0}},  {"pink", {255, 105, 180}},        {"blue", {0, 80, 255}},
+      {"yellow", {255, 230, 0}},  {"robot_white", {200, 200, 220}}, {"red", {220, 0, 0}},
+      {"black", {40, 40, 40}},    {"cyan", {0, 220, 220}},          {"magenta", {220, 0, 220}}};
   std::string lower;
   for (char ch : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (auto it = known.find(lower); it != known.end()) return it->second;

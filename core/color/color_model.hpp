@@ -23,8 +23,8 @@ struct Rgb {
 
 struct ColorModel {
   std::string name;
-  Rgb display;        // color used for overlays/atlases
-  GaussStats stats;   // learnt pixels (YCbCr, 0..255 units)
+  Rgb display;          // color used for overlays/atlases
+  GaussStats stats;     // learnt pixels (YCbCr, 0..255 units)
   bool enabled = true;  // takes part in the color map (RemoveFromMap clears it)
   bool valid = true;    // last Valid() check passed (informational)
 };

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "util/crc32.hpp"
 #include "util/atomic_file.hpp"
+#include "util/crc32.hpp"
 #include "util/errors.hpp"
 
 namespace cp::color {
@@ -19,15 +19,23 @@ constexpr size_t kMaxName = 64;
 struct Writer {
   std::vector<uint8_t> out;
   void u8(uint8_t v) { out.push_back(v); }
-  void u16(uint16_t v) { for (int i = 0; i < 2; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i))); }
-  void u32(uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i))); }
-  void u64(uint64_t v) { for (int i = 0; i < 8; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i))); }
+  void u16(uint16_t v) {
+    for (int i = 0; i < 2; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  }
+  void u32(uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  }
+  void u64(uint64_t v) {
+    for (int i = 0; i < 8; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  }
   void f64(double d) {
     uint64_t v;
     std::memcpy(&v, &d, 8);
     u64(v);
   }
-  void bytes(const void* p, size_t n) { out.insert(out.end(), static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n); }
+  void bytes(const void* p, size_t n) {
+    out.insert(out.end(), static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n);
+  }
 };
 
 struct Reader {
@@ -38,8 +46,16 @@ struct Reader {
   void need(size_t n, const char* field) {
     if (pos + n > end) throw InputError(source + ": truncated header while reading " + field);
   }
-  uint8_t u8(const char* f) { need(1, f); return in[pos++]; }
-  uint16_t u16(const char* f) { need(2, f); uint16_t v = static_cast<uint16_t>(in[pos] | (in[pos + 1] << 8)); pos += 2; return v; }
+  uint8_t u8(const char* f) {
+    need(1, f);
+    return in[pos++];
+  }
+  uint16_t u16(const char* f) {
+    need(2, f);
+    uint16_t v = static_cast<uint16_t>(in[pos] | (in[pos + 1] << 8));
+    pos += 2;
+    return v;
+  }
   uint32_t u32(const char* f) {
     need(4, f);
     uint32_t v = 0;
@@ -71,7 +87,9 @@ std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
   w.u8(static_cast<uint8_t>(b.set.convention));
   w.u8(7);  // bits per channel
   w.u8(static_cast<uint8_t>(b.set.size()));
-  w.u8(0); w.u8(0); w.u8(0);
+  w.u8(0);
+  w.u8(0);
+  w.u8(0);
   w.f64(b.set.params.unknownBound);
   w.f64(b.set.params.varianceFloor);
   const size_t offsetPos = w.out.size();
@@ -82,7 +100,9 @@ std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
     if (c.name.size() > kMaxName) throw InputError("color name '" + c.name + "' longer than 64 bytes");
     w.u8(static_cast<uint8_t>(c.name.size()));
     w.bytes(c.name.data(), c.name.size());
-    w.u8(c.display.r); w.u8(c.display.g); w.u8(c.display.b);
+    w.u8(c.display.r);
+    w.u8(c.display.g);
+    w.u8(c.display.b);
     w.u8(static_cast<uint8_t>((c.enabled ? 1 : 0) | (c.valid ? 2 : 0)));
     w.u64(c.stats.count());
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.mean(ch));
@@ -110,8 +130,7 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
   const size_t body = in.size() - 4;
   uint32_t stored = 0;
   for (int i = 0; i < 4; ++i) stored |= static_cast<uint32_t>(in[body + i]) << (8 * i);
-  if (crc32(in.data(), body) != stored)
-    throw InputError(source + ": checksum mismatch (file is corrupt or truncated)");
+  if (crc32(in.data(), body) != stored) throw InputError(source + ": checksum mismatch (file is corrupt or truncated)");
 
   Reader r{in, 8, body, source};
   const uint16_t version = r.u16("version");
@@ -142,7 +161,8 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
   for (int k = 0; k < n; ++k) {
     const std::string field = "color " + std::to_string(k + 1);
     const uint8_t len = r.u8("color name length");
-    if (len == 0 || len > kMaxName) throw InputError(source + ": " + field + ": bad name length " + std::to_string(len));
+    if (len == 0 || len > kMaxName)
+      throw InputError(source + ": " + field + ": bad name length " + std::to_string(len));
     r.need(len, "color name");
     std::string name(reinterpret_cast<const char*>(in.data() + r.pos), len);
     r.pos += len;
@@ -185,6 +205,8 @@ void saveCpmap(const std::string& path, const MapBundle& bundle) {
   writeFileAtomic(path, bytes.data(), bytes.size());
 }
 
-MapBundle loadCpmap(const std::string& path) { return decodeCpmap(readFileBytes(path), path); }
+MapBundle loadCpmap(const std::string& path) {
+  return decodeCpmap(readFileBytes(path), path);
+}
 
 }  // namespace cp::color

@@ -28,9 +28,12 @@ cv::Mat decode(const std::string& path, int flags) {
 cv::Mat readImageBgr(const std::string& path) {
   cv::Mat img = decode(path, cv::IMREAD_UNCHANGED);
   if (img.depth() != CV_8U) throw InputError(path + ": only 8-bit images are supported");
-  if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
-  else if (img.channels() == 4) cv::cvtColor(img, img, cv::COLOR_BGRA2BGR);
-  else if (img.channels() != 3) throw InputError(path + ": unsupported channel count " + std::to_string(img.channels()));
+  if (img.channels() == 1)
+    cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
+  else if (img.channels() == 4)
+    cv::cvtColor(img, img, cv::COLOR_BGRA2BGR);
+  else if (img.channels() != 3)
+    throw InputError(path + ": unsupported channel count " + std::to_string(img.channels()));
   return img;
 }
 
@@ -47,8 +50,8 @@ cv::Mat readLabelMask(const std::string& path, cv::Size expected) {
     throw InputError(path + ": label mask must be single-channel");
   }
   if (m.size() != expected)
-    throw InputError(path + ": mask is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + " but the image is " +
-                     std::to_string(expected.width) + "x" + std::to_string(expected.height));
+    throw InputError(path + ": mask is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) +
+                     " but the image is " + std::to_string(expected.width) + "x" + std::to_string(expected.height));
   return m;
 }
 

@@ -14,8 +14,7 @@ class GaussStats {
   void reset() { *this = GaussStats(); }
 
   // Rebuilds statistics from stored moments (file import). var is population variance.
-  static GaussStats fromMoments(uint64_t count, const std::array<double, 3>& mean,
-                                const std::array<double, 3>& var);
+  static GaussStats fromMoments(uint64_t count, const std::array<double, 3>& mean, const std::array<double, 3>& var);
 
   uint64_t count() const { return n_; }
   double mean(int ch) const { return mean_[ch]; }

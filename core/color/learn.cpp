@@ -43,8 +43,10 @@ LearnResult learnGaussParams(ColorModelSet& set, Label label, const cv::Mat& ycb
     }
   }
   GaussStats& stats = set.at(label).stats;
-  if (opts.mode == LearnOptions::Mode::kReplace) stats = batch;
-  else stats.merge(batch);
+  if (opts.mode == LearnOptions::Mode::kReplace)
+    stats = batch;
+  else
+    stats.merge(batch);
   return res;
 }
 

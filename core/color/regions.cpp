@@ -29,8 +29,10 @@ void unite(std::vector<Run>& runs, int a, int b) {
   a = findRoot(runs, a);
   b = findRoot(runs, b);
   if (a == b) return;
-  if (a < b) runs[b].parent = a;
-  else runs[a].parent = b;
+  if (a < b)
+    runs[b].parent = a;
+  else
+    runs[a].parent = b;
 }
 
 }  // namespace
@@ -73,8 +75,10 @@ std::vector<Region> findRegions(const cv::Mat& labels, int connectivity) {
         const Run& rn = runs[b + 1];
         if (rn.label == ra.label && rn.x0 <= ra.x1 + slack) unite(runs, a, b + 1);
       }
-      if (ra.x1 <= rb.x1) ++a;
-      else ++b;
+      if (ra.x1 <= rb.x1)
+        ++a;
+      else
+        ++b;
     }
   }
 

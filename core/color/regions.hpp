@@ -14,8 +14,8 @@ namespace cp::color {
 struct Region {
   Label label = 0;
   int x = 0, y = 0, width = 0, height = 0;  // bounding box (inclusive extent = width x height)
-  int64_t area = 0;                          // pixel count
-  double cx = 0, cy = 0;                     // centroid (mean pixel x, y)
+  int64_t area = 0;                         // pixel count
+  double cx = 0, cy = 0;                    // centroid (mean pixel x, y)
 };
 
 // connectivity 8 (default, like cv::connectedComponents) or 4. Regions are

@@ -62,8 +62,7 @@ cv::Mat renderLabels(const ColorModelSet& set, const cv::Mat& labels, const cv::
       } else if (l[x] == 0) {
         o[x] = u[x];
       } else {
-        for (int c = 0; c < 3; ++c)
-          o[x][c] = cv::saturate_cast<uint8_t>(alpha * lut[l[x]][c] + (1 - alpha) * u[x][c]);
+        for (int c = 0; c < 3; ++c) o[x][c] = cv::saturate_cast<uint8_t>(alpha * lut[l[x]][c] + (1 - alpha) * u[x][c]);
       }
     }
   }

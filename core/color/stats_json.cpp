@@ -49,10 +49,12 @@ double number(const json& v, const std::string& path) {
 
 ColorModelSet statsFromJson(const json& j, const std::string& source) {
   const std::string root = source + ": $";
-  if (field(j, "format", root) != "chromaplan-color-stats") throw InputError(root + ".format: not chromaplan-color-stats");
+  if (field(j, "format", root) != "chromaplan-color-stats")
+    throw InputError(root + ".format: not chromaplan-color-stats");
   ColorModelSet set;
   const std::string cs = field(j, "color_space", root).is_string() ? j["color_space"].get<std::string>() : "";
-  if (cs.rfind("ycbcr-", 0) != 0) throw InputError(root + ".color_space: expected ycbcr-bt601-full or ycbcr-bt601-limited");
+  if (cs.rfind("ycbcr-", 0) != 0)
+    throw InputError(root + ".color_space: expected ycbcr-bt601-full or ycbcr-bt601-limited");
   try {
     set.convention = parseConvention(cs.substr(6));
   } catch (const InputError& e) {

@@ -59,8 +59,10 @@ cv::Mat syntheticScene(const ColorModelSet& set, cv::Size size, uint32_t seed, c
     const int l = rng.uniform(0, static_cast<int>(set.size()) + 1);  // 0 = clutter
     const cv::Point p(rng.uniform(0, size.width), rng.uniform(0, size.height));
     const int r = rng.uniform(4, std::max(5, size.width / 8));
-    if (i % 2) cv::circle(lab, p, r, cv::Scalar(l), cv::FILLED);
-    else cv::rectangle(lab, cv::Rect(p.x - r, p.y - r / 2, 2 * r, r), cv::Scalar(l), cv::FILLED);
+    if (i % 2)
+      cv::circle(lab, p, r, cv::Scalar(l), cv::FILLED);
+    else
+      cv::rectangle(lab, cv::Rect(p.x - r, p.y - r / 2, 2 * r, r), cv::Scalar(l), cv::FILLED);
   }
   cv::Mat img(size, CV_8UC3);
   for (int y = 0; y < size.height; ++y)

@@ -61,7 +61,9 @@ const Tables& tables(YcbcrConvention conv) {
   return conv == YcbcrConvention::kBt601Limited ? limited : full;
 }
 
-inline uint8_t clamp8(int32_t v) { return static_cast<uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v)); }
+inline uint8_t clamp8(int32_t v) {
+  return static_cast<uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+}
 
 }  // namespace
 

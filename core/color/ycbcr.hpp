@@ -13,7 +13,7 @@ namespace cp::color {
 //  kBt601Limited - "studio" range: Y in 16..235, Cb/Cr in 16..240 (what many camera drivers emit).
 enum class YcbcrConvention : uint8_t { kBt601Full = 0, kBt601Limited = 1 };
 
-std::string conventionName(YcbcrConvention c);            // "bt601-full" / "bt601-limited"
+std::string conventionName(YcbcrConvention c);             // "bt601-full" / "bt601-limited"
 YcbcrConvention parseConvention(const std::string& name);  // throws InputError on unknown names
 
 enum class ChannelOrder { kBgr, kRgb };

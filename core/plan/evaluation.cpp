@@ -23,7 +23,9 @@ namespace cp {
 
 namespace {
 
-uint64_t splitmix(uint64_t x) { return splitmix64(x); }
+uint64_t splitmix(uint64_t x) {
+  return splitmix64(x);
+}
 
 struct MeanSd {
   double mean = 0, sd = 0;
@@ -62,8 +64,8 @@ std::vector<Pose2> testPoses(const World& world) {
   // Spread over the field, facing different ways; moved to free space if an object is there.
   const double hx = world.field.length / 2, hy = world.field.width / 2;
   const std::vector<Pose2> nominal = {
-      {0.45 * hx, 0.35 * hy, 0.0},          {-0.45 * hx, -0.35 * hy, 3.14159},  {0.0, 0.6 * hy, 1.5708},
-      {0.7 * hx, -0.55 * hy, -0.7854},      {-0.7 * hx, 0.55 * hy, 2.3562},     {0.0, -0.6 * hy, -1.5708},
+      {0.45 * hx, 0.35 * hy, 0.0},     {-0.45 * hx, -0.35 * hy, 3.14159}, {0.0, 0.6 * hy, 1.5708},
+      {0.7 * hx, -0.55 * hy, -0.7854}, {-0.7 * hx, 0.55 * hy, 2.3562},    {0.0, -0.6 * hy, -1.5708},
   };
   PathPlanner pp(world);
   std::vector<Pose2> out;
@@ -292,22 +294,23 @@ std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPath
 nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOptions& opt) {
   nlohmann::json arr = nlohmann::json::array();
   for (const auto& t : trials) {
-    arr.push_back({{"world", t.world},
-                   {"world_path", t.worldPath},
-                   {"trial", t.trial},
-                   {"seed", t.seed},
-                   {"illumination", t.illumination},
-                   {"success", t.success},
-                   {"success_no_recovery", t.successNoRecovery},
-                   {"ran_no_recovery", t.ranNoRecovery},
-                   {"time_to_learn_s", t.timeToLearn},
-                   {"wall_s", t.wallSeconds},
-                   {"recoveries", t.recoveries},
-                   {"failed_colors", t.failedColors},
-                   {"loc_learnt", {{"ex", t.locLearnt.ex}, {"ey", t.locLearnt.ey}, {"eth", t.locLearnt.eth}}},
-                   {"loc_supervised", {{"ex", t.locSupervised.ex}, {"ey", t.locSupervised.ey}, {"eth", t.locSupervised.eth}}},
-                   {"seg_learnt", t.segLearnt},
-                   {"seg_supervised", t.segSupervised}});
+    arr.push_back(
+        {{"world", t.world},
+         {"world_path", t.worldPath},
+         {"trial", t.trial},
+         {"seed", t.seed},
+         {"illumination", t.illumination},
+         {"success", t.success},
+         {"success_no_recovery", t.successNoRecovery},
+         {"ran_no_recovery", t.ranNoRecovery},
+         {"time_to_learn_s", t.timeToLearn},
+         {"wall_s", t.wallSeconds},
+         {"recoveries", t.recoveries},
+         {"failed_colors", t.failedColors},
+         {"loc_learnt", {{"ex", t.locLearnt.ex}, {"ey", t.locLearnt.ey}, {"eth", t.locLearnt.eth}}},
+         {"loc_supervised", {{"ex", t.locSupervised.ex}, {"ey", t.locSupervised.ey}, {"eth", t.locSupervised.eth}}},
+         {"seg_learnt", t.segLearnt},
+         {"seg_supervised", t.segSupervised}});
   }
   return {{"format", "chromaplan-eval"},
           {"version", 1},
@@ -318,8 +321,10 @@ nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOp
 }
 
 std::vector<TrialResult> trialsFromJson(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object() || j.value("format", "") != "chromaplan-eval" || !j.contains("results") || !j["results"].is_array())
-    throw InputError(source + ": not a chromaplan-eval results file (expected format \"chromaplan-eval\" and results[])");
+  if (!j.is_object() || j.value("format", "") != "chromaplan-eval" || !j.contains("results") ||
+      !j["results"].is_array())
+    throw InputError(source +
+                     ": not a chromaplan-eval results file (expected format \"chromaplan-eval\" and results[])");
   std::vector<TrialResult> out;
   size_t i = 0;
   try {
@@ -365,11 +370,14 @@ std::string evaluationReport(const std::vector<TrialResult>& trials) {
   }
   std::ostringstream md;
   md << "# chromaplan evaluation\n\n";
-  md << "Trials: " << trials.size() << ". A trial succeeds if every color is learnt and valid. Localization error is "
+  md << "Trials: " << trials.size()
+     << ". A trial succeeds if every color is learnt and valid. Localization error is "
         "the absolute error at 6 test poses reached using only the map; segmentation accuracy counts pixels on or "
-        "around the field (the world model's projection grown by 2 px) below the horizon, against ground truth. The supervised map is fitted to ground-truth "
+        "around the field (the world model's projection grown by 2 px) below the horizon, against ground truth. The "
+        "supervised map is fitted to ground-truth "
         "labels of the same drive (the paper's hand-labelled baseline).\n\n";
-  md << "| configuration | trials | success | success w/o recovery | loc X learnt | loc Y learnt | loc θ learnt | loc X "
+  md << "| configuration | trials | success | success w/o recovery | loc X learnt | loc Y learnt | loc θ learnt | loc "
+        "X "
         "supervised | loc Y supervised | loc θ supervised | seg learnt | seg supervised | time to learn |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<double> rates, ratesNo;
@@ -415,7 +423,8 @@ std::string evaluationReport(const std::vector<TrialResult>& trials) {
   const double best = rates.empty() ? 0 : *std::max_element(rates.begin(), rates.end());
   const double worstNo = ratesNo.empty() ? 0 : *std::min_element(ratesNo.begin(), ratesNo.end());
   md << "\n## Overall, beside the paper (Sridharan & Stone, Table 1)\n\n";
-  md << "| measure | paper, greedy | paper, hand-labelled | ICINCO 2008 | chromaplan (recovery) | chromaplan (no recovery) | chromaplan supervised map |\n";
+  md << "| measure | paper, greedy | paper, hand-labelled | ICINCO 2008 | chromaplan (recovery) | chromaplan (no "
+        "recovery) | chromaplan supervised map |\n";
   md << "|---|---|---|---|---|---|---|\n";
   md << "| planning success, average | 90.0 ± 10.7% | | 100% | " << fmt(100 * r.mean, 1) << " ± " << fmt(100 * r.sd, 1)
      << "% | " << (ratesNo.empty() ? "n/a" : fmt(100 * rn.mean, 1) + " ± " + fmt(100 * rn.sd, 1) + "%") << " | |\n";

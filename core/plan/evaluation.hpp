@@ -27,7 +27,7 @@ struct EvalOptions {
   bool withoutRecovery = true;      // also run every trial with recovery off
   bool measureLocalization = true;  // drive to test poses after learning
   int shardIndex = 0, shardCount = 1;
-  LearnRunOptions run;              // template for each trial (seed and illumination are set per trial)
+  LearnRunOptions run;  // template for each trial (seed and illumination are set per trial)
 };
 
 struct PoseErrorStats {
@@ -40,10 +40,10 @@ struct TrialResult {
   int trial = 0;
   uint64_t seed = 0;
   std::string illumination;
-  bool success = false;              // with recovery
+  bool success = false;  // with recovery
   bool successNoRecovery = false;
   bool ranNoRecovery = false;
-  double timeToLearn = 0;            // robot seconds until the run finished (successful runs)
+  double timeToLearn = 0;  // robot seconds until the run finished (successful runs)
   double wallSeconds = 0;
   int recoveries = 0;
   std::vector<std::string> failedColors;
@@ -52,7 +52,8 @@ struct TrialResult {
 };
 
 // Runs one trial (deterministic for its seed).
-TrialResult runTrial(const World& world, const std::string& worldPath, int trial, uint64_t seed, const EvalOptions& opt);
+TrialResult runTrial(const World& world, const std::string& worldPath, int trial, uint64_t seed,
+                     const EvalOptions& opt);
 
 // Runs worlds x trials (this shard's share) on opt.jobs threads.
 std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPaths, const EvalOptions& opt,

@@ -18,8 +18,8 @@ namespace cp {
 struct LearnRunOptions {
   SimSourceConfig sim;
   PlannerOptions planner;
-  double maxRobotTime = 420;            // seconds: a run never takes longer
-  std::string logPath;                   // empty: no log
+  double maxRobotTime = 420;                     // seconds: a run never takes longer
+  std::string logPath;                           // empty: no log
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler to stop early
   // Called after every planner step (GUI, progress output).
   std::function<void(const Frame&, const Planner&)> onFrame;
@@ -39,9 +39,9 @@ struct PlanEvent {
 };
 
 struct LearnRunResult {
-  bool success = false;       // every color learnt and valid
+  bool success = false;  // every color learnt and valid
   bool interrupted = false;
-  double robotTime = 0;       // seconds of simulated robot time
+  double robotTime = 0;  // seconds of simulated robot time
   double wallSeconds = 0;
   int frames = 0, images = 0;
   int slipEvents = 0;

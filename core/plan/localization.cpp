@@ -279,8 +279,7 @@ void ParticleFilter::resample(const Observations* obs, double injectFraction) {
   std::vector<const LandmarkObservation*> lms;
   if (obs)
     for (const auto& o : obs->landmarks)
-      if ((o.objectIndex >= 0 || !o.candidates.empty()) && o.sigmaDistance < 0.5 * o.distance + 0.2)
-        lms.push_back(&o);
+      if ((o.objectIndex >= 0 || !o.candidates.empty()) && o.sigmaDistance < 0.5 * o.distance + 0.2) lms.push_back(&o);
   const size_t nInject = static_cast<size_t>(std::floor(injectFraction * n));
   for (size_t k = 0; k < nInject; ++k) {
     const size_t stride = n / nInject;

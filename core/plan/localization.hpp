@@ -34,8 +34,8 @@ struct ParticleFilterOptions {
   double lineMaxDistance = 0.5;   // distance-field cap (m)
   double gridResolution = 0.02;   // distance-field cell (m)
   // Resampling and recovery.
-  double resampleThreshold = 0.5;  // resample when ESS < threshold * N
-  double injectFraction = 0.02;    // of particles replaced at each resampling (baseline)
+  double resampleThreshold = 0.5;                       // resample when ESS < threshold * N
+  double injectFraction = 0.02;                         // of particles replaced at each resampling (baseline)
   double injectSigmaXY = 0.25, injectSigmaTheta = 0.3;  // around the current estimate
   // Adaptive injection (Augmented MCL): short/long-term averages of the per-observation
   // likelihood; when the short one drops below the long one, up to maxInjectFraction of the

@@ -26,7 +26,9 @@ std::vector<Eigen::Vector3d> clipNear(const std::vector<Eigen::Vector3d>& in) {
   return out;
 }
 
-bool isGround(const PlacedRegion& r) { return std::abs(r.normal.z()) > 0.7 && r.center.z() < 0.05; }
+bool isGround(const PlacedRegion& r) {
+  return std::abs(r.normal.z()) > 0.7 && r.center.z() < 0.05;
+}
 
 }  // namespace
 
@@ -69,14 +71,17 @@ ModelProjection projectModel(const World& world, const Camera& camera, bool incl
     for (const auto& p : poly) {
       // Pixel (i,j) covers [i,i+1): OpenCV's fill samples at integer coordinates, so shift by half a pixel.
       const double x = std::clamp<double>(p.x - 0.5, -1e5, 1e5), y = std::clamp<double>(p.y - 0.5, -1e5, 1e5);
-      pts.emplace_back(static_cast<int>(std::lround(x * (1 << kShift))), static_cast<int>(std::lround(y * (1 << kShift))));
+      pts.emplace_back(static_cast<int>(std::lround(x * (1 << kShift))),
+                       static_cast<int>(std::lround(y * (1 << kShift))));
     }
     cv::fillConvexPoly(mp.regionIds, pts, cv::Scalar(i + 1), cv::LINE_8, kShift);
   }
   return mp;
 }
 
-cv::Mat ModelProjection::maskOfRegion(int regionIndex) const { return regionIds == (regionIndex + 1); }
+cv::Mat ModelProjection::maskOfRegion(int regionIndex) const {
+  return regionIds == (regionIndex + 1);
+}
 
 cv::Mat ModelProjection::maskOfColor(int colorIndex) const {
   cv::Mat m(regionIds.size(), CV_8UC1, cv::Scalar(0));
@@ -89,7 +94,9 @@ cv::Mat ModelProjection::maskOfColor(int colorIndex) const {
   return m;
 }
 
-int ModelProjection::visibleArea(int regionIndex) const { return cv::countNonZero(maskOfRegion(regionIndex)); }
+int ModelProjection::visibleArea(int regionIndex) const {
+  return cv::countNonZero(maskOfRegion(regionIndex));
+}
 
 cv::Mat belowHorizonMask(const Camera& camera) {
   const auto& k = camera.intrinsics();

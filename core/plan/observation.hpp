@@ -23,8 +23,8 @@ struct LandmarkObservation {
   double elevation = 0;  // rad above the horizontal, seen from the camera (informational)
   double distance = 0;   // m, ground distance from the robot centre to the landmark point
   double sigmaBearing = 0.05, sigmaDistance = 0.2;
-  cv::Rect box;          // image bounding box (union of bands for a beacon)
-  double score = 0;      // 0..1 detection confidence (shape fit)
+  cv::Rect box;      // image bounding box (union of bands for a beacon)
+  double score = 0;  // 0..1 detection confidence (shape fit)
   // --- additions ---
   std::vector<int> candidates;  // objects consistent with the colors (contains objectIndex if >= 0)
   int colorIndex = -1;          // palette index: goal color / beacon top band

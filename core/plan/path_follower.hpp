@@ -11,9 +11,9 @@
 namespace cp {
 
 struct FollowResult {
-  WalkCommand command;     // body velocities; head left to the caller
-  bool atPosition = false; // within arriveDistance of the last waypoint
-  double headingError = 0; // to the final heading, once at the position
+  WalkCommand command;      // body velocities; head left to the caller
+  bool atPosition = false;  // within arriveDistance of the last waypoint
+  double headingError = 0;  // to the final heading, once at the position
 };
 
 FollowResult followPath(const std::vector<Eigen::Vector2d>& path, size_t& waypoint, const Pose2& estimate,

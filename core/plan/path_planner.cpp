@@ -59,13 +59,19 @@ PathPlanner::PathPlanner(const World& world, const PathPlannerOptions& opt) : op
     }
 }
 
-int PathPlanner::ix(double x) const { return static_cast<int>(std::floor((x - x0_) / opt_.cell)); }
-int PathPlanner::iy(double y) const { return static_cast<int>(std::floor((y - y0_) / opt_.cell)); }
+int PathPlanner::ix(double x) const {
+  return static_cast<int>(std::floor((x - x0_) / opt_.cell));
+}
+int PathPlanner::iy(double y) const {
+  return static_cast<int>(std::floor((y - y0_) / opt_.cell));
+}
 Eigen::Vector2d PathPlanner::centre(int i, int j) const {
   return {x0_ + (i + 0.5) * opt_.cell, y0_ + (j + 0.5) * opt_.cell};
 }
 
-bool PathPlanner::free(const Eigen::Vector2d& p) const { return !occupied(ix(p.x()), iy(p.y())); }
+bool PathPlanner::free(const Eigen::Vector2d& p) const {
+  return !occupied(ix(p.x()), iy(p.y()));
+}
 
 Eigen::Vector2d PathPlanner::nearestFree(const Eigen::Vector2d& p) const {
   if (free(p)) return p;

@@ -11,8 +11,8 @@
 namespace cp {
 
 struct PathPlannerOptions {
-  double cell = 0.05;          // grid resolution (m)
-  double robotRadius = 0.22;   // clearance kept from landmark footprints and walls
+  double cell = 0.05;         // grid resolution (m)
+  double robotRadius = 0.22;  // clearance kept from landmark footprints and walls
 };
 
 class PathPlanner {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <set>
 
 #include "color/segment.hpp"
@@ -20,20 +20,31 @@ namespace cp {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-color::Rgb toRgb(const std::array<uint8_t, 3>& d) { return color::Rgb{d[0], d[1], d[2]}; }
+color::Rgb toRgb(const std::array<uint8_t, 3>& d) {
+  return color::Rgb{d[0], d[1], d[2]};
+}
 }  // namespace
 
 const char* toString(PlannerPhase p) {
   switch (p) {
-    case PlannerPhase::SelectColor: return "select-color";
-    case PlannerPhase::PlanTarget: return "plan-target";
-    case PlannerPhase::Walk: return "walk";
-    case PlannerPhase::Settle: return "settle";
-    case PlannerPhase::Search: return "search";
-    case PlannerPhase::Rotate: return "rotate";
-    case PlannerPhase::Learn: return "learn";
-    case PlannerPhase::Validate: return "validate";
-    case PlannerPhase::Done: return "done";
+    case PlannerPhase::SelectColor:
+      return "select-color";
+    case PlannerPhase::PlanTarget:
+      return "plan-target";
+    case PlannerPhase::Walk:
+      return "walk";
+    case PlannerPhase::Settle:
+      return "settle";
+    case PlannerPhase::Search:
+      return "search";
+    case PlannerPhase::Rotate:
+      return "rotate";
+    case PlannerPhase::Learn:
+      return "learn";
+    case PlannerPhase::Validate:
+      return "validate";
+    case PlannerPhase::Done:
+      return "done";
   }
   return "?";
 }
@@ -78,8 +89,7 @@ bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& k
   return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
 }
 
-Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
-                                              const std::vector<bool>& known) const {
+Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from, const std::vector<bool>& known) const {
   TargetChoice best;
   best.cost = std::numeric_limits<double>::infinity();
   bool any = false;
@@ -141,7 +151,8 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
       // Unoccluded: most of the in-image polygon must be visible.
       cv::Mat full(k.height, k.width, CV_8UC1, cv::Scalar(0));
       std::vector<cv::Point> pts;
-      for (const auto& p : poly) pts.emplace_back(cvRound(std::clamp(p.x, -1e4f, 1e4f)), cvRound(std::clamp(p.y, -1e4f, 1e4f)));
+      for (const auto& p : poly)
+        pts.emplace_back(cvRound(std::clamp(p.x, -1e4f, 1e4f)), cvRound(std::clamp(p.y, -1e4f, 1e4f)));
       cv::fillConvexPoly(full, pts, cv::Scalar(255));
       const int inImage = std::max(1, cv::countNonZero(full));
       if (visible < 0.8 * inImage && obj.kind != ObjectKind::Carpet) continue;
@@ -165,7 +176,8 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
       // small preference for larger views.
       const double dist = std::hypot(pose.x - from.x, pose.y - from.y);
       const double headingToGoal = dist > 0.05 ? std::atan2(pose.y - from.y, pose.x - from.x) : pose.theta;
-      const double turn = std::abs(wrapAngle(headingToGoal - from.theta)) + std::abs(wrapAngle(pose.theta - headingToGoal));
+      const double turn =
+          std::abs(wrapAngle(headingToGoal - from.theta)) + std::abs(wrapAngle(pose.theta - headingToGoal));
       const double viewBonus = opt_.viewBonus * std::min(1.0, visible / (0.2 * k.width * k.height));
       const double cost = dist + 0.25 * turn - viewBonus;
       if (cost < best.cost) {
@@ -258,8 +270,8 @@ cv::Mat Planner::expectedMask(const HeadAngles& head, cv::Mat* all) const {
 WalkCommand Planner::walk(const Pose2& est) {
   // While walking, look ahead and slightly down and sweep the head: lines,
   // goals and beacons for localization.
-  FollowResult f = followPath(state_.path, state_.waypoint, est, state_.targetPose.theta, opt_.robot,
-                              opt_.arriveDistance);
+  FollowResult f =
+      followPath(state_.path, state_.waypoint, est, state_.targetPose.theta, opt_.robot, opt_.arriveDistance);
   WalkCommand cmd = f.command;
   const bool near = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y) < 0.3;
   cmd.headTarget = near ? state_.targetHead : HeadAngles{0.5 * std::sin(lastTime_ * 1.4), -0.25};
@@ -268,11 +280,16 @@ WalkCommand Planner::walk(const Pose2& est) {
 
 bool Planner::wantsImage() const {
   switch (state_.phase) {
-    case PlannerPhase::Walk: return state_.phaseFrames % opt_.walkVisionEvery == opt_.walkVisionEvery - 1;
-    case PlannerPhase::Settle: return state_.phaseFrames + 1 >= opt_.settleFrames;
-    case PlannerPhase::Rotate: return state_.phaseFrames % 3 == 2;
-    case PlannerPhase::Done: return false;
-    default: return true;
+    case PlannerPhase::Walk:
+      return state_.phaseFrames % opt_.walkVisionEvery == opt_.walkVisionEvery - 1;
+    case PlannerPhase::Settle:
+      return state_.phaseFrames + 1 >= opt_.settleFrames;
+    case PlannerPhase::Rotate:
+      return state_.phaseFrames % 3 == 2;
+    case PlannerPhase::Done:
+      return false;
+    default:
+      return true;
   }
 }
 
@@ -370,14 +387,15 @@ WalkCommand Planner::step(const Frame& frame) {
         state_.targetPose = t.pose;
         state_.targetHead = t.head;
       }
-      state_.path = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+      state_.path =
+          paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
       state_.waypoint = 0;
       if (state_.path.empty()) {
         finishColor(false, "no collision-free path to the target pose", now);
         break;
       }
-      enter(PlannerPhase::Walk, "walking " + std::to_string(paths_.pathLength(state_.path)).substr(0, 4) + " m to view " +
-                                    world_.objects[regions_[state_.targetRegion].objectIndex].id);
+      enter(PlannerPhase::Walk, "walking " + std::to_string(paths_.pathLength(state_.path)).substr(0, 4) +
+                                    " m to view " + world_.objects[regions_[state_.targetRegion].objectIndex].id);
       cmd = walk(est);
       break;
     }
@@ -414,7 +432,8 @@ WalkCommand Planner::step(const Frame& frame) {
       state_.candidate = findTargetRegion(frame.image, lastBlock_, lastExpected_, so);
       if (!opt_.debugDir.empty()) dumpSearch(frame);
       if (state_.candidate.found) {
-        enter(PlannerPhase::Learn, "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");
+        enter(PlannerPhase::Learn,
+              "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");
         state_.learnCount = 0;
         state_.lastMapUpdate = now;  // UpdateColorMap runs every mapUpdateInterval from here
         learnFrame(frame, now);
@@ -461,11 +480,12 @@ WalkCommand Planner::step(const Frame& frame) {
       if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
       CandidateRegion again = findTargetRegion(frame.image, others, lastExpected_, so);
       cv::Mat core;
-      cv::erode(again.found ? again.mask : lastExpected_, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+      cv::erode(again.found ? again.mask : lastExpected_, core,
+                cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
       if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
       const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
-      const bool ok = models_.at(label).stats.count() > 0 &&
-                      color::isValid(map_, frame.image, core, label, opt_.validFraction);
+      const bool ok =
+          models_.at(label).stats.count() > 0 && color::isValid(map_, frame.image, core, label, opt_.validFraction);
       if (ok) {
         models_.at(label).valid = true;
         finishColor(true, "", now);
@@ -570,8 +590,10 @@ std::string Planner::stateJson(double time) const {
   if (state_.candidate.area > 0) {
     const auto& b = state_.candidate.box;
     const auto& x = state_.candidate.expectedBox;
-    j["candidate"] = {{"found", state_.candidate.found}, {"score", state_.candidate.score},
-                      {"box", {b.x, b.y, b.width, b.height}}, {"expected_box", {x.x, x.y, x.width, x.height}}};
+    j["candidate"] = {{"found", state_.candidate.found},
+                      {"score", state_.candidate.score},
+                      {"box", {b.x, b.y, b.width, b.height}},
+                      {"expected_box", {x.x, x.y, x.width, x.height}}};
   }
   j["event"] = state_.lastEvent;
   return j.dump();

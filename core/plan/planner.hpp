@@ -35,17 +35,17 @@ enum class PlannerPhase { SelectColor, PlanTarget, Walk, Settle, Search, Rotate,
 const char* toString(PlannerPhase p);
 
 struct PlannerOptions {
-  bool recovery = true;           // beyond the paper: see the header comment
-  double mapUpdateInterval = 5.0; // UpdateColorMap period while learning (robot seconds)
-  int learnFrames = 6;            // frames of the target region folded into the Gaussian
-  bool learnHeadSweep = false;    // pan the head slightly between learning frames
-  int settleFrames = 8;           // frames to stand still before searching (head settles, blur fades)
-  double arriveDistance = 0.07;   // metres
-  double arriveAngle = 0.10;      // radians
-  double rotateStep = 0.6;        // radians turned between searches when the target is not found
+  bool recovery = true;            // beyond the paper: see the header comment
+  double mapUpdateInterval = 5.0;  // UpdateColorMap period while learning (robot seconds)
+  int learnFrames = 6;             // frames of the target region folded into the Gaussian
+  bool learnHeadSweep = false;     // pan the head slightly between learning frames
+  int settleFrames = 8;            // frames to stand still before searching (head settles, blur fades)
+  double arriveDistance = 0.07;    // metres
+  double arriveAngle = 0.10;       // radians
+  double rotateStep = 0.6;         // radians turned between searches when the target is not found
   double validFraction = color::kDefaultValidFraction;
-  int maxValidationRetries = 1;   // re-learn attempts after a failed Valid()
-  int walkVisionEvery = 10;       // frames between images while walking (30 Hz / 10 = 3 Hz)
+  int maxValidationRetries = 1;  // re-learn attempts after a failed Valid()
+  int walkVisionEvery = 10;      // frames between images while walking (30 Hz / 10 = 3 Hz)
   double minTargetDistance = 0.45, maxTargetDistance = 2.4;
   // Metres of walking a full-image view of the target is worth: larger regions
   // give Gaussians that generalise to other views, so a goal beats a small
@@ -60,48 +60,48 @@ struct PlannerOptions {
   TargetSearchOptions search;
   color::LearnOptions learn;
   ParticleFilterOptions localization;
-  RobotConfig robot;              // the robot's camera, head geometry and speed limits
-  std::string debugDir;           // if set, every search writes an annotated image here
+  RobotConfig robot;     // the robot's camera, head geometry and speed limits
+  std::string debugDir;  // if set, every search writes an annotated image here
 };
 
 // Per-color outcome, reported by `chromaplan learn`.
 struct ColorProgress {
   std::string name;
   int colorIndex = -1;
-  bool learnt = false;      // Gaussian estimated and Valid() passed
+  bool learnt = false;  // Gaussian estimated and Valid() passed
   bool valid = false;
   bool gaveUp = false;
-  int attempts = 0;         // turns this color had (more than one with recovery's re-queue)
+  int attempts = 0;  // turns this color had (more than one with recovery's re-queue)
   double startTime = -1, endTime = -1;
-  double timeToLearn = 0;   // robot seconds from its first selection to success
+  double timeToLearn = 0;  // robot seconds from its first selection to success
   int framesUsed = 0;
   int64_t pixelsAccepted = 0;
   int64_t pixelsCandidate = 0;
-  std::string failure;      // why it was not learnt
+  std::string failure;  // why it was not learnt
 };
 
 struct PlannerState {
   PlannerPhase phase = PlannerPhase::SelectColor;
-  int orderIndex = 0;             // Algorithm 1's i: colors whose turn has ended
-  int colorIndex = -1;            // palette index of the current color
-  int targetRegion = -1;          // index into World::placedRegions()
+  int orderIndex = 0;     // Algorithm 1's i: colors whose turn has ended
+  int colorIndex = -1;    // palette index of the current color
+  int targetRegion = -1;  // index into World::placedRegions()
   Pose2 targetPose;
   HeadAngles targetHead;
   std::vector<Eigen::Vector2d> path;
   size_t waypoint = 0;
-  double colorStartTime = 0;      // Time_st
-  double timeLimit = 0;           // Time[Color]
-  double rotation = 0;            // RotationAngle since the color's turn began
-  double rotateTarget = 0;        // rotation at which the current rotate step ends
-  int phaseFrames = 0;            // frames spent in the current phase
+  double colorStartTime = 0;  // Time_st
+  double timeLimit = 0;       // Time[Color]
+  double rotation = 0;        // RotationAngle since the color's turn began
+  double rotateTarget = 0;    // rotation at which the current rotate step ends
+  int phaseFrames = 0;        // frames spent in the current phase
   int searchFailures = 0;
   int learnCount = 0;
   int validationRetries = 0;
   double lastMapUpdate = -1e9;
   int recoveries = 0;
-  CandidateRegion candidate;      // last TargetRegionFound result
-  std::vector<int> queue;         // palette indices still to learn, in greedy order of selection
-  std::string lastEvent;          // human-readable, for the log and the GUI
+  CandidateRegion candidate;  // last TargetRegionFound result
+  std::vector<int> queue;     // palette indices still to learn, in greedy order of selection
+  std::string lastEvent;      // human-readable, for the log and the GUI
 };
 
 class Planner {

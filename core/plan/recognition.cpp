@@ -9,11 +9,14 @@ namespace cp {
 
 namespace {
 
-
-bool known(const std::vector<bool>& k, int c) { return c >= 0 && c < static_cast<int>(k.size()) && k[c]; }
+bool known(const std::vector<bool>& k, int c) {
+  return c >= 0 && c < static_cast<int>(k.size()) && k[c];
+}
 
 // Tangent of the elevation of a world ray.
-double tanElev(const Eigen::Vector3d& r) { return r.z() / std::max(1e-9, std::hypot(r.x(), r.y())); }
+double tanElev(const Eigen::Vector3d& r) {
+  return r.z() / std::max(1e-9, std::hypot(r.x(), r.y()));
+}
 
 struct GoalModel {
   int object = -1;
@@ -23,7 +26,7 @@ struct GoalModel {
 
 struct BeaconModel {
   int object = -1;
-  int top = -1, bottom = -1;   // palette indices
+  int top = -1, bottom = -1;         // palette indices
   double zTop = 0.4, zBottom = 0.2;  // top of the top band, bottom of the bottom band
   double bandHeight = 0.1, width = 0.1;
   std::vector<int> colors;  // every color of the object
@@ -309,8 +312,8 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
       placeObservation(cam, u, 0.5 * (vTop + vBot), dh, o);
       // Which point of the goal the centre column hits depends on the view: the back panel
       // (reference point) from the front, a side panel from an oblique view: add depth/2 in quadrature.
-      o.sigmaDistance = std::sqrt(sd * sd + std::pow(opt.distanceFloor * o.distance, 2) +
-                                  std::pow(0.5 * g.depth, 2) * 0.25) + 0.02;
+      o.sigmaDistance =
+          std::sqrt(sd * sd + std::pow(opt.distanceFloor * o.distance, 2) + std::pow(0.5 * g.depth, 2) * 0.25) + 0.02;
       o.sigmaBearing = std::hypot(pxAngle, opt.bearingFloor) + 0.08 * r.width / fx;
       if (clipH) {
         o.sigmaBearing += 0.5 * r.width / fx;

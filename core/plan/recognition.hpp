@@ -24,10 +24,10 @@ struct RecognitionOptions {
   // A beacon's white pole is not used by the detector; set to require white known anyway.
   bool requireAllObjectColors = false;
   // Lines.
-  int lineColumnStep = 4;        // sample every n-th image column
-  int maxLineRunPx = 14;         // longest white run accepted as a flat line (green above and below)
-  double maxLineRange = 2.0;     // m from the robot
-  double pitchSigma = 0.015;     // rad, camera pitch uncertainty (gait jitter) for the line-point sigma
+  int lineColumnStep = 4;     // sample every n-th image column
+  int maxLineRunPx = 14;      // longest white run accepted as a flat line (green above and below)
+  double maxLineRange = 2.0;  // m from the robot
+  double pitchSigma = 0.015;  // rad, camera pitch uncertainty (gait jitter) for the line-point sigma
   int maxLinePoints = 40;
 };
 

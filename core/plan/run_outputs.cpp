@@ -65,7 +65,8 @@ void writePlanJson(const std::string& path, const std::vector<PlanEvent>& plan) 
 std::string colorTable(const std::vector<ColorProgress>& colors) {
   std::ostringstream ss;
   ss << std::left << std::setw(10) << "color" << std::setw(8) << "learnt" << std::setw(7) << "valid" << std::right
-     << std::setw(14) << "time (s)" << std::setw(8) << "frames" << std::setw(10) << "pixels" << "  note\n";
+     << std::setw(14) << "time (s)" << std::setw(8) << "frames" << std::setw(10) << "pixels"
+     << "  note\n";
   for (const auto& c : colors) {
     ss << std::left << std::setw(10) << c.name << std::setw(8) << (c.learnt ? "yes" : "no") << std::setw(7)
        << (c.valid ? "yes" : "no") << std::right << std::setw(14) << std::fixed << std::setprecision(1)
@@ -90,12 +91,13 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
   md << std::setprecision(3) << "- final pose: true (" << r.finalTruth.x << ", " << r.finalTruth.y << ", "
      << r.finalTruth.theta << "), estimated (" << r.finalEstimate.x << ", " << r.finalEstimate.y << ", "
      << r.finalEstimate.theta << ")\n\n";
-  md << "## Colors\n\n| color | learnt | valid | time to learn (s) | frames | pixels accepted | pixels offered | note |\n"
+  md << "## Colors\n\n| color | learnt | valid | time to learn (s) | frames | pixels accepted | pixels offered | note "
+        "|\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.colors)
     md << "| " << c.name << " | " << (c.learnt ? "yes" : "no") << " | " << (c.valid ? "yes" : "no") << " | "
-       << std::setprecision(1) << (c.learnt ? c.timeToLearn : 0.0) << " | " << c.framesUsed << " | "
-       << c.pixelsAccepted << " | " << c.pixelsCandidate << " | " << c.failure << " |\n";
+       << std::setprecision(1) << (c.learnt ? c.timeToLearn : 0.0) << " | " << c.framesUsed << " | " << c.pixelsAccepted
+       << " | " << c.pixelsCandidate << " | " << c.failure << " |\n";
   md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
   for (const auto& e : r.plan)
     if (e.phase == "plan-target" || e.phase == "learn" || e.phase == "select-color" || e.phase == "done" ||

@@ -103,8 +103,9 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   out.box = bestBox;
   out.area = bestArea;
   if (bestId < 0 || bestScore < opt.minScore) {
-    out.reason = bestId < 0 ? "no unknown-colored pixels near the expected region"
-                            : "best candidate scores " + std::to_string(bestScore) + " < " + std::to_string(opt.minScore);
+    out.reason = bestId < 0
+                     ? "no unknown-colored pixels near the expected region"
+                     : "best candidate scores " + std::to_string(bestScore) + " < " + std::to_string(opt.minScore);
     return out;
   }
   cv::Mat comp = inner == bestId;

@@ -10,13 +10,13 @@
 namespace cp {
 
 struct TargetSearchOptions {
-  int seedStep = 5;            // pixels between seeds inside the expected mask
-  double searchRadius = 24;    // extra seeds and tolerated shift around the expected box (pixels)
+  int seedStep = 5;          // pixels between seeds inside the expected mask
+  double searchRadius = 24;  // extra seeds and tolerated shift around the expected box (pixels)
   int maxSeeds = 48;
   // Flood-fill tolerance between neighbouring pixels (floating range), 8-bit units.
   int lumaDiff = 7, chromaDiff = 4;
-  int minArea = 40;            // smallest expected region worth learning from (pixels)
-  double minScore = 0.40;      // score threshold for "found" (see scoreCandidate)
+  int minArea = 40;        // smallest expected region worth learning from (pixels)
+  double minScore = 0.40;  // score threshold for "found" (see scoreCandidate)
   // Homogeneity of the accepted candidate (8-bit units, 1 sd over its pixels):
   // chroma varies little over one colored surface even with vignetting; luma may
   // vary more (shading, vignetting) on large regions.
@@ -26,12 +26,12 @@ struct TargetSearchOptions {
 struct CandidateRegion {
   bool found = false;
   double score = 0;
-  cv::Rect box;           // candidate bounding box
-  cv::Rect expectedBox;   // projected region's bounding box
-  int area = 0;           // candidate pixels
-  int expectedArea = 0;   // projected visible pixels
-  cv::Mat mask;           // CV_8UC1 pixels to learn from (eroded candidate), empty if not found
-  std::string reason;     // why not found
+  cv::Rect box;          // candidate bounding box
+  cv::Rect expectedBox;  // projected region's bounding box
+  int area = 0;          // candidate pixels
+  int expectedArea = 0;  // projected visible pixels
+  cv::Mat mask;          // CV_8UC1 pixels to learn from (eroded candidate), empty if not found
+  std::string reason;    // why not found
 };
 
 // ycbcr: CV_8UC3; knownLabels: CV_8UC1 segmentation by the current map (nonzero = a

@@ -4,8 +4,12 @@
 
 namespace cp {
 
-double CameraIntrinsics::fx() const { return (width / 2.0) / std::tan(hfov / 2); }
-double CameraIntrinsics::fy() const { return (height / 2.0) / std::tan(vfov / 2); }
+double CameraIntrinsics::fx() const {
+  return (width / 2.0) / std::tan(hfov / 2);
+}
+double CameraIntrinsics::fy() const {
+  return (height / 2.0) / std::tan(vfov / 2);
+}
 
 namespace {
 // Camera axes for a heading `yaw` and elevation `pitch` (positive up), plus roll
@@ -47,7 +51,9 @@ CameraPose CameraPose::fromEuler(const Eigen::Vector3d& position, double yaw, do
   return p;
 }
 
-Eigen::Vector3d Camera::toCamera(const Eigen::Vector3d& world) const { return pose_.R.transpose() * (world - pose_.t); }
+Eigen::Vector3d Camera::toCamera(const Eigen::Vector3d& world) const {
+  return pose_.R.transpose() * (world - pose_.t);
+}
 
 std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& world, double near) const {
   const Eigen::Vector3d pc = toCamera(world);

@@ -17,20 +17,20 @@ struct RobotConfig {
   double maxTurn = 1.2;       // rad/s
   double maxPanRate = 3.0;    // rad/s
   double maxTiltRate = 3.0;
-  double panLimit = 1.53;     // ERS-7 head pan about +-88 deg
+  double panLimit = 1.53;  // ERS-7 head pan about +-88 deg
   double tiltMin = -1.2, tiltMax = 0.5;
   // Slippage: per-step noise standard deviation proportional to the motion.
   double slipTranslation = 0.08;  // metres of error per metre walked (1 sd)
   double slipRotation = 0.10;     // radians of error per radian turned (1 sd)
   double slipRotPerMetre = 0.05;  // heading drift per metre walked
   // Occasional slip events: the body jerks by a random displacement.
-  double slipEventRate = 0.02;    // events per second of walking
+  double slipEventRate = 0.02;         // events per second of walking
   double slipEventTranslation = 0.10;  // metres (1 sd)
   double slipEventRotation = 0.25;     // radians (1 sd)
   // Gait jitter of the camera while walking (used by the simulator).
   double gaitJitterPitch = 0.015;  // radians (1 sd)
   double gaitJitterRoll = 0.02;
-  double gaitFrequency = 2.0;      // steps per second
+  double gaitFrequency = 2.0;  // steps per second
   HeadGeometry head;
   CameraIntrinsics camera;
 };

@@ -13,14 +13,14 @@ namespace cp {
 
 struct Frame {
   uint64_t index = 0;
-  double timestamp = 0;        // seconds since the stream started
-  cv::Mat image;               // CV_8UC3, YCbCr (Y, Cb, Cr)
-  OdometryDelta odometry;      // increment since the previous frame (robot frame)
-  Pose2 odometryPose;          // dead-reckoned pose
+  double timestamp = 0;    // seconds since the stream started
+  cv::Mat image;           // CV_8UC3, YCbCr (Y, Cb, Cr)
+  OdometryDelta odometry;  // increment since the previous frame (robot frame)
+  Pose2 odometryPose;      // dead-reckoned pose
   HeadAngles head;
-  std::optional<Pose2> truePose;            // ground truth, simulator only
-  std::optional<CameraPose> cameraPose;     // known camera pose (static-camera mode / simulator truth)
-  cv::Mat labels;                            // CV_8UC1 ground-truth labels, empty if unknown
+  std::optional<Pose2> truePose;         // ground truth, simulator only
+  std::optional<CameraPose> cameraPose;  // known camera pose (static-camera mode / simulator truth)
+  cv::Mat labels;                        // CV_8UC1 ground-truth labels, empty if unknown
 };
 
 // One interface for every stream. Live sources may accept commands (closed loop).

@@ -2,8 +2,8 @@
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -17,8 +17,8 @@ namespace {
 
 constexpr char kFileMagic[8] = {'C', 'P', 'L', 'O', 'G', '\r', '\n', '\x1a'};
 constexpr uint32_t kRecordMagic = 0x43525043u;  // bytes "CPRC" little-endian
-constexpr uint64_t kMaxMetadata = 16ull << 20;   // 16 MiB
-constexpr uint64_t kMaxPayload = 1ull << 30;     // 1 GiB
+constexpr uint64_t kMaxMetadata = 16ull << 20;  // 16 MiB
+constexpr uint64_t kMaxPayload = 1ull << 30;    // 1 GiB
 constexpr size_t kHeaderFixed = 8 + 4 + 4 + 8;
 constexpr size_t kRecordHead = 4 + 4 + 8;
 
@@ -198,8 +198,10 @@ nlohmann::json metadataToJson(const RunLogMetadata& m) {
   j["format"] = "chromaplan-log";
   j["source"] = m.source;
   j["world"] = m.world;
-  j["intrinsics"] = {{"width", m.intrinsics.width}, {"height", m.intrinsics.height},
-                     {"hfov_rad", m.intrinsics.hfov}, {"vfov_rad", m.intrinsics.vfov},
+  j["intrinsics"] = {{"width", m.intrinsics.width},
+                     {"height", m.intrinsics.height},
+                     {"hfov_rad", m.intrinsics.hfov},
+                     {"vfov_rad", m.intrinsics.vfov},
                      {"fps", m.intrinsics.fps}};
   j["extra"] = m.extra.is_null() ? nlohmann::json::object() : m.extra;
   return j;
@@ -327,7 +329,8 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
 
   uint8_t h[kHeaderFixed] = {};
   const size_t got = static_cast<size_t>(std::min<uint64_t>(size_, kHeaderFixed));
-  if (!in_.read(reinterpret_cast<char*>(h), static_cast<std::streamsize>(got))) throw InputError(path + ": read error in header");
+  if (!in_.read(reinterpret_cast<char*>(h), static_cast<std::streamsize>(got)))
+    throw InputError(path + ": read error in header");
   if (got < kHeaderFixed) {
     if (std::memcmp(h, kFileMagic, std::min<size_t>(got, 8)) != 0)
       throw InputError(path + ": not a chromaplan run log (bad magic)");
@@ -336,8 +339,8 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
   if (std::memcmp(h, kFileMagic, 8) != 0) throw InputError(path + ": not a chromaplan run log (bad magic)");
   version_ = getU32(h + 8);
   if (version_ != kRunLogVersion)
-    throw InputError(path + ": unsupported run log version " + std::to_string(version_) + " (this build reads version " +
-                     std::to_string(kRunLogVersion) + ")");
+    throw InputError(path + ": unsupported run log version " + std::to_string(version_) +
+                     " (this build reads version " + std::to_string(kRunLogVersion) + ")");
   const uint64_t mlen = getU64(h + 16);
   if (mlen > kMaxMetadata || kHeaderFixed + mlen + 4 > size_)
     throw InputError(path + ": truncated or corrupt header (metadata length " + std::to_string(mlen) + ")");
@@ -345,7 +348,8 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
   uint8_t crcb[4];
   if (!in_.read(js.data(), static_cast<std::streamsize>(mlen)) || !in_.read(reinterpret_cast<char*>(crcb), 4))
     throw InputError(path + ": read error in header");
-  if (crc32(js.data(), js.size()) != getU32(crcb)) throw InputError(path + ": header metadata CRC mismatch (corrupt header)");
+  if (crc32(js.data(), js.size()) != getU32(crcb))
+    throw InputError(path + ": header metadata CRC mismatch (corrupt header)");
   try {
     metaJson_ = nlohmann::json::parse(js);
   } catch (const std::exception& e) {
@@ -356,7 +360,8 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
 }
 
 void RunLogReader::fail(uint64_t offset, const std::string& what) const {
-  throw InputError(path_ + ": record " + std::to_string(records_) + " (byte offset " + std::to_string(offset) + "): " + what);
+  throw InputError(path_ + ": record " + std::to_string(records_) + " (byte offset " + std::to_string(offset) +
+                   "): " + what);
 }
 
 bool RunLogReader::next(LogRecord& rec) {
@@ -365,7 +370,8 @@ bool RunLogReader::next(LogRecord& rec) {
   const uint64_t remain = size_ - pos_;
   if (remain == 0) fail(start, "log ends without an end record (truncated, or the writer was interrupted)");
   if (remain < kRecordHead)
-    fail(start, "truncated record header (" + std::to_string(remain) + " of " + std::to_string(kRecordHead) + " bytes)");
+    fail(start,
+         "truncated record header (" + std::to_string(remain) + " of " + std::to_string(kRecordHead) + " bytes)");
   uint8_t h[kRecordHead];
   if (!in_.read(reinterpret_cast<char*>(h), kRecordHead)) fail(start, "read error");
   const uint32_t magic = getU32(h), type = getU32(h + 4);
@@ -374,8 +380,8 @@ bool RunLogReader::next(LogRecord& rec) {
   if (type < 1 || type > 3) fail(start, "unknown record type " + std::to_string(type));
   if (len > kMaxPayload) fail(start, "implausible payload length " + std::to_string(len));
   if (len + 4 > remain - kRecordHead)
-    fail(start, "truncated record: payload of " + std::to_string(len) + " bytes + CRC needs " + std::to_string(len + 4) +
-                    " bytes but only " + std::to_string(remain - kRecordHead) + " remain");
+    fail(start, "truncated record: payload of " + std::to_string(len) + " bytes + CRC needs " +
+                    std::to_string(len + 4) + " bytes but only " + std::to_string(remain - kRecordHead) + " remain");
   std::vector<uint8_t> payload(static_cast<size_t>(len) + 4);
   if (!in_.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(payload.size())))
     fail(start, "read error");
@@ -397,8 +403,8 @@ bool RunLogReader::next(LogRecord& rec) {
     } else {
       const uint64_t nf = d.u64("end record"), ne = d.u64("end record");
       if (nf != frames_ || ne != events_)
-        fail(start, "end record counts " + std::to_string(nf) + " frames / " + std::to_string(ne) + " events but the log holds " +
-                        std::to_string(frames_) + " / " + std::to_string(events_));
+        fail(start, "end record counts " + std::to_string(nf) + " frames / " + std::to_string(ne) +
+                        " events but the log holds " + std::to_string(frames_) + " / " + std::to_string(events_));
       if (pos_ != size_) fail(pos_, std::to_string(size_ - pos_) + " trailing bytes after the end record");
       done_ = true;
       return false;
@@ -407,8 +413,10 @@ bool RunLogReader::next(LogRecord& rec) {
     fail(start, e.what());
   }
   ++records_;
-  if (rec.type == LogRecordType::Frame) ++frames_;
-  else ++events_;
+  if (rec.type == LogRecordType::Frame)
+    ++frames_;
+  else
+    ++events_;
   return true;
 }
 

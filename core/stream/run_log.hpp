@@ -35,9 +35,9 @@ enum class LogRecordType : uint32_t { Frame = 1, Event = 2, End = 3 };
 
 // What the writer stores in the header's JSON metadata.
 struct RunLogMetadata {
-  std::string source;            // FrameSource::describe() of the recorded stream
+  std::string source;  // FrameSource::describe() of the recorded stream
   CameraIntrinsics intrinsics;
-  std::string world;             // world name, empty if none
+  std::string world;                                // world name, empty if none
   nlohmann::json extra = nlohmann::json::object();  // free-form key/values set by the writer
 };
 

@@ -12,7 +12,8 @@ uint64_t simFrameSeed(uint64_t seed, uint64_t frameIndex) {
 
 SimSource::SimSource(const World& world, const SimSourceConfig& cfg)
     : world_(world), cfg_(cfg), robot_(cfg.robot, world.start), rng_(cfg.seed) {
-  const Illumination& il = cfg_.illumination.empty() ? world_.illuminations.at(0) : world_.illumination(cfg_.illumination);
+  const Illumination& il =
+      cfg_.illumination.empty() ? world_.illuminations.at(0) : world_.illumination(cfg_.illumination);
   illumination_ = il.name;
   sim_ = std::make_unique<CameraSimulator>(world_, il, cfg_.simulator);
 }

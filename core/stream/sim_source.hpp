@@ -22,11 +22,11 @@
 namespace cp {
 
 struct SimSourceConfig {
-  RobotConfig robot;             // robot.camera gives the intrinsics (fps = frame rate)
+  RobotConfig robot;  // robot.camera gives the intrinsics (fps = frame rate)
   SimulatorConfig simulator;
-  std::string illumination;      // preset name; empty = the world's first (default)
+  std::string illumination;  // preset name; empty = the world's first (default)
   uint64_t seed = 1;
-  bool renderLabels = true;      // fill Frame::labels
+  bool renderLabels = true;  // fill Frame::labels
 };
 
 // Per-frame render seed: a 64-bit mix of (seed, frame index).

@@ -67,8 +67,10 @@ std::vector<PoseTrackRow> loadPoseTrack(const std::string& path) {
       throw InputError(path + ": line " + std::to_string(lineNo) + ": expected numbers in every column");
     }
     if (v.size() != 4 && v.size() != 6)
-      throw InputError(path + ": line " + std::to_string(lineNo) + ": expected 4 or 6 columns "
-                       "(timestamp,x,y,theta_deg[,pan_deg,tilt_deg]), got " + std::to_string(v.size()));
+      throw InputError(path + ": line " + std::to_string(lineNo) +
+                       ": expected 4 or 6 columns "
+                       "(timestamp,x,y,theta_deg[,pan_deg,tilt_deg]), got " +
+                       std::to_string(v.size()));
     PoseTrackRow r;
     r.timestamp = v[0];
     r.pose = Pose2{v[1], v[2], v[3] * kPi / 180};
@@ -173,7 +175,8 @@ bool VideoSource::next(Frame& out) {
   if (bgr.cols != k_.width || bgr.rows != k_.height) {
     const std::string where = kind_ == Kind::Folder ? files_[fileIndex_ - 1] : cfg_.input;
     throw InputError(where + ": frame " + std::to_string(index_) + " is " + std::to_string(bgr.cols) + "x" +
-                     std::to_string(bgr.rows) + ", expected " + std::to_string(k_.width) + "x" + std::to_string(k_.height));
+                     std::to_string(bgr.rows) + ", expected " + std::to_string(k_.width) + "x" +
+                     std::to_string(k_.height));
   }
   out = Frame{};
   out.index = index_;
@@ -200,8 +203,10 @@ bool VideoSource::next(Frame& out) {
 std::string VideoSource::describe() const {
   const char* kind = kind_ == Kind::Device ? "camera device" : kind_ == Kind::Folder ? "image folder" : "video file";
   std::string d = std::string(kind) + " " + cfg_.input;
-  if (!cfg_.poseTrack.empty()) d += " poses=" + cfg_.poseTrack;
-  else if (cfg_.fixedCameraPose) d += " fixed camera pose";
+  if (!cfg_.poseTrack.empty())
+    d += " poses=" + cfg_.poseTrack;
+  else if (cfg_.fixedCameraPose)
+    d += " fixed camera pose";
   return d;
 }
 

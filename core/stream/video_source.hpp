@@ -39,14 +39,14 @@ struct PoseTrackRow {
 std::vector<PoseTrackRow> loadPoseTrack(const std::string& path);
 
 struct VideoSourceConfig {
-  std::string input;                         // device number, video file or image folder
-  std::string poseTrack;                     // CSV path; empty = none
-  std::optional<CameraPose> fixedCameraPose; // static-camera mode
-  double fps = 0;                            // 0: the capture's rate (files/devices), else 30
-  CameraIntrinsics intrinsics;               // field of view; width/height come from the frames
-  HeadGeometry head;                         // used with pose tracks
+  std::string input;                          // device number, video file or image folder
+  std::string poseTrack;                      // CSV path; empty = none
+  std::optional<CameraPose> fixedCameraPose;  // static-camera mode
+  double fps = 0;                             // 0: the capture's rate (files/devices), else 30
+  CameraIntrinsics intrinsics;                // field of view; width/height come from the frames
+  HeadGeometry head;                          // used with pose tracks
   color::YcbcrConvention convention = color::YcbcrConvention::kBt601Full;
-  uint64_t maxFrames = 0;                    // 0 = unlimited
+  uint64_t maxFrames = 0;  // 0 = unlimited
 };
 
 class VideoSource : public FrameSource {

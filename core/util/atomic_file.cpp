@@ -76,8 +76,7 @@ std::string readFileText(const std::string& path) {
 void ensureDirectory(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
-    throw InputError(path + ": exists and is not a directory");
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw InputError(path + ": exists and is not a directory");
   fs::create_directories(path, ec);
   if (ec) throw InputError(path + ": cannot create directory: " + ec.message());
 }

@@ -167,10 +167,11 @@ std::vector<ConstraintViolation> checkConstraints(const World& w, const Constrai
         worst = std::min(worst, std::abs(wrapAngle(ba - bb)));
       }
       if (worst < opt.minSeparationAngle) {
-        ConstraintViolation v{ConstraintViolation::Rule::SameDimensionAngle, lm[a], lm[b], worst,
-                              opt.minSeparationAngle, ""};
-        v.message = "objects '" + oa.id + "' and '" + ob.id + "' have the same dimensions and a single color each, and are only " +
-                    fmt(worst * 180 / kPi) + " deg apart as seen from where either would be learnt (minimum " +
+        ConstraintViolation v{
+            ConstraintViolation::Rule::SameDimensionAngle, lm[a], lm[b], worst, opt.minSeparationAngle, ""};
+        v.message = "objects '" + oa.id + "' and '" + ob.id +
+                    "' have the same dimensions and a single color each, and are only " + fmt(worst * 180 / kPi) +
+                    " deg apart as seen from where either would be learnt (minimum " +
                     fmt(opt.minSeparationAngle * 180 / kPi) + " deg)";
         out.push_back(v);
       }
@@ -184,7 +185,8 @@ std::vector<ConstraintViolation> checkConstraints(const World& w, const Constrai
     double d = footprintDistance(start, fp[i]);
     if (d < 0.15) {
       ConstraintViolation v{ConstraintViolation::Rule::Placement, i, -1, d, 0.15, ""};
-      v.message = "start pose is " + fmt(d * 1000, 4) + " mm from object '" + w.objects[i].id + "' (the robot would collide)";
+      v.message =
+          "start pose is " + fmt(d * 1000, 4) + " mm from object '" + w.objects[i].id + "' (the robot would collide)";
       out.push_back(v);
     }
   }

@@ -16,16 +16,16 @@ namespace cp {
 struct ConstraintViolation {
   enum class Rule { MinDistance, SameDimensionAngle, Placement } rule;
   int objectA = -1, objectB = -1;
-  double value = 0;      // metres for MinDistance, radians for SameDimensionAngle
+  double value = 0;  // metres for MinDistance, radians for SameDimensionAngle
   double limit = 0;
-  std::string message;   // human readable, names both object ids
+  std::string message;  // human readable, names both object ids
 };
 
 struct ConstraintOptions {
-  double minDistance = 0.6;                 // metres
+  double minDistance = 0.6;                                // metres
   double minSeparationAngle = 3.14159265358979323846 / 2;  // radians
-  double sameDimensionTolerance = 0.02;     // metres: sizes equal within this
-  double viewDistance = 0.0;                // 0 = use the canonical viewing distance (see .cpp)
+  double sameDimensionTolerance = 0.02;                    // metres: sizes equal within this
+  double viewDistance = 0.0;                               // 0 = use the canonical viewing distance (see .cpp)
 };
 
 std::vector<ConstraintViolation> checkConstraints(const World& w, const ConstraintOptions& opt = {});

@@ -12,8 +12,8 @@ struct KindName {
   const char* name;
 };
 constexpr KindName kKindNames[] = {
-    {ObjectKind::Goal, "goal"},     {ObjectKind::Beacon, "beacon"},   {ObjectKind::Line, "line"},
-    {ObjectKind::Border, "border"}, {ObjectKind::Carpet, "carpet"},   {ObjectKind::Ball, "ball"},
+    {ObjectKind::Goal, "goal"},     {ObjectKind::Beacon, "beacon"},       {ObjectKind::Line, "line"},
+    {ObjectKind::Border, "border"}, {ObjectKind::Carpet, "carpet"},       {ObjectKind::Ball, "ball"},
     {ObjectKind::Panel, "panel"},   {ObjectKind::Furniture, "furniture"}, {ObjectKind::Clutter, "clutter"},
     {ObjectKind::Other, "other"},
 };

@@ -81,8 +81,8 @@ struct Field {
 
 // The paper's Time[Color] and Ang_th, per color, plus the rotation threshold.
 struct LearnSchedule {
-  std::vector<std::string> colors;   // order is the user's list; the planner picks greedily
-  std::vector<double> timeLimit;     // seconds of robot time per color
+  std::vector<std::string> colors;                        // order is the user's list; the planner picks greedily
+  std::vector<double> timeLimit;                          // seconds of robot time per color
   double rotationThreshold = 2 * 3.14159265358979323846;  // Ang_th (radians)
 };
 
@@ -91,7 +91,7 @@ struct LearnSchedule {
 struct Light {
   Eigen::Vector3d position{0, 0, 3};  // metres
   double intensity = 1.0;
-  double colorTemperature = 5000;     // kelvin
+  double colorTemperature = 5000;  // kelvin
 };
 struct Illumination {
   std::string name = "default";
@@ -99,7 +99,7 @@ struct Illumination {
   double ambientTemperature = 5000;
   std::vector<Light> lights;
   double intensity = 1.0;
-  Eigen::Vector2d gradient{0, 0};     // fractional change of intensity per metre along x, y
+  Eigen::Vector2d gradient{0, 0};  // fractional change of intensity per metre along x, y
 };
 
 struct World {
@@ -112,7 +112,7 @@ struct World {
   LearnSchedule schedule;
   std::vector<Illumination> illuminations;  // first is the default
 
-  int colorIndex(const std::string& name) const;  // -1 if absent
+  int colorIndex(const std::string& name) const;                    // -1 if absent
   const Illumination& illumination(const std::string& name) const;  // throws InputError if unknown
   std::vector<PlacedRegion> placedRegions() const;
   PlacedRegion place(int objectIndex, int regionIndex) const;

@@ -15,8 +15,12 @@ using nlohmann::json;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-double deg2rad(double d) { return d * kPi / 180.0; }
-double rad2deg(double r) { return r * 180.0 / kPi; }
+double deg2rad(double d) {
+  return d * kPi / 180.0;
+}
+double rad2deg(double r) {
+  return r * 180.0 / kPi;
+}
 
 // Reads JSON values and reports errors as "<file>: <json path>: expected ...".
 class Reader {
@@ -148,8 +152,9 @@ World parseWorld(const std::string& text, const std::string& source) {
     if (v != 1) rd.fail("$.version", "unsupported version " + Reader::fmt(v) + " (this build reads version 1)");
   }
 
-  rd.allowOnly(j, "$", {"format", "version", "name", "description", "field", "colors", "learn", "start",
-                        "illumination", "objects"});
+  rd.allowOnly(
+      j, "$",
+      {"format", "version", "name", "description", "field", "colors", "learn", "start", "illumination", "objects"});
   World w;
   w.name = rd.hasMember(j, "name") ? rd.string(j["name"], "$.name") : source;
   if (rd.hasMember(j, "description")) w.description = rd.string(j["description"], "$.description");
@@ -238,7 +243,8 @@ World parseWorld(const std::string& text, const std::string& source) {
     }
   }
   if (rd.hasMember(learn, "rotation_threshold_deg"))
-    w.schedule.rotationThreshold = deg2rad(rd.positive(learn["rotation_threshold_deg"], "$.learn.rotation_threshold_deg"));
+    w.schedule.rotationThreshold =
+        deg2rad(rd.positive(learn["rotation_threshold_deg"], "$.learn.rotation_threshold_deg"));
 
   // Start pose.
   const json& st = rd.member(j, "$", "start");
@@ -280,7 +286,9 @@ World parseWorld(const std::string& text, const std::string& source) {
     if (!ids.insert(o.id).second) rd.fail(p + ".id", "duplicate object id '" + o.id + "'");
     std::string kind = rd.string(rd.member(objs[i], p, "kind"), p + ".kind");
     auto k = objectKindFromString(kind);
-    if (!k) rd.fail(p + ".kind", "unknown kind '" + kind + "' (goal, beacon, line, border, carpet, ball, panel, furniture, clutter, other)");
+    if (!k)
+      rd.fail(p + ".kind", "unknown kind '" + kind +
+                               "' (goal, beacon, line, border, carpet, ball, panel, furniture, clutter, other)");
     o.kind = *k;
     const json& pose = rd.member(objs[i], p, "pose");
     rd.allowOnly(pose, p + ".pose", {"x", "y", "yaw_deg"});
@@ -290,7 +298,8 @@ World parseWorld(const std::string& text, const std::string& source) {
     // Clutter stands outside the walls by definition; everything else must be on the carpet.
     if (o.kind != ObjectKind::Clutter && (std::abs(o.pose.x) > hx + 1e-9 || std::abs(o.pose.y) > hy + 1e-9))
       rd.fail(p + ".pose", "object '" + o.id + "' at (" + Reader::fmt(o.pose.x) + ", " + Reader::fmt(o.pose.y) +
-                               ") is outside the field (|x| <= " + Reader::fmt(hx) + ", |y| <= " + Reader::fmt(hy) + ")");
+                               ") is outside the field (|x| <= " + Reader::fmt(hx) + ", |y| <= " + Reader::fmt(hy) +
+                               ")");
     const json& regs = rd.array(rd.member(objs[i], p, "regions"), p + ".regions");
     if (regs.empty()) rd.fail(p + ".regions", "expected at least one region");
     for (size_t r = 0; r < regs.size(); ++r) {
@@ -313,7 +322,9 @@ World parseWorld(const std::string& text, const std::string& source) {
   return w;
 }
 
-World loadWorld(const std::string& path) { return parseWorld(readFileText(path), path); }
+World loadWorld(const std::string& path) {
+  return parseWorld(readFileText(path), path);
+}
 
 std::string worldToJson(const World& w) {
   json j;
@@ -321,7 +332,9 @@ std::string worldToJson(const World& w) {
   j["version"] = 1;
   j["name"] = w.name;
   if (!w.description.empty()) j["description"] = w.description;
-  j["field"] = {{"length", w.field.length}, {"width", w.field.width}, {"border", w.field.border},
+  j["field"] = {{"length", w.field.length},
+                {"width", w.field.width},
+                {"border", w.field.border},
                 {"wall_height", w.field.wallHeight}};
   json cols = json::array();
   for (const auto& c : w.colors) {
@@ -375,6 +388,8 @@ std::string worldToJson(const World& w) {
   return j.dump(2) + "\n";
 }
 
-void saveWorld(const World& w, const std::string& path) { writeFileAtomic(path, worldToJson(w)); }
+void saveWorld(const World& w, const std::string& path) {
+  writeFileAtomic(path, worldToJson(w));
+}
 
 }  // namespace cp

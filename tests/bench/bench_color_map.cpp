@@ -17,7 +17,9 @@ namespace {
 // The naive baseline: every color's Eq. 2 evaluated with exp() at every cell.
 // Only per-color constants are hoisted.
 void naiveExpBuild(const ColorModelSet& set, ColorMap& map) {
-  struct G { double mean[3], var[3], norm; };
+  struct G {
+    double mean[3], var[3], norm;
+  };
   std::vector<G> gs;
   std::vector<Label> labels;
   for (size_t k = 1; k <= set.size(); ++k) {
@@ -116,14 +118,30 @@ void BM_NormalBayes(benchmark::State& st) {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);  // one core, like the baselines in NOTES.md
-  benchmark::RegisterBenchmark("map/fast", BM_Fast)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
-  benchmark::RegisterBenchmark("map/fast_no_bound", BM_FastNoBound)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-  benchmark::RegisterBenchmark("map/naive_exp", BM_NaiveExp)->Unit(benchmark::kMicrosecond)->Iterations(2)->Repetitions(5)->ReportAggregatesOnly(true);
-  benchmark::RegisterBenchmark("map/normal_bayes", BM_NormalBayes)->Unit(benchmark::kMicrosecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("map/fast", BM_Fast)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(15)
+      ->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("map/fast_no_bound", BM_FastNoBound)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(5)
+      ->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("map/naive_exp", BM_NaiveExp)
+      ->Unit(benchmark::kMicrosecond)
+      ->Iterations(2)
+      ->Repetitions(5)
+      ->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("map/normal_bayes", BM_NormalBayes)
+      ->Unit(benchmark::kMicrosecond)
+      ->Iterations(1)
+      ->Repetitions(3)
+      ->ReportAggregatesOnly(true);
   cp::bench::MedianReporter rep;
   const int rc = cp::bench::runWithRatios(argc, argv, rep);
   const double fast = rep.median("map/fast");
-  if (fast > 0) std::printf("fast 5-color rebuild median = %.3f ms (target <= 1 ms) %s\n", fast / 1000, fast <= 1000 ? "OK" : "MISSED");
+  if (fast > 0)
+    std::printf("fast 5-color rebuild median = %.3f ms (target <= 1 ms) %s\n", fast / 1000,
+                fast <= 1000 ? "OK" : "MISSED");
   rep.printRatio("naive/fast", "map/naive_exp", "map/fast", 100);
   rep.printRatio("normal_bayes/fast", "map/normal_bayes", "map/fast", 1000);
   rep.printRatio("naive/fast_no_bound", "map/naive_exp", "map/fast_no_bound", 1);

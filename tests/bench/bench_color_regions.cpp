@@ -45,8 +45,14 @@ void BM_OpenCv(benchmark::State& st) {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
-  benchmark::RegisterBenchmark("regions/rle_unionfind", BM_Rle)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
-  benchmark::RegisterBenchmark("regions/opencv_per_color", BM_OpenCv)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("regions/rle_unionfind", BM_Rle)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(15)
+      ->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("regions/opencv_per_color", BM_OpenCv)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(15)
+      ->ReportAggregatesOnly(true);
   cp::bench::MedianReporter rep;
   const int rc = cp::bench::runWithRatios(argc, argv, rep);
   std::printf("regions found: %zu\n", findRegions(fx().labels, 8).size());

@@ -34,7 +34,8 @@ void BM_Lut(benchmark::State& st) {
 void BM_InRange(benchmark::State& st) {
   // The boxes are the CMVision export of the same colors (mean +- 2 sigma).
   std::vector<YuvBox> boxes;
-  for (size_t k = 1; k <= fx().bundle.set.size(); ++k) boxes.push_back(boxForColor(fx().bundle, static_cast<Label>(k), 2.0));
+  for (size_t k = 1; k <= fx().bundle.set.size(); ++k)
+    boxes.push_back(boxForColor(fx().bundle, static_cast<Label>(k), 2.0));
   cv::Mat labels(480, 640, CV_8UC1), mask(480, 640, CV_8UC1);
   for (auto _ : st) {
     labels.setTo(0);
@@ -52,14 +53,21 @@ void BM_InRange(benchmark::State& st) {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
-  benchmark::RegisterBenchmark("segment/lut", BM_Lut)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
-  benchmark::RegisterBenchmark("segment/inrange5", BM_InRange)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("segment/lut", BM_Lut)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(15)
+      ->ReportAggregatesOnly(true);
+  benchmark::RegisterBenchmark("segment/inrange5", BM_InRange)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(15)
+      ->ReportAggregatesOnly(true);
   cp::bench::MedianReporter rep;
   const int rc = cp::bench::runWithRatios(argc, argv, rep);
   const double lut = rep.median("segment/lut");
   if (lut > 0) {
     const double mpx = 640.0 * 480.0 / lut;  // pixels per microsecond = Mpixel/s
-    std::printf("segment 640x480 = %.3f ms, %.0f Mpixel/s (target >= 800) %s\n", lut / 1000, mpx, mpx >= 800 ? "OK" : "MISSED");
+    std::printf("segment 640x480 = %.3f ms, %.0f Mpixel/s (target >= 800) %s\n", lut / 1000, mpx,
+                mpx >= 800 ? "OK" : "MISSED");
   }
   rep.printRatio("inrange5/lut", "segment/inrange5", "segment/lut", 2.5);
   return rc;

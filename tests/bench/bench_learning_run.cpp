@@ -101,8 +101,12 @@ void stepFrames(benchmark::State& state, const std::vector<cp::Frame>& frames) {
   state.counters["frames"] = static_cast<double>(frames.size());
 }
 
-void BM_PlannerStepWithImage(benchmark::State& state) { stepFrames(state, recording().withImage); }
-void BM_PlannerStepWithoutImage(benchmark::State& state) { stepFrames(state, recording().withoutImage); }
+void BM_PlannerStepWithImage(benchmark::State& state) {
+  stepFrames(state, recording().withImage);
+}
+void BM_PlannerStepWithoutImage(benchmark::State& state) {
+  stepFrames(state, recording().withoutImage);
+}
 
 // The simulator render of the same frames (image + labels, as SimSource does).
 void BM_SimRender(benchmark::State& state) {

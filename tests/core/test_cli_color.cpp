@@ -22,7 +22,8 @@ namespace {
 class CliColor : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / ("cli_color_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::path(CHROMAPLAN_TEST_BINARY_DIR) /
+           ("cli_color_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // A 160x120 photo: green floor, a white bar (x 20..59, y 10..29) and an
@@ -33,7 +34,8 @@ class CliColor : public ::testing::Test {
     truth(cv::Rect(100, 60, 40, 40)).setTo(3);
     cv::RNG rng(3);
     cv::Mat ycc(truth.size(), CV_8UC3);
-    for (int i = 0; i < static_cast<int>(truth.total()); ++i) ycc.at<cv::Vec3b>(i) = samplePixel(s, truth.at<uint8_t>(i), rng);
+    for (int i = 0; i < static_cast<int>(truth.total()); ++i)
+      ycc.at<cv::Vec3b>(i) = samplePixel(s, truth.at<uint8_t>(i), rng);
     cv::imwrite(p("img.png"), ycbcrToBgr(ycc));
     cv::imwrite(p("mask.png"), truth);
   }
@@ -46,7 +48,8 @@ class CliColor : public ::testing::Test {
   std::string out() const { return cp::readFileText(p("stdout.txt")); }
   std::string err() const { return cp::readFileText(p("stderr.txt")); }
   std::string learnArgs() const {
-    return "learn-regions " + p("img.png") + " --region green:0,40,90,70 --region white:22,12,36,16 --region orange:102,62,36,36";
+    return "learn-regions " + p("img.png") +
+           " --region green:0,40,90,70 --region white:22,12,36,16 --region orange:102,62,36,36";
   }
   fs::path dir_;
 };
@@ -74,7 +77,10 @@ TEST_F(CliColor, LearnSegmentScore) {
   EXPECT_EQ(fs::last_write_time(p("map.cpmap")), before);
   EXPECT_EQ(run(learnArgs() + " --out " + p("map.cpmap") + " --force"), 0) << err();
 
-  ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("img.png") + " --out " + p("seg.png") + " --labels-out " + p("lab.png")), 0) << err();
+  ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("img.png") + " --out " + p("seg.png") + " --labels-out " +
+                p("lab.png")),
+            0)
+      << err();
   const cv::Mat seg = cv::imread(p("seg.png")), lab = cv::imread(p("lab.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(seg.size(), cv::Size(160, 120));
   EXPECT_EQ(seg.at<cv::Vec3b>(20, 40), cv::Vec3b(255, 255, 255));  // white bar in white
@@ -82,19 +88,25 @@ TEST_F(CliColor, LearnSegmentScore) {
   ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("img.png") + " --blend 0.5 --out " + p("blend.png")), 0) << err();
 
   ASSERT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") +
-                " --classes 1=green,2=white,3=orange --json"), 0) << err();
+                " --classes 1=green,2=white,3=orange --json"),
+            0)
+      << err();
   const auto j = nlohmann::json::parse(out());
   EXPECT_GT(j["accuracy"].get<double>(), 0.95);
   ASSERT_EQ(j["classes"].size(), 3u);
   EXPECT_GT(j["classes"][1]["recall"].get<double>(), 0.9);
   EXPECT_EQ(j["scored_pixels"].get<int>(), 160 * 120);
   // Text output and ignored values: only class 2 scored.
-  ASSERT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 2=white"), 0);
+  ASSERT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 2=white"),
+            0);
   EXPECT_NE(out().find("800 pixels"), std::string::npos) << out();
 }
 
 TEST_F(CliColor, LearnFromMaskAndRegionsJson) {
-  ASSERT_EQ(run("learn-regions " + p("img.png") + " --mask " + p("mask.png") + " --classes 1=green,2=white,3=orange --out " + p("m.cpmap")), 0) << err();
+  ASSERT_EQ(run("learn-regions " + p("img.png") + " --mask " + p("mask.png") +
+                " --classes 1=green,2=white,3=orange --out " + p("m.cpmap")),
+            0)
+      << err();
   EXPECT_EQ(loadCpmap(p("m.cpmap")).set.at(3).name, "orange");
   cp::writeFileAtomic(p("r.json"), R"({"regions":[{"color":"white","rect":[22,12,36,16],"image":"img.png"},
                                                    {"color":"orange","rect":[102,62,36,36]}]})");
@@ -123,7 +135,8 @@ TEST_F(CliColor, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(run("segment " + p("corrupt.cpmap") + " " + p("img.png") + " --out " + p("seg.png")), 2);
   EXPECT_NE(err().find("checksum"), std::string::npos);
   EXPECT_FALSE(fs::exists(p("seg.png")));
-  EXPECT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 1=purple"), 2);
+  EXPECT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 1=purple"),
+            2);
   cp::writeFileAtomic(p("short.col"), std::string(1000, '\0'));
   EXPECT_EQ(run("import " + p("short.col") + " --format col --out " + p("imp.cpmap")), 2);
   EXPECT_NE(err().find("2097152"), std::string::npos);

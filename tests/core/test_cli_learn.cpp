@@ -53,10 +53,12 @@ Result run(const std::string& args) {
   return r;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
-const char* kPromised[] = {"colormap.cpmap", "colormap.col",  "colors.txt", "colormap_atlas.png", "colors.json",
-                           "run.cplog",      "plan.json",     "trajectory.csv", "report.md",      "summary.json"};
+const char* kPromised[] = {"colormap.cpmap", "colormap.col", "colors.txt",     "colormap_atlas.png", "colors.json",
+                           "run.cplog",      "plan.json",    "trajectory.csv", "report.md",          "summary.json"};
 
 TEST(CliLearn, DefaultWorldWritesEveryPromisedFileAndPrintsPerColorLines) {
   const fs::path out = base() / "out";
@@ -173,8 +175,8 @@ nlohmann::json results(const fs::path& json) {
 
 TEST(CliEval, OneTrialWritesResultsAndAReportBesideThePaper) {
   const fs::path json = base() / "eval.json", md = base() / "eval.md";
-  const Result r = run("eval " + q(kWorld) + " --trials 1 --no-localization --quiet --json " + q(json) +
-                       " --report " + q(md));
+  const Result r =
+      run("eval " + q(kWorld) + " --trials 1 --no-localization --quiet --json " + q(json) + " --report " + q(md));
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   ASSERT_TRUE(j.contains("results"));
@@ -189,7 +191,8 @@ TEST(CliEval, OneTrialWritesResultsAndAReportBesideThePaper) {
   EXPECT_NE(rep.find("default"), std::string::npos);
   EXPECT_NE(r.out.find("90.0"), std::string::npos) << "the report is printed too";
   // Refuses to overwrite without --force.
-  EXPECT_EQ(run("eval " + q(kWorld) + " --trials 1" + kEvalSmall + " --json " + q(json) + " --report " + q(md)).code, 2);
+  EXPECT_EQ(run("eval " + q(kWorld) + " --trials 1" + kEvalSmall + " --json " + q(json) + " --report " + q(md)).code,
+            2);
 }
 
 TEST(CliEval, ShardsMergeToTheUnshardedResults) {
@@ -200,7 +203,8 @@ TEST(CliEval, ShardsMergeToTheUnshardedResults) {
   ASSERT_EQ(run("eval " + w + " --shard 1/2 --json " + q(s1) + " --report " + q(base() / "s1.md")).code, 0);
   EXPECT_EQ(results(s0).size(), 1u);
   EXPECT_EQ(results(s1).size(), 1u);
-  const Result r = run("eval merge " + q(s0) + " " + q(s1) + " --quiet --json " + q(m) + " --report " + q(base() / "m.md"));
+  const Result r =
+      run("eval merge " + q(s0) + " " + q(s1) + " --quiet --json " + q(m) + " --report " + q(base() / "m.md"));
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json a = results(all), b = results(m);
   ASSERT_EQ(a.size(), 2u);
@@ -213,7 +217,8 @@ TEST(CliEval, ShardsMergeToTheUnshardedResults) {
   EXPECT_EQ(mj.value("trials_per_world", 0), aj.value("trials_per_world", -1)) << "merged trials_per_world";
   EXPECT_EQ(mj.value("base_seed", uint64_t{0}), aj.value("base_seed", uint64_t{1})) << "merged base_seed";
   // Bad shard specs are usage errors.
-  EXPECT_EQ(run("eval " + w + " --shard 2/2 --json " + q(base() / "x.json") + " --report " + q(base() / "x.md")).code, 2);
+  EXPECT_EQ(run("eval " + w + " --shard 2/2 --json " + q(base() / "x.json") + " --report " + q(base() / "x.md")).code,
+            2);
   EXPECT_EQ(run("eval " + w + " --shard 1 --json " + q(base() / "x.json") + " --report " + q(base() / "x.md")).code, 2);
 }
 

@@ -72,7 +72,9 @@ Result run(const std::string& args) {
   return r;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 fs::path writeWorld(const std::string& name, const std::string& text) {
   fs::path p = base() / name;

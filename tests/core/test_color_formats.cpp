@@ -9,9 +9,9 @@
 #include "color/cmvision_io.hpp"
 #include "color/col_io.hpp"
 #include "color/cpmap_io.hpp"
-#include "util/crc32.hpp"
 #include "color/stats_json.hpp"
 #include "color/synthetic.hpp"
+#include "util/crc32.hpp"
 #include "util/errors.hpp"
 
 using namespace cp::color;
@@ -104,7 +104,8 @@ TEST(Cpmap, FileRoundTripAndRejections) {
   badLabel[good.size() - 5] = 17;  // last table cell, only 5 colors
   rewriteCrc(badLabel);
   EXPECT_NE(inputErrorOf([&] { decodeCpmap(badLabel, "b.cpmap"); }).find("label 17"), std::string::npos);
-  EXPECT_NE(inputErrorOf([&] { loadCpmap((dir / "missing.cpmap").string()); }).find("missing.cpmap"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { loadCpmap((dir / "missing.cpmap").string()); }).find("missing.cpmap"),
+            std::string::npos);
 }
 
 TEST(Col, RoundTripKeepsLabelsByName) {
@@ -162,7 +163,8 @@ TEST(Cmvision, BoxSemantics) {
       EXPECT_EQ(b.set.at(static_cast<Label>(l + 1)).name, a.set.at(static_cast<Label>(l + 1)).name);
       EXPECT_EQ(b.set.at(static_cast<Label>(l + 1)).display, a.set.at(static_cast<Label>(l + 1)).display);
       for (int c = 0; c < 3; ++c) {
-        const double m = a.set.at(static_cast<Label>(l + 1)).stats.mean(c), s = std::sqrt(a.set.variance(static_cast<Label>(l + 1), c));
+        const double m = a.set.at(static_cast<Label>(l + 1)).stats.mean(c),
+                     s = std::sqrt(a.set.variance(static_cast<Label>(l + 1), c));
         lo[l][c] = std::max(0, static_cast<int>(std::lround(m - k * s)));
         hi[l][c] = std::min(255, static_cast<int>(std::lround(m + k * s)));
       }
@@ -193,11 +195,14 @@ TEST(Cmvision, ParsesHandWrittenAndRejectsMalformed) {
   EXPECT_EQ(b.set.at(1).name, "Ball Orange");
   EXPECT_EQ(b.map.lookup(15, 35, 55), 1);  // overlap: first color wins
   EXPECT_EQ(b.map.lookup(100, 35, 55), 2);
-  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2,3) 0.5 1 A\n", "c.txt"); }).find("1 [Colors] lines but 0"),
+  EXPECT_NE(
+      inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2,3) 0.5 1 A\n", "c.txt"); }).find("1 [Colors] lines but 0"),
+      std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2) 0.5 1 A\n", "c.txt"); }).find("c.txt:2"),
             std::string::npos);
-  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2) 0.5 1 A\n", "c.txt"); }).find("c.txt:2"), std::string::npos);
-  EXPECT_NE(inputErrorOf([&] { decodeCmvision("[Colors]\n(1,2,3) 0.5 1 A\n[Thresholds]\n(9:3,0:1,0:1)\n", "c.txt"); })
-                .find("c.txt:4"),
+  EXPECT_NE(inputErrorOf([&] {
+              decodeCmvision("[Colors]\n(1,2,3) 0.5 1 A\n[Thresholds]\n(9:3,0:1,0:1)\n", "c.txt");
+            }).find("c.txt:4"),
             std::string::npos);
   EXPECT_NE(inputErrorOf([&] { decodeCmvision("", "e.txt"); }).find("no [Colors]"), std::string::npos);
 }

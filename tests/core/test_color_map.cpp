@@ -13,10 +13,10 @@ using namespace cp::color;
 namespace {
 
 struct Comparison {
-  size_t mismatches = 0;        // differ although the reference margin is clear
-  size_t nearTies = 0;          // cells whose top-two log-likelihoods differ by < eps
-  size_t nearTieMismatches = 0; // of those, how many differ (allowed)
-  size_t labelled = 0;          // non-zero cells (guards against trivially empty maps)
+  size_t mismatches = 0;         // differ although the reference margin is clear
+  size_t nearTies = 0;           // cells whose top-two log-likelihoods differ by < eps
+  size_t nearTieMismatches = 0;  // of those, how many differ (allowed)
+  size_t labelled = 0;           // non-zero cells (guards against trivially empty maps)
 };
 
 constexpr double kTieEps = 1e-9;  // nats; rounding noise is ~1e-14
@@ -53,7 +53,10 @@ TEST(ColorMap, IndexFormula) {
 }
 
 TEST(ColorMap, EqualsReferenceOverAllCellsForRandomSets) {
-  const struct { int n; uint32_t seed; } cases[] = {{5, 1}, {5, 2}, {1, 3}, {8, 4}, {31, 5}};
+  const struct {
+    int n;
+    uint32_t seed;
+  } cases[] = {{5, 1}, {5, 2}, {1, 3}, {8, 4}, {31, 5}};
   for (const auto& tc : cases) {
     ColorModelSet set = randomModelSet(tc.n, tc.seed);
     const Comparison c = compareAllCells(set);

@@ -47,8 +47,14 @@ TEST(GaussStats, WelfordMatchesTwoPass) {
 TEST(GaussStats, MergeEqualsSequential) {
   const auto a = samples(3000, 1, 100), b = samples(500, 2, 140);
   GaussStats sa, sb, all;
-  for (const auto& p : a) { sa.add(p[0], p[1], p[2]); all.add(p[0], p[1], p[2]); }
-  for (const auto& p : b) { sb.add(p[0], p[1], p[2]); all.add(p[0], p[1], p[2]); }
+  for (const auto& p : a) {
+    sa.add(p[0], p[1], p[2]);
+    all.add(p[0], p[1], p[2]);
+  }
+  for (const auto& p : b) {
+    sb.add(p[0], p[1], p[2]);
+    all.add(p[0], p[1], p[2]);
+  }
   GaussStats merged = sa;
   merged.merge(sb);
   EXPECT_EQ(merged.count(), all.count());

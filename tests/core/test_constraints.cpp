@@ -9,7 +9,9 @@
 #include "world/world_io.hpp"
 
 namespace {
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 int indexOf(const cp::World& w, const std::string& id) {
   for (size_t i = 0; i < w.objects.size(); ++i)
     if (w.objects[i].id == id) return static_cast<int>(i);

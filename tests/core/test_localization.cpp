@@ -17,7 +17,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 // The walk: a loop through the field with the head scanning left and right.
 cp::WalkCommand command(double t) {
@@ -50,8 +52,12 @@ struct RunResult {
   std::vector<cp::Particle> particles;
 };
 
-double dist(const cp::Pose2& a, const cp::Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-double angErr(const cp::Pose2& a, const cp::Pose2& b) { return std::abs(cp::wrapAngle(a.theta - b.theta)); }
+double dist(const cp::Pose2& a, const cp::Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+double angErr(const cp::Pose2& a, const cp::Pose2& b) {
+  return std::abs(cp::wrapAngle(a.theta - b.theta));
+}
 
 RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 20.0, int renderEvery = 3,
               uint64_t filterSeed = 7) {
@@ -94,8 +100,8 @@ RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 
     updMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double e = dist(pf.estimate(), robot.truePose());
     if (std::getenv("CP_LOC_TRACE"))
-      std::printf("t %5.2f true %6.2f %6.2f %6.1f est err %5.1f cm %5.1f deg  dr %5.1f cm  lm %zu pts %zu ess %.0f\n", t,
-                  robot.truePose().x, robot.truePose().y, robot.truePose().theta / kDeg, 100 * e,
+      std::printf("t %5.2f true %6.2f %6.2f %6.1f est err %5.1f cm %5.1f deg  dr %5.1f cm  lm %zu pts %zu ess %.0f\n",
+                  t, robot.truePose().x, robot.truePose().y, robot.truePose().theta / kDeg, 100 * e,
                   angErr(pf.estimate(), robot.truePose()) / kDeg, 100 * dist(robot.odometryPose(), robot.truePose()),
                   obs.landmarks.size(), obs.lines.points.size(), pf.effectiveSampleSize());
     errSum += e;
@@ -111,7 +117,9 @@ RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 
   return r;
 }
 
-const uint64_t kDriftSeed = std::getenv("CP_LOC_SEED") ? std::strtoull(std::getenv("CP_LOC_SEED"), nullptr, 10) : 8;  // a seed whose odometry drifts well beyond the filter's error
+const uint64_t kDriftSeed = std::getenv("CP_LOC_SEED")
+                                ? std::strtoull(std::getenv("CP_LOC_SEED"), nullptr, 10)
+                                : 8;  // a seed whose odometry drifts well beyond the filter's error
 
 }  // namespace
 
@@ -122,8 +130,8 @@ TEST(Localization, ConvergesOnSimulatedRunAndBeatsDeadReckoning) {
   const double dr = dist(r.odometry, r.truth), drth = angErr(r.odometry, r.truth);
   std::printf("  frames %d (updates %d), landmarks %d, line points %d\n", r.frames, r.updates, r.landmarks,
               r.linePoints);
-  std::printf("  final error: filter %.1f cm / %.1f deg, dead reckoning %.1f cm / %.1f deg\n", 100 * e,
-              eth / kDeg, 100 * dr, drth / kDeg);
+  std::printf("  final error: filter %.1f cm / %.1f deg, dead reckoning %.1f cm / %.1f deg\n", 100 * e, eth / kDeg,
+              100 * dr, drth / kDeg);
   std::printf("  mean filter error over the run %.1f cm, max in the last 5 s %.1f cm, update %.3f ms\n",
               100 * r.meanErr, 100 * r.maxErrLate, r.meanUpdateMs);
   EXPECT_LT(e, 0.10);

@@ -79,8 +79,9 @@ TEST(LocalizationReplay, ConvergesOnARecordedRun) {
   const cp::Pose2 e = pf.estimate();
   const double err = std::hypot(e.x - truth.x, e.y - truth.y), errTh = std::abs(cp::wrapAngle(e.theta - truth.theta));
   const double dr = std::hypot(odo.x - truth.x, odo.y - truth.y);
-  std::printf("  %d images, %d updates; final error %.1f cm / %.1f deg, dead reckoning %.1f cm, worst after 15 s %.1f cm\n",
-              images, updates, 100 * err, errTh * 180 / M_PI, 100 * dr, 100 * lateMax);
+  std::printf(
+      "  %d images, %d updates; final error %.1f cm / %.1f deg, dead reckoning %.1f cm, worst after 15 s %.1f cm\n",
+      images, updates, 100 * err, errTh * 180 / M_PI, 100 * dr, 100 * lateMax);
   EXPECT_EQ(images, 200);
   EXPECT_GT(updates, 150);
   EXPECT_LT(err, 0.10);

@@ -101,7 +101,8 @@ RunLogMetadata testMeta() {
 }
 
 // Writes `n` frames (all optional fields on) with an event before every frame.
-std::string writeLog(const std::string& dir, int n, std::vector<Frame>* frames = nullptr, int width = 208, int height = 160) {
+std::string writeLog(const std::string& dir, int n, std::vector<Frame>* frames = nullptr, int width = 208,
+                     int height = 160) {
   const std::string path = dir + "/run.cplog";
   RunLogWriter w(path, testMeta());
   for (int i = 0; i < n; ++i) {

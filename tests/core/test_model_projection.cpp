@@ -13,7 +13,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 double iou(const cv::Mat& a, const cv::Mat& b) {
   const int inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
@@ -49,10 +51,10 @@ void expectColorIou(const cp::World& w, const View& v, const std::string& color,
 
 TEST(ModelProjection, GoalMaskMatchesTheRenderersLabels) {
   const cp::World w = defaultWorld();
-  for (const auto& [pose, head] : std::vector<std::pair<cp::Pose2, cp::HeadAngles>>{
-           {{1.0, 0.0, 0.0}, {0.0, -0.05}},
-           {{1.3, 0.5, -20 * kDeg}, {0.1, -0.1}},
-           {{-1.1, -0.3, 175 * kDeg}, {0.0, 0.0}}}) {
+  for (const auto& [pose, head] :
+       std::vector<std::pair<cp::Pose2, cp::HeadAngles>>{{{1.0, 0.0, 0.0}, {0.0, -0.05}},
+                                                         {{1.3, 0.5, -20 * kDeg}, {0.1, -0.1}},
+                                                         {{-1.1, -0.3, 175 * kDeg}, {0.0, 0.0}}}) {
     SCOPED_TRACE("pose " + std::to_string(pose.x) + "," + std::to_string(pose.y));
     const View v = view(w, pose, head);
     const std::string goal = pose.x > 0 ? "yellow" : "blue";

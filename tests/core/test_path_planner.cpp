@@ -12,7 +12,9 @@
 
 namespace {
 
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 double pointSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;

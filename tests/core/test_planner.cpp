@@ -19,7 +19,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 int objectIndex(const cp::World& w, const std::string& id) {
   for (size_t i = 0; i < w.objects.size(); ++i)

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 fs::path scratch(const std::string& name) {
   fs::path p = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_planner_run" / name;
@@ -63,7 +65,6 @@ TEST(LearningRun, DefaultWorldLearnsEveryColorQuickly) {
   EXPECT_FALSE(r.trajectory.empty());
   EXPECT_FALSE(r.plan.empty());
   EXPECT_EQ(r.plan.back().phase, "done");
-
 }
 
 // KNOWN ISSUE (reported to the lead, kept failing on purpose): the learnt goal
@@ -87,8 +88,8 @@ TEST(LearningRun, DISABLED_LearntMapSegmentsFreshViewsOfTheGoals) {
       cp::Pose2 pose;
       const char* color;
     };
-    for (const View& v : {View{{1.0, 0.1, 0.05}, "yellow"}, View{{-1.0, -0.1, 3.1}, "blue"},
-                          View{{0.0, 0.5, 0.7}, "green"}}) {
+    for (const View& v :
+         {View{{1.0, 0.1, 0.05}, "yellow"}, View{{-1.0, -0.1, 3.1}, "blue"}, View{{0.0, 0.5, 0.7}, "green"}}) {
       const cp::Camera cam(cp::CameraIntrinsics{},
                            cp::CameraPose::fromRobot(v.pose, cp::HeadAngles{0, -0.05}, cp::HeadGeometry{}));
       cv::Mat ycc, labels, seg;

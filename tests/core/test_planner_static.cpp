@@ -22,7 +22,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-std::string worldPath() { return std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"; }
+std::string worldPath() {
+  return std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json";
+}
 
 fs::path scratch(const std::string& name) {
   fs::path p = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_planner_static" / name;
@@ -45,7 +47,8 @@ struct Result {
 
 Result run(const fs::path& dir, const std::string& args) {
   const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + CHROMAPLAN_CLI + "' " + args + " >'" + o.string() + "' 2>'" + e.string() + "'";
+  const std::string cmd =
+      std::string("'") + CHROMAPLAN_CLI + "' " + args + " >'" + o.string() + "' 2>'" + e.string() + "'";
   const int st = std::system(cmd.c_str());
   Result r;
   r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -66,8 +69,9 @@ struct StaticPose {
 // Renders `n` frames (different noise each) from the fixed pose into dir as BGR PNGs.
 // Returns the ground-truth labels of the first frame.
 cv::Mat writeFrames(const cp::World& w, const StaticPose& p, const fs::path& dir, int n) {
-  const cp::Camera cam(cp::CameraIntrinsics{}, cp::CameraPose::fromEuler(Eigen::Vector3d(p.x, p.y, p.z), p.yawDeg * kDeg,
-                                                                         p.pitchDeg * kDeg, p.rollDeg * kDeg));
+  const cp::Camera cam(
+      cp::CameraIntrinsics{},
+      cp::CameraPose::fromEuler(Eigen::Vector3d(p.x, p.y, p.z), p.yawDeg * kDeg, p.pitchDeg * kDeg, p.rollDeg * kDeg));
   cp::CameraSimulator sim(w, w.illuminations.front());
   cv::Mat first;
   for (int i = 0; i < n; ++i) {

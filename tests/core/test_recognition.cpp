@@ -14,7 +14,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-cp::World defaultWorld() { return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 int objectIndex(const cp::World& w, const std::string& id) {
   for (size_t i = 0; i < w.objects.size(); ++i)
@@ -39,7 +41,9 @@ Frame render(const cp::World& renderWorld, const cp::Pose2& pose, const cp::Head
   return f;
 }
 
-std::vector<bool> allKnown(const cp::World& w) { return std::vector<bool>(w.colors.size(), true); }
+std::vector<bool> allKnown(const cp::World& w) {
+  return std::vector<bool>(w.colors.size(), true);
+}
 
 const cp::LandmarkObservation* find(const cp::Observations& o, int objectIndex) {
   for (const auto& l : o.landmarks)

@@ -19,7 +19,8 @@ using Key = std::tuple<int, int, int, int, int, int64_t, double, double>;
 
 std::vector<Key> ours(const cv::Mat& labels, int conn) {
   std::vector<Key> out;
-  for (const Region& r : findRegions(labels, conn)) out.emplace_back(r.label, r.y, r.x, r.width, r.height, r.area, r.cx, r.cy);
+  for (const Region& r : findRegions(labels, conn))
+    out.emplace_back(r.label, r.y, r.x, r.width, r.height, r.area, r.cx, r.cy);
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -4,9 +4,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "color/map_bundle.hpp"
 #include "color/segment.hpp"
 #include "color/synthetic.hpp"
-#include "color/map_bundle.hpp"
 #include "util/errors.hpp"
 
 using namespace cp::color;

@@ -39,7 +39,9 @@ const char* kWorld = R"({
   ]
 })";
 
-World testWorld() { return parseWorld(kWorld, "stream-test.json"); }
+World testWorld() {
+  return parseWorld(kWorld, "stream-test.json");
+}
 
 WalkCommand walk(int i) {
   WalkCommand c;

@@ -23,7 +23,9 @@ std::string tempDir(const std::string& name) {
   return p.string();
 }
 
-cv::Mat solid(int w, int h, uint8_t b, uint8_t g, uint8_t r) { return cv::Mat(h, w, CV_8UC3, cv::Scalar(b, g, r)); }
+cv::Mat solid(int w, int h, uint8_t b, uint8_t g, uint8_t r) {
+  return cv::Mat(h, w, CV_8UC3, cv::Scalar(b, g, r));
+}
 
 // Expected full-range BT.601 (JPEG) YCbCr of an RGB triple.
 cv::Vec3d jpegYcbcr(double R, double G, double B) {
@@ -36,10 +38,10 @@ cv::Vec3d jpegYcbcr(double R, double G, double B) {
 TEST(StreamVideo, ImageFolderSortedAndConverted) {
   const std::string dir = tempDir("folder");
   // Written out of order, with mixed extensions and a non-image file.
-  cv::imwrite(dir + "/img_002.png", solid(64, 48, 0, 0, 255));    // red
-  cv::imwrite(dir + "/img_000.png", solid(64, 48, 255, 0, 0));    // blue
-  cv::imwrite(dir + "/img_001.bmp", solid(64, 48, 0, 255, 0));    // green
-  cv::imwrite(dir + "/img_003.PNG", solid(64, 48, 40, 120, 200)); // upper-case extension
+  cv::imwrite(dir + "/img_002.png", solid(64, 48, 0, 0, 255));     // red
+  cv::imwrite(dir + "/img_000.png", solid(64, 48, 255, 0, 0));     // blue
+  cv::imwrite(dir + "/img_001.bmp", solid(64, 48, 0, 255, 0));     // green
+  cv::imwrite(dir + "/img_003.PNG", solid(64, 48, 40, 120, 200));  // upper-case extension
   std::ofstream(dir + "/notes.txt") << "not an image";
 
   VideoSourceConfig cfg;

@@ -14,7 +14,9 @@ using nlohmann::json;
 
 namespace {
 
-std::string defaultWorldPath() { return std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"; }
+std::string defaultWorldPath() {
+  return std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json";
+}
 
 json defaultJson() {
   std::ifstream in(defaultWorldPath());
@@ -89,7 +91,7 @@ TEST(WorldIo, SwappingColorNamesIsMeaningful) {
   EXPECT_TRUE(pinkGoal);
 }
 
-TEST(WorldIo, RejectsMalformedJson) { 
+TEST(WorldIo, RejectsMalformedJson) {
   try {
     cp::parseWorld("{\"colors\": [", "broken.json");
     FAIL();

@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string src(const std::string& rel) { return std::string(CHROMAPLAN_SOURCE_DIR) + "/" + rel; }
+std::string src(const std::string& rel) {
+  return std::string(CHROMAPLAN_SOURCE_DIR) + "/" + rel;
+}
 
 struct Tally {
   int runs = 0, ok = 0;

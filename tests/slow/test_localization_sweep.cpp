@@ -79,9 +79,9 @@ Stats run(const cp::World& w, uint64_t seed, const cp::Pose2& filterStart, doubl
     const cp::Pose2 e = pf.estimate(), g = robot.truePose();
     const double exy = std::hypot(e.x - g.x, e.y - g.y);
     if (std::getenv("CP_LOC_TRACE") && std::strtoull(std::getenv("CP_LOC_TRACE"), nullptr, 10) == seed)
-      std::printf("t %5.2f true %5.2f %5.2f %6.1f est %5.2f %5.2f %6.1f err %5.1f ess %.0f inj %d wf %.3f ws %.3f\n", t, g.x, g.y,
-                  g.theta / kDeg, e.x, e.y, e.theta / kDeg, 100 * exy, pf.effectiveSampleSize(), pf.injectedCount(),
-                  pf.likelihoodFast(), pf.likelihoodSlow());
+      std::printf("t %5.2f true %5.2f %5.2f %6.1f est %5.2f %5.2f %6.1f err %5.1f ess %.0f inj %d wf %.3f ws %.3f\n", t,
+                  g.x, g.y, g.theta / kDeg, e.x, e.y, e.theta / kDeg, 100 * exy, pf.effectiveSampleSize(),
+                  pf.injectedCount(), pf.likelihoodFast(), pf.likelihoodSlow());
     if (exy >= 0.10) lastBad = t;
     if (t < 1) continue;
     s.ex += std::abs(e.x - g.x);
