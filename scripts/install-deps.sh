@@ -7,7 +7,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config python3
   libeigen3-dev libopencv-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libvtk9-dev libimgui-dev libglfw3-dev libosmesa6-dev
+  libvtk9-dev libimgui-dev libstb-dev libfreetype-dev libglfw3-dev libosmesa6-dev
   xvfb xauth
 )
 
