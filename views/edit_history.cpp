@@ -11,8 +11,12 @@ void EditHistory::push(const World& before, const std::string& what) {
   redo_.clear();
 }
 
-const std::string& EditHistory::undoLabel() const { return undo_.empty() ? kEmpty : undo_.back().what; }
-const std::string& EditHistory::redoLabel() const { return redo_.empty() ? kEmpty : redo_.back().what; }
+const std::string& EditHistory::undoLabel() const {
+  return undo_.empty() ? kEmpty : undo_.back().what;
+}
+const std::string& EditHistory::redoLabel() const {
+  return redo_.empty() ? kEmpty : redo_.back().what;
+}
 
 bool EditHistory::undo(World& current) {
   if (undo_.empty()) return false;

@@ -9,8 +9,7 @@
 
 namespace cp::views {
 
-ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float fontScale)
-    : ctx_(ctx), ini_(iniPath) {
+ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float fontScale) : ctx_(ctx), ini_(iniPath) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

@@ -21,26 +21,26 @@ struct ColorProgressView {
   Rgb rgb{128, 128, 128};
   bool learnt = false, valid = false, gaveUp = false, active = false;
   int attempts = 0;
-  long long pixels = 0;        // pixels in the Gaussian
+  long long pixels = 0;  // pixels in the Gaussian
   double timeToLearn = 0;
 };
 
 struct RunState {
   int frame = 0;
-  double time = 0;            // seconds of robot time
-  std::string phase;          // planner phase (SelectColor, Walk, Search, Learn, ...)
-  std::string currentColor;   // color being learnt
-  std::string event;          // planner's last event text
-  std::string target;         // target object id
+  double time = 0;                         // seconds of robot time
+  std::string phase;                       // planner phase (SelectColor, Walk, Search, Learn, ...)
+  std::string currentColor;                // color being learnt
+  std::string event;                       // planner's last event text
+  std::string target;                      // target object id
   double timeInColor = 0, timeLimit = 0;   // Time - Time_st, Time[Color]
   double rotation = 0, rotationLimit = 0;  // RotationAngle, Ang_th (radians)
   int colorsDone = 0, colorsTotal = 0;     // Algorithm 1's i, schedule size
   int recoveries = 0;
-  FieldOverlay field;         // robot, target, path, trajectory, particles
-  CameraFrameView camera;     // the frame the robot saw
-  std::vector<GaussianDisplay> gaussians;  // one per color in the world's schedule
-  std::vector<ColorSample> samples;        // labels index `gaussians`
-  std::vector<ColorProgressView> progress; // one per schedule color
+  FieldOverlay field;                       // robot, target, path, trajectory, particles
+  CameraFrameView camera;                   // the frame the robot saw
+  std::vector<GaussianDisplay> gaussians;   // one per color in the world's schedule
+  std::vector<ColorSample> samples;         // labels index `gaussians`
+  std::vector<ColorProgressView> progress;  // one per schedule color
 };
 
 class RunTimeline {
@@ -67,8 +67,6 @@ class RunTimeline {
   // Pixel count per schedule color over time (for plots): series[color][sample], at times().
   virtual const std::vector<std::vector<float>>* progressSeries() const { return nullptr; }
   virtual const std::vector<float>* progressTimes() const { return nullptr; }
-  // True for placeholder data (shown in the UI so nobody mistakes it for a run).
-  virtual bool scaffold() const { return false; }
 };
 
 }  // namespace cp::views

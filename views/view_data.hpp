@@ -21,8 +21,8 @@ struct GaussianDisplay {
   Rgb rgb{128, 128, 128};
   std::array<double, 3> mean{0, 0, 0};
   std::array<double, 3> var{0, 0, 0};
-  int samples = 0;     // pixels that went into it (0 = not learnt yet)
-  bool valid = true;   // Valid(Color) from Algorithm 1
+  int samples = 0;    // pixels that went into it (0 = not learnt yet)
+  bool valid = true;  // Valid(Color) from Algorithm 1
 };
 
 // A color-space sample: a pixel's (Y, Cb, Cr) and the index of its label in the
@@ -34,39 +34,39 @@ struct ColorSample {
 
 // Things drawn over the 3D field besides the world itself.
 struct FieldOverlay {
-  std::optional<Pose2> robot;             // robot (estimated) pose marker
-  std::optional<Pose2> robotTruth;        // ground-truth pose (simulator), drawn fainter
-  std::optional<Pose2> target;            // planner's target pose
-  std::vector<Eigen::Vector2d> path;      // planned path polyline
-  std::vector<Pose2> trajectory;          // executed trajectory
-  std::vector<Pose2> particles;           // localization particles
-  std::vector<int> highlighted;           // object indices drawn red (constraint violations)
-  int selected = -1;                      // object index outlined (editor selection)
-  int selectedColor = -1;                 // World::colors index whose regions are outlined (-1 = none)
-  int targetRegion = -1;                  // World::placedRegions() index of the planner's target (-1 = none)
+  std::optional<Pose2> robot;         // robot (estimated) pose marker
+  std::optional<Pose2> robotTruth;    // ground-truth pose (simulator), drawn fainter
+  std::optional<Pose2> target;        // planner's target pose
+  std::vector<Eigen::Vector2d> path;  // planned path polyline
+  std::vector<Pose2> trajectory;      // executed trajectory
+  std::vector<Pose2> particles;       // localization particles
+  std::vector<int> highlighted;       // object indices drawn red (constraint violations)
+  int selected = -1;                  // object index outlined (editor selection)
+  int selectedColor = -1;             // World::colors index whose regions are outlined (-1 = none)
+  int targetRegion = -1;              // World::placedRegions() index of the planner's target (-1 = none)
 };
 
 // A landmark the vision front end recognised in the frame (observation box).
 struct DetectionBox {
   cv::Rect box;
-  std::string label;    // object id, or "?" when ambiguous
+  std::string label;  // object id, or "?" when ambiguous
   Rgb rgb{255, 255, 255};
 };
 
 // What the Camera panel shows. Label images are CV_8UC1; a pixel value L > 0 is
 // drawn with labelPalette[L] (0 = nothing). Rectangles are in image pixels.
 struct CameraFrameView {
-  cv::Mat ycbcr;                          // CV_8UC3 (Y, Cb, Cr), BT.601 full range
-  cv::Mat segmentation;                   // CV_8UC1 labels from the run's color map at that time
-  cv::Mat groundTruth;                    // CV_8UC1 ground-truth labels
-  cv::Mat accepted;                       // CV_8UC1 candidate mask: pixels learnt from (nonzero)
-  std::vector<Rgb> labelPalette;          // index = label value
+  cv::Mat ycbcr;                            // CV_8UC3 (Y, Cb, Cr), BT.601 full range
+  cv::Mat segmentation;                     // CV_8UC1 labels from the run's color map at that time
+  cv::Mat groundTruth;                      // CV_8UC1 ground-truth labels
+  cv::Mat accepted;                         // CV_8UC1 candidate mask: pixels learnt from (nonzero)
+  std::vector<Rgb> labelPalette;            // index = label value
   std::vector<cv::Point2f> expectedRegion;  // target region projected from the world model
-  std::optional<cv::Rect> expectedBox;    // the projected region's bounding box (planner)
-  std::optional<cv::Rect> foundRegion;    // TargetRegionFound's box
-  bool found = false;                     // foundRegion passed the score threshold
-  std::vector<DetectionBox> detections;   // recognised landmarks
-  int imageFrame = -1;                    // frame the image was taken at (may precede the state's frame)
+  std::optional<cv::Rect> expectedBox;      // the projected region's bounding box (planner)
+  std::optional<cv::Rect> foundRegion;      // TargetRegionFound's box
+  bool found = false;                       // foundRegion passed the score threshold
+  std::vector<DetectionBox> detections;     // recognised landmarks
+  int imageFrame = -1;                      // frame the image was taken at (may precede the state's frame)
   std::string caption;
 };
 

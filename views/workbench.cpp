@@ -25,14 +25,22 @@ namespace cp::views {
 
 const char* panelTitle(Panel p) {
   switch (p) {
-    case Panel::Field: return "Field 3D";
-    case Panel::Camera: return "Camera";
-    case Panel::ColorSpace: return "Color space";
-    case Panel::ColorsTable: return "Colors";
-    case Panel::RunControl: return "Run control";
-    case Panel::WorldEditor: return "World editor";
-    case Panel::Export: return "Export";
-    case Panel::Count: break;
+    case Panel::Field:
+      return "Field 3D";
+    case Panel::Camera:
+      return "Camera";
+    case Panel::ColorSpace:
+      return "Color space";
+    case Panel::ColorsTable:
+      return "Colors";
+    case Panel::RunControl:
+      return "Run control";
+    case Panel::WorldEditor:
+      return "World editor";
+    case Panel::Export:
+      return "Export";
+    case Panel::Count:
+      break;
   }
   return "?";
 }
@@ -51,10 +59,17 @@ std::optional<Layout> layoutFromString(const std::string& s) {
 Workbench::Workbench(const WorkbenchOptions& opt) : opt_(opt) {
   for (bool& v : visible_) v = opt.layout == Layout::All;
   switch (opt.layout) {
-    case Layout::All: break;
-    case Layout::Field: visible(Panel::Field) = true; break;
-    case Layout::Camera: visible(Panel::Camera) = true; break;
-    case Layout::ColorSpace: visible(Panel::ColorSpace) = true; break;
+    case Layout::All:
+      break;
+    case Layout::Field:
+      visible(Panel::Field) = true;
+      break;
+    case Layout::Camera:
+      visible(Panel::Camera) = true;
+      break;
+    case Layout::ColorSpace:
+      visible(Panel::ColorSpace) = true;
+      break;
     case Layout::Run:
       visible(Panel::Field) = true;
       visible(Panel::Camera) = true;
@@ -708,9 +723,15 @@ void Workbench::placePanels() {
       layoutPanel(Panel::Export, X + lw + cw, Y + H * 0.85f, rw, H * 0.15f);
       break;
     }
-    case Layout::Field: layoutPanel(Panel::Field, X, Y, W, H); break;
-    case Layout::Camera: layoutPanel(Panel::Camera, X, Y, W, H); break;
-    case Layout::ColorSpace: layoutPanel(Panel::ColorSpace, X, Y, W, H); break;
+    case Layout::Field:
+      layoutPanel(Panel::Field, X, Y, W, H);
+      break;
+    case Layout::Camera:
+      layoutPanel(Panel::Camera, X, Y, W, H);
+      break;
+    case Layout::ColorSpace:
+      layoutPanel(Panel::ColorSpace, X, Y, W, H);
+      break;
     case Layout::Run:
       layoutPanel(Panel::Field, X, Y, W * 0.55f, H * 0.70f);
       layoutPanel(Panel::Camera, X + W * 0.55f, Y, W * 0.45f, H * 0.70f);
@@ -768,9 +789,12 @@ void Workbench::drawFrame() {
     Panel p;
     void (*draw)(Workbench&);
   };
-  const Entry panels[] = {{Panel::WorldEditor, drawWorldEditorPanel}, {Panel::ColorsTable, drawColorsTablePanel},
-                          {Panel::Field, drawFieldPanel},             {Panel::RunControl, drawRunControlPanel},
-                          {Panel::Camera, drawCameraPanel},           {Panel::ColorSpace, drawColorSpacePanel},
+  const Entry panels[] = {{Panel::WorldEditor, drawWorldEditorPanel},
+                          {Panel::ColorsTable, drawColorsTablePanel},
+                          {Panel::Field, drawFieldPanel},
+                          {Panel::RunControl, drawRunControlPanel},
+                          {Panel::Camera, drawCameraPanel},
+                          {Panel::ColorSpace, drawColorSpacePanel},
                           {Panel::Export, drawExportPanel}};
   for (const Entry& e : panels) {
     if (!visible(e.p)) continue;

@@ -46,8 +46,8 @@ struct CameraOverlayOptions {
   bool groundTruth = false;
   bool expectedRegion = true;
   bool foundRegion = true;
-  bool accepted = true;     // candidate mask (pixels learnt from)
-  bool detections = true;   // recognised landmark boxes
+  bool accepted = true;    // candidate mask (pixels learnt from)
+  bool detections = true;  // recognised landmark boxes
 };
 
 // A PNG of the framebuffer (or a panel of it) the executable writes after rendering.
@@ -135,8 +135,8 @@ class Workbench {
   void promptOverwrite(const std::string& what, std::function<void()> action);
 
   // ---- frame
-  void drawFrame();  // between ImGui::NewFrame() and ImGui::Render()
-  void requestQuit();             // prompts if dirty
+  void drawFrame();    // between ImGui::NewFrame() and ImGui::Render()
+  void requestQuit();  // prompts if dirty
   bool quitConfirmed() const { return quitConfirmed_; }
   void requestOpen(const std::string& path);  // prompts if dirty
 

@@ -42,7 +42,9 @@ void usage() {
                "                      [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n");
 }
 
-bool isLog(const std::string& p) { return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0; }
+bool isLog(const std::string& p) {
+  return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
+}
 
 cp::views::RgbaImage crop(const cp::views::RgbaImage& img, const cp::views::ScreenshotRequest& r) {
   if (r.w <= 0 || r.h <= 0) return img;
@@ -97,7 +99,9 @@ std::string sourceDir() {
 #endif
 }
 
-std::string defaultWorld() { return sourceDir() + "/worlds/default.json"; }
+std::string defaultWorld() {
+  return sourceDir() + "/worlds/default.json";
+}
 
 }  // namespace
 
@@ -140,7 +144,8 @@ int main(int argc, char** argv) {
       if (a.benchmark > 0) {  // measure with the real run loaded
         wb.job().wait();
         wb.pollJob();
-        if (!wb.timeline()) std::fprintf(stderr, "chromaplan-gui: benchmark without a run: %s\n", wb.statusMessage.c_str());
+        if (!wb.timeline())
+          std::fprintf(stderr, "chromaplan-gui: benchmark without a run: %s\n", wb.statusMessage.c_str());
         wb.setPlaying(true);
       }
 
@@ -198,8 +203,8 @@ int main(int argc, char** argv) {
         std::vector<double> v(frameMs.begin() + std::min<size_t>(frameMs.size() / 10, 10), frameMs.end());
         std::sort(v.begin(), v.end());
         const double med = v[v.size() / 2], p90 = v[std::min(v.size() - 1, v.size() * 9 / 10)];
-        std::printf("benchmark: %zu frames at %dx%d (all panels): median %.2f ms (%.1f fps), p90 %.2f ms\n",
-                    v.size(), ctx->framebufferWidth(), ctx->framebufferHeight(), med, 1000.0 / med, p90);
+        std::printf("benchmark: %zu frames at %dx%d (all panels): median %.2f ms (%.1f fps), p90 %.2f ms\n", v.size(),
+                    ctx->framebufferWidth(), ctx->framebufferHeight(), med, 1000.0 / med, p90);
       }
     }
     return rc;

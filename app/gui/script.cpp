@@ -97,7 +97,7 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       return true;
     } else if (c == "expect-run" && (need(1) || need(2))) {
       const auto* t = wb.timeline();
-      if (!t || t->frameCount() <= 0 || t->scaffold()) return fail("no real run loaded");
+      if (!t || t->frameCount() <= 0) return fail("no run loaded");
       if (need(2) && t->frameAfterColor(w[1]) < 0) return fail("color '" + w[1] + "' never finished in the run");
     } else if (c == "frame" && need(2)) {
       wb.setFrame(w[1] == "end" && wb.timeline() ? wb.timeline()->frameCount() - 1 : std::atoi(w[1].c_str()));

@@ -5,14 +5,15 @@
 //   chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]
 //                       [--view all|field|camera|colorspace|editor|run|export] [--size WxH]
 //                       [--seed N] [--illumination NAME] [--no-recovery] [--no-run]
-//                       [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice Y] --out FILE.png
+//                       [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice Y]
+//                       --out FILE.png
 //
 // WORLD: runs the learning (seed 1 unless --seed) synchronously and shows the chosen
 // frame of the RecordedRun. --after-color C: the first frame after C's turn ended;
-// --learning C: the first frame whose pixels were learnt for C (camera overlays). LOG (*.cplog): replays it through the planner (its world
-// from the log metadata, or --world). Without a frame option: frame 0. --no-run
-// renders the world alone (editor snapshots). --export DIR writes the color-map
-// exports of the chosen frame into DIR first (as the Export panel's button does).
+// --learning C: the first frame whose pixels were learnt for C (camera overlays). LOG (*.cplog): replays it through the
+// planner (its world from the log metadata, or --world). Without a frame option: frame 0. --no-run renders the world
+// alone (editor snapshots). --export DIR writes the color-map exports of the chosen frame into DIR first (as the Export
+// panel's button does).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,8 +21,8 @@
 #include <string>
 
 #include "backend/render_context.hpp"
-#include "run/recorded_run.hpp"
 #include "imgui_session.hpp"
+#include "run/recorded_run.hpp"
 #include "workbench.hpp"
 
 namespace {
@@ -31,18 +32,22 @@ void usage() {
                "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
                "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
                "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
-               "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice Y] --out FILE.png\n");
+               "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export "
+               "DIR] [--map-slice Y] --out FILE.png\n");
 }
 
 struct Args {
-  std::string world, view = "all", out, frame = "0", afterColor, select, selectColor, at, learning, worldOpt, illumination, exportDir;
+  std::string world, view = "all", out, frame = "0", afterColor, select, selectColor, at, learning, worldOpt,
+                     illumination, exportDir;
   int w = 1280, h = 720;
   uint64_t seed = 1;
   int mapSlice = -1;
   bool topDown = false, noRun = false, recovery = true;
 };
 
-bool isLog(const std::string& p) { return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0; }
+bool isLog(const std::string& p) {
+  return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
+}
 
 std::string sourceDir() {
 #ifdef CHROMAPLAN_SOURCE_DIR

@@ -37,8 +37,9 @@ vtkSmartPointer<vtkImageData> readPng(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: chromaplan-image-compare BASELINE ACTUAL --threshold T [--diff D.png] "
-                         "[--expect-different] [--perturb-actual N]\n");
+    std::fprintf(stderr,
+                 "usage: chromaplan-image-compare BASELINE ACTUAL --threshold T [--diff D.png] "
+                 "[--expect-different] [--perturb-actual N]\n");
     return 2;
   }
   const std::string baseline = argv[1], actual = argv[2];
@@ -48,10 +49,14 @@ int main(int argc, char** argv) {
   int perturb = 0;
   for (int i = 3; i < argc; ++i) {
     const std::string s = argv[i];
-    if (s == "--threshold" && i + 1 < argc) threshold = std::atof(argv[++i]);
-    else if (s == "--diff" && i + 1 < argc) diffPath = argv[++i];
-    else if (s == "--expect-different") expectDifferent = true;
-    else if (s == "--perturb-actual" && i + 1 < argc) perturb = std::atoi(argv[++i]);
+    if (s == "--threshold" && i + 1 < argc)
+      threshold = std::atof(argv[++i]);
+    else if (s == "--diff" && i + 1 < argc)
+      diffPath = argv[++i];
+    else if (s == "--expect-different")
+      expectDifferent = true;
+    else if (s == "--perturb-actual" && i + 1 < argc)
+      perturb = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr, "chromaplan-image-compare: bad argument %s\n", s.c_str());
       return 2;
@@ -70,8 +75,7 @@ int main(int argc, char** argv) {
   int da[3], db[3];
   a->GetDimensions(da);
   b->GetDimensions(db);
-  bool same = da[0] == db[0] && da[1] == db[1] &&
-              a->GetNumberOfScalarComponents() == b->GetNumberOfScalarComponents();
+  bool same = da[0] == db[0] && da[1] == db[1] && a->GetNumberOfScalarComponents() == b->GetNumberOfScalarComponents();
   double err = 1e9;
   if (same && perturb > 0) {
     const int nc = b->GetNumberOfScalarComponents();

@@ -11,7 +11,9 @@
 namespace cp::views {
 namespace {
 
-World defaultWorld() { return loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"); }
+World defaultWorld() {
+  return loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
 
 TEST(RecordedRun, LiveRunIsDeterministicBoundedAndSearchable) {
   const World w = defaultWorld();

@@ -12,7 +12,9 @@
 namespace cp::views {
 namespace {
 
-void glfwError(int code, const char* msg) { std::fprintf(stderr, "glfw error %d: %s\n", code, msg); }
+void glfwError(int code, const char* msg) {
+  std::fprintf(stderr, "glfw error %d: %s\n", code, msg);
+}
 
 class GlfwContext final : public RenderContext {
  public:

@@ -16,12 +16,18 @@ class OsmesaContext final : public RenderContext {
  public:
   explicit OsmesaContext(const ContextOptions& opt) : w_(opt.width), h_(opt.height) {
     if (w_ <= 0 || h_ <= 0 || w_ > 8192 || h_ > 8192) throw std::runtime_error("osmesa: bad size");
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS, 24,
-                           OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 2,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           8,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           2,
                            0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw std::runtime_error("OSMesaCreateContextAttribs failed");

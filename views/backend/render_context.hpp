@@ -19,8 +19,8 @@ namespace cp::views {
 struct ContextOptions {
   int width = 1600, height = 900;  // framebuffer size in pixels
   std::string title = "chromaplan";
-  bool visible = true;             // GLFW only
-  bool vsync = true;               // GLFW only
+  bool visible = true;  // GLFW only
+  bool vsync = true;    // GLFW only
 };
 
 // An RGBA8 image, rows top to bottom.
@@ -43,7 +43,7 @@ class RenderContext {
   virtual void pollEvents() = 0;
   virtual bool shouldClose() const = 0;
   virtual void requestClose() = 0;
-  virtual void swapBuffers() = 0;    // no-op off-screen (glFinish)
+  virtual void swapBuffers() = 0;  // no-op off-screen (glFinish)
   virtual int framebufferWidth() const = 0;
   virtual int framebufferHeight() const = 0;
   // Monitor content scale (HiDPI); 1 off-screen.

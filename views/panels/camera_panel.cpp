@@ -12,7 +12,9 @@
 namespace cp::views {
 
 namespace {
-ImU32 col(const Rgb& c, int a = 255) { return IM_COL32(c[0], c[1], c[2], a); }
+ImU32 col(const Rgb& c, int a = 255) {
+  return IM_COL32(c[0], c[1], c[2], a);
+}
 }  // namespace
 
 void drawCameraPanel(Workbench& wb) {

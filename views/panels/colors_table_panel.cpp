@@ -40,7 +40,8 @@ void drawProgressPlot(Workbench& wb, float height) {
     pts.clear();
     for (size_t i = 0; i < series[c].size(); ++i) pts.push_back(P(times[i], series[c][i]));
     const Rgb rgb = c < prog.size() ? prog[c].rgb : Rgb{200, 200, 200};
-    if (pts.size() >= 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(rgb[0], rgb[1], rgb[2], 255), 0, 1.5f);
+    if (pts.size() >= 2)
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(rgb[0], rgb[1], rgb[2], 255), 0, 1.5f);
   }
   const float x = P(static_cast<float>(wb.runState().time), 0).x;
   dl->AddLine(ImVec2(x, o.y), ImVec2(x, o.y + size.y), IM_COL32(255, 255, 255, 160));
@@ -87,8 +88,7 @@ void drawColorsTablePanel(Workbench& wb) {
       ImGui::SameLine();
       // Clicking a row selects the color in every panel (again: deselects).
       const bool sel = wb.selectedColor() == ci;
-      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns))
-        wb.selectColor(sel ? -1 : ci);
+      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns)) wb.selectColor(sel ? -1 : ci);
       ImGui::TableNextColumn();
       if (g && g->samples > 0)
         ImGui::Text("%.0f %.0f %.0f", g->mean[0], g->mean[1], g->mean[2]);

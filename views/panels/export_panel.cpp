@@ -26,8 +26,8 @@ void drawExportPanel(Workbench& wb) {
     if (existing.empty())
       wb.exportColorMaps(dir, nullptr);
     else
-      wb.promptOverwrite(std::to_string(existing.size()) + " export file(s) already exist in " + dir +
-                             " (e.g. " + existing.front() + ").\nOverwrite them?",
+      wb.promptOverwrite(std::to_string(existing.size()) + " export file(s) already exist in " + dir + " (e.g. " +
+                             existing.front() + ").\nOverwrite them?",
                          [&wb, dir] { wb.exportColorMaps(dir, nullptr); });
   }
   if (ImGui::IsItemHovered())

@@ -82,16 +82,13 @@ void drawRunControlPanel(Workbench& wb) {
                 s.field.robot->theta * 180 / kPi);
   if (s.field.robotTruth) {
     ImGui::SameLine();
-    const double ex = s.field.robot ? std::hypot(s.field.robot->x - s.field.robotTruth->x,
-                                                  s.field.robot->y - s.field.robotTruth->y)
-                                    : 0;
+    const double ex =
+        s.field.robot ? std::hypot(s.field.robot->x - s.field.robotTruth->x, s.field.robot->y - s.field.robotTruth->y)
+                      : 0;
     ImGui::TextDisabled("  truth x %.2f y %.2f (error %.2f m)", s.field.robotTruth->x, s.field.robotTruth->y, ex);
   }
   ImGui::TextWrapped("event: %s", s.event.empty() ? "-" : s.event.c_str());
-  if (t->scaffold())
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "SCAFFOLD: %s", t->describe().c_str());
-  else
-    ImGui::TextDisabled("%s", t->describe().c_str());
+  ImGui::TextDisabled("%s", t->describe().c_str());
   ImGui::End();
 }
 

@@ -161,7 +161,8 @@ void RecordedRun::attachLoggedEvent(const std::string& json) {
     r.rotation = j.value("rotation", r.rotation);
     r.recoveries = j.value("recoveries", r.recoveries);
     if (j.contains("estimate") && j["estimate"].size() == 3)
-      r.estimate = Pose2{j["estimate"][0].get<double>(), j["estimate"][1].get<double>(), j["estimate"][2].get<double>()};
+      r.estimate =
+          Pose2{j["estimate"][0].get<double>(), j["estimate"][1].get<double>(), j["estimate"][2].get<double>()};
     const int target = j.value("target_region", -1);
     if (target != r.targetRegion) r.expectedPolygon.clear();
     r.targetRegion = target;
@@ -292,7 +293,8 @@ RunState RecordedRun::state(int frame) const {
   }
   o.path = r.path;
   o.particles = r.particles;
-  for (int i = 0; i <= frame; i += 3) o.trajectory.push_back(frames_[i].truth ? *frames_[i].truth : frames_[i].estimate);
+  for (int i = 0; i <= frame; i += 3)
+    o.trajectory.push_back(frames_[i].truth ? *frames_[i].truth : frames_[i].estimate);
 
   const color::ColorModelSet& set = *models_[r.models];
   for (size_t i = 0; i < schedule_.size(); ++i) {
@@ -397,15 +399,15 @@ std::unique_ptr<RecordedRun> recordLearningRun(const World& world, const LiveRun
   const std::string illum = world.illumination(req.illumination).name;  // InputError if unknown
   run->result = runLearning(world, opt);
   run->finish();
-  run->setDescription(describeRun("learning run", world, run->result,
-                                  "seed " + std::to_string(req.seed) + ", illumination " + illum + ", recovery " +
-                                      (req.recovery ? "on" : "off")));
+  run->setDescription(describeRun(
+      "learning run", world, run->result,
+      "seed " + std::to_string(req.seed) + ", illumination " + illum + ", recovery " + (req.recovery ? "on" : "off")));
   if (progress) progress(1.0f, "done");
   return run;
 }
 
-std::unique_ptr<RecordedRun> recordReplay(const World& world, const std::string& logPath,
-                                          const RunProgressFn& progress, const std::atomic<bool>* cancel) {
+std::unique_ptr<RecordedRun> recordReplay(const World& world, const std::string& logPath, const RunProgressFn& progress,
+                                          const std::atomic<bool>* cancel) {
   auto run = std::make_unique<RecordedRun>(world);
   LogSource src(logPath);
   const auto& extra = src.metadata().extra;
@@ -468,10 +470,10 @@ std::unique_ptr<RecordedRun> recordReplay(const World& world, const std::string&
   std::string extraText = "log " + std::filesystem::path(logPath).filename().string() + ", seed " +
                           std::to_string(seed) + ", recovery " + (po.recovery ? "on" : "off");
   if (run->loggedEvents() > 0)
-    extraText += run->logMismatches() == 0 ? ", matches the logged planner state"
-                                           : ", planner differs from the recording one in " +
-                                                 std::to_string(run->logMismatches()) +
-                                                 " frames (state shown from the log, models re-learnt)";
+    extraText += run->logMismatches() == 0
+                     ? ", matches the logged planner state"
+                     : ", planner differs from the recording one in " + std::to_string(run->logMismatches()) +
+                           " frames (state shown from the log, models re-learnt)";
   if (!src.metadata().world.empty() && src.metadata().world != world.name)
     extraText += " (log recorded in world '" + src.metadata().world + "')";
   run->setDescription(describeRun("replayed run", world, res, extraText));

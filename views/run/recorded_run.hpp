@@ -23,9 +23,9 @@
 namespace cp::views {
 
 struct RecorderOptions {
-  int imageEvery = 3;        // keep every n-th image frame (plus learning frames)
-  int maxParticles = 100;    // particles kept per frame (evenly subsampled)
-  int maxSamples = 2500;     // color-space samples drawn from a frame's image
+  int imageEvery = 3;      // keep every n-th image frame (plus learning frames)
+  int maxParticles = 100;  // particles kept per frame (evenly subsampled)
+  int maxSamples = 2500;   // color-space samples drawn from a frame's image
 };
 
 struct RecordedFrame {
@@ -35,7 +35,7 @@ struct RecordedFrame {
   Pose2 estimate;
   std::vector<Pose2> particles;
   PlannerPhase phase = PlannerPhase::SelectColor;
-  int colorIndex = -1;         // palette index
+  int colorIndex = -1;  // palette index
   int orderIndex = 0;
   int recoveries = 0;
   std::string event;
@@ -48,10 +48,10 @@ struct RecordedFrame {
   std::vector<cv::Point2f> expectedPolygon;  // target region at the estimated camera
   std::vector<DetectionBox> detections;
   bool hadImage = false;
-  int image = -1;                            // index into RecordedRun::images_, -1 = not kept
-  int models = 0;                            // index into RecordedRun::models_
-  std::vector<ColorProgressView> progress;   // per schedule color
-  std::string loggedPhase;                   // from the log's event record (replay only)
+  int image = -1;                           // index into RecordedRun::images_, -1 = not kept
+  int models = 0;                           // index into RecordedRun::models_
+  std::vector<ColorProgressView> progress;  // per schedule color
+  std::string loggedPhase;                  // from the log's event record (replay only)
 };
 
 struct RecordedImage {
@@ -91,13 +91,13 @@ class RecordedRun final : public RunTimeline {
   size_t memoryBytes() const;
   int logMismatches() const { return logMismatches_; }
   int loggedEvents() const { return loggedEvents_; }
-  LearnRunResult result;   // filled by the builders below (final models, map, progress)
+  LearnRunResult result;  // filled by the builders below (final models, map, progress)
 
  private:
   World world_;
   RecorderOptions opt_;
   std::vector<PlacedRegion> regions_;
-  std::vector<int> schedule_;     // palette index per schedule position
+  std::vector<int> schedule_;  // palette index per schedule position
   std::vector<int> paletteToSchedule_;
   std::vector<RecordedFrame> frames_;
   std::vector<RecordedImage> images_;
@@ -113,10 +113,10 @@ class RecordedRun final : public RunTimeline {
 
 struct LiveRunRequest {
   uint64_t seed = 1;
-  std::string illumination;   // empty = the world's first
+  std::string illumination;  // empty = the world's first
   bool recovery = true;
   double maxRobotTime = 420;
-  std::string logPath;        // optional: also record a run log
+  std::string logPath;  // optional: also record a run log
 };
 
 // Progress reports: fraction in [0,1] (colors done / schedule size) and a short text.

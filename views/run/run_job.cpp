@@ -51,9 +51,8 @@ bool RunJob::start(F&& body) {
 }
 
 bool RunJob::startLive(const World& world, const LiveRunRequest& req) {
-  return start([world, req](const RunProgressFn& p, const std::atomic<bool>* c) {
-    return recordLearningRun(world, req, p, c);
-  });
+  return start(
+      [world, req](const RunProgressFn& p, const std::atomic<bool>* c) { return recordLearningRun(world, req, p, c); });
 }
 
 bool RunJob::startReplay(const World& world, const std::string& logPath) {

@@ -29,8 +29,7 @@ ColorSpaceView::ColorSpaceView() {
   ColoredGeometry box;
   const Rgb grey{110, 110, 120};
   const double L = 255;
-  const Eigen::Vector3d c[8] = {{0, 0, 0}, {L, 0, 0}, {L, L, 0}, {0, L, 0},
-                                {0, 0, L}, {L, 0, L}, {L, L, L}, {0, L, L}};
+  const Eigen::Vector3d c[8] = {{0, 0, 0}, {L, 0, 0}, {L, L, 0}, {0, L, 0}, {0, 0, L}, {L, 0, L}, {L, L, L}, {0, L, L}};
   const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                             {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   for (auto& e : edges) box.polyline({c[e[0]], c[e[1]]}, grey);
@@ -66,8 +65,7 @@ void ColorSpaceView::resetCamera() {
 void ColorSpaceView::setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette) {
   ColoredGeometry g;
   for (const ColorSample& s : samples) {
-    Rgb c = (s.label >= 0 && s.label < static_cast<int>(palette.size())) ? palette[s.label]
-                                                                           : Rgb{150, 150, 150};
+    Rgb c = (s.label >= 0 && s.label < static_cast<int>(palette.size())) ? palette[s.label] : Rgb{150, 150, 150};
     if (highlight_ != -1 && s.label != highlight_) c = dimmed(c);
     g.vertex(toScene(s.ycbcr[0], s.ycbcr[1], s.ycbcr[2]), c);
   }
@@ -151,8 +149,7 @@ void ColorSpaceView::drawAxisLabels(ImVec2 o) const {
   for (const Label& l : labels) {
     const Eigen::Vector2d px = worldToImage(l.p);
     if (px.x() < 0 || px.y() < 0 || px.x() > width() || px.y() > height()) continue;
-    dl->AddText(ImVec2(o.x + static_cast<float>(px.x()) - 4, o.y + static_cast<float>(px.y()) - 7), l.col,
-                l.text);
+    dl->AddText(ImVec2(o.x + static_cast<float>(px.x()) - 4, o.y + static_cast<float>(px.y()) - 7), l.col, l.text);
   }
 }
 

@@ -25,14 +25,14 @@ constexpr Rgb kPath{255, 140, 0};
 constexpr Rgb kTrajectory{120, 200, 255};
 constexpr Rgb kParticle{255, 90, 90};
 
-Eigen::Vector3d ground(double x, double y, double z = 0) { return {x, y, z}; }
+Eigen::Vector3d ground(double x, double y, double z = 0) {
+  return {x, y, z};
+}
 
 // A triangular prism pointing along the pose heading.
 void poseMarker(ColoredGeometry& g, const Pose2& p, const Rgb& c, double len, double height, bool solid) {
   const double cs = std::cos(p.theta), sn = std::sin(p.theta);
-  auto at = [&](double fx, double fy, double z) {
-    return ground(p.x + cs * fx - sn * fy, p.y + sn * fx + cs * fy, z);
-  };
+  auto at = [&](double fx, double fy, double z) { return ground(p.x + cs * fx - sn * fy, p.y + sn * fx + cs * fy, z); };
   const double w = len * 0.6;
   std::vector<Eigen::Vector3d> bottom{at(len * 0.6, 0, 0.01), at(-len * 0.4, w / 2, 0.01),
                                       at(-len * 0.4, -w / 2, 0.01)};
@@ -68,8 +68,7 @@ Field3DView::Field3DView() {
   particles_ = vtkSmartPointer<vtkPolyData>::New();
 
   ColoredGeometry groundGeom;
-  groundGeom.polygon({ground(-5, -4, -0.01), ground(5, -4, -0.01), ground(5, 4, -0.01), ground(-5, 4, -0.01)},
-                     kGround);
+  groundGeom.polygon({ground(-5, -4, -0.01), ground(5, -4, -0.01), ground(5, 4, -0.01), ground(-5, 4, -0.01)}, kGround);
   auto groundPd = vtkSmartPointer<vtkPolyData>::New();
   groundGeom.assign(groundPd);
   groundActor_ = makeFlatActor(groundPd);
@@ -80,8 +79,8 @@ Field3DView::Field3DView() {
   overlayActor_->GetProperty()->SetLineWidth(2);
   particlesActor_ = makeFlatActor(particles_);
   particlesActor_->GetProperty()->SetPointSize(3);
-  for (auto* a : {groundActor_.Get(), regionsActor_.Get(), outlinesActor_.Get(), overlayActor_.Get(),
-                  particlesActor_.Get()})
+  for (auto* a :
+       {groundActor_.Get(), regionsActor_.Get(), outlinesActor_.Get(), overlayActor_.Get(), particlesActor_.Get()})
     ren_->AddActor(a);
   resetCamera();
 }

@@ -15,7 +15,9 @@ ColoredGeometry::ColoredGeometry()
   pts_->SetDataTypeToDouble();
 }
 
-vtkIdType ColoredGeometry::add(const Eigen::Vector3d& p) { return pts_->InsertNextPoint(p.x(), p.y(), p.z()); }
+vtkIdType ColoredGeometry::add(const Eigen::Vector3d& p) {
+  return pts_->InsertNextPoint(p.x(), p.y(), p.z());
+}
 
 void ColoredGeometry::polygon(const std::vector<Eigen::Vector3d>& pts, const Rgb& c) {
   if (pts.size() < 3) return;

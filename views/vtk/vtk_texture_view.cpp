@@ -30,11 +30,15 @@ void isCurrentCallback(vtkObject*, unsigned long, void*, void* callData) {
   *static_cast<bool*>(callData) = true;
 }
 
-void disableBlend(const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }
+void disableBlend(const ImDrawList*, const ImDrawCmd*) {
+  glDisable(GL_BLEND);
+}
 // Not ImDrawCallback_ResetRenderState: in ImGui 1.86's OpenGL2 renderer that re-runs
 // SetupRenderState, which pushes the projection/modelview matrices again without a
 // pop, overflowing the GL matrix stack after a few frames (GL_STACK_OVERFLOW).
-void enableBlend(const ImDrawList*, const ImDrawCmd*) { glEnable(GL_BLEND); }
+void enableBlend(const ImDrawList*, const ImDrawCmd*) {
+  glEnable(GL_BLEND);
+}
 
 }  // namespace
 
@@ -58,7 +62,9 @@ VtkTextureView::~VtkTextureView() {
   if (initialized_) win_->Finalize();
 }
 
-vtkCamera* VtkTextureView::camera() const { return ren_->GetActiveCamera(); }
+vtkCamera* VtkTextureView::camera() const {
+  return ren_->GetActiveCamera();
+}
 
 unsigned int VtkTextureView::render(int w, int h) {
   w = std::max(w, 8);
@@ -159,9 +165,9 @@ bool VtkTextureView::drawImGui(ImVec2 size, bool interactive) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const unsigned int tex = render(static_cast<int>(size.x), static_cast<int>(size.y));
   ImGui::PushID(this);
-  ImGui::InvisibleButton("##vtkview", size,
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::InvisibleButton(
+      "##vtkview", size,
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   ImGui::PopID();
   const bool hovered = ImGui::IsItemHovered();
   const bool active = ImGui::IsItemActive();
@@ -176,8 +182,7 @@ bool VtkTextureView::drawImGui(ImVec2 size, bool interactive) {
     if (!handleMouse(local, size) && active) {
       if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
         orbit(io.MouseDelta.x, io.MouseDelta.y);
-      else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
-               ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
+      else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
         pan(io.MouseDelta.x, io.MouseDelta.y);
     }
     if (hovered && io.MouseWheel != 0) zoom(std::pow(1.1, io.MouseWheel));
@@ -188,8 +193,8 @@ bool VtkTextureView::drawImGui(ImVec2 size, bool interactive) {
 void imageOpaque(unsigned int texture, ImVec2 size, bool flipY) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddCallback(disableBlend, nullptr);
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)), size,
-               flipY ? ImVec2(0, 1) : ImVec2(0, 0), flipY ? ImVec2(1, 0) : ImVec2(1, 1));
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)), size, flipY ? ImVec2(0, 1) : ImVec2(0, 0),
+               flipY ? ImVec2(1, 0) : ImVec2(1, 1));
   dl->AddCallback(enableBlend, nullptr);
 }
 
