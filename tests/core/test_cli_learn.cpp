@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -17,44 +18,17 @@ namespace {
 
 const std::string kWorld = std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json";
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = cp::test::CliResult;
+using cp::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// One scratch directory per test, so ctest -j can run the tests in parallel.
 fs::path base() {
-  static std::map<std::string, fs::path> dirs;
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  auto it = dirs.find(name);
-  if (it != dirs.end()) return it->second;
-  fs::path p = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_cli_learn" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  dirs[name] = p;
-  return p;
+  return cp::test::scratchDir("tmp_cli_learn");
 }
-
 Result run(const std::string& args) {
-  const std::string o = (base() / "stdout.txt").string(), e = (base() / "stderr.txt").string();
-  const std::string cmd = std::string("'") + CHROMAPLAN_CLI + "' " + args + " >'" + o + "' 2>'" + e + "'";
-  const int st = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
+  return cp::test::runCli(args, base());
 }
-
 std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
+  return cp::test::quote(p);
 }
 
 const char* kPromised[] = {"colormap.cpmap", "colormap.col", "colors.txt",     "colormap_atlas.png", "colors.json",

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include "cli_test_support.hpp"
 
 #include "stream/run_log.hpp"
 #include "util/atomic_file.hpp"
@@ -36,44 +37,17 @@ const char* kWorld = R"({
   ]
 })";
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = cp::test::CliResult;
+using cp::test::slurp;
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// One scratch directory per test, so ctest -j can run the tests in parallel.
 fs::path base() {
-  static std::map<std::string, fs::path> dirs;
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  auto it = dirs.find(name);
-  if (it != dirs.end()) return it->second;
-  fs::path p = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_cli_sim" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  dirs[name] = p;
-  return p;
+  return cp::test::scratchDir("tmp_cli_sim");
 }
-
 Result run(const std::string& args) {
-  const std::string o = (base() / "stdout.txt").string(), e = (base() / "stderr.txt").string();
-  const std::string cmd = std::string("'") + CHROMAPLAN_CLI + "' " + args + " >'" + o + "' 2>'" + e + "'";
-  const int st = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
+  return cp::test::runCli(args, base());
 }
-
 std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
+  return cp::test::quote(p);
 }
 
 fs::path writeWorld(const std::string& name, const std::string& text) {

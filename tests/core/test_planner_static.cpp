@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_test_support.hpp"
 #include "color/ycbcr.hpp"
 #include "sim/camera_simulator.hpp"
 #include "world/world_io.hpp"
@@ -33,28 +34,11 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = cp::test::CliResult;
+using cp::test::slurp;
 
 Result run(const fs::path& dir, const std::string& args) {
-  const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
-  const std::string cmd =
-      std::string("'") + CHROMAPLAN_CLI + "' " + args + " >'" + o.string() + "' 2>'" + e.string() + "'";
-  const int st = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
+  return cp::test::runCli(args, dir);
 }
 
 struct StaticPose {
