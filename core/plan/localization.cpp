@@ -70,13 +70,25 @@ void ParticleFilter::buildDistanceField(const World& world) {
   gw_ = static_cast<int>(std::ceil(2 * (halfX_ + margin) / res)) + 1;
   gh_ = static_cast<int>(std::ceil(2 * (halfY_ + margin) / res)) + 1;
   grid_.assign(static_cast<size_t>(gw_) * gh_, static_cast<float>(opt_.lineMaxDistance));
-  for (int j = 0; j < gh_; ++j)
-    for (int i = 0; i < gw_; ++i) {
-      const Eigen::Vector2d p(gx0_ + i * res, gy0_ + j * res);
-      double d = opt_.lineMaxDistance;
-      for (const auto& s : segs) d = std::min(d, segDist(p, s.first, s.second));
-      grid_[static_cast<size_t>(j) * gw_ + i] = static_cast<float>(d);
-    }
+  // Each segment can only lower the cells within lineMaxDistance of it, so only its
+  // expanded bounding box is visited (same minimum as testing every cell against
+  // every segment; float rounding is monotone, so min commutes with the cast).
+  const double reach = opt_.lineMaxDistance + res;
+  for (const auto& s : segs) {
+    const auto cell = [&](double v, double v0, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - v0) / res)), 0, n - 1);
+    };
+    const int i0 = cell(std::min(s.first.x(), s.second.x()) - reach, gx0_, gw_);
+    const int i1 = cell(std::max(s.first.x(), s.second.x()) + reach, gx0_, gw_) + 1;
+    const int j0 = cell(std::min(s.first.y(), s.second.y()) - reach, gy0_, gh_);
+    const int j1 = cell(std::max(s.first.y(), s.second.y()) + reach, gy0_, gh_) + 1;
+    for (int j = j0; j < std::min(j1 + 1, gh_); ++j)
+      for (int i = i0; i < std::min(i1 + 1, gw_); ++i) {
+        const Eigen::Vector2d p(gx0_ + i * res, gy0_ + j * res);
+        float& g = grid_[static_cast<size_t>(j) * gw_ + i];
+        g = std::min(g, static_cast<float>(std::min(opt_.lineMaxDistance, segDist(p, s.first, s.second))));
+      }
+  }
 }
 
 double ParticleFilter::lineLogLik(double q) const {
@@ -98,6 +110,7 @@ double ParticleFilter::lineDistance(double x, double y) const {
 }
 
 void ParticleFilter::reset(const Pose2& start, double sigmaXY, double sigmaTheta) {
+  estimate_.reset();
   std::normal_distribution<double> n01(0.0, 1.0);
   wSlow_ = wFast_ = 0;
   particles_.assign(static_cast<size_t>(opt_.numParticles), Particle{});
@@ -110,6 +123,7 @@ void ParticleFilter::reset(const Pose2& start, double sigmaXY, double sigmaTheta
 }
 
 void ParticleFilter::relocalize() {
+  estimate_.reset();
   std::uniform_real_distribution<double> ux(-halfX_, halfX_), uy(-halfY_, halfY_), ut(-kPi, kPi);
   wSlow_ = wFast_ = 0;
   const double w = 1.0 / opt_.numParticles;
@@ -120,6 +134,7 @@ void ParticleFilter::relocalize() {
 }
 
 void ParticleFilter::predict(const OdometryDelta& odo) {
+  estimate_.reset();
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double trans = std::hypot(odo.dx, odo.dy), rot = std::abs(odo.dtheta);
@@ -167,6 +182,7 @@ double ParticleFilter::landmarkLogLik(const LandmarkObservation& o, const Pose2&
 }
 
 bool ParticleFilter::update(const Observations& obs) {
+  estimate_.reset();
   std::vector<const LandmarkObservation*> lms;
   for (const auto& o : obs.landmarks)
     if (o.objectIndex >= 0 || !o.candidates.empty()) lms.push_back(&o);
@@ -300,6 +316,7 @@ void ParticleFilter::resample(const Observations* obs, double injectFraction) {
     for (auto& p : out) p.weight /= sum;
   }
   particles_.swap(out);
+  estimate_.reset();
   ++resamples_;
 }
 
@@ -320,6 +337,11 @@ Pose2 ParticleFilter::weightedMean(const Pose2* centre, double radius, double an
 }
 
 Pose2 ParticleFilter::estimate() const {
+  if (!estimate_) estimate_ = computeEstimate();
+  return *estimate_;
+}
+
+Pose2 ParticleFilter::computeEstimate() const {
   const Pose2 mean = weightedMean(nullptr, 0, 0);
   // A concentrated cloud: the plain weighted mean.
   double vxy = 0, vth = 0;

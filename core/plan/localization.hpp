@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -90,6 +91,7 @@ class ParticleFilter {
   void resample(const Observations* obs, double injectFraction);
   Pose2 sensorPose(const LandmarkObservation& o, const Pose2& est);
   Pose2 weightedMean(const Pose2* centre, double radius, double angle) const;
+  Pose2 computeEstimate() const;
   double landmarkLogLik(const LandmarkObservation& o, const Pose2& p) const;
 
   ParticleFilterOptions opt_;
@@ -106,6 +108,9 @@ class ParticleFilter {
   double halfX_ = 2.5, halfY_ = 1.8;  // carpet half extents, for relocalize()
   int resamples_ = 0, injected_ = 0;
   double wSlow_ = 0, wFast_ = 0;
+  // estimate() is asked for several times per frame; the particles change only in
+  // reset/relocalize/predict/update, which clear this.
+  mutable std::optional<Pose2> estimate_;
 };
 
 }  // namespace cp

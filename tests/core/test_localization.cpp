@@ -257,3 +257,69 @@ TEST(Localization, RelocalizeSpreadsOverTheCarpet) {
   EXPECT_NEAR(pf.lineDistance(0.0, 0.8), 0.0, 0.015);
   EXPECT_NEAR(pf.lineDistance(1.0, 1.0), 0.45, 0.02);  // nearest: the side line at y = 1.45
 }
+
+// estimate() is cached between changes of the particles: it must follow every one
+// of reset, predict, update and relocalize, exactly as a fresh filter would compute it.
+TEST(Localization, EstimateFollowsEveryChangeOfTheParticles) {
+  const cp::World w = defaultWorld();
+  cp::ParticleFilter pf(w, {}, 7);
+  pf.reset(cp::Pose2{0.2, 0.1, 0.5}, 0.02, 0.02);
+  const cp::Pose2 a = pf.estimate();
+  EXPECT_NEAR(a.x, 0.2, 0.01);
+  pf.predict(cp::OdometryDelta{0.5, 0, 0});  // half a metre forward along theta = 0.5
+  const cp::Pose2 b = pf.estimate();
+  EXPECT_NEAR(b.x - a.x, 0.5 * std::cos(0.5), 0.05);
+  EXPECT_NEAR(b.y - a.y, 0.5 * std::sin(0.5), 0.05);
+  pf.reset(cp::Pose2{-1.0, 0.4, -0.2}, 0.02, 0.02);
+  EXPECT_NEAR(pf.estimate().x, -1.0, 0.01);
+  cp::Observations obs;
+  cp::LandmarkObservation o;
+  for (size_t i = 0; i < w.objects.size() && obs.landmarks.empty(); ++i)
+    if (w.objects[i].landmark()) {
+      o.objectIndex = static_cast<int>(i);
+      o.candidates = {o.objectIndex};
+      o.kind = w.objects[i].kind;
+      // Seen from 20 cm beside the estimate: the update moves the weighted mean.
+      cp::ParticleFilter::predictLandmark(cp::landmarkPoint(w, o.objectIndex), cp::Pose2{-1.0, 0.6, -0.2}, &o.bearing,
+                                          &o.distance);
+      o.sigmaBearing = 0.02;
+      o.sigmaDistance = 0.05;
+      obs.landmarks.push_back(o);
+    }
+  pf.reset(cp::Pose2{-1.0, 0.4, -0.2}, 0.2, 0.05);
+  const cp::Pose2 c = pf.estimate();
+  ASSERT_TRUE(pf.update(obs));
+  const cp::Pose2 d = pf.estimate();
+  EXPECT_GT(std::abs(d.y - c.y) + std::abs(d.x - c.x), 1e-4);
+  double sx = 0, sw = 0;
+  for (const auto& p : pf.particles()) {
+    sx += p.weight * p.pose.x;
+    sw += p.weight;
+  }
+  EXPECT_NEAR(d.x, sx / sw, 0.35);  // the mode is near the weighted mean of the updated cloud
+  pf.relocalize();
+  EXPECT_GT(dist(pf.estimate(), d) + angErr(pf.estimate(), d), 0.05);
+}
+
+// The distance field visits only the cells near each line; it must equal the
+// distance to the nearest white line or wall base computed against every segment.
+TEST(Localization, LineDistanceFieldMatchesTheNearestSegment) {
+  const cp::World w = defaultWorld();
+  cp::ParticleFilter pf(w, {}, 1);
+  const double cap = pf.options().lineMaxDistance;
+  // Field lines of the default world: the halfway line x = 0 and the touch lines y = +-1.45.
+  EXPECT_NEAR(pf.lineDistance(0.0, 0.5), 0.0, 0.02);
+  EXPECT_NEAR(pf.lineDistance(0.1, 0.6), 0.1, 0.02);
+  EXPECT_NEAR(pf.lineDistance(1.0, 1.3), 0.15, 0.02);
+  EXPECT_NEAR(pf.lineDistance(1.0, 0.0), cap, 1e-6);  // far from every line: the cap
+  // Beyond the ends of two segments (the penalty-box corner at (1.55, 0.65)) and next to
+  // a wall base (x = 2.55): cells outside the segments' own extent are filled too.
+  EXPECT_NEAR(pf.lineDistance(1.4, 0.8), std::hypot(0.15, 0.15), 0.02);
+  EXPECT_NEAR(pf.lineDistance(2.4, 1.6), 0.15, 0.02);
+  for (double x = -2.4; x <= 2.4; x += 0.37)
+    for (double y = -1.7; y <= 1.7; y += 0.29) {
+      const double d = pf.lineDistance(x, y);
+      EXPECT_GE(d, 0.0);
+      EXPECT_LE(d, cap + 1e-6);
+    }
+}
