@@ -286,6 +286,8 @@ bool Planner::wantsImage() const {
       return state_.phaseFrames + 1 >= opt_.settleFrames;
     case PlannerPhase::Rotate:
       return state_.phaseFrames % 3 == 2;
+    case PlannerPhase::SelectColor:  // a one-frame decision on the current estimate
+    case PlannerPhase::PlanTarget:
     case PlannerPhase::Done:
       return false;
     default:
@@ -316,7 +318,10 @@ WalkCommand Planner::step(const Frame& frame) {
   bool haveImage = !frame.image.empty();
   if (haveImage) {
     color::segment(map_, frame.image, lastLabels_);
-    color::segment(blockMap_, frame.image, lastBlock_);
+    // The stricter map only bounds the target search (Search, Learn, Validate).
+    if (state_.phase == PlannerPhase::Search || state_.phase == PlannerPhase::Learn ||
+        state_.phase == PlannerPhase::Validate)
+      color::segment(blockMap_, frame.image, lastBlock_);
     const auto& rc = opt_.robot;
     Camera rel(rc.camera, CameraPose::fromRobot(Pose2{0, 0, 0}, frame.head, rc.head));
     lastObs_ = recognizeObjects(world_, known, lastLabels_, rel);

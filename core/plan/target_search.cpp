@@ -72,6 +72,14 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   for (int dy = -r; dy <= r; dy += r)
     for (int dx = -r; dx <= r; dx += r)
       if (dx || dy) seeds.emplace_back(c.x + dx, c.y + dy);
+  // A heading error shifts the region sideways: seed the expected row densely out to
+  // the search radius, so a narrow region (a beacon band) offset by less than the
+  // radius is not stepped over.
+  const int rowStep = std::max(opt.seedStep, eb.width / 2);
+  for (int dx = rowStep; dx < r; dx += rowStep) {
+    seeds.emplace_back(c.x + dx, c.y);
+    seeds.emplace_back(c.x - dx, c.y);
+  }
 
   const cv::Scalar diff(opt.lumaDiff, opt.chromaDiff, opt.chromaDiff);
   int nextId = 2, bestId = -1;
