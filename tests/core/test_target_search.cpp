@@ -124,3 +124,23 @@ TEST(TargetSearch, ScoreIsOneForAPerfectMatchAndFallsWithShiftAndSize) {
 }
 
 }  // namespace
+
+// A narrow region seen off its expected place by less than the (widened) search
+// radius, beside the expected box, is found: the expected row is seeded out to the
+// radius, not only at the 3x3 corners of it.
+TEST(TargetSearch, FindsANarrowRegionShiftedSidewaysWithinTheSearchRadius) {
+  cv::Mat ycc(160, 208, CV_8UC3, cv::Scalar(120, 128, 128));  // plain grey backdrop
+  const cv::Rect band(104 + 32, 70, 14, 20);                  // the region, 32 px right of centre
+  ycc(band).setTo(cv::Scalar(90, 170, 110));
+  cv::Mat expected(ycc.size(), CV_8UC1, cv::Scalar(0));
+  expected(cv::Rect(104 - 8, 70, 16, 20)).setTo(255);  // where the model puts it
+  const cv::Mat none(ycc.size(), CV_8UC1, cv::Scalar(0));
+  cp::TargetSearchOptions opt;
+  opt.searchRadius = 60;  // the recovery's widened search
+  const cp::CandidateRegion c = cp::findTargetRegion(ycc, none, expected, opt);
+  ASSERT_TRUE(c.found) << c.reason;
+  EXPECT_EQ(c.box & band, c.box);  // inside the region (smoothing softens its edge pixels)
+  EXPECT_GE(c.box.area(), 0.7 * band.area());
+  // With the default radius the same shift is too far.
+  EXPECT_FALSE(cp::findTargetRegion(ycc, none, expected, cp::TargetSearchOptions{}).found);
+}
