@@ -82,6 +82,10 @@ struct FramePrim {
   float icu = 1, icv = 1;                  // 1 / cell size
   Eigen::Vector3d visibleNormal{0, 0, 1};  // world, facing the camera
   V2 poly2[24];                            // polygon in (u,w) plane coordinates (reference renderer)
+  // Copies of the prim's reflectance (lane 3 zero) and label, next to the lighting data the
+  // shading loop reads anyway.
+  alignas(16) float refl[4] = {0, 0, 0, 0};
+  uint8_t label = 0;
 };
 
 struct Scratch {
@@ -92,7 +96,6 @@ struct Scratch {
   std::vector<FramePrim> fprims;
   std::vector<float> bbGrids;
   std::vector<float> vig, shiftMap, eRow;
-  std::vector<uint8_t> oRow;
   std::vector<int> qRow;
   std::tuple<uint64_t, int, int> vigKey{0, 0, 0};  // (simulator serial, width, height)
 };
@@ -275,6 +278,8 @@ CameraSimulator::CameraSimulator(const World& world, const Illumination& light, 
     m.fillGrid(p.origin, p.u, p.w, p.su, p.sv, p.gnu, p.gnv, p.normal, m.grids.data() + p.gridOffset);
     m.fillGrid(p.origin, p.u, p.w, p.su, p.sv, p.gnu, p.gnv, -p.normal, m.grids.data() + p.gridOffset + 3 * nodes);
   }
+  // One float of padding: evalE reads each node's three values as a 4-float vector.
+  m.grids.push_back(0.0f);
   // Gamma LUT over sqrt(linear) in [0,1] -> 8-bit encoded value.
   for (int i = 0; i <= kGammaLutSize; ++i) {
     const double x = static_cast<double>(i) / kGammaLutSize;
@@ -324,7 +329,7 @@ void setupFrame(const ImplT& m, const Camera& cam, Scratch& s) {
   const float fx = static_cast<float>(k.fx()), fy = static_cast<float>(k.fy());
   const float cx = static_cast<float>(k.cx()), cy = static_cast<float>(k.cy());
   s.fprims.resize(m.prims.size());
-  if (s.bbGrids.size() < m.bbGridFloats) s.bbGrids.resize(m.bbGridFloats);
+  if (s.bbGrids.size() < m.bbGridFloats + 1) s.bbGrids.resize(m.bbGridFloats + 1);  // + 1: see m.grids
   auto toC = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d c = Rt * (p - eye);
     return V3{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
@@ -379,6 +384,8 @@ void setupFrame(const ImplT& m, const Camera& cam, Scratch& s) {
     f.t0 = dot(f.wc, f.oc);
     f.gnu = p.gnu;
     f.gnv = p.gnv;
+    for (int c = 0; c < 3; ++c) f.refl[c] = p.refl[c];
+    f.label = p.label;
     f.icu = static_cast<float>((p.gnu - 1) / su);
     f.icv = static_cast<float>((p.gnv - 1) / sv);
     for (int j = 0; j < p.nv; ++j) {
@@ -396,8 +403,59 @@ void setupFrame(const ImplT& m, const Camera& cam, Scratch& s) {
   }
 }
 
-// Grid-interpolated irradiance of prim f at continuous pixel (x, y).
-inline void evalE(const FramePrim& f, float x, float y, float* e) {
+// Three colour channels (lane 3 unused) of irradiance or radiance. Every operation works lane
+// by lane, so the SSE2 and the scalar versions give the same bits as per-channel scalar code.
+#if defined(__SSE2__)
+using E4 = __m128;
+inline E4 e4Zero() {
+  return _mm_setzero_ps();
+}
+inline E4 e4Set1(float v) {
+  return _mm_set1_ps(v);
+}
+inline E4 e4Load(const float* p) {
+  return _mm_loadu_ps(p);
+}
+inline E4 e4Add(E4 a, E4 b) {
+  return _mm_add_ps(a, b);
+}
+inline E4 e4Mul(E4 a, E4 b) {
+  return _mm_mul_ps(a, b);
+}
+inline void e4Store3(E4 v, float* c0, float* c1, float* c2) {
+  _mm_store_ss(c0, v);
+  _mm_store_ss(c1, _mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1)));
+  _mm_store_ss(c2, _mm_movehl_ps(v, v));
+}
+#else
+struct E4 {
+  float v[4];
+};
+inline E4 e4Zero() {
+  return E4{{0, 0, 0, 0}};
+}
+inline E4 e4Set1(float v) {
+  return E4{{v, v, v, v}};
+}
+inline E4 e4Load(const float* p) {
+  return E4{{p[0], p[1], p[2], p[3]}};
+}
+inline E4 e4Add(E4 a, E4 b) {
+  return E4{{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}};
+}
+inline E4 e4Mul(E4 a, E4 b) {
+  return E4{{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}};
+}
+inline void e4Store3(E4 v, float* c0, float* c1, float* c2) {
+  *c0 = v.v[0];
+  *c1 = v.v[1];
+  *c2 = v.v[2];
+}
+#endif
+
+// Grid-interpolated irradiance of prim f at continuous pixel (x, y). Reads four floats per
+// node (the grids carry one float of padding at the end).
+inline E4 evalE(const FramePrim& f, float x, float y) {
   const float w = std::max(f.iA * x + f.iB * y + f.iC, 1e-6f);
   const float iw = 1.0f / w;
   float fu = ((f.sA * x + f.sB * y + f.sC) * iw - f.s0) * f.icu;
@@ -411,7 +469,9 @@ inline void evalE(const FramePrim& f, float x, float y, float* e) {
   const float* g01 = g00 + 3 * f.gnu;
   const float* g11 = g01 + 3;
   const float w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
-  for (int c = 0; c < 3; ++c) e[c] = w00 * g00[c] + w10 * g10[c] + w01 * g01[c] + w11 * g11[c];
+  // ((w00 g00 + w10 g10) + w01 g01) + w11 g11 per channel.
+  const E4 e0 = e4Add(e4Mul(e4Set1(w00), e4Load(g00)), e4Mul(e4Set1(w10), e4Load(g10)));
+  return e4Add(e4Add(e0, e4Mul(e4Set1(w01), e4Load(g01))), e4Mul(e4Set1(w11), e4Load(g11)));
 }
 
 // Scanline-fills the near-clipped projected polygon of f into the sub-sample buffers.
@@ -480,14 +540,23 @@ void rasterize(const FramePrim& f, uint32_t id, float bias, const CameraIntrinsi
     int c = c0;
 #if defined(__SSE2__)
     {
-      const __m128 vA = _mm_set1_ps(A);
+      const __m128 vA = _mm_set1_ps(A), vbase = _mm_set1_ps(base), four = _mm_set1_ps(4.0f);
       const __m128i vid = _mm_set1_epi32(static_cast<int>(id));
-      for (; c + 4 <= c1; c += 4) {
-        // Recompute from c every step (no accumulated drift): z = base + A * c.
-        const __m128 z = _mm_add_ps(
-            _mm_set1_ps(base), _mm_mul_ps(vA, _mm_add_ps(_mm_set1_ps(static_cast<float>(c)), _mm_set_ps(3, 2, 1, 0))));
+      // Column numbers as floats; stepping by 4 stays exact (integers far below 2^24), so z is
+      // base + A * c for every sample with no accumulated drift.
+      __m128 cf = _mm_add_ps(_mm_set1_ps(static_cast<float>(c)), _mm_set_ps(3, 2, 1, 0));
+      for (; c + 4 <= c1; c += 4, cf = _mm_add_ps(cf, four)) {
+        const __m128 z = _mm_add_ps(vbase, _mm_mul_ps(vA, cf));
         const __m128 old = _mm_loadu_ps(zr + c);
         const __m128 m = _mm_cmpgt_ps(z, old);
+        // Spans are mostly wholly hidden or wholly in front: skip the blends then.
+        const int bits = _mm_movemask_ps(m);
+        if (bits == 0) continue;
+        if (bits == 15) {
+          _mm_storeu_ps(zr + c, z);
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(ir + c), vid);
+          continue;
+        }
         _mm_storeu_ps(zr + c, _mm_or_ps(_mm_and_ps(m, z), _mm_andnot_ps(m, old)));
         const __m128i mi = _mm_castps_si128(m);
         const __m128i oi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ir + c));
@@ -547,35 +616,70 @@ void finishFrame(const ImplT& m, const SimulatorConfig& cfg, int Wp, int Hp, dou
     // integral of the piecewise-constant row. The fractional offsets are the same for every x,
     // so interior pixels need two prefix-sum lookups; windows are clamped at the row ends.
     const float L = static_cast<float>(std::min(blurLen, static_cast<double>(Wp)));
-    s.row.resize(static_cast<size_t>(Wp + 1));
-    float* P = s.row.data();
+    s.row.resize(static_cast<size_t>(3 * (Wp + 1)));
     const float a0 = 0.5f - L / 2, b0 = 0.5f + L / 2;
     const int ia = static_cast<int>(std::floor(a0)), ib = static_cast<int>(std::floor(b0));
     const float fa = a0 - static_cast<float>(ia), fb = b0 - static_cast<float>(ib);
     const float invL = 1.0f / L;
-    auto F = [&](float t) {  // integral over [0, t], t clamped to the row
-      t = std::clamp(t, 0.0f, static_cast<float>(Wp));
-      const int i = std::min(static_cast<int>(t), Wp - 1);
-      return P[i] + (t - static_cast<float>(i)) * (P[i + 1] - P[i]);
-    };
-    for (int c = 0; c < 3; ++c)
-      for (int y = 0; y < Hp; ++y) {
-        float* r = lin + c * np + static_cast<size_t>(y) * Wp;
-        P[0] = 0;
-        for (int x = 0; x < Wp; ++x) P[x + 1] = P[x] + r[x];
-        for (int x = 0; x < Wp; ++x) {
-          const int xa = x + ia, xb = x + ib;
-          if (xa >= 0 && xb < Wp) {
-            const float Fa = P[xa] + fa * (P[xa + 1] - P[xa]);
-            const float Fb = P[xb] + fb * (P[xb + 1] - P[xb]);
-            r[x] = (Fb - Fa) * invL;
-          } else {
-            const float a = std::max(0.0f, static_cast<float>(x) + a0);
-            const float b = std::min(static_cast<float>(Wp), static_cast<float>(x) + b0);
-            r[x] = (F(b) - F(a)) / std::max(b - a, 1e-6f);
+    // Pixels with xa = x + ia >= 0 and xb = x + ib < Wp are interior; the rest take the
+    // clamped path. Splitting the row into [0, xs), [xs, xe), [xe, Wp) keeps each pixel on
+    // the same path as a per-pixel test would, and lets the interior run branch-free.
+    const int xs = std::clamp(-ia, 0, Wp), xe = std::clamp(Wp - ib, xs, Wp);
+    for (int y = 0; y < Hp; ++y) {
+      float* r[3];
+      float* P[3];
+      for (int c = 0; c < 3; ++c) {
+        r[c] = lin + c * np + static_cast<size_t>(y) * Wp;
+        P[c] = s.row.data() + c * static_cast<size_t>(Wp + 1);
+        P[c][0] = 0;
+      }
+      // The three channels' prefix sums are independent chains: running them in one loop, with
+      // the running sums in registers, overlaps their add latencies (same adds, same order).
+      float acc0 = 0, acc1 = 0, acc2 = 0;
+      for (int x = 0; x < Wp; ++x) {
+        acc0 += r[0][x];
+        acc1 += r[1][x];
+        acc2 += r[2][x];
+        P[0][x + 1] = acc0;
+        P[1][x + 1] = acc1;
+        P[2][x + 1] = acc2;
+      }
+      for (int c = 0; c < 3; ++c) {
+        const float* Pc = P[c];
+        float* rc = r[c];
+        auto F = [&](float t) {  // integral over [0, t], t clamped to the row
+          t = std::clamp(t, 0.0f, static_cast<float>(Wp));
+          const int i = std::min(static_cast<int>(t), Wp - 1);
+          return Pc[i] + (t - static_cast<float>(i)) * (Pc[i + 1] - Pc[i]);
+        };
+        auto edge = [&](int x) {
+          const float a = std::max(0.0f, static_cast<float>(x) + a0);
+          const float b = std::min(static_cast<float>(Wp), static_cast<float>(x) + b0);
+          rc[x] = (F(b) - F(a)) / std::max(b - a, 1e-6f);
+        };
+        for (int x = 0; x < xs; ++x) edge(x);
+        int x = xs;
+#if defined(__SSE2__)
+        {
+          const __m128 vfa = _mm_set1_ps(fa), vfb = _mm_set1_ps(fb), vinv = _mm_set1_ps(invL);
+          for (; x + 4 <= xe; x += 4) {
+            const __m128 pa0 = _mm_loadu_ps(Pc + x + ia), pa1 = _mm_loadu_ps(Pc + x + ia + 1);
+            const __m128 pb0 = _mm_loadu_ps(Pc + x + ib), pb1 = _mm_loadu_ps(Pc + x + ib + 1);
+            const __m128 Fa = _mm_add_ps(pa0, _mm_mul_ps(vfa, _mm_sub_ps(pa1, pa0)));
+            const __m128 Fb = _mm_add_ps(pb0, _mm_mul_ps(vfb, _mm_sub_ps(pb1, pb0)));
+            _mm_storeu_ps(rc + x, _mm_mul_ps(_mm_sub_ps(Fb, Fa), vinv));
           }
         }
+#endif
+        for (; x < xe; ++x) {
+          const int xa = x + ia, xb = x + ib;
+          const float Fa = Pc[xa] + fa * (Pc[xa + 1] - Pc[xa]);
+          const float Fb = Pc[xb] + fb * (Pc[xb + 1] - Pc[xb]);
+          rc[x] = (Fb - Fa) * invL;
+        }
+        for (x = xe; x < Wp; ++x) edge(x);
       }
+    }
   }
   out.create(Hp, Wp, CV_8UC3);
   const float kexp = static_cast<float>(cfg.gain * cfg.exposure);
@@ -600,13 +704,16 @@ void finishFrame(const ImplT& m, const SimulatorConfig& cfg, int Wp, int Hp, dou
   const float kY = static_cast<float>(cfg.noiseSigmaY / kSd), kC = static_cast<float>(cfg.noiseSigmaC / kSd);
   const uint64_t s0 = splitmix64(seed);
   const float lutScale = static_cast<float>(kGammaLutSize);
-  s.qRow.resize(static_cast<size_t>(Wp));
-  s.eRow.resize(static_cast<size_t>(9 * Wp));
-  s.oRow.resize(static_cast<size_t>(3 * Wp + 16));
+  s.qRow.resize(static_cast<size_t>(4 * Wp));
+  s.eRow.resize(static_cast<size_t>(3 * Wp));
   int* q = s.qRow.data();
+  // Noise sums minus 62 per channel (int), filled by the hash loop.
+  int* nzi[3] = {s.qRow.data() + Wp, s.qRow.data() + 2 * Wp, s.qRow.data() + 3 * Wp};
   float* e[3] = {s.eRow.data(), s.eRow.data() + Wp, s.eRow.data() + 2 * Wp};
-  float* nz[3] = {s.eRow.data() + 3 * Wp, s.eRow.data() + 4 * Wp, s.eRow.data() + 5 * Wp};
-  float* ycc[3] = {s.eRow.data() + 6 * Wp, s.eRow.data() + 7 * Wp, s.eRow.data() + 8 * Wp};
+  // The 5-bit fields 0, 2, ..., 10 of the hash; (h & kEven) + ((h >> 5) & kEven) holds the
+  // pair sums f(2k) + f(2k+1) (<= 62) in 10-bit slots at bit 10k, so adding the slots two
+  // by two gives the three sums of four fields with a handful of operations.
+  constexpr uint64_t kEven = 0x1Full | 0x1Full << 10 | 0x1Full << 20 | 0x1Full << 30 | 0x1Full << 40 | 0x1Full << 50;
   for (int y = 0; y < Hp; ++y) {
     uint8_t* o = out.ptr<uint8_t>(y);
     const size_t rowOff = static_cast<size_t>(y) * Wp;
@@ -635,44 +742,152 @@ void finishFrame(const ImplT& m, const SimulatorConfig& cfg, int Wp, int Hp, dou
       float* ec = e[c];
       for (int i = 0; i < Wp; ++i) ec[i] = m.gammaLut[q[i]];
     }
-    // Noise: one counter-based hash per pixel -> three Irwin-Hall(4) samples.
+    // Noise: one counter-based hash per pixel -> three Irwin-Hall(4) samples of 5-bit
+    // uniforms (fields 0-3 Y, 4-7 Cb, 8-11 Cr).
     const uint64_t rowBase = s0 + rowOff;
     for (int x = 0; x < Wp; ++x) {
       const uint64_t h = splitmix64(rowBase + static_cast<uint64_t>(x));
-      auto u5 = [h](int i) { return static_cast<int>((h >> (5 * i)) & 31u); };
-      nz[0][x] = kY * static_cast<float>(u5(0) + u5(1) + u5(2) + u5(3) - 62);
-      nz[1][x] = kC * static_cast<float>(u5(4) + u5(5) + u5(6) + u5(7) - 62) + sh[x];
-      nz[2][x] = kC * static_cast<float>(u5(8) + u5(9) + u5(10) + u5(11) - 62) - sh[x];
+      uint64_t t = (h & kEven) + ((h >> 5) & kEven);
+      t += t >> 10;
+      nzi[0][x] = static_cast<int>(t & 1023u) - 62;
+      nzi[1][x] = static_cast<int>((t >> 20) & 1023u) - 62;
+      nzi[2][x] = static_cast<int>((t >> 40) & 1023u) - 62;
     }
-    // BT.601 full range + chroma shift + noise (vectorizable).
-    for (int x = 0; x < Wp; ++x) {
-      const float R = e[0][x], G = e[1][x], B = e[2][x];
-      ycc[0][x] = 0.299f * R + 0.587f * G + 0.114f * B + nz[0][x];
-      ycc[1][x] = 128.0f - 0.168736f * R - 0.331264f * G + 0.5f * B + nz[1][x];
-      ycc[2][x] = 128.0f + 0.5f * R - 0.418688f * G - 0.081312f * B + nz[2][x];
-    }
-    // Round and clip to 0..255 (SSE2: truncate(v + 256.5) - 256, saturating packs), interleave.
-    uint8_t* o8[3] = {s.oRow.data(), s.oRow.data() + Wp, s.oRow.data() + 2 * Wp};
+    // BT.601 full range + chroma shift + noise, rounded and clipped to 0..255, interleaved.
+    // The vector and scalar paths evaluate the same float expressions in the same order.
     int x0 = 0;
 #if defined(__SSE2__)
     {
+      const __m128 vkY = _mm_set1_ps(kY), vkC = _mm_set1_ps(kC), c128 = _mm_set1_ps(128.0f);
+      const __m128 yr = _mm_set1_ps(0.299f), yg = _mm_set1_ps(0.587f), yb = _mm_set1_ps(0.114f);
+      const __m128 br = _mm_set1_ps(0.168736f), bg = _mm_set1_ps(0.331264f), half = _mm_set1_ps(0.5f);
+      const __m128 rg = _mm_set1_ps(0.418688f), rb = _mm_set1_ps(0.081312f);
       const __m128 off = _mm_set1_ps(256.5f);
-      const __m128i sub = _mm_set1_epi32(256);
-      for (; x0 + 8 <= Wp; x0 += 8)
-        for (int c = 0; c < 3; ++c) {
-          const __m128i a = _mm_sub_epi32(_mm_cvttps_epi32(_mm_add_ps(_mm_loadu_ps(ycc[c] + x0), off)), sub);
-          const __m128i b = _mm_sub_epi32(_mm_cvttps_epi32(_mm_add_ps(_mm_loadu_ps(ycc[c] + x0 + 4), off)), sub);
-          const __m128i p16 = _mm_packs_epi32(a, b);
-          _mm_storel_epi64(reinterpret_cast<__m128i*>(o8[c] + x0), _mm_packus_epi16(p16, p16));
+      const __m128i sub = _mm_set1_epi32(256), zero = _mm_setzero_si128();
+      const __m128i lo24 = _mm_set1_epi64x(0xFFFFFFll), hi24 = _mm_set1_epi64x(0xFFFFFF000000ll);
+      // Round (truncate(v + 256.5) - 256) four values, then saturate to 0..255 by the packs.
+      auto round4 = [&](__m128 v) { return _mm_sub_epi32(_mm_cvttps_epi32(_mm_add_ps(v, off)), sub); };
+      for (; x0 + 8 <= Wp; x0 += 8) {
+        __m128i c8[3];
+        __m128i r32[3][2];
+        for (int h = 0; h < 2; ++h) {
+          const int xh = x0 + 4 * h;
+          const __m128 R = _mm_loadu_ps(e[0] + xh), G = _mm_loadu_ps(e[1] + xh), B = _mm_loadu_ps(e[2] + xh);
+          const __m128 sv = _mm_loadu_ps(sh + xh);
+          const __m128 n0 =
+              _mm_mul_ps(vkY, _mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(nzi[0] + xh))));
+          const __m128 n1 = _mm_add_ps(
+              _mm_mul_ps(vkC, _mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(nzi[1] + xh)))), sv);
+          const __m128 n2 = _mm_sub_ps(
+              _mm_mul_ps(vkC, _mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(nzi[2] + xh)))), sv);
+          const __m128 Y =
+              _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(yr, R), _mm_mul_ps(yg, G)), _mm_mul_ps(yb, B)), n0);
+          const __m128 Cb = _mm_add_ps(
+              _mm_add_ps(_mm_sub_ps(_mm_sub_ps(c128, _mm_mul_ps(br, R)), _mm_mul_ps(bg, G)), _mm_mul_ps(half, B)), n1);
+          const __m128 Cr = _mm_add_ps(
+              _mm_sub_ps(_mm_sub_ps(_mm_add_ps(c128, _mm_mul_ps(half, R)), _mm_mul_ps(rg, G)), _mm_mul_ps(rb, B)), n2);
+          r32[0][h] = round4(Y);
+          r32[1][h] = round4(Cb);
+          r32[2][h] = round4(Cr);
         }
+        for (int c = 0; c < 3; ++c) {
+          const __m128i p16 = _mm_packs_epi32(r32[c][0], r32[c][1]);
+          c8[c] = _mm_packus_epi16(p16, p16);  // 8 bytes in the low half
+        }
+        // Y Cb Cr 0 per 32-bit lane, then two pixels (6 bytes) per 64-bit lane.
+        const __m128i ycb = _mm_unpacklo_epi8(c8[0], c8[1]);
+        const __m128i cr0 = _mm_unpacklo_epi8(c8[2], zero);
+        const __m128i px[2] = {_mm_unpacklo_epi16(ycb, cr0), _mm_unpackhi_epi16(ycb, cr0)};
+        uint8_t* ox = o + 3 * x0;
+        for (int h = 0; h < 2; ++h) {
+          const __m128i pair = _mm_or_si128(_mm_and_si128(px[h], lo24), _mm_and_si128(_mm_srli_epi64(px[h], 8), hi24));
+          const uint64_t p01 = static_cast<uint64_t>(_mm_cvtsi128_si64(pair));
+          const uint64_t p23 = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(pair, pair)));
+          std::memcpy(ox + 12 * h, &p01, 6);
+          std::memcpy(ox + 12 * h + 6, &p23, 6);
+        }
+      }
     }
 #endif
-    for (int x = x0; x < Wp; ++x)
-      for (int c = 0; c < 3; ++c) o8[c][x] = to8(ycc[c][x]);
+    for (int x = x0; x < Wp; ++x) {
+      const float R = e[0][x], G = e[1][x], B = e[2][x];
+      const float n0 = kY * static_cast<float>(nzi[0][x]);
+      const float n1 = kC * static_cast<float>(nzi[1][x]) + sh[x];
+      const float n2 = kC * static_cast<float>(nzi[2][x]) - sh[x];
+      o[3 * x + 0] = to8(0.299f * R + 0.587f * G + 0.114f * B + n0);
+      o[3 * x + 1] = to8(128.0f - 0.168736f * R - 0.331264f * G + 0.5f * B + n1);
+      o[3 * x + 2] = to8(128.0f + 0.5f * R - 0.418688f * G - 0.081312f * B + n2);
+    }
+  }
+}
+
+// The shading pass of render() for S x S sub-samples per pixel (S a constant, so the id reads
+// unroll): per pixel, the mean of its sub-samples' reflectance times irradiance, the latter
+// evaluated at the pixel centre on each visible surface's plane, into s.lin; and the label.
+template <int S>
+void shade(Scratch& s, int Wp, int Hp, cv::Mat* labels) {
+  constexpr int nss = S * S, centre = (S / 2) * S + S / 2;
+  const int W = Wp * S;
+  const size_t planeSize = static_cast<size_t>(Wp) * Hp;  // lin holds R, G, B planes
+  const float inv = 1.0f / static_cast<float>(nss);
+  const FramePrim* fp = s.fprims.data();
+  for (int y = 0; y < Hp; ++y) {
+    uint8_t* lrow = labels ? labels->ptr<uint8_t>(y) : nullptr;
+    const uint32_t* idr[S];
+    for (int a = 0; a < S; ++a) idr[a] = s.idbuf.data() + static_cast<size_t>(y * S + a) * W;
+    float* L0 = s.lin.data() + static_cast<size_t>(y) * Wp;
+    float* L1 = L0 + planeSize;
+    float* L2 = L1 + planeSize;
+    const float py = y + 0.5f;
+    uint32_t prevId = kNoId;
+    E4 prevE = e4Zero();
     for (int x = 0; x < Wp; ++x) {
-      o[3 * x + 0] = o8[0][x];
-      o[3 * x + 1] = o8[1][x];
-      o[3 * x + 2] = o8[2][x];
+      if (!(x & 1)) prevId = kNoId;
+      uint32_t ids[nss];
+      bool same = true;
+      for (int a = 0; a < S; ++a)
+        for (int b = 0; b < S; ++b) {
+          const uint32_t id = idr[a][x * S + b];
+          ids[a * S + b] = id;
+          same &= id == ids[0];
+        }
+      const float px = x + 0.5f;
+      if (same) {
+        if (ids[0] == kNoId) {
+          L0[x] = L1[x] = L2[x] = 0;
+          if (lrow) lrow[x] = 0;
+        } else {
+          // Irradiance is smooth: a pixel whose left neighbour (even x) was the same surface
+          // reuses that neighbour's irradiance (halves the lighting cost; <= 1 px offset).
+          const FramePrim& f = fp[ids[0]];
+          if (!((x & 1) && ids[0] == prevId)) {
+            prevE = evalE(f, px, py);
+            prevId = ids[0];
+          }
+          e4Store3(e4Mul(e4Load(f.refl), prevE), L0 + x, L1 + x, L2 + x);
+          if (lrow) lrow[x] = f.label;
+        }
+        continue;
+      }
+      E4 acc = e4Zero();
+      E4 es[nss];
+      uint8_t lab[nss];
+      for (int q = 0; q < nss; ++q) {
+        if (ids[q] == kNoId) {
+          lab[q] = 0;
+          continue;
+        }
+        const FramePrim& f = fp[ids[q]];
+        // A surface seen by several sub-samples has one irradiance (all are lit at the centre).
+        int seen = -1;
+        for (int r = 0; r < q && seen < 0; ++r)
+          if (ids[r] == ids[q]) seen = r;
+        es[q] = seen >= 0 ? es[seen] : evalE(f, px, py);
+        acc = e4Add(acc, e4Mul(e4Load(f.refl), es[q]));
+        lab[q] = f.label;
+      }
+      e4Store3(e4Mul(acc, e4Set1(inv)), L0 + x, L1 + x, L2 + x);
+      if (lrow) lrow[x] = voteLabel(lab, nss, centre);
     }
   }
 }
@@ -687,76 +902,32 @@ void CameraSimulator::render(const Camera& camera0, const CameraMotion& motion, 
   const int S = cfg_.supersample, Wp = k.width, Hp = k.height, W = Wp * S, H = Hp * S;
   Scratch& s = scratch();
   const size_t nsub = static_cast<size_t>(W) * H;
-  s.zbuf.assign(nsub, 0.0f);
-  s.idbuf.assign(nsub, kNoId);
+  // memset instead of assign(): same contents (0.0f is all-zero bits, kNoId all-one bits), but
+  // the library memset is several times faster than the element loop assign() compiles to.
+  s.zbuf.resize(nsub);
+  s.idbuf.resize(nsub);
+  static_assert(kNoId == 0xFFFFFFFFu, "idbuf is cleared bytewise");
+  std::memset(s.zbuf.data(), 0, nsub * sizeof(float));
+  std::memset(s.idbuf.data(), 0xFF, nsub * sizeof(uint32_t));
   s.lin.resize(static_cast<size_t>(Wp) * Hp * 3);
-  const size_t planeSize = static_cast<size_t>(Wp) * Hp;  // lin holds R, G, B planes
   setupFrame(m, camera, s);
   for (size_t i = 0; i < m.prims.size(); ++i)
     if (s.fprims[i].valid) rasterize(s.fprims[i], static_cast<uint32_t>(i), m.prims[i].bias, k, S, s);
 
-  // Shade: per pixel, the mean of its sub-samples' reflectance times irradiance
-  // (irradiance evaluated at the pixel centre on each visible surface's plane).
   if (labels) labels->create(Hp, Wp, CV_8UC1);
-  const int nss = S * S, centre = (S / 2) * S + S / 2;
-  const float inv = 1.0f / static_cast<float>(nss);
-  uint32_t ids[16];
-  uint8_t lab[16];
-  for (int y = 0; y < Hp; ++y) {
-    uint8_t* lrow = labels ? labels->ptr<uint8_t>(y) : nullptr;
-    uint32_t prevId = kNoId;
-    float prevE[3] = {0, 0, 0};
-    for (int x = 0; x < Wp; ++x) {
-      if (!(x & 1)) prevId = kNoId;
-      bool same = true;
-      for (int a = 0; a < S; ++a)
-        for (int b = 0; b < S; ++b) {
-          const uint32_t id = s.idbuf[static_cast<size_t>(y * S + a) * W + x * S + b];
-          ids[a * S + b] = id;
-          same &= id == ids[0];
-        }
-      const size_t pix = static_cast<size_t>(y) * Wp + x;
-      float* L0 = s.lin.data() + pix;
-      float* L1 = L0 + planeSize;
-      float* L2 = L1 + planeSize;
-      const float px = x + 0.5f, py = y + 0.5f;
-      if (same) {
-        if (ids[0] == kNoId) {
-          *L0 = *L1 = *L2 = 0;
-          if (lrow) lrow[x] = 0;
-        } else {
-          // Irradiance is smooth: a pixel whose left neighbour (even x) was the same surface
-          // reuses that neighbour's irradiance (halves the lighting cost; <= 1 px offset).
-          if (!((x & 1) && ids[0] == prevId)) {
-            evalE(s.fprims[ids[0]], px, py, prevE);
-            prevId = ids[0];
-          }
-          const float* e = prevE;
-          const Prim& p = m.prims[ids[0]];
-          *L0 = p.refl[0] * e[0];
-          *L1 = p.refl[1] * e[1];
-          *L2 = p.refl[2] * e[2];
-          if (lrow) lrow[x] = p.label;
-        }
-        continue;
-      }
-      float acc[3] = {0, 0, 0};
-      for (int q = 0; q < nss; ++q) {
-        if (ids[q] == kNoId) {
-          lab[q] = 0;
-          continue;
-        }
-        float e[3];
-        evalE(s.fprims[ids[q]], px, py, e);
-        const Prim& p = m.prims[ids[q]];
-        for (int c = 0; c < 3; ++c) acc[c] += p.refl[c] * e[c];
-        lab[q] = p.label;
-      }
-      *L0 = acc[0] * inv;
-      *L1 = acc[1] * inv;
-      *L2 = acc[2] * inv;
-      if (lrow) lrow[x] = voteLabel(lab, nss, centre);
-    }
+  switch (S) {
+    case 1:
+      shade<1>(s, Wp, Hp, labels);
+      break;
+    case 2:
+      shade<2>(s, Wp, Hp, labels);
+      break;
+    case 3:
+      shade<3>(s, Wp, Hp, labels);
+      break;
+    default:
+      shade<4>(s, Wp, Hp, labels);
+      break;
   }
   finishFrame(m, cfg_, Wp, Hp, blurPixels(camera, motion), frameSeed, s, ycbcr);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
@@ -427,5 +428,56 @@ TEST(SimReference, OtherSupersamplingAndImageSizes) {
       cv::absdiff(ai, bi, d);
       EXPECT_LT(cv::mean(d)[0], 2.0) << "S=" << S << " w=" << k.width;
     }
+  }
+}
+
+// The exact bytes of render() are part of the contract: evaluation results and screenshot
+// baselines depend on them, so a speed-up must not change a single output byte. These are
+// FNV-1a hashes of image + labels recorded with the renderer before its vectorization; a
+// mismatch means the float evaluation changed somewhere (order of operations, a different
+// path for some pixels, ...). Update them only for an intended change of the model.
+TEST(SimRegression, RenderBytesMatchRecordedHashes) {
+  auto fnv = [](uint64_t h, const cv::Mat& m) {
+    for (int y = 0; y < m.rows; ++y) {
+      const uint8_t* p = m.ptr<uint8_t>(y);
+      for (size_t i = 0; i < m.cols * m.elemSize(); ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+    }
+    return h;
+  };
+  const World w = sim::makeSoccerWorld();
+  CameraIntrinsics odd;
+  odd.width = 150;
+  odd.height = 101;
+  struct Case {
+    int supersample;
+    bool oddSize, walking;
+    double turn, pan;  // rad/s: blur (60 rad/s is longer than the row)
+    uint64_t expected;
+  };
+  const Case cases[] = {
+      {2, false, false, 0, 0, 0x4264184577810d2full},      {2, false, true, 0, 0, 0x2dc892b70fdd89beull},
+      {2, false, true, 1.2, 1.0, 0xacb17fb20e5eb265ull},   {2, false, true, 0.005, 0, 0xf364cd31f9878972ull},
+      {2, false, false, 60, 0, 0x4896972cecc45e6full},     {1, false, true, 0.6, 0, 0xd0012a3c8d33ba2eull},
+      {3, false, false, -0.8, 0.3, 0xf294d5a29ccfc4dcull}, {4, true, true, 0.4, 0, 0x45d62611c77c34e1ull},
+      {2, true, true, 0.9, -0.5, 0xdaadaf30b77e4d0cull},   {1, true, false, 0, 0, 0x8ea7352a7b5d061cull},
+  };
+  int i = 0;
+  for (const Case& c : cases) {
+    SimulatorConfig cfg;
+    cfg.supersample = c.supersample;
+    const CameraSimulator sim(w, w.illuminations.front(), cfg);
+    const Pose2 p{-1.6 + 0.37 * i, -0.8 + 0.19 * i, 0.7 * i};
+    const HeadAngles h{0.5 * std::sin(1.3 * i), -0.4 + 0.08 * i};
+    const Camera cam(c.oddSize ? odd : CameraIntrinsics{}, CameraPose::fromRobot(p, h, HeadGeometry{}));
+    CameraMotion mo;
+    mo.walking = c.walking;
+    mo.gaitPhase = 0.13 * i;
+    mo.turn = c.turn;
+    mo.headPanRate = c.pan;
+    cv::Mat img, lab;
+    sim.render(cam, mo, 1000 + i, img, &lab);
+    const uint64_t got = fnv(fnv(0xcbf29ce484222325ull, img), lab);
+    EXPECT_EQ(got, c.expected) << "case " << i << ": got 0x" << std::hex << got;
+    ++i;
   }
 }
