@@ -43,6 +43,15 @@ bool SimSource::next(Frame& out) {
   const CameraPose pose = CameraPose::fromRobot(robot_.truePose(), robot_.head(), cfg_.robot.head);
   const Camera camera(cfg_.robot.camera, pose);
 
+  // Reuse the previous frame's pixel buffers when nobody else holds them (a fresh
+  // 100 kB Mat per frame costs page faults comparable to a tenth of the render);
+  // a buffer still referenced elsewhere (a log, the GUI timeline) is left alone.
+  auto reusable = [](cv::Mat& m) {
+    cv::Mat keep;
+    if (m.u && m.u->refcount == 1) keep = std::move(m);
+    return keep;
+  };
+  cv::Mat image = reusable(out.image), labels = reusable(out.labels);
   out = Frame{};
   out.index = index_;
   out.timestamp = static_cast<double>(index_) * dt;
@@ -53,8 +62,11 @@ bool SimSource::next(Frame& out) {
   out.cameraPose = pose;
   // Frames without an image still carry odometry and ground truth: the planner
   // asks for vision only when it needs it, which keeps runs far faster than real time.
-  if (renderImage_)
-    sim_->render(camera, motion, simFrameSeed(cfg_.seed, index_), out.image, cfg_.renderLabels ? &out.labels : nullptr);
+  if (renderImage_) {
+    sim_->render(camera, motion, simFrameSeed(cfg_.seed, index_), image, cfg_.renderLabels ? &labels : nullptr);
+    out.image = std::move(image);
+    if (cfg_.renderLabels) out.labels = std::move(labels);
+  }
   ++index_;
   return true;
 }
