@@ -252,6 +252,7 @@ void Planner::rebuildMap(double now) {
   strict.params.unknownBound = std::min(opt_.searchBlockBound, models_.params.unknownBound);
   color::buildColorMap(strict, blockMap_);
   state_.lastMapUpdate = now;
+  mapBuilt_ = true;
 }
 
 cv::Mat Planner::expectedMask(const HeadAngles& head, cv::Mat* all) const {
@@ -347,7 +348,7 @@ WalkCommand Planner::step(const Frame& frame) {
   switch (state_.phase) {
     case PlannerPhase::SelectColor: {
       if (state_.queue.empty()) {
-        if (map_ == color::ColorMap()) rebuildMap(now);
+        if (!mapBuilt_) rebuildMap(now);  // the final map exists even if nothing was learnt
         enter(PlannerPhase::Done, "all colors had their turn");
         break;
       }

@@ -170,6 +170,7 @@ class Planner {
   std::vector<int> requeued_;            // colors already re-queued once by recovery
   Observations lastObs_;
   cv::Mat lastLabels_, lastExpected_, lastBlock_;
+  bool mapBuilt_ = false;  // rebuildMap() has run at least once
   color::ColorMap blockMap_;
   HeadAngles lastHead_;
   OdometryDelta pendingOdo_;  // odometry not yet applied to the particles
