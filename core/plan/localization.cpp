@@ -37,30 +37,41 @@ ParticleFilter::ParticleFilter(const World& world, const ParticleFilterOptions& 
 
 void ParticleFilter::buildDistanceField(const World& world) {
   const int white = world.colorIndex("white");
-  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segs;
+  Segments lineSegs, edgeSegs;
   halfX_ = world.field.length / 2 + world.field.border;
   halfY_ = world.field.width / 2 + world.field.border;
   for (const PlacedRegion& r : world.placedRegions()) {
     const WorldObject& o = world.objects[r.objectIndex];
+    const Eigen::Vector2d c(r.center.x(), r.center.y());
     if (o.kind == ObjectKind::Carpet) {
-      // The carpet's extent bounds relocalize() and the grid.
+      // The carpet's extent bounds relocalize() and the grid; its boundary is where the green ends.
       halfX_ = std::max(std::abs(r.u.x()) * r.width, std::abs(r.v.x()) * r.height) / 2;
       halfY_ = std::max(std::abs(r.u.y()) * r.width, std::abs(r.v.y()) * r.height) / 2;
+      hasCarpet_ = true;
+      const Eigen::Vector2d k[4] = {c + Eigen::Vector2d(-halfX_, -halfY_), c + Eigen::Vector2d(halfX_, -halfY_),
+                                    c + Eigen::Vector2d(halfX_, halfY_), c + Eigen::Vector2d(-halfX_, halfY_)};
+      for (int i = 0; i < 4; ++i) edgeSegs.emplace_back(k[i], k[(i + 1) % 4]);
       continue;
     }
+    const bool vertical = std::abs(r.normal.z()) < 0.7;
+    // Whatever stands on the floor also ends the green at its base (goal panels,
+    // beacon poles, walls, clutter): the carpet-edge observations see those too.
+    if (vertical && r.center.z() - r.height / 2 < 0.03) {
+      const Eigen::Vector2d d = r.billboard ? Eigen::Vector2d::Zero() : Eigen::Vector2d(r.u.x(), r.u.y()).normalized();
+      edgeSegs.emplace_back(c - d * r.width / 2, c + d * r.width / 2);
+    }
     if ((o.kind != ObjectKind::Line && o.kind != ObjectKind::Border) || r.colorIndex != white) continue;
-    const Eigen::Vector2d c(r.center.x(), r.center.y());
-    if (std::abs(r.normal.z()) > 0.7) {
+    if (!vertical) {
       // Flat: centre line along the longer in-plane axis.
       const bool alongU = r.width >= r.height;
       const Eigen::Vector3d ax = alongU ? r.u : r.v;
       const double len = alongU ? r.width : r.height;
       const Eigen::Vector2d d(ax.x(), ax.y());
-      segs.emplace_back(c - d.normalized() * len / 2, c + d.normalized() * len / 2);
+      lineSegs.emplace_back(c - d.normalized() * len / 2, c + d.normalized() * len / 2);
     } else {
       // Vertical (wall): its base along u.
       const Eigen::Vector2d d(r.u.x(), r.u.y());
-      segs.emplace_back(c - d.normalized() * r.width / 2, c + d.normalized() * r.width / 2);
+      lineSegs.emplace_back(c - d.normalized() * r.width / 2, c + d.normalized() * r.width / 2);
     }
   }
   const double res = std::max(0.005, opt_.gridResolution);
@@ -69,7 +80,13 @@ void ParticleFilter::buildDistanceField(const World& world) {
   gy0_ = -halfY_ - margin;
   gw_ = static_cast<int>(std::ceil(2 * (halfX_ + margin) / res)) + 1;
   gh_ = static_cast<int>(std::ceil(2 * (halfY_ + margin) / res)) + 1;
-  grid_.assign(static_cast<size_t>(gw_) * gh_, static_cast<float>(opt_.lineMaxDistance));
+  fillDistanceGrid(lineSegs, grid_);
+  fillDistanceGrid(edgeSegs, edgeGrid_);
+}
+
+void ParticleFilter::fillDistanceGrid(const Segments& segs, std::vector<float>& grid) const {
+  const double res = std::max(0.005, opt_.gridResolution);
+  grid.assign(static_cast<size_t>(gw_) * gh_, static_cast<float>(opt_.lineMaxDistance));
   // Each segment can only lower the cells within lineMaxDistance of it, so only its
   // expanded bounding box is visited (same minimum as testing every cell against
   // every segment; float rounding is monotone, so min commutes with the cast).
@@ -85,10 +102,28 @@ void ParticleFilter::buildDistanceField(const World& world) {
     for (int j = j0; j < std::min(j1 + 1, gh_); ++j)
       for (int i = i0; i < std::min(i1 + 1, gw_); ++i) {
         const Eigen::Vector2d p(gx0_ + i * res, gy0_ + j * res);
-        float& g = grid_[static_cast<size_t>(j) * gw_ + i];
+        float& g = grid[static_cast<size_t>(j) * gw_ + i];
         g = std::min(g, static_cast<float>(std::min(opt_.lineMaxDistance, segDist(p, s.first, s.second))));
       }
   }
+}
+
+double ParticleFilter::gridDistance(const std::vector<float>& grid, double x, double y) const {
+  const double res = std::max(0.005, opt_.gridResolution);
+  const double fx = (x - gx0_) / res, fy = (y - gy0_) / res;
+  if (!(fx >= 0 && fy >= 0 && fx < gw_ - 1 && fy < gh_ - 1)) return opt_.lineMaxDistance;
+  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+  const double ax = fx - i, ay = fy - j;
+  const float* g = &grid[static_cast<size_t>(j) * gw_ + i];
+  return (1 - ay) * ((1 - ax) * g[0] + ax * g[1]) + ay * ((1 - ax) * g[gw_] + ax * g[gw_ + 1]);
+}
+
+double ParticleFilter::lineDistance(double x, double y) const {
+  return gridDistance(grid_, x, y);
+}
+
+double ParticleFilter::carpetEdgeDistance(double x, double y) const {
+  return hasCarpet_ ? gridDistance(edgeGrid_, x, y) : opt_.lineMaxDistance;
 }
 
 double ParticleFilter::lineLogLik(double q) const {
@@ -97,16 +132,6 @@ double ParticleFilter::lineLogLik(double q) const {
   const int i = static_cast<int>(f);
   const double a = f - i;
   return (1 - a) * lineLut_[i] + a * lineLut_[i + 1];
-}
-
-double ParticleFilter::lineDistance(double x, double y) const {
-  const double res = std::max(0.005, opt_.gridResolution);
-  const double fx = (x - gx0_) / res, fy = (y - gy0_) / res;
-  if (!(fx >= 0 && fy >= 0 && fx < gw_ - 1 && fy < gh_ - 1)) return opt_.lineMaxDistance;
-  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
-  const double ax = fx - i, ay = fy - j;
-  const float* g = &grid_[static_cast<size_t>(j) * gw_ + i];
-  return (1 - ay) * ((1 - ax) * g[0] + ax * g[1]) + ay * ((1 - ax) * g[gw_] + ax * g[gw_ + 1]);
 }
 
 void ParticleFilter::reset(const Pose2& start, double sigmaXY, double sigmaTheta) {
@@ -187,12 +212,18 @@ bool ParticleFilter::update(const Observations& obs) {
   for (const auto& o : obs.landmarks)
     if (o.objectIndex >= 0 || !o.candidates.empty()) lms.push_back(&o);
   const auto& pts = obs.lines.points;
-  if (lms.empty() && pts.empty()) return false;
+  static const std::vector<Eigen::Vector2d> kNone;
+  const auto& edge = hasCarpet_ ? obs.carpetEdge.points : kNone;
+  if (lms.empty() && pts.empty() && edge.empty()) return false;
 
-  std::vector<double> ptInvSigma2(pts.size());
+  std::vector<double> ptInvSigma2(pts.size()), edgeInvSigma2(edge.size());
   for (size_t k = 0; k < pts.size(); ++k) {
     const double s = std::max(1e-3, obs.lines.sigma(pts[k]));
     ptInvSigma2[k] = 1.0 / (s * s);
+  }
+  for (size_t k = 0; k < edge.size(); ++k) {
+    const double s = std::max(1e-3, obs.carpetEdge.sigma(edge[k]));
+    edgeInvSigma2[k] = 1.0 / (s * s);
   }
   std::vector<double> lw(particles_.size()), lik(particles_.size());
   double maxLw = -1e300;
@@ -210,6 +241,16 @@ bool ParticleFilter::update(const Observations& obs) {
       }
       ll += opt_.lineTemper * lsum;
     }
+    if (!edge.empty()) {
+      const double c = std::cos(p.theta), s = std::sin(p.theta);
+      double esum = 0;
+      for (size_t k = 0; k < edge.size(); ++k) {
+        const double wx = p.x + c * edge[k].x() - s * edge[k].y(), wy = p.y + s * edge[k].x() + c * edge[k].y();
+        const double d = carpetEdgeDistance(wx, wy);
+        esum += lineLogLik(d * d * edgeInvSigma2[k]);
+      }
+      ll += opt_.edgeTemper * esum;
+    }
     // The robot cannot stand beyond the walls: a pose off the carpet explains nothing.
     if (std::abs(p.x) > halfX_ - 0.05 || std::abs(p.y) > halfY_ - 0.05) ll -= 20;
     lw[i] = std::log(std::max(1e-300, particles_[i].weight)) + ll;
@@ -217,7 +258,7 @@ bool ParticleFilter::update(const Observations& obs) {
     maxLw = std::max(maxLw, lw[i]);
   }
   // Mean per-observation likelihood under the prior belief, in (outlier floor, 1].
-  const double nTerms = lms.size() + opt_.lineTemper * pts.size();
+  const double nTerms = std::max(1e-9, lms.size() + opt_.lineTemper * pts.size() + opt_.edgeTemper * edge.size());
   double avg = 0;
   for (size_t i = 0; i < particles_.size(); ++i) avg += particles_[i].weight * std::exp(lik[i] / nTerms);
   double sum = 0;

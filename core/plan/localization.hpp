@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "plan/observation.hpp"
@@ -32,6 +33,7 @@ struct ParticleFilterOptions {
   double landmarkOutlier = 0.05;  // uniform floor of the per-landmark likelihood (relative to its peak)
   double lineOutlier = 0.25;      // uniform floor of the per-point line likelihood
   double lineTemper = 0.35;       // exponent on the joint line likelihood (points are correlated)
+  double edgeTemper = 0.02;       // for carpet-edge points: a gentle cue (measured best of 0.005-0.2)
   double lineMaxDistance = 0.5;   // distance-field cap (m)
   double gridResolution = 0.02;   // distance-field cell (m)
   // Resampling and recovery.
@@ -83,11 +85,17 @@ class ParticleFilter {
 
   // Distance (m, capped at lineMaxDistance) from a world ground point to the nearest white line / wall base.
   double lineDistance(double x, double y) const;
+  // Distance (m, capped likewise) from a world ground point to where the green ends:
+  // the carpet's boundary or the base of anything standing on the floor.
+  double carpetEdgeDistance(double x, double y) const;
   // Expected bearing/distance of a landmark object from a pose.
   static void predictLandmark(const Eigen::Vector2d& lm, const Pose2& p, double* bearing, double* distance);
 
  private:
+  using Segments = std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>;
   void buildDistanceField(const World& world);
+  void fillDistanceGrid(const Segments& segs, std::vector<float>& grid) const;
+  double gridDistance(const std::vector<float>& grid, double x, double y) const;
   void resample(const Observations* obs, double injectFraction);
   Pose2 sensorPose(const LandmarkObservation& o, const Pose2& est);
   Pose2 weightedMean(const Pose2* centre, double radius, double angle) const;
@@ -101,11 +109,13 @@ class ParticleFilter {
   // Distance field over the carpet.
   double gx0_ = 0, gy0_ = 0;
   int gw_ = 0, gh_ = 0;
-  std::vector<float> grid_;
+  std::vector<float> grid_;      // white lines and wall bases
+  std::vector<float> edgeGrid_;  // carpet boundary and the bases of what stands on the floor
   // log((1-eps) exp(-q/2) + eps) tabulated over q = d^2/sigma^2 in [0, kLutMax].
   std::vector<double> lineLut_;
   double lineLogLik(double q) const;
   double halfX_ = 2.5, halfY_ = 1.8;  // carpet half extents, for relocalize()
+  bool hasCarpet_ = false;
   int resamples_ = 0, injected_ = 0;
   double wSlow_ = 0, wFast_ = 0;
   // estimate() is asked for several times per frame; the particles change only in

@@ -1,6 +1,6 @@
 // What the vision front end reports to localization for one frame: recognised
 // landmarks (goals, beacons) as bearing/distance in the robot frame, and ground
-// points on white field lines / wall bases. Produced by recognizeObjects()
+// points on white field lines / wall bases and on the carpet's edge. Produced by recognizeObjects()
 // (plan/recognition.hpp), consumed by ParticleFilter::update (plan/localization.hpp).
 // Robot frame: origin at the robot centre on the ground, x forward, y left, CCW+.
 #pragma once
@@ -48,7 +48,10 @@ struct LineObservation {
 struct Observations {
   std::vector<LandmarkObservation> landmarks;
   LineObservation lines;
-  bool empty() const { return landmarks.empty() && lines.points.empty(); }
+  // Ground points where the green carpet ends (its boundary, under the walls), seen
+  // before white is known: the only geometric cue between learning green and white.
+  LineObservation carpetEdge;
+  bool empty() const { return landmarks.empty() && lines.points.empty() && carpetEdge.points.empty(); }
 };
 
 }  // namespace cp

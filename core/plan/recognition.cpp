@@ -377,6 +377,41 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
     }
     out.lines.points = std::move(pts);
   }
+
+  // --- carpet edge: before white is known, where the green ends under the walls ---
+  out.carpetEdge = out.lines;  // same error model (pitch jitter dominates far points)
+  out.carpetEdge.points.clear();
+  if (opt.detectCarpetEdge && known(colorKnown, green) && !known(colorKnown, white)) {
+    const uint8_t G = static_cast<uint8_t>(green + 1);
+    const Eigen::Vector3d c = cam.pose().t;
+    std::vector<Eigen::Vector2d> pts;
+    for (int u = opt.lineColumnStep / 2; u < labels.cols; u += std::max(1, opt.lineColumnStep)) {
+      // From the top down: the first run of carpetEdgeMinRunPx green pixels. Green
+      // seen again above a white line (still unknown) is not the end of the carpet,
+      // and a stray green label in the backdrop is not a run. What stands on the
+      // carpet (goals, beacons, clutter) also ends the green: localization models
+      // those bases as well.
+      const int n = std::max(1, opt.carpetEdgeMinRunPx);
+      int run = 0, v0 = -1;
+      for (int v = 0; v < labels.rows && v0 < 0; ++v) {
+        run = labels.at<uint8_t>(v, u) == G ? run + 1 : 0;
+        if (run == n) v0 = v - n + 1;
+      }
+      if (v0 <= 0) continue;  // no carpet in this column, or it reaches the image top
+      const Eigen::Vector3d r = cam.ray(u + 0.5, v0);
+      if (r.z() > -0.02) continue;  // at or above the horizon
+      const double sc = -c.z() / r.z();
+      const Eigen::Vector2d p(c.x() + sc * r.x(), c.y() + sc * r.y());
+      if (p.norm() <= opt.maxLineRange) pts.push_back(p);
+    }
+    const int maxPts = std::max(1, opt.maxCarpetEdgePoints);
+    if (static_cast<int>(pts.size()) > maxPts) {
+      std::vector<Eigen::Vector2d> sub;
+      for (int i = 0; i < maxPts; ++i) sub.push_back(pts[static_cast<size_t>(i) * pts.size() / maxPts]);
+      pts.swap(sub);
+    }
+    out.carpetEdge.points = std::move(pts);
+  }
   return out;
 }
 

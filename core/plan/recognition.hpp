@@ -29,6 +29,11 @@ struct RecognitionOptions {
   double maxLineRange = 2.0;  // m from the robot
   double pitchSigma = 0.015;  // rad, camera pitch uncertainty (gait jitter) for the line-point sigma
   int maxLinePoints = 40;
+  // Carpet edge (green known, white not yet): in sampled columns, the top of the
+  // topmost run of at least this many green pixels.
+  bool detectCarpetEdge = true;
+  int carpetEdgeMinRunPx = 3;
+  int maxCarpetEdgePoints = 30;
 };
 
 // Landmark reference point on the ground (world frame) that LandmarkObservation

@@ -188,6 +188,38 @@ TEST(Recognition, LinePointsLieOnLines) {
   EXPECT_GE(within, 0.9 * total);
 }
 
+// With only green known, the carpet-edge points lie where the green ends: on the
+// carpet's boundary or at the base of something standing on the floor.
+TEST(Recognition, CarpetEdgePointsLieWhereTheGreenEnds) {
+  const cp::World w = defaultWorld();
+  cp::ParticleFilter pf(w, {}, 1);  // for its carpet-edge distance field
+  std::vector<bool> greenOnly(w.colors.size(), false);
+  greenOnly[w.colorIndex("green")] = true;
+  const cp::Pose2 poses[] = {
+      {-0.5, -0.4, 0.0}, {1.5, 0.9, 0.6}, {-1.8, -1.0, -2.4}, {0.2, 0.2, 1.57}, {-2.1, -1.3, -2.3}};
+  int total = 0, within = 0;
+  double sum = 0;
+  for (const auto& p : poses) {
+    const Frame f = render(w, p, cp::HeadAngles{0.0, -0.2});
+    const cp::Observations o = cp::recognizeObjects(w, greenOnly, f.labels, f.robotCam);
+    EXPECT_TRUE(o.lines.points.empty());  // white is unknown: no line points
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    for (const auto& q : o.carpetEdge.points) {
+      const double d = pf.carpetEdgeDistance(p.x + c * q.x() - s * q.y(), p.y + s * q.x() + c * q.y());
+      ++total;
+      within += d < 0.05;
+      sum += d;
+    }
+  }
+  std::printf("  carpet-edge points: %d, within 5 cm: %.1f%%, mean distance %.1f cm\n", total, 100.0 * within / total,
+              100 * sum / total);
+  EXPECT_GE(total, 40);
+  EXPECT_GE(within, 0.9 * total);
+  // Once white is known the walls are lines: no carpet-edge points.
+  const Frame f = render(w, poses[0], cp::HeadAngles{0.0, -0.2});
+  EXPECT_TRUE(cp::recognizeObjects(w, allKnown(w), f.labels, f.robotCam).carpetEdge.points.empty());
+}
+
 TEST(Recognition, EmptyOrWrongTypeLabels) {
   const cp::World w = defaultWorld();
   const cp::Camera cam(cp::CameraIntrinsics{}, cp::CameraPose::fromRobot(cp::Pose2{}, {}, cp::HeadGeometry{}));
