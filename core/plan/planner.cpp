@@ -108,9 +108,25 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
     std::vector<std::pair<Pose2, HeadAngles>> poses;
 
     if (obj.kind == ObjectKind::Carpet) {
-      // The ground: look down from wherever the robot stands.
-      Eigen::Vector2d p = paths_.nearestFree(Eigen::Vector2d(from.x, from.y));
-      poses.push_back({Pose2{p.x(), p.y(), from.theta}, HeadAngles{0, -0.75}});
+      // The ground: look down from wherever the robot stands, turned (least turn
+      // first) until the carpet fills half the image. Facing a nearby wall, the
+      // carpet is a thin vignetted strip at the image bottom, and a Gaussian learnt
+      // from it misses most of the carpet elsewhere.
+      const Eigen::Vector2d p = paths_.nearestFree(Eigen::Vector2d(from.x, from.y));
+      const HeadAngles down{0, -0.75};
+      Pose2 bestPose{p.x(), p.y(), from.theta};
+      int bestVisible = -1;
+      for (int turn : {0, 1, -1, 2, -2, 3, -3, 4}) {
+        const Pose2 q{p.x(), p.y(), wrapAngle(from.theta + turn * kPi / 4)};
+        const int visible =
+            projectModel(world_, Camera(k, CameraPose::fromRobot(q, down, rc.head))).visibleArea(static_cast<int>(ri));
+        if (visible > bestVisible) {
+          bestVisible = visible;
+          bestPose = q;
+        }
+        if (visible >= 0.5 * k.width * k.height) break;
+      }
+      poses.push_back({bestPose, down});
     } else {
       // Distance at which the region fills a useful part of the image: the wider
       // of 60% of the image width or 50% of its height, but never so far that it
