@@ -48,27 +48,33 @@ Tally sweep(const cp::World& w, const std::string& illumination, bool recovery, 
   return t;
 }
 
-// The paper reports 90 +- 10.7% planning success (worst 70%) without recovery;
-// with recovery we expect at least that on the default field under every preset.
-// Disabled, not deleted: on seeds 1-10 the dim preset reaches 8/10 with recovery,
-// short of the 90% target (see the closing note). Run with --gtest_also_run_disabled_tests.
-TEST(LearningSweep, DISABLED_DefaultWorldEveryIlluminationManySeeds) {
+// Issue 4's target: every illumination preset at least 90% with recovery, here on
+// the default field over seeds 1-10.
+TEST(LearningSweep, DefaultWorldEveryIlluminationManySeeds) {
   const cp::World w = cp::loadWorld(src("worlds/default.json"));
   for (const auto& il : w.illuminations) {
     const Tally rec = sweep(w, il.name, true, 10);
     EXPECT_GE(rec.ok, 9) << il.name << " with recovery";
     EXPECT_LT(rec.worstTime, 420.0);
+  }
+}
+
+// The paper reports 90 +- 10.7% planning success (worst 70%) without recovery; our
+// no-recovery mode (the paper's behaviour) should reach at least its worst case.
+// Disabled, not deleted: on seeds 1-10 the dim preset reaches 6/10 without recovery
+// (session 2; see the closing note). Run with --gtest_also_run_disabled_tests.
+TEST(LearningSweep, DISABLED_DefaultWorldEveryIlluminationManySeedsWithoutRecovery) {
+  const cp::World w = cp::loadWorld(src("worlds/default.json"));
+  for (const auto& il : w.illuminations) {
     const Tally paper = sweep(w, il.name, false, 10);
     EXPECT_GE(paper.ok, 7) << il.name << " without recovery (paper's worst case is 70%)";
   }
 }
 
-// KNOWN ISSUE (reported; kept failing on purpose): home_room fails blue at seeds 5
-// and 6 even with recovery. The heading estimate is ~20 degrees off when the robot
-// arrives in front of panel_blue, so the expected mask lies beside the real panel
-// (see `chromaplan learn worlds/home_room.json --seed 5 --debug-dir D`); each
-// Rotate step turns back to the same wrong estimated heading, the best candidate
-// (the panel, cut by the image edge) scores 0.30-0.33 < 0.40, and Ang_th ends the turn.
+// The other shipped worlds, with recovery: at least 5 of 6 seeds. (Session 1 saw
+// home_room fail blue on seeds 5 and 6 with a ~20 degree heading error in front of
+// panel_blue; both succeed since the carpet-edge cue keeps the heading before white
+// is known.)
 TEST(LearningSweep, OtherShippedWorldsLearnWithRecovery) {
   for (const char* f : {"worlds/home_room.json", "worlds/swapped_pink_blue.json"}) {
     if (!fs::exists(src(f))) continue;
