@@ -45,13 +45,13 @@ bool SimSource::next(Frame& out) {
 
   // Reuse the previous frame's pixel buffers when nobody else holds them (a fresh
   // 100 kB Mat per frame costs page faults comparable to a tenth of the render);
-  // a buffer still referenced elsewhere (a log, the GUI timeline) is left alone.
-  auto reusable = [](cv::Mat& m) {
-    cv::Mat keep;
-    if (m.u && m.u->refcount == 1) keep = std::move(m);
-    return keep;
+  // they are kept across frames without an image. A buffer still referenced
+  // elsewhere (a log, the GUI timeline) is left alone.
+  auto keepIfUnshared = [](cv::Mat& m, cv::Mat& spare) {
+    if (m.u && m.u->refcount == 1) spare = std::move(m);
   };
-  cv::Mat image = reusable(out.image), labels = reusable(out.labels);
+  keepIfUnshared(out.image, spareImage_);
+  keepIfUnshared(out.labels, spareLabels_);
   out = Frame{};
   out.index = index_;
   out.timestamp = static_cast<double>(index_) * dt;
@@ -63,9 +63,10 @@ bool SimSource::next(Frame& out) {
   // Frames without an image still carry odometry and ground truth: the planner
   // asks for vision only when it needs it, which keeps runs far faster than real time.
   if (renderImage_) {
-    sim_->render(camera, motion, simFrameSeed(cfg_.seed, index_), image, cfg_.renderLabels ? &labels : nullptr);
-    out.image = std::move(image);
-    if (cfg_.renderLabels) out.labels = std::move(labels);
+    sim_->render(camera, motion, simFrameSeed(cfg_.seed, index_), spareImage_,
+                 cfg_.renderLabels ? &spareLabels_ : nullptr);
+    out.image = std::move(spareImage_);
+    if (cfg_.renderLabels) out.labels = std::move(spareLabels_);
   }
   ++index_;
   return true;

@@ -65,6 +65,7 @@ class SimSource : public FrameSource {
   WalkCommand cmd_;
   uint64_t index_ = 0;
   bool renderImage_ = true;
+  cv::Mat spareImage_, spareLabels_;  // buffers of an earlier frame, reused by the next render
 };
 
 }  // namespace cp
