@@ -390,3 +390,29 @@ TEST(PlannerTurnEnd, TimeLimitEndsTheTurnWhenTheRotationThresholdIsHuge) {
 }
 
 }  // namespace
+
+// The carpet is learnt from a view where it fills at least half the image: facing a
+// wall 20 cm away (worlds/adversarial/a09) the robot turns in place first; in the
+// open it keeps its heading.
+TEST(PlannerTargetPose, CarpetViewTurnsAwayFromANearbyWall) {
+  const cp::World w = defaultWorld();
+  cp::PlannerOptions opt;
+  cp::Planner p(w, opt, 1);
+  const std::vector<bool> none(w.colors.size(), false);
+  const int green = w.colorIndex("green");
+  auto carpetShare = [&](const cp::Planner::TargetChoice& t) {
+    const cp::Camera cam(opt.robot.camera, cp::CameraPose::fromRobot(t.pose, t.head, opt.robot.head));
+    const cp::ModelProjection mp = cp::projectModel(w, cam);
+    return cv::countNonZero(mp.maskOfColor(green)) / double(opt.robot.camera.width * opt.robot.camera.height);
+  };
+  const cp::Pose2 atWall{-1.6, -1.6, -kPi / 2};  // 20 cm from the south wall, facing it
+  const auto t = p.bestTargetPose(green, atWall, none);
+  ASSERT_TRUE(t.ok) << t.reason;
+  EXPECT_GT(std::abs(cp::wrapAngle(t.pose.theta - atWall.theta)), 0.5);
+  EXPECT_GE(carpetShare(t), 0.5);
+  const cp::Pose2 open{0.3, 0.2, 0.4};
+  const auto u = p.bestTargetPose(green, open, none);
+  ASSERT_TRUE(u.ok);
+  EXPECT_NEAR(u.pose.theta, open.theta, 1e-9);
+  EXPECT_GE(carpetShare(u), 0.5);
+}
