@@ -281,7 +281,58 @@ cv::Mat Planner::expectedMask(const HeadAngles& head, cv::Mat* all) const {
   for (size_t i = 0; i < regions_.size(); ++i)
     if (regions_[i].objectIndex == r.objectIndex && regions_[i].colorIndex == r.colorIndex)
       m.setTo(255, mp.maskOfRegion(static_cast<int>(i)));
-  return m;
+  if (!opt_.recovery) return m;
+  const cv::Point shift = knownPartShift(mp);
+  if (shift == cv::Point(0, 0)) return m;
+  cv::Mat moved;
+  const cv::Mat T = (cv::Mat_<double>(2, 3) << 1, 0, shift.x, 0, 1, shift.y);
+  cv::warpAffine(m, moved, T, m.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+  return moved;
+}
+
+cv::Point Planner::knownPartShift(const ModelProjection& mp) const {
+  // Recovery: a part of the target's object in an already known color (a beacon's
+  // other band) is where the segmentation says it is, whatever the heading error;
+  // the target region sits next to it as the model says. The expected mask moves
+  // with the part's offset, so a bearing error does not push the region out of the
+  // search radius.
+  const PlacedRegion& r = regions_[state_.targetRegion];
+  if (lastLabels_.empty()) return {0, 0};
+  const std::vector<bool> known = knownColors();
+  int anchor = -1, anchorArea = 0;
+  for (size_t i = 0; i < regions_.size(); ++i) {
+    const PlacedRegion& o = regions_[i];
+    if (o.objectIndex != r.objectIndex || o.colorIndex == r.colorIndex || !known[o.colorIndex]) continue;
+    const int a = mp.visibleArea(static_cast<int>(i));
+    if (a > anchorArea) {
+      anchor = static_cast<int>(i);
+      anchorArea = a;
+    }
+  }
+  if (anchor < 0 || anchorArea < opt_.search.minArea / 2) return {0, 0};
+  const cv::Rect eb = cv::boundingRect(mp.maskOfRegion(anchor));
+  const cv::Mat seen = lastLabels_ == regions_[anchor].colorIndex + 1;
+  cv::Mat cc, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(seen, cc, stats, centroids, 8, CV_32S);
+  auto agree = [](double a, double b) { return std::min(a, b) / std::max(a, b); };
+  const cv::Point ec(eb.x + eb.width / 2, eb.y + eb.height / 2);
+  cv::Point best(0, 0);
+  double bestDist = std::numeric_limits<double>::infinity();
+  for (int k = 1; k < n; ++k) {
+    const cv::Rect b(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                     stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    // The same part: about its expected size, within a third of the image sideways
+    // and a quarter vertically (a larger offset is another object of that color).
+    if (agree(b.width, eb.width) * agree(b.height, eb.height) < 0.4) continue;
+    const cv::Point d(b.x + b.width / 2 - ec.x, b.y + b.height / 2 - ec.y);
+    if (std::abs(d.x) > lastLabels_.cols / 3 || std::abs(d.y) > lastLabels_.rows / 4) continue;
+    const double dist = std::hypot(d.x, d.y);
+    if (dist < bestDist) {
+      bestDist = dist;
+      best = d;
+    }
+  }
+  return best;
 }
 
 WalkCommand Planner::walk(const Pose2& est) {

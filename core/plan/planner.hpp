@@ -23,6 +23,7 @@
 #include "color/color_model.hpp"
 #include "color/learn.hpp"
 #include "plan/localization.hpp"
+#include "plan/model_projection.hpp"
 #include "plan/observation.hpp"
 #include "plan/path_planner.hpp"
 #include "plan/target_search.hpp"
@@ -156,6 +157,7 @@ class Planner {
   void learnFrame(const Frame& frame, double now);
   void dumpSearch(const Frame& frame);
   cv::Mat expectedMask(const HeadAngles& head, cv::Mat* all = nullptr) const;
+  cv::Point knownPartShift(const ModelProjection& mp) const;
   ColorProgress& current();
 
   World world_;
