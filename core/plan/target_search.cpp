@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "color/regions.hpp"
+
 namespace cp {
 
 double scoreCandidate(const cv::Rect& box, int area, const cv::Rect& eb, int expectedArea, double searchRadius) {
@@ -29,7 +31,9 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   // An occluder can split the expected region (a goal in front of a wall): match
   // against its largest visible part, which is what one homogeneous fill can find.
   cv::Mat expectedPart = expectedMask;
-  {
+  // Usually the expected region is one piece: the run-length count is much cheaper
+  // than connected-component labelling (and single-threaded).
+  if (color::findRegions(expectedMask).size() > 1) {
     cv::Mat cc, stats, centroids;
     const int n = cv::connectedComponentsWithStats(expectedMask, cc, stats, centroids, 8, CV_32S);
     if (n > 2) {
