@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "color/regions.hpp"
 #include "color/segment.hpp"
 #include "color/ycbcr.hpp"
 #include "plan/learnability.hpp"
@@ -159,6 +160,15 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
 
     for (const auto& [pose, head] : poses) {
       ++considered;
+      // Cost: motion (metres, with turning weighted as 0.25 m per radian), plus a
+      // small preference for larger views. A pose whose motion alone, less the
+      // largest view bonus, cannot beat the best so far is not projected at all.
+      const double dist = std::hypot(pose.x - from.x, pose.y - from.y);
+      const double headingToGoal = dist > 0.05 ? std::atan2(pose.y - from.y, pose.x - from.x) : pose.theta;
+      const double turn =
+          std::abs(wrapAngle(headingToGoal - from.theta)) + std::abs(wrapAngle(pose.theta - headingToGoal));
+      const double motion = dist + 0.25 * turn;
+      if (motion - opt_.viewBonus >= best.cost) continue;
       Camera cam(k, CameraPose::fromRobot(pose, head, rc.head));
       ModelProjection mp = projectModel(world_, cam);
       const int visible = mp.visibleArea(static_cast<int>(ri));
@@ -188,14 +198,8 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
             ambiguous = true;
       }
       if (ambiguous) continue;
-      // Cost: motion (metres, with turning weighted as 0.25 m per radian), plus a
-      // small preference for larger views.
-      const double dist = std::hypot(pose.x - from.x, pose.y - from.y);
-      const double headingToGoal = dist > 0.05 ? std::atan2(pose.y - from.y, pose.x - from.x) : pose.theta;
-      const double turn =
-          std::abs(wrapAngle(headingToGoal - from.theta)) + std::abs(wrapAngle(pose.theta - headingToGoal));
       const double viewBonus = opt_.viewBonus * std::min(1.0, visible / (0.2 * k.width * k.height));
-      const double cost = dist + 0.25 * turn - viewBonus;
+      const double cost = motion - viewBonus;
       if (cost < best.cost) {
         best.ok = true;
         best.region = static_cast<int>(ri);
@@ -311,20 +315,17 @@ cv::Point Planner::knownPartShift(const ModelProjection& mp) const {
   }
   if (anchor < 0 || anchorArea < opt_.search.minArea / 2) return {0, 0};
   const cv::Rect eb = cv::boundingRect(mp.maskOfRegion(anchor));
-  const cv::Mat seen = lastLabels_ == regions_[anchor].colorIndex + 1;
-  cv::Mat cc, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(seen, cc, stats, centroids, 8, CV_32S);
+  const color::Label want = static_cast<color::Label>(regions_[anchor].colorIndex + 1);
   auto agree = [](double a, double b) { return std::min(a, b) / std::max(a, b); };
   const cv::Point ec(eb.x + eb.width / 2, eb.y + eb.height / 2);
   cv::Point best(0, 0);
   double bestDist = std::numeric_limits<double>::infinity();
-  for (int k = 1; k < n; ++k) {
-    const cv::Rect b(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
-                     stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+  for (const color::Region& g : color::findRegions(lastLabels_)) {
+    if (g.label != want) continue;
     // The same part: about its expected size, within a third of the image sideways
     // and a quarter vertically (a larger offset is another object of that color).
-    if (agree(b.width, eb.width) * agree(b.height, eb.height) < 0.4) continue;
-    const cv::Point d(b.x + b.width / 2 - ec.x, b.y + b.height / 2 - ec.y);
+    if (agree(g.width, eb.width) * agree(g.height, eb.height) < 0.4) continue;
+    const cv::Point d(g.x + g.width / 2 - ec.x, g.y + g.height / 2 - ec.y);
     if (std::abs(d.x) > lastLabels_.cols / 3 || std::abs(d.y) > lastLabels_.rows / 4) continue;
     const double dist = std::hypot(d.x, d.y);
     if (dist < bestDist) {
