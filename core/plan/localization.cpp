@@ -231,26 +231,19 @@ bool ParticleFilter::update(const Observations& obs) {
     const Pose2& p = particles_[i].pose;
     double ll = 0;
     for (const auto* o : lms) ll += landmarkLogLik(*o, p);
-    if (!pts.empty()) {
+    // Ground points in the robot frame, scored against a distance field at this pose.
+    auto pointsLogLik = [&](const std::vector<Eigen::Vector2d>& q, const std::vector<double>& invSigma2,
+                            const std::vector<float>& field) {
       const double c = std::cos(p.theta), s = std::sin(p.theta);
-      double lsum = 0;
-      for (size_t k = 0; k < pts.size(); ++k) {
-        const double wx = p.x + c * pts[k].x() - s * pts[k].y(), wy = p.y + s * pts[k].x() + c * pts[k].y();
-        const double d = lineDistance(wx, wy);
-        lsum += lineLogLik(d * d * ptInvSigma2[k]);
+      double sum = 0;
+      for (size_t k = 0; k < q.size(); ++k) {
+        const double d = gridDistance(field, p.x + c * q[k].x() - s * q[k].y(), p.y + s * q[k].x() + c * q[k].y());
+        sum += lineLogLik(d * d * invSigma2[k]);
       }
-      ll += opt_.lineTemper * lsum;
-    }
-    if (!edge.empty()) {
-      const double c = std::cos(p.theta), s = std::sin(p.theta);
-      double esum = 0;
-      for (size_t k = 0; k < edge.size(); ++k) {
-        const double wx = p.x + c * edge[k].x() - s * edge[k].y(), wy = p.y + s * edge[k].x() + c * edge[k].y();
-        const double d = carpetEdgeDistance(wx, wy);
-        esum += lineLogLik(d * d * edgeInvSigma2[k]);
-      }
-      ll += opt_.edgeTemper * esum;
-    }
+      return sum;
+    };
+    if (!pts.empty()) ll += opt_.lineTemper * pointsLogLik(pts, ptInvSigma2, grid_);
+    if (!edge.empty()) ll += opt_.edgeTemper * pointsLogLik(edge, edgeInvSigma2, edgeGrid_);
     // The robot cannot stand beyond the walls: a pose off the carpet explains nothing.
     if (std::abs(p.x) > halfX_ - 0.05 || std::abs(p.y) > halfY_ - 0.05) ll -= 20;
     lw[i] = std::log(std::max(1e-300, particles_[i].weight)) + ll;

@@ -9,6 +9,15 @@ namespace cp {
 
 namespace {
 
+// At most n points, evenly spaced through the list (keeps the columns' spread).
+std::vector<Eigen::Vector2d> evenSubset(std::vector<Eigen::Vector2d> pts, int n) {
+  n = std::max(1, n);
+  if (static_cast<int>(pts.size()) <= n) return pts;
+  std::vector<Eigen::Vector2d> sub;
+  for (int i = 0; i < n; ++i) sub.push_back(pts[static_cast<size_t>(i) * pts.size() / n]);
+  return sub;
+}
+
 bool known(const std::vector<bool>& k, int c) {
   return c >= 0 && c < static_cast<int>(k.size()) && k[c];
 }
@@ -369,13 +378,7 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
         pts.push_back(p);
       }
     }
-    const int maxPts = std::max(1, opt.maxLinePoints);
-    if (static_cast<int>(pts.size()) > maxPts) {
-      std::vector<Eigen::Vector2d> sub;
-      for (int i = 0; i < maxPts; ++i) sub.push_back(pts[static_cast<size_t>(i) * pts.size() / maxPts]);
-      pts.swap(sub);
-    }
-    out.lines.points = std::move(pts);
+    out.lines.points = evenSubset(std::move(pts), opt.maxLinePoints);
   }
 
   // --- carpet edge: before white is known, where the green ends under the walls ---
@@ -404,13 +407,7 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
       const Eigen::Vector2d p(c.x() + sc * r.x(), c.y() + sc * r.y());
       if (p.norm() <= opt.maxLineRange) pts.push_back(p);
     }
-    const int maxPts = std::max(1, opt.maxCarpetEdgePoints);
-    if (static_cast<int>(pts.size()) > maxPts) {
-      std::vector<Eigen::Vector2d> sub;
-      for (int i = 0; i < maxPts; ++i) sub.push_back(pts[static_cast<size_t>(i) * pts.size() / maxPts]);
-      pts.swap(sub);
-    }
-    out.carpetEdge.points = std::move(pts);
+    out.carpetEdge.points = evenSubset(std::move(pts), opt.maxCarpetEdgePoints);
   }
   return out;
 }
