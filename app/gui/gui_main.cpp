@@ -23,6 +23,7 @@
 #include "color/cpmap_io.hpp"
 #include "imgui_session.hpp"
 #include "script.hpp"
+#include "source_dir.hpp"
 #include "workbench.hpp"
 
 namespace {
@@ -91,16 +92,8 @@ bool parse(int argc, char** argv, Args& a) {
   return true;
 }
 
-std::string sourceDir() {
-#ifdef CHROMAPLAN_SOURCE_DIR
-  return CHROMAPLAN_SOURCE_DIR;
-#else
-  return ".";
-#endif
-}
-
 std::string defaultWorld() {
-  return sourceDir() + "/worlds/default.json";
+  return cp::gui::sourceDir() + "/worlds/default.json";
 }
 
 }  // namespace
@@ -127,7 +120,7 @@ int main(int argc, char** argv) {
       std::string err;
       const bool log = isLog(a.world);
       std::string world = a.world.empty() ? defaultWorld() : a.world;
-      if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", sourceDir()});
+      if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()});
       if (!wb.loadWorldFile(world, &err)) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
       if (!a.map.empty()) wb.setMapBundle(std::make_shared<cp::color::MapBundle>(cp::color::loadCpmap(a.map)));
       if (!a.camera.empty()) wb.setCameraStream(std::make_unique<cp::views::CameraStream>(a.camera, wb.mapBundle()));

@@ -23,6 +23,7 @@
 #include "backend/render_context.hpp"
 #include "imgui_session.hpp"
 #include "run/recorded_run.hpp"
+#include "source_dir.hpp"
 #include "workbench.hpp"
 
 namespace {
@@ -47,14 +48,6 @@ struct Args {
 
 bool isLog(const std::string& p) {
   return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
-}
-
-std::string sourceDir() {
-#ifdef CHROMAPLAN_SOURCE_DIR
-  return CHROMAPLAN_SOURCE_DIR;
-#else
-  return ".";
-#endif
 }
 
 bool parse(int argc, char** argv, Args& a) {
@@ -162,7 +155,8 @@ int main(int argc, char** argv) {
       cp::views::Workbench wb(wo);
       std::string err;
       const bool log = isLog(a.world);
-      const std::string world = log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", sourceDir()}) : a.world;
+      const std::string world =
+          log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()}) : a.world;
       if (!wb.loadWorldFile(world, &err)) {
         std::fprintf(stderr, "chromaplan-snapshot: %s\n", err.c_str());
         return 1;

@@ -340,6 +340,7 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
   out.lines.sigmaFloor = 0.02;
   out.lines.sigmaPerMetre = 0.02;
   out.lines.sigmaPerMetre2 = opt.pitchSigma / std::max(0.05, camZ);
+  out.carpetEdge = out.lines;  // same error model (pitch jitter dominates far points); no points yet
   if (opt.detectLines && known(colorKnown, white) && known(colorKnown, green)) {
     const uint8_t W = static_cast<uint8_t>(white + 1), G = static_cast<uint8_t>(green + 1);
     std::vector<cv::Rect> skip;
@@ -382,8 +383,6 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
   }
 
   // --- carpet edge: before white is known, where the green ends under the walls ---
-  out.carpetEdge = out.lines;  // same error model (pitch jitter dominates far points)
-  out.carpetEdge.points.clear();
   if (opt.detectCarpetEdge && known(colorKnown, green) && !known(colorKnown, white)) {
     const uint8_t G = static_cast<uint8_t>(green + 1);
     const Eigen::Vector3d c = cam.pose().t;

@@ -36,13 +36,11 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   if (color::findRegions(expectedMask).size() > 1) {
     cv::Mat cc, stats, centroids;
     const int n = cv::connectedComponentsWithStats(expectedMask, cc, stats, centroids, 8, CV_32S);
-    if (n > 2) {
-      int best = 1;
-      for (int k = 2; k < n; ++k)
-        if (stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = k;
-      expectedPart = cc == best;
-      out.expectedArea = stats.at<int>(best, cv::CC_STAT_AREA);
-    }
+    int best = 1;
+    for (int k = 2; k < n; ++k)
+      if (stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = k;
+    expectedPart = cc == best;
+    out.expectedArea = stats.at<int>(best, cv::CC_STAT_AREA);
   }
   out.expectedBox = cv::boundingRect(expectedPart);
 

@@ -163,29 +163,42 @@ TEST(Recognition, SwappedBandOrderIdentifiesTheOtherBeacon) {
   EXPECT_LT(std::abs(cp::wrapAngle(l->bearing - b)), 3 * kDeg);
 }
 
-TEST(Recognition, LinePointsLieOnLines) {
-  const cp::World w = defaultWorld();
-  cp::ParticleFilter pf(w, {}, 1);  // for its line distance field
-  const cp::Pose2 poses[] = {{-0.5, -0.4, 0.0}, {1.5, 0.9, 0.6}, {-1.8, -1.0, -2.4}, {0.2, 0.2, 1.57}};
-  int total = 0, within = 0;
+// Robot-frame ground points seen from `pose`, scored by their world-frame distance
+// to a distance field (lines, or where the green ends).
+struct PointTally {
+  int total = 0, within = 0;  // within: closer than 5 cm
   double sum = 0;
-  for (const auto& p : poses) {
-    const Frame f = render(w, p, cp::HeadAngles{0.0, -0.35});
-    const cp::Observations o = cp::recognizeObjects(w, allKnown(w), f.labels, f.robotCam);
-    EXPECT_GE(o.lines.points.size(), 5u);
-    EXPECT_LE(o.lines.points.size(), 40u);
-    const double c = std::cos(p.theta), s = std::sin(p.theta);
-    for (const auto& q : o.lines.points) {
-      EXPECT_LE(q.norm(), 2.0 + 1e-9);
-      const double d = pf.lineDistance(p.x + c * q.x() - s * q.y(), p.y + s * q.x() + c * q.y());
+  template <class Distance>
+  void add(const cp::Pose2& pose, const std::vector<Eigen::Vector2d>& pts, Distance distance) {
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    for (const auto& q : pts) {
+      const double d = distance(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
       ++total;
       within += d < 0.05;
       sum += d;
     }
   }
-  std::printf("  line points: %d, within 5 cm: %.1f%%, mean distance %.1f cm\n", total, 100.0 * within / total,
-              100 * sum / total);
-  EXPECT_GE(within, 0.9 * total);
+  void print(const char* what) const {
+    std::printf("  %s: %d, within 5 cm: %.1f%%, mean distance %.1f cm\n", what, total, 100.0 * within / total,
+                100 * sum / total);
+  }
+};
+
+TEST(Recognition, LinePointsLieOnLines) {
+  const cp::World w = defaultWorld();
+  cp::ParticleFilter pf(w, {}, 1);  // for its line distance field
+  const cp::Pose2 poses[] = {{-0.5, -0.4, 0.0}, {1.5, 0.9, 0.6}, {-1.8, -1.0, -2.4}, {0.2, 0.2, 1.57}};
+  PointTally t;
+  for (const auto& p : poses) {
+    const Frame f = render(w, p, cp::HeadAngles{0.0, -0.35});
+    const cp::Observations o = cp::recognizeObjects(w, allKnown(w), f.labels, f.robotCam);
+    EXPECT_GE(o.lines.points.size(), 5u);
+    EXPECT_LE(o.lines.points.size(), 40u);
+    for (const auto& q : o.lines.points) EXPECT_LE(q.norm(), 2.0 + 1e-9);
+    t.add(p, o.lines.points, [&](double x, double y) { return pf.lineDistance(x, y); });
+  }
+  t.print("line points");
+  EXPECT_GE(t.within, 0.9 * t.total);
 }
 
 // With only green known, the carpet-edge points lie where the green ends: on the
@@ -197,24 +210,16 @@ TEST(Recognition, CarpetEdgePointsLieWhereTheGreenEnds) {
   greenOnly[w.colorIndex("green")] = true;
   const cp::Pose2 poses[] = {
       {-0.5, -0.4, 0.0}, {1.5, 0.9, 0.6}, {-1.8, -1.0, -2.4}, {0.2, 0.2, 1.57}, {-2.1, -1.3, -2.3}};
-  int total = 0, within = 0;
-  double sum = 0;
+  PointTally t;
   for (const auto& p : poses) {
     const Frame f = render(w, p, cp::HeadAngles{0.0, -0.2});
     const cp::Observations o = cp::recognizeObjects(w, greenOnly, f.labels, f.robotCam);
     EXPECT_TRUE(o.lines.points.empty());  // white is unknown: no line points
-    const double c = std::cos(p.theta), s = std::sin(p.theta);
-    for (const auto& q : o.carpetEdge.points) {
-      const double d = pf.carpetEdgeDistance(p.x + c * q.x() - s * q.y(), p.y + s * q.x() + c * q.y());
-      ++total;
-      within += d < 0.05;
-      sum += d;
-    }
+    t.add(p, o.carpetEdge.points, [&](double x, double y) { return pf.carpetEdgeDistance(x, y); });
   }
-  std::printf("  carpet-edge points: %d, within 5 cm: %.1f%%, mean distance %.1f cm\n", total, 100.0 * within / total,
-              100 * sum / total);
-  EXPECT_GE(total, 40);
-  EXPECT_GE(within, 0.9 * total);
+  t.print("carpet-edge points");
+  EXPECT_GE(t.total, 40);
+  EXPECT_GE(t.within, 0.9 * t.total);
   // Once white is known the walls are lines: no carpet-edge points.
   const Frame f = render(w, poses[0], cp::HeadAngles{0.0, -0.2});
   EXPECT_TRUE(cp::recognizeObjects(w, allKnown(w), f.labels, f.robotCam).carpetEdge.points.empty());
