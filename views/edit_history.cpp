@@ -1,4 +1,4 @@
-#include "edit_history.hpp"
+#include "chromaplan/views/edit_history.hpp"
 
 namespace cp::views {
 namespace {

@@ -6,7 +6,7 @@
 #include <deque>
 #include <string>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp::views {
 

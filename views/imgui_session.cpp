@@ -1,4 +1,4 @@
-#include "imgui_session.hpp"
+#include "chromaplan/views/imgui_session.hpp"
 
 #include <GL/gl.h>
 #include <backends/imgui_impl_opengl2.h>

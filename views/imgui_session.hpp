@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "backend/render_context.hpp"
+#include "chromaplan/views/backend/render_context.hpp"
 
 namespace cp::views {
 

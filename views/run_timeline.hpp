@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "view_data.hpp"
+#include "chromaplan/views/view_data.hpp"
 
 namespace cp::color {
 class ColorModelSet;

@@ -40,7 +40,10 @@ file(GLOB CHROMAPLAN_VIEWS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/run/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/backend/render_context.cpp)
 add_library(chromaplan_views STATIC ${CHROMAPLAN_VIEWS_SOURCES})
-target_include_directories(chromaplan_views PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+# Included as "chromaplan/views/...": the root holds one link, chromaplan/views -> views/.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include/views/chromaplan)
+file(CREATE_LINK ${CMAKE_CURRENT_LIST_DIR} ${CMAKE_BINARY_DIR}/include/views/chromaplan/views SYMBOLIC)
+target_include_directories(chromaplan_views PUBLIC ${CMAKE_BINARY_DIR}/include/views)
 target_link_libraries(chromaplan_views
   PUBLIC chromaplan_core chromaplan_imgui ${VTK_LIBRARIES}
   PRIVATE chromaplan_warnings)

@@ -1,4 +1,4 @@
-#include "workbench.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 #include <GL/gl.h>
 #include <imgui.h>
@@ -10,16 +10,16 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "color/color_map.hpp"
-#include "color/map_bundle.hpp"
-#include "color/segment.hpp"
-#include "color/stats_json.hpp"
-#include "color/ycbcr.hpp"
-#include "panels/panels.hpp"
-#include "plan/run_outputs.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/run/run_outputs.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace cp::views {
 

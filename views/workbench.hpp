@@ -11,16 +11,16 @@
 #include <string>
 #include <vector>
 
-#include "color/map_bundle.hpp"
-#include "edit_history.hpp"
-#include "run/camera_stream.hpp"
-#include "run/recorded_run.hpp"
-#include "run/run_job.hpp"
-#include "run_timeline.hpp"
-#include "vtk/colorspace_view.hpp"
-#include "vtk/field3d_view.hpp"
-#include "world/constraints.hpp"
-#include "world/world.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/views/edit_history.hpp"
+#include "chromaplan/views/run/camera_stream.hpp"
+#include "chromaplan/views/run/recorded_run.hpp"
+#include "chromaplan/views/run/run_job.hpp"
+#include "chromaplan/views/run_timeline.hpp"
+#include "chromaplan/views/vtk/colorspace_view.hpp"
+#include "chromaplan/views/vtk/field3d_view.hpp"
+#include "chromaplan/world/constraints.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp::views {
 

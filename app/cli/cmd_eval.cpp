@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <iostream>
 
+#include "chromaplan/eval/evaluation.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "plan/evaluation.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
 
 namespace {
 

@@ -2,15 +2,15 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "chromaplan/color/atlas.hpp"
+#include "chromaplan/color/cmvision_io.hpp"
+#include "chromaplan/color/col_io.hpp"
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/file_io.hpp"
+#include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/atlas.hpp"
-#include "color/cmvision_io.hpp"
-#include "color/col_io.hpp"
-#include "color/cpmap_io.hpp"
-#include "color/file_io.hpp"
-#include "color/stats_json.hpp"
-#include "util/atomic_file.hpp"
 
 namespace {
 

@@ -1,15 +1,15 @@
 // `chromaplan import`: reads another team's color table into a .cpmap.
 #include <iostream>
 
+#include "chromaplan/color/cmvision_io.hpp"
+#include "chromaplan/color/col_io.hpp"
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/file_io.hpp"
+#include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/cmvision_io.hpp"
-#include "color/col_io.hpp"
-#include "color/cpmap_io.hpp"
-#include "color/file_io.hpp"
-#include "color/stats_json.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
 
 namespace {
 

@@ -7,15 +7,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/run/run_outputs.hpp"
+#include "chromaplan/run/static_learning.hpp"
+#include "chromaplan/stream/video_source.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "plan/learning_run.hpp"
-#include "plan/run_outputs.hpp"
-#include "plan/static_learning.hpp"
-#include "stream/video_source.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
-#include "world/world_io.hpp"
 
 namespace {
 

@@ -5,14 +5,14 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/file_io.hpp"
+#include "chromaplan/color/learn.hpp"
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/cpmap_io.hpp"
-#include "color/file_io.hpp"
-#include "color/learn.hpp"
-#include "color/ycbcr.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
 
 namespace {
 

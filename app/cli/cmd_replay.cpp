@@ -7,18 +7,18 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/math.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/ycbcr.hpp"
-#include "stream/run_log.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
 
 namespace cp::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 const char* kHelp =
     "usage: chromaplan replay LOG [--frames-out DIR] [--verify]\n"

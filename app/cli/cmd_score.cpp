@@ -4,12 +4,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/file_io.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/cpmap_io.hpp"
-#include "color/file_io.hpp"
-#include "color/segment.hpp"
-#include "util/errors.hpp"
 
 namespace {
 

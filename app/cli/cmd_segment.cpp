@@ -2,11 +2,11 @@
 // color-coded overlay (and optionally the raw label image).
 #include <iostream>
 
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/file_io.hpp"
+#include "chromaplan/color/segment.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/cpmap_io.hpp"
-#include "color/file_io.hpp"
-#include "color/segment.hpp"
 
 namespace {
 

@@ -13,20 +13,20 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/stream/sim_source.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "color/ycbcr.hpp"
-#include "stream/run_log.hpp"
-#include "stream/sim_source.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
-#include "world/world_io.hpp"
 
 namespace cp::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 const char* kHelp =
     "usage: chromaplan simulate WORLD --out DIR [options]\n"

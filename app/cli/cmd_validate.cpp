@@ -1,11 +1,11 @@
 // `chromaplan validate WORLD...`: load each world and print its constraint report.
 #include <iostream>
 
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/constraints.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "util/errors.hpp"
-#include "world/constraints.hpp"
-#include "world/world_io.hpp"
 
 namespace {
 

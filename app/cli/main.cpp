@@ -1,9 +1,9 @@
 // `chromaplan` CLI entry point: dispatches to registered subcommands.
 #include <iostream>
 
+#include "chromaplan/util/errors.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
-#include "util/errors.hpp"
 
 namespace cp::cli {
 

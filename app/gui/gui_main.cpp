@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "backend/render_context.hpp"
-#include "color/cpmap_io.hpp"
-#include "imgui_session.hpp"
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/views/backend/render_context.hpp"
+#include "chromaplan/views/imgui_session.hpp"
+#include "chromaplan/views/workbench.hpp"
 #include "script.hpp"
 #include "source_dir.hpp"
-#include "workbench.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "workbench.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 namespace cp::gui {
 

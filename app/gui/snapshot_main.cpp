@@ -20,11 +20,11 @@
 #include <memory>
 #include <string>
 
-#include "backend/render_context.hpp"
-#include "imgui_session.hpp"
-#include "run/recorded_run.hpp"
+#include "chromaplan/views/backend/render_context.hpp"
+#include "chromaplan/views/imgui_session.hpp"
+#include "chromaplan/views/run/recorded_run.hpp"
+#include "chromaplan/views/workbench.hpp"
 #include "source_dir.hpp"
-#include "workbench.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "color/atlas.hpp"
+#include "chromaplan/color/atlas.hpp"
 
 #include <opencv2/imgproc.hpp>
 #include <string>

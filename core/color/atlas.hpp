@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "color/map_bundle.hpp"
+#include "chromaplan/color/map_bundle.hpp"
 
 namespace cp::color {
 

@@ -1,11 +1,11 @@
-#include "color/cmvision_io.hpp"
+#include "chromaplan/color/cmvision_io.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

@@ -1,9 +1,9 @@
-#include "color/col_io.hpp"
+#include "chromaplan/color/col_io.hpp"
 
 #include <array>
 #include <cctype>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

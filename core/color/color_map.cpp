@@ -1,4 +1,4 @@
-#include "color/color_map.hpp"
+#include "chromaplan/color/color_map.hpp"
 
 #include <algorithm>
 #include <array>

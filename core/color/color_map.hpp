@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 

@@ -1,11 +1,11 @@
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <map>
 #include <stdexcept>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "color/gauss_stats.hpp"
-#include "color/ycbcr.hpp"
+#include "chromaplan/color/gauss_stats.hpp"
+#include "chromaplan/color/ycbcr.hpp"
 
 namespace cp::color {
 

@@ -1,11 +1,11 @@
-#include "color/cpmap_io.hpp"
+#include "chromaplan/color/cpmap_io.hpp"
 
 #include <cmath>
 #include <cstring>
 
-#include "util/atomic_file.hpp"
-#include "util/crc32.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/crc32.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "color/map_bundle.hpp"
+#include "chromaplan/color/map_bundle.hpp"
 
 namespace cp::color {
 

@@ -1,4 +1,4 @@
-#include "color/file_io.hpp"
+#include "chromaplan/color/file_io.hpp"
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -6,8 +6,8 @@
 #include <set>
 #include <vector>
 
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

@@ -1,4 +1,4 @@
-#include "color/gauss_stats.hpp"
+#include "chromaplan/color/gauss_stats.hpp"
 
 namespace cp::color {
 

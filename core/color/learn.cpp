@@ -1,4 +1,4 @@
-#include "color/learn.hpp"
+#include "chromaplan/color/learn.hpp"
 
 #include <stdexcept>
 #include <vector>

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
-#include "color/color_map.hpp"
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 

@@ -1,8 +1,8 @@
-#include "color/map_bundle.hpp"
+#include "chromaplan/color/map_bundle.hpp"
 
 #include <string>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

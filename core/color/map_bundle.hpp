@@ -3,8 +3,8 @@
 // Gaussian statistics (count 0), so the table is never silently rebuilt.
 #pragma once
 
-#include "color/color_map.hpp"
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 

@@ -1,4 +1,4 @@
-#include "color/regions.hpp"
+#include "chromaplan/color/regions.hpp"
 
 #include <stdexcept>
 

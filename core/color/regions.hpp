@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 

@@ -1,4 +1,4 @@
-#include "color/segment.hpp"
+#include "chromaplan/color/segment.hpp"
 
 #include <stdexcept>
 

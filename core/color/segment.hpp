@@ -3,7 +3,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "color/color_map.hpp"
+#include "chromaplan/color/color_map.hpp"
 
 namespace cp::color {
 

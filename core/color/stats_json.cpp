@@ -1,8 +1,8 @@
-#include "color/stats_json.hpp"
+#include "chromaplan/color/stats_json.hpp"
 
 #include <cmath>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 

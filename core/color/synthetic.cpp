@@ -1,4 +1,4 @@
-#include "color/synthetic.hpp"
+#include "chromaplan/color/synthetic.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
-#include "color/color_model.hpp"
+#include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 

@@ -1,10 +1,10 @@
-#include "color/ycbcr.hpp"
+#include "chromaplan/color/ycbcr.hpp"
 
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 

@@ -1,4 +1,4 @@
-#include "plan/learnability.hpp"
+#include "chromaplan/plan/learnability.hpp"
 
 #include <cmath>
 

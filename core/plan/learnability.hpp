@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

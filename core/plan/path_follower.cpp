@@ -1,4 +1,4 @@
-#include "plan/path_follower.hpp"
+#include "chromaplan/plan/path_follower.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "robot/robot.hpp"
+#include "chromaplan/robot/robot.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "plan/path_planner.hpp"
+#include "chromaplan/plan/path_planner.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "plan/planner.hpp"
+#include "chromaplan/plan/planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,18 +8,18 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
-#include "color/regions.hpp"
-#include "color/segment.hpp"
-#include "color/ycbcr.hpp"
-#include "plan/learnability.hpp"
-#include "plan/model_projection.hpp"
-#include "plan/path_follower.hpp"
-#include "plan/recognition.hpp"
+#include "chromaplan/color/regions.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/plan/learnability.hpp"
+#include "chromaplan/plan/path_follower.hpp"
+#include "chromaplan/util/math.hpp"
 
 namespace cp {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 color::Rgb toRgb(const std::array<uint8_t, 3>& d) {
   return color::Rgb{d[0], d[1], d[2]};

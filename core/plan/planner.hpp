@@ -19,16 +19,16 @@
 #include <string>
 #include <vector>
 
-#include "color/color_map.hpp"
-#include "color/color_model.hpp"
-#include "color/learn.hpp"
-#include "plan/localization.hpp"
-#include "plan/model_projection.hpp"
-#include "plan/observation.hpp"
-#include "plan/path_planner.hpp"
-#include "plan/target_search.hpp"
-#include "stream/frame.hpp"
-#include "world/world.hpp"
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/color_model.hpp"
+#include "chromaplan/color/learn.hpp"
+#include "chromaplan/localization/localization.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/perception/observation.hpp"
+#include "chromaplan/perception/target_search.hpp"
+#include "chromaplan/plan/path_planner.hpp"
+#include "chromaplan/stream/frame.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "robot/camera.hpp"
+#include "chromaplan/robot/camera.hpp"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,12 +1,13 @@
-#include "robot/robot.hpp"
+#include "chromaplan/robot/robot.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "chromaplan/util/math.hpp"
+
 namespace cp {
 
 double wrapAngle(double a) {
-  constexpr double kPi = 3.14159265358979323846;
   a = std::fmod(a + kPi, 2 * kPi);
   if (a < 0) a += 2 * kPi;
   return a - kPi;

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "robot/camera.hpp"
-#include "world/world.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -2,8 +2,8 @@
 // grid-interpolated Lambertian lighting, then the camera pipeline (motion blur,
 // vignetting, gain/exposure, clipping, gamma, BT.601 full-range YCbCr, chroma
 // shift, counter-based sensor noise). See docs/simulator.md.
-#include "sim/camera_simulator.hpp"
-#include "util/hash.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/util/hash.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,11 +17,12 @@
 #endif
 #include <vector>
 
+#include "chromaplan/util/math.hpp"
+
 namespace cp {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr float kNear = 0.02f;       // near clipping plane (metres of camera depth)
 constexpr int kMaxVerts = 32;        // after clipping a 24-gon
 constexpr int kGammaLutSize = 4096;  // indexed by sqrt(linear)

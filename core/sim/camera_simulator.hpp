@@ -10,8 +10,8 @@
 #include <memory>
 #include <opencv2/core.hpp>
 
-#include "robot/camera.hpp"
-#include "world/world.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

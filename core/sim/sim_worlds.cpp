@@ -1,12 +1,12 @@
-#include "sim/sim_worlds.hpp"
+#include "chromaplan/sim/sim_worlds.hpp"
 
 #include <cmath>
 
+#include "chromaplan/util/math.hpp"
+
 namespace cp::sim {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 int addColor(World& w, const std::string& name, const Eigen::Vector3d& refl, bool background) {
   ColorDef c;

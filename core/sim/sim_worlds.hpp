@@ -1,7 +1,7 @@
 // Small programmatic worlds for simulator tests and benchmarks (no files needed).
 #pragma once
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp::sim {
 

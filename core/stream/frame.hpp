@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "robot/robot.hpp"
+#include "chromaplan/robot/robot.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "stream/log_source.hpp"
+#include "chromaplan/stream/log_source.hpp"
 
 namespace cp {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "stream/frame.hpp"
-#include "stream/run_log.hpp"
+#include "chromaplan/stream/frame.hpp"
+#include "chromaplan/stream/run_log.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "stream/run_log.hpp"
+#include "chromaplan/stream/run_log.hpp"
 
 #include <unistd.h>
 
@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "util/crc32.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/util/crc32.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp {
 

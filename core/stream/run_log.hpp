@@ -25,7 +25,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "stream/frame.hpp"
+#include "chromaplan/stream/frame.hpp"
 
 namespace cp {
 

@@ -1,8 +1,8 @@
-#include "stream/sim_source.hpp"
+#include "chromaplan/stream/sim_source.hpp"
 
 #include <sstream>
 
-#include "util/hash.hpp"
+#include "chromaplan/util/hash.hpp"
 
 namespace cp {
 

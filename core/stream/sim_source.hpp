@@ -14,10 +14,10 @@
 #include <random>
 #include <string>
 
-#include "robot/robot.hpp"
-#include "sim/camera_simulator.hpp"
-#include "stream/frame.hpp"
-#include "world/world.hpp"
+#include "chromaplan/robot/robot.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/stream/frame.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "stream/video_source.hpp"
+#include "chromaplan/stream/video_source.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,12 +9,12 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/math.hpp"
 
 namespace cp {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 std::string trim(const std::string& s) {
   size_t a = 0, b = s.size();

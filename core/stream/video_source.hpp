@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "color/ycbcr.hpp"
-#include "stream/frame.hpp"
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/stream/frame.hpp"
 
 namespace cv {
 class VideoCapture;

@@ -1,4 +1,4 @@
-#include "util/atomic_file.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp {
 

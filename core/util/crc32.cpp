@@ -1,4 +1,4 @@
-#include "util/crc32.hpp"
+#include "chromaplan/util/crc32.hpp"
 
 #include <array>
 

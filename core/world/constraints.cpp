@@ -1,4 +1,4 @@
-#include "world/constraints.hpp"
+#include "chromaplan/world/constraints.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <set>
 #include <sstream>
 
+#include "chromaplan/util/math.hpp"
+
 namespace cp {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Ground footprint of a landmark: the base segments of its vertical regions, or a
 // disc (as a point plus radius) for billboards, which stand for cylinders.

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,8 +1,8 @@
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 #include <cmath>
 
-#include "util/errors.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp {
 

@@ -1,12 +1,13 @@
-#include "world/world_io.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/math.hpp"
 
 namespace cp {
 
@@ -14,7 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double deg2rad(double d) {
   return d * kPi / 180.0;
 }

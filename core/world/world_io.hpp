@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -7,8 +7,8 @@
 #include <opencv2/ml.hpp>
 
 #include "bench_color_reporter.hpp"
-#include "color/color_map.hpp"
-#include "color/synthetic.hpp"
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/synthetic.hpp"
 
 using namespace cp::color;
 

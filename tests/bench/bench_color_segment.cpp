@@ -5,10 +5,10 @@
 #include <opencv2/core.hpp>
 
 #include "bench_color_reporter.hpp"
-#include "color/cmvision_io.hpp"
-#include "color/map_bundle.hpp"
-#include "color/segment.hpp"
-#include "color/synthetic.hpp"
+#include "chromaplan/color/cmvision_io.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/color/synthetic.hpp"
 
 using namespace cp::color;
 

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "bench_color_reporter.hpp"
-#include "plan/learning_run.hpp"
-#include "sim/camera_simulator.hpp"
-#include "stream/sim_source.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/stream/sim_source.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

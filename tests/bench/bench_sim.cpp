@@ -7,10 +7,10 @@
 #include <exception>
 #include <string>
 
-#include "robot/camera.hpp"
-#include "sim/camera_simulator.hpp"
-#include "sim/sim_worlds.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/sim/sim_worlds.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "robot/camera.hpp"
-#include "robot/robot.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/robot/robot.hpp"
 
 TEST(Camera, ErS7Intrinsics) {
   cp::CameraIntrinsics k;

@@ -10,9 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "color/cpmap_io.hpp"
-#include "color/synthetic.hpp"
-#include "util/atomic_file.hpp"
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/synthetic.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp::color;

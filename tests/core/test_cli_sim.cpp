@@ -10,8 +10,8 @@
 #include <sstream>
 #include "cli_test_support.hpp"
 
-#include "stream/run_log.hpp"
-#include "util/atomic_file.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 

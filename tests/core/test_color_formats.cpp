@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <fstream>
 
-#include "color/atlas.hpp"
-#include "color/cmvision_io.hpp"
-#include "color/col_io.hpp"
-#include "color/cpmap_io.hpp"
-#include "color/stats_json.hpp"
-#include "color/synthetic.hpp"
-#include "util/crc32.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/color/atlas.hpp"
+#include "chromaplan/color/cmvision_io.hpp"
+#include "chromaplan/color/col_io.hpp"
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/color/synthetic.hpp"
+#include "chromaplan/util/crc32.hpp"
+#include "chromaplan/util/errors.hpp"
 
 using namespace cp::color;
 using cp::crc32;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "color/color_map.hpp"
-#include "color/synthetic.hpp"
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/synthetic.hpp"
 
 using namespace cp::color;
 

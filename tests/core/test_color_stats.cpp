@@ -5,8 +5,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "color/color_model.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/color/color_model.hpp"
+#include "chromaplan/util/errors.hpp"
 
 using namespace cp::color;
 

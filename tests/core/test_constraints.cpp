@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "world/constraints.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/world/constraints.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 cp::World defaultWorld() {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "color/learn.hpp"
-#include "color/synthetic.hpp"
+#include "chromaplan/color/learn.hpp"
+#include "chromaplan/color/synthetic.hpp"
 
 using namespace cp::color;
 

@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "plan/localization.hpp"
-#include "plan/recognition.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/localization/localization.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

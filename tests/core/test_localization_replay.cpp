@@ -7,12 +7,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "plan/localization.hpp"
-#include "plan/recognition.hpp"
-#include "stream/log_source.hpp"
-#include "stream/run_log.hpp"
-#include "stream/sim_source.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/localization/localization.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/stream/sim_source.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <random>
 
-#include "stream/log_source.hpp"
-#include "stream/run_log.hpp"
-#include "util/atomic_file.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp;

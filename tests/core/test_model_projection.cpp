@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <string>
 
-#include "plan/model_projection.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/path_planner.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/plan/path_planner.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

@@ -11,13 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "plan/model_projection.hpp"
-#include "plan/planner.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/plan/planner.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using cp::kPi;
 
 cp::World defaultWorld() {
   return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");

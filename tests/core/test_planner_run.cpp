@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <string>
 
-#include "color/segment.hpp"
-#include "plan/learning_run.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace fs = std::filesystem;
 

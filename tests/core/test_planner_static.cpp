@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli_test_support.hpp"
-#include "color/ycbcr.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
 
 namespace fs = std::filesystem;
 

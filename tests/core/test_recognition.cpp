@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plan/localization.hpp"
-#include "plan/recognition.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/localization/localization.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

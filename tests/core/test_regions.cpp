@@ -6,10 +6,10 @@
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
-#include "color/map_bundle.hpp"
-#include "color/regions.hpp"
-#include "color/segment.hpp"
-#include "color/synthetic.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/color/regions.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/color/synthetic.hpp"
 
 using namespace cp::color;
 

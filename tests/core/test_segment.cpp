@@ -4,10 +4,10 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "color/map_bundle.hpp"
-#include "color/segment.hpp"
-#include "color/synthetic.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/color/synthetic.hpp"
+#include "chromaplan/util/errors.hpp"
 
 using namespace cp::color;
 

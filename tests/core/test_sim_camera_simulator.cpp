@@ -7,15 +7,16 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
-#include "robot/camera.hpp"
-#include "sim/camera_simulator.hpp"
-#include "sim/sim_worlds.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/sim/sim_worlds.hpp"
+#include "chromaplan/util/math.hpp"
 
 using namespace cp;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using cp::kPi;
 
 SimulatorConfig cleanConfig() {
   SimulatorConfig c;

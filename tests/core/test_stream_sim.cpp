@@ -5,11 +5,11 @@
 #include <cstring>
 #include <filesystem>
 
-#include "stream/log_source.hpp"
-#include "stream/run_log.hpp"
-#include "stream/sim_source.hpp"
-#include "util/errors.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/stream/sim_source.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp;

@@ -7,9 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "color/ycbcr.hpp"
-#include "stream/video_source.hpp"
-#include "util/errors.hpp"
+#include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/stream/video_source.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp;

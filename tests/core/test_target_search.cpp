@@ -7,11 +7,11 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "plan/model_projection.hpp"
-#include "plan/planner.hpp"
-#include "plan/target_search.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/perception/target_search.hpp"
+#include "chromaplan/plan/planner.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 

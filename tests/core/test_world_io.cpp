@@ -7,8 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "util/errors.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 using nlohmann::json;
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/learning_run.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace fs = std::filesystem;
 

@@ -9,14 +9,15 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "plan/localization.hpp"
-#include "plan/recognition.hpp"
-#include "sim/camera_simulator.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/localization/localization.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using cp::kPi;
 constexpr double kDeg = kPi / 180;
 
 cp::WalkCommand command(double t) {

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "run/recorded_run.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/views/run/recorded_run.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace cp::views {
 namespace {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "backend/render_context.hpp"
+#include "chromaplan/views/backend/render_context.hpp"
 
 namespace cp::views {
 namespace {

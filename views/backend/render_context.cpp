@@ -1,6 +1,6 @@
-#include "backend/render_context.hpp"
+#include "chromaplan/views/backend/render_context.hpp"
 
-#include "util/atomic_file.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 
 #include <GL/gl.h>
 

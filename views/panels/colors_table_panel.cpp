@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "panels/panels.hpp"
-#include "workbench.hpp"
+#include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "panels/panels.hpp"
-#include "workbench.hpp"
+#include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
 

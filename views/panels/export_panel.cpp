@@ -6,8 +6,8 @@
 
 #include <filesystem>
 
-#include "panels/panels.hpp"
-#include "workbench.hpp"
+#include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
 

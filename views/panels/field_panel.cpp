@@ -2,8 +2,8 @@
 // in the top-down view (undoable).
 #include <imgui.h>
 
-#include "panels/panels.hpp"
-#include "workbench.hpp"
+#include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
 

@@ -5,13 +5,13 @@
 
 #include <cmath>
 
-#include "panels/panels.hpp"
-#include "workbench.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 void bar(const char* label, double value, double limit, const char* unit) {
   const float frac = limit > 0 ? static_cast<float>(std::min(1.0, std::max(0.0, value / limit))) : 0.0f;

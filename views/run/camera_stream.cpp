@@ -1,9 +1,9 @@
-#include "run/camera_stream.hpp"
+#include "chromaplan/views/run/camera_stream.hpp"
 
 #include <chrono>
 
-#include "color/segment.hpp"
-#include "stream/video_source.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/stream/video_source.hpp"
 
 namespace cp::views {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <thread>
 
-#include "color/map_bundle.hpp"
-#include "view_data.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/views/view_data.hpp"
 
 namespace cp::views {
 

@@ -1,16 +1,16 @@
-#include "run/recorded_run.hpp"
+#include "chromaplan/views/run/recorded_run.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "color/segment.hpp"
-#include "plan/model_projection.hpp"
-#include "stream/log_source.hpp"
-#include "stream/run_log.hpp"
-#include "util/errors.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace cp::views {
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "color/color_model.hpp"
-#include "plan/learning_run.hpp"
-#include "plan/planner.hpp"
-#include "run_timeline.hpp"
-#include "world/world.hpp"
+#include "chromaplan/color/color_model.hpp"
+#include "chromaplan/plan/planner.hpp"
+#include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/views/run_timeline.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp::views {
 

@@ -1,4 +1,4 @@
-#include "run/run_job.hpp"
+#include "chromaplan/views/run/run_job.hpp"
 
 namespace cp::views {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "run/recorded_run.hpp"
+#include "chromaplan/views/run/recorded_run.hpp"
 
 namespace cp::views {
 

@@ -1,4 +1,4 @@
-#include "vtk/colorspace_view.hpp"
+#include "chromaplan/views/vtk/colorspace_view.hpp"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vtk/vtk_geometry.hpp"
+#include "chromaplan/views/vtk/vtk_geometry.hpp"
 
 namespace cp::views {
 

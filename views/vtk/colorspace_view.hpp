@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "view_data.hpp"
-#include "vtk/vtk_texture_view.hpp"
+#include "chromaplan/views/view_data.hpp"
+#include "chromaplan/views/vtk/vtk_texture_view.hpp"
 
 #include <vtkActor.h>
 #include <vtkPolyData.h>

@@ -1,4 +1,4 @@
-#include "vtk/field3d_view.hpp"
+#include "chromaplan/views/vtk/field3d_view.hpp"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vtk/vtk_geometry.hpp"
+#include "chromaplan/views/vtk/vtk_geometry.hpp"
 
 namespace cp::views {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <optional>
 
-#include "view_data.hpp"
-#include "vtk/vtk_texture_view.hpp"
-#include "world/world.hpp"
+#include "chromaplan/views/view_data.hpp"
+#include "chromaplan/views/vtk/vtk_texture_view.hpp"
+#include "chromaplan/world/world.hpp"
 
 #include <vtkActor.h>
 #include <vtkPolyData.h>

@@ -1,4 +1,4 @@
-#include "vtk/vtk_geometry.hpp"
+#include "chromaplan/views/vtk/vtk_geometry.hpp"
 
 #include <vtkActor.h>
 #include <vtkCellData.h>

@@ -12,7 +12,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "view_data.hpp"
+#include "chromaplan/views/view_data.hpp"
 
 namespace cp::views {
 

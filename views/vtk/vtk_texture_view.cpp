@@ -1,4 +1,4 @@
-#include "vtk/vtk_texture_view.hpp"
+#include "chromaplan/views/vtk/vtk_texture_view.hpp"
 
 // vtk_glew.h provides GL 2+/3+ entry points through VTK's GLEW, which VTK has
 // initialized by the time we call them (after the first Render()).

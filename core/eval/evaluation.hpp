@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "plan/learning_run.hpp"
+#include "chromaplan/run/learning_run.hpp"
 
 namespace cp {
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "plan/planner.hpp"
-#include "stream/frame.hpp"
+#include "chromaplan/plan/planner.hpp"
+#include "chromaplan/stream/frame.hpp"
 
 namespace cp {
 

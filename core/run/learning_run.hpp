@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "plan/planner.hpp"
-#include "stream/frame.hpp"
-#include "stream/sim_source.hpp"
+#include "chromaplan/plan/planner.hpp"
+#include "chromaplan/stream/frame.hpp"
+#include "chromaplan/stream/sim_source.hpp"
 
 namespace cp {
 

@@ -7,9 +7,9 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "plan/observation.hpp"
-#include "robot/camera.hpp"
-#include "world/world.hpp"
+#include "chromaplan/perception/observation.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,10 +1,10 @@
-#include "plan/learning_run.hpp"
+#include "chromaplan/run/learning_run.hpp"
 
 #include <chrono>
 #include <memory>
 
-#include "stream/log_source.hpp"
-#include "stream/run_log.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/stream/run_log.hpp"
 
 namespace cp {
 

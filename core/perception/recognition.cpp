@@ -1,9 +1,9 @@
-#include "plan/recognition.hpp"
+#include "chromaplan/perception/recognition.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "color/regions.hpp"
+#include "chromaplan/color/regions.hpp"
 
 namespace cp {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "color/map_bundle.hpp"
-#include "plan/learning_run.hpp"
+#include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/run/learning_run.hpp"
 
 namespace cp {
 

@@ -1,14 +1,14 @@
-#include "plan/localization.hpp"
+#include "chromaplan/localization/localization.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "plan/recognition.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/util/math.hpp"
 
 namespace cp {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kLutMax = 40.0;
 constexpr int kLutSize = 2048;
 

@@ -8,8 +8,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "robot/camera.hpp"
-#include "world/world.hpp"
+#include "chromaplan/robot/camera.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

@@ -1,4 +1,4 @@
-#include "plan/evaluation.hpp"
+#include "chromaplan/eval/evaluation.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -11,13 +11,13 @@
 #include <sstream>
 #include <thread>
 
-#include "color/segment.hpp"
-#include "plan/model_projection.hpp"
-#include "plan/path_follower.hpp"
-#include "plan/recognition.hpp"
-#include "util/errors.hpp"
-#include "util/hash.hpp"
-#include "world/world_io.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/plan/path_follower.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/hash.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 namespace cp {
 

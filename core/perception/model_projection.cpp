@@ -1,4 +1,4 @@
-#include "plan/model_projection.hpp"
+#include "chromaplan/perception/model_projection.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "plan/observation.hpp"
-#include "robot/robot.hpp"
-#include "world/world.hpp"
+#include "chromaplan/perception/observation.hpp"
+#include "chromaplan/robot/robot.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

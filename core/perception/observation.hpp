@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "world/world.hpp"
+#include "chromaplan/world/world.hpp"
 
 namespace cp {
 

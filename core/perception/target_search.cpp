@@ -1,10 +1,10 @@
-#include "plan/target_search.hpp"
+#include "chromaplan/perception/target_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "color/regions.hpp"
+#include "chromaplan/color/regions.hpp"
 
 namespace cp {
 

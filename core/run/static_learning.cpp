@@ -1,10 +1,10 @@
-#include "plan/static_learning.hpp"
+#include "chromaplan/run/static_learning.hpp"
 
 #include <opencv2/imgproc.hpp>
 
-#include "color/segment.hpp"
-#include "plan/learnability.hpp"
-#include "plan/model_projection.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/perception/model_projection.hpp"
+#include "chromaplan/plan/learnability.hpp"
 
 namespace cp {
 
