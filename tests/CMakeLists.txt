@@ -16,6 +16,7 @@ endfunction()
 
 chromaplan_add_gtest_dir(core core)
 chromaplan_add_gtest_dir(slow slow)
+add_subdirectory(layering)
 
 if(CHROMAPLAN_BUILD_BENCH)
   add_subdirectory(bench)
