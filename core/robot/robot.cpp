@@ -61,7 +61,17 @@ OdometryDelta RobotModel::step(const WalkCommand& cmd, double dt, std::mt19937_6
     real.dtheta += s3 * cfg_.slipEventRotation;
     ++slipEvents_;
   }
-  truePose_ = compose(truePose_, real);
+  const Pose2 free = compose(truePose_, real);
+  if (collider_) {
+    // The legs report the commanded motion whatever the body did: odometry is not cut short.
+    const BodyCollider::Move m = collider_->move(truePose_, free);
+    if (m.blocked && !blocked_) ++blockedEvents_;
+    blocked_ = m.blocked;
+    blockedSteps_ += m.blocked;
+    truePose_ = m.pose;
+  } else {
+    truePose_ = free;
+  }
   odomPose_ = compose(odomPose_, odo);
   return odo;
 }

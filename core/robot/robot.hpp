@@ -7,6 +7,7 @@
 #include <random>
 
 #include "chromaplan/robot/camera.hpp"
+#include "chromaplan/robot/collision.hpp"
 #include "chromaplan/world/world.hpp"
 
 namespace cp {
@@ -33,6 +34,7 @@ struct RobotConfig {
   double gaitFrequency = 2.0;  // steps per second
   HeadGeometry head;
   CameraIntrinsics camera;
+  BodyShape body;  // footprint for collisions with the solid world
 };
 
 // A walk command in the robot frame plus a head target.
@@ -61,7 +63,14 @@ class RobotModel {
   // Last body velocities actually executed (robot frame), used for motion blur.
   const WalkCommand& lastVelocity() const { return lastVel_; }
   int slipEvents() const { return slipEvents_; }
+  // Contact with the solid world (needs setCollider): blocked during the last step,
+  // the number of times a contact began, and the steps spent blocked.
+  bool blocked() const { return blocked_; }
+  int blockedEvents() const { return blockedEvents_; }
+  int blockedSteps() const { return blockedSteps_; }
 
+  // The true pose moves only where `collider` (not owned; nullptr = nothing is solid) lets it.
+  void setCollider(const BodyCollider* collider) { collider_ = collider; }
   void setTruePose(const Pose2& p) { truePose_ = p; }
 
  private:
@@ -72,6 +81,9 @@ class RobotModel {
   bool walking_ = false;
   double gaitPhase_ = 0;
   int slipEvents_ = 0;
+  const BodyCollider* collider_ = nullptr;
+  bool blocked_ = false;
+  int blockedEvents_ = 0, blockedSteps_ = 0;
 };
 
 double wrapAngle(double a);

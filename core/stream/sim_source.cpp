@@ -11,7 +11,12 @@ uint64_t simFrameSeed(uint64_t seed, uint64_t frameIndex) {
 }
 
 SimSource::SimSource(const World& world, const SimSourceConfig& cfg)
-    : world_(world), cfg_(cfg), robot_(cfg.robot, world.start), rng_(cfg.seed) {
+    : world_(world),
+      cfg_(cfg),
+      collider_(cfg.solidWorld ? std::make_unique<BodyCollider>(world, cfg.robot.body) : nullptr),
+      robot_(cfg.robot, world.start),
+      rng_(cfg.seed) {
+  robot_.setCollider(collider_.get());
   const Illumination& il =
       cfg_.illumination.empty() ? world_.illuminations.at(0) : world_.illumination(cfg_.illumination);
   illumination_ = il.name;

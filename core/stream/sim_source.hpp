@@ -27,6 +27,9 @@ struct SimSourceConfig {
   std::string illumination;  // preset name; empty = the world's first (default)
   uint64_t seed = 1;
   bool renderLabels = true;  // fill Frame::labels
+  // Walls, goals, beacons and other standing objects stop the robot's body
+  // (core/robot/collision.hpp). Off only to compare with the old, ghostly robot.
+  bool solidWorld = true;
 };
 
 // Per-frame render seed: a 64-bit mix of (seed, frame index).
@@ -59,6 +62,7 @@ class SimSource : public FrameSource {
   World world_;
   SimSourceConfig cfg_;
   std::string illumination_;
+  std::unique_ptr<BodyCollider> collider_;  // before robot_ uses it; heap so moves keep the address
   RobotModel robot_;
   std::unique_ptr<CameraSimulator> sim_;
   std::mt19937_64 rng_;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/hash.hpp"
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/constraints.hpp"
 #include "chromaplan/world/world_io.hpp"
@@ -33,13 +34,6 @@ class Draw {
  private:
   std::mt19937_64 rng_;
 };
-
-uint64_t splitmix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // Millimetres (and tenths of a degree) are all a world file needs; rounding keeps the text stable and short.
 double mm(double v) {
@@ -341,7 +335,7 @@ void checkGeneratorOptions(const WorldGeneratorOptions& opt) {
 
 GeneratedWorld generateWorld(uint64_t seed, int index, const WorldGeneratorOptions& opt) {
   checkGeneratorOptions(opt);
-  Draw d(splitmix(splitmix(seed) ^ static_cast<uint64_t>(index)));
+  Draw d(splitmix64(splitmix64(seed) ^ static_cast<uint64_t>(index)));
   std::map<std::string, int> why;
   for (int draw = 1; draw <= opt.maxDraws; ++draw) {
     const std::string text = drawWorld(d, seed, index, opt).dump(2) + "\n";
