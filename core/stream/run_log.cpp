@@ -4,12 +4,16 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
+#include <utility>
 
 #include "chromaplan/util/crc32.hpp"
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/read_file.hpp"
 
 namespace cp {
 
@@ -93,6 +97,12 @@ class Dec {
   size_t n_, i_ = 0;
 };
 
+std::string hex32(uint32_t v) {
+  char b[9];
+  std::snprintf(b, sizeof b, "%08x", v);
+  return b;
+}
+
 uint32_t getU32(const uint8_t* p) {
   return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
          static_cast<uint32_t>(p[3]) << 24;
@@ -161,6 +171,21 @@ std::string encodeFrame(const Frame& f) {
   return std::move(e.str());
 }
 
+// Frames carry poses, odometry and times: NaN or infinity there is corruption, never data.
+// Returns the name of the first non-finite field, or nullptr.
+const char* nonFiniteField(const Frame& f) {
+  const auto bad = [](std::initializer_list<double> v) {
+    return std::any_of(v.begin(), v.end(), [](double x) { return !std::isfinite(x); });
+  };
+  if (bad({f.timestamp})) return "timestamp";
+  if (bad({f.odometry.dx, f.odometry.dy, f.odometry.dtheta})) return "odometry";
+  if (bad({f.odometryPose.x, f.odometryPose.y, f.odometryPose.theta})) return "odometry pose";
+  if (bad({f.head.pan, f.head.tilt})) return "head angles";
+  if (f.truePose && bad({f.truePose->x, f.truePose->y, f.truePose->theta})) return "true pose";
+  if (f.cameraPose && (!f.cameraPose->R.allFinite() || !f.cameraPose->t.allFinite())) return "camera pose";
+  return nullptr;
+}
+
 Frame decodeFrame(Dec& d) {
   Frame f;
   f.index = d.u64("frame index");
@@ -170,7 +195,7 @@ Frame decodeFrame(Dec& d) {
   f.odometryPose.theta = d.f64("odometry pose");
   f.head.pan = d.f64("head angles"), f.head.tilt = d.f64("head angles");
   const uint32_t flags = d.u32("flags");
-  if (flags & ~kKnownFlags) throw std::length_error("unknown frame flags 0x" + std::to_string(flags));
+  if (flags & ~kKnownFlags) throw std::length_error("unknown frame flags 0x" + hex32(flags));
   if (flags & kHasTruePose) {
     Pose2 p;
     p.x = d.f64("true pose"), p.y = d.f64("true pose"), p.theta = d.f64("true pose");
@@ -186,6 +211,7 @@ Frame decodeFrame(Dec& d) {
   f.image = decodeMat(d, "image");
   if (flags & kHasLabels) f.labels = decodeMat(d, "labels");
   if (d.left() != 0) throw std::length_error(std::to_string(d.left()) + " unexpected bytes after the frame data");
+  if (const char* field = nonFiniteField(f)) throw std::length_error(std::string("non-finite ") + field);
   return f;
 }
 
@@ -229,6 +255,14 @@ RunLogMetadata metadataFromJson(const nlohmann::json& j, const std::string& sour
     double w = m.intrinsics.width, h = m.intrinsics.height;
     num("width", w), num("height", h), num("hfov_rad", m.intrinsics.hfov), num("vfov_rad", m.intrinsics.vfov);
     num("fps", m.intrinsics.fps);
+    // A size such as 1e300 must not reach the int cast; rates and angles must be usable.
+    for (const auto& [key, v] : {std::pair<const char*, double>{"width", w}, {"height", h}})
+      if (!(v >= 1 && v <= 65536) || v != std::floor(v))
+        bad(std::string("'intrinsics.") + key + "' must be an integer from 1 to 65536");
+    for (const auto& [key, v] : {std::pair<const char*, double>{"hfov_rad", m.intrinsics.hfov},
+                                 {"vfov_rad", m.intrinsics.vfov},
+                                 {"fps", m.intrinsics.fps}})
+      if (!std::isfinite(v) || v <= 0) bad(std::string("'intrinsics.") + key + "' must be a finite positive number");
     m.intrinsics.width = static_cast<int>(w), m.intrinsics.height = static_cast<int>(h);
   }
   if (j.contains("extra")) m.extra = j["extra"];
@@ -248,7 +282,7 @@ RunLogWriter::RunLogWriter(const std::string& path, const RunLogMetadata& meta, 
   e.u32(0);  // flags, reserved
   e.u64(js.size());
   e.bytes(js.data(), js.size());
-  e.u32(crc32(js.data(), js.size()));
+  e.u32(crc32(e.str().data(), e.str().size()));  // the whole header so far
   writeRaw(e.str().data(), e.str().size());
   flush();
 }
@@ -284,6 +318,9 @@ void RunLogWriter::writeRecord(LogRecordType type, const std::string& payload) {
 }
 
 void RunLogWriter::writeFrame(const Frame& f) {
+  if (const char* field = nonFiniteField(f))
+    throw std::invalid_argument(std::string("RunLogWriter::writeFrame: non-finite ") + field + " in frame " +
+                                std::to_string(f.index));
   writeRecord(LogRecordType::Frame, encodeFrame(f));
   ++frames_;
   if (opt_.flushEveryFrames > 0 && ++sinceFlush_ >= opt_.flushEveryFrames) flush();
@@ -322,6 +359,7 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a run log");
+  requireRegularFile(path);  // a FIFO or device would block or never end
   in_.open(path, std::ios::binary);
   if (!in_) throw InputError(path + ": cannot open run log for reading");
   size_ = fs::file_size(path, ec);
@@ -338,9 +376,11 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
   }
   if (std::memcmp(h, kFileMagic, 8) != 0) throw InputError(path + ": not a chromaplan run log (bad magic)");
   version_ = getU32(h + 8);
-  if (version_ != kRunLogVersion)
+  if (version_ < kRunLogOldestVersion || version_ > kRunLogVersion)
     throw InputError(path + ": unsupported run log version " + std::to_string(version_) +
-                     " (this build reads version " + std::to_string(kRunLogVersion) + ")");
+                     " (this build reads versions " + std::to_string(kRunLogOldestVersion) + " to " +
+                     std::to_string(kRunLogVersion) + ")");
+  const uint32_t flags = getU32(h + 12);
   const uint64_t mlen = getU64(h + 16);
   if (mlen > kMaxMetadata || kHeaderFixed + mlen + 4 > size_)
     throw InputError(path + ": truncated or corrupt header (metadata length " + std::to_string(mlen) + ")");
@@ -348,8 +388,17 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
   uint8_t crcb[4];
   if (!in_.read(js.data(), static_cast<std::streamsize>(mlen)) || !in_.read(reinterpret_cast<char*>(crcb), 4))
     throw InputError(path + ": read error in header");
-  if (crc32(js.data(), js.size()) != getU32(crcb))
-    throw InputError(path + ": header metadata CRC mismatch (corrupt header)");
+  if (version_ == 1) {
+    if (crc32(js.data(), js.size()) != getU32(crcb))
+      throw InputError(path + ": header metadata CRC mismatch (corrupt header)");
+  } else {
+    uint32_t crc = crc32(h, kHeaderFixed);
+    crc = crc32(js.data(), js.size(), crc);
+    if (crc != getU32(crcb)) throw InputError(path + ": header CRC mismatch (corrupt header)");
+  }
+  // Checked after the CRC so that a corrupt version 2 header reports the CRC. Version 1 has
+  // no CRC over the flags; they were reserved as 0 there too.
+  if (flags != 0) throw InputError(path + ": header flags 0x" + hex32(flags) + " are reserved and must be 0");
   try {
     metaJson_ = nlohmann::json::parse(js);
   } catch (const std::exception& e) {
@@ -405,7 +454,11 @@ bool RunLogReader::next(LogRecord& rec) {
       if (nf != frames_ || ne != events_)
         fail(start, "end record counts " + std::to_string(nf) + " frames / " + std::to_string(ne) +
                         " events but the log holds " + std::to_string(frames_) + " / " + std::to_string(events_));
-      if (pos_ != size_) fail(pos_, std::to_string(size_ - pos_) + " trailing bytes after the end record");
+      // The end record itself is intact: name the extra bytes, not the record.
+      if (pos_ != size_)
+        throw InputError(path_ + ": " + std::to_string(size_ - pos_) + " unexpected bytes at byte offset " +
+                         std::to_string(pos_) + ", after the end record (the log's " + std::to_string(records_ + 1) +
+                         " records are intact)");
       done_ = true;
       return false;
     }

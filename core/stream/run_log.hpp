@@ -3,7 +3,8 @@
 // The byte layout is documented in docs/log-format.md; summary:
 //
 //   header : "CPLOG\r\n\x1a" | u32 version | u32 flags | u64 metadata length |
-//            metadata (UTF-8 JSON) | u32 CRC-32(metadata)
+//            metadata (UTF-8 JSON) | u32 CRC-32 of every header byte before it
+//            (version 1, still read: the CRC covers the metadata only)
 //   record : u32 magic "CPRC" | u32 type | u64 payload length | payload | u32 CRC-32(payload)
 //
 // Everything is little-endian, fixed width; doubles are IEEE-754 binary64 bit
@@ -29,7 +30,9 @@
 
 namespace cp {
 
-constexpr uint32_t kRunLogVersion = 1;
+// Version 2 puts the whole header under its CRC; version 1 logs are still read.
+constexpr uint32_t kRunLogVersion = 2;
+constexpr uint32_t kRunLogOldestVersion = 1;
 
 enum class LogRecordType : uint32_t { Frame = 1, Event = 2, End = 3 };
 
@@ -57,6 +60,7 @@ class RunLogWriter {
   RunLogWriter(const RunLogWriter&) = delete;
   RunLogWriter& operator=(const RunLogWriter&) = delete;
 
+  // Throws std::invalid_argument if a numeric field is not finite (the reader rejects those).
   void writeFrame(const Frame& f);
   // `json` must be valid JSON text (std::invalid_argument otherwise); stored verbatim.
   void writeEvent(const std::string& json);

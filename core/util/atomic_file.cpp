@@ -7,8 +7,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "chromaplan/util/errors.hpp"
@@ -54,23 +52,6 @@ void writeFileAtomic(const std::string& path, const void* data, size_t size) {
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
   writeFileAtomic(path, content.data(), content.size());
-}
-
-std::vector<uint8_t> readFileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file for reading");
-  std::vector<uint8_t> out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": read error");
-  return out;
-}
-
-std::string readFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return ss.str();
 }
 
 void ensureDirectory(const std::string& path) {

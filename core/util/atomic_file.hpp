@@ -7,15 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "chromaplan/util/read_file.hpp"  // readFileBytes/readFileText, formerly declared here
+
 namespace cp {
 
 // Writes bytes atomically. Throws std::runtime_error on I/O failure (the target is untouched).
 void writeFileAtomic(const std::string& path, const void* data, size_t size);
 void writeFileAtomic(const std::string& path, const std::string& content);
-
-// Reads a whole file. Throws InputError naming the path if it cannot be read.
-std::vector<uint8_t> readFileBytes(const std::string& path);
-std::string readFileText(const std::string& path);
 
 // Creates a directory (and parents). Throws InputError if the path exists and is not a directory.
 void ensureDirectory(const std::string& path);

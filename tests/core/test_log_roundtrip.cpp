@@ -3,6 +3,7 @@
 // and the .partial / atomic-close behaviour.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "chromaplan/stream/log_source.hpp"
 #include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/crc32.hpp"
 #include "chromaplan/util/errors.hpp"
 
 namespace fs = std::filesystem;
@@ -127,6 +129,53 @@ std::vector<uint64_t> recordOffsets(const std::string& path) {
 void writeBytes(const std::string& path, const std::vector<uint8_t>& b, size_t n) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(n));
+}
+
+// Little-endian u32 at `at` (header and record fields).
+void putU32(std::vector<uint8_t>& b, size_t at, uint32_t v) {
+  for (int k = 0; k < 4; ++k) b[at + k] = static_cast<uint8_t>(v >> (8 * k));
+}
+
+// Offset of the header CRC (after the metadata) of a log's bytes.
+size_t headerCrcOffset(const std::vector<uint8_t>& b) {
+  uint64_t m = 0;
+  for (int k = 0; k < 8; ++k) m |= static_cast<uint64_t>(b[16 + k]) << (8 * k);
+  return 24 + static_cast<size_t>(m);
+}
+
+// The same log as a version 1 file: version 1 and the CRC over the metadata only.
+std::vector<uint8_t> asVersion1(std::vector<uint8_t> b) {
+  putU32(b, 8, 1);
+  const size_t at = headerCrcOffset(b);
+  putU32(b, at, crc32(b.data() + 24, at - 24));
+  return b;
+}
+
+// Overwrites the f64 at `at` inside the record starting at `record` and fixes the record's CRC.
+void patchRecordF64(std::vector<uint8_t>& b, uint64_t record, size_t at, double v) {
+  std::memcpy(&b[at], &v, 8);  // little-endian host
+  uint64_t len = 0;
+  for (int k = 0; k < 8; ++k) len |= static_cast<uint64_t>(b[record + 8 + k]) << (8 * k);
+  putU32(b, record + 16 + len, crc32(b.data() + record + 16, len));
+}
+
+// Reads every record of `path`; returns the error text (empty if none).
+std::string readAllError(const std::string& path, uint64_t* framesRead = nullptr) {
+  std::string err;
+  try {
+    RunLogReader r(path);
+    Frame f;
+    try {
+      while (r.nextFrame(f)) {
+      }
+    } catch (const InputError& e) {
+      err = e.what();
+    }
+    if (framesRead) *framesRead = r.framesRead();
+  } catch (const InputError& e) {
+    err = e.what();
+  }
+  return err;
 }
 
 }  // namespace
@@ -393,8 +442,8 @@ TEST(LogHeader, WrongMagicVersionAndMetadataCrc) {
   m[0] = 'X';
   expectError(m, "bad magic");
   auto v = bytes;
-  v[8] = 2;
-  expectError(v, "unsupported run log version 2");
+  v[8] = 9;
+  expectError(v, "unsupported run log version 9");
   auto c = bytes;
   c[30] ^= 0x20;  // inside the metadata JSON
   expectError(c, "CRC");
@@ -402,4 +451,133 @@ TEST(LogHeader, WrongMagicVersionAndMetadataCrc) {
   expectError(text, "bad magic");
   EXPECT_THROW(RunLogReader{dir + "/does_not_exist.cplog"}, InputError);
   EXPECT_THROW(RunLogReader{dir}, InputError);
+}
+
+// Probe finding 4: the header's flags (byte 12) were outside every checksum.
+TEST(LogHeader, EveryHeaderByteIsUnderTheCrc) {
+  const std::string dir = tempDir("header_crc");
+  const auto bytes = readFileBytes(writeLog(dir, 1));
+  const std::string bad = dir + "/bad.cplog";
+  for (size_t at = 8; at < headerCrcOffset(bytes) + 4; ++at) {
+    auto b = bytes;
+    b[at] ^= 0x01;
+    writeBytes(bad, b, b.size());
+    const std::string err = readAllError(bad);
+    EXPECT_NE(err.find(bad), std::string::npos) << "flipping header byte " << at << " passed: " << err;
+  }
+  auto flags = bytes;
+  flags[12] ^= 0x01;
+  writeBytes(bad, flags, flags.size());
+  EXPECT_NE(readAllError(bad).find("header CRC mismatch"), std::string::npos) << readAllError(bad);
+}
+
+TEST(LogHeader, Version1LogsAreStillRead) {
+  const std::string dir = tempDir("header_v1");
+  std::vector<Frame> frames;
+  const auto v1 = asVersion1(readFileBytes(writeLog(dir, 3, &frames)));
+  const std::string old = dir + "/old.cplog";
+  writeBytes(old, v1, v1.size());
+  RunLogReader r(old);
+  EXPECT_EQ(r.version(), 1u);
+  EXPECT_EQ(r.metadata().source, "synthetic test frames");
+  Frame f;
+  size_t n = 0;
+  while (r.nextFrame(f)) expectSameFrame(frames.at(n++), f);
+  EXPECT_EQ(n, 3u);
+  EXPECT_TRUE(r.complete());
+  // Version 1 had no CRC over the flags, but they were reserved as 0: nonzero flags are refused.
+  auto flagged = v1;
+  flagged[12] = 0x04;
+  writeBytes(old, flagged, flagged.size());
+  EXPECT_NE(readAllError(old).find("header flags 0x00000004 are reserved"), std::string::npos) << readAllError(old);
+}
+
+TEST(LogHeader, NonFiniteOrOutOfRangeIntrinsicsAreRejected) {
+  const std::string dir = tempDir("header_intrinsics");
+  const auto bytes = readFileBytes(writeLog(dir, 1));
+  const std::string bad = dir + "/bad.cplog";
+  const size_t at = headerCrcOffset(bytes);
+  const std::string meta(bytes.begin() + 24, bytes.begin() + static_cast<std::ptrdiff_t>(at));
+  const std::vector<std::pair<std::string, std::string>> cases = {{"\"width\":208", "\"width\":1e300"},
+                                                                  {"\"height\":160", "\"height\":-3"},
+                                                                  {"\"fps\":29.97", "\"fps\":0"},
+                                                                  {"\"width\":208", "\"width\":20.5"}};
+  for (const auto& [from, to] : cases) {
+    std::string m = meta;
+    ASSERT_NE(m.find(from), std::string::npos) << m;
+    m.replace(m.find(from), from.size(), to);
+    // A version 1 header (CRC over the metadata only) keeps the rebuild short.
+    std::vector<uint8_t> b(bytes.begin(), bytes.begin() + 24);
+    for (int k = 0; k < 8; ++k) b[16 + k] = static_cast<uint8_t>(static_cast<uint64_t>(m.size()) >> (8 * k));
+    b.insert(b.end(), m.begin(), m.end());
+    b.resize(b.size() + 4);
+    b.insert(b.end(), bytes.begin() + static_cast<std::ptrdiff_t>(at) + 4, bytes.end());
+    b = asVersion1(b);
+    writeBytes(bad, b, b.size());
+    const std::string err = readAllError(bad);
+    EXPECT_NE(err.find("intrinsics."), std::string::npos) << to << ": " << err;
+  }
+}
+
+// Probe finding 4: a NaN frame timestamp passed replay --verify.
+TEST(LogCorruption, NonFiniteFrameFieldsAreRejectedWithTheRecordNumber) {
+  const std::string dir = tempDir("nonfinite");
+  const std::string path = writeLog(dir, 3);
+  const auto bytes = readFileBytes(path);
+  const auto offs = recordOffsets(path);  // event, frame, event, frame, ...
+  const std::string bad = dir + "/bad.cplog";
+  // Payload offsets in a frame: index 0, timestamp 8, odometry 16, odometry pose 40, head 64,
+  // flags 80, true pose 84, camera pose 108.
+  const std::vector<std::pair<size_t, std::string>> fields = {{8, "timestamp"},          {16 + 16, "odometry"},
+                                                              {40 + 8, "odometry pose"}, {64, "head angles"},
+                                                              {84 + 16, "true pose"},    {108 + 8 * 10, "camera pose"}};
+  for (const auto& [off, name] : fields)
+    for (double v : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+      auto b = bytes;
+      patchRecordF64(b, offs[3], offs[3] + 16 + off, v);
+      writeBytes(bad, b, b.size());
+      uint64_t framesRead = 0;
+      const std::string err = readAllError(bad, &framesRead);
+      EXPECT_NE(err.find("record 3 (byte offset " + std::to_string(offs[3]) + "): non-finite " + name),
+                std::string::npos)
+          << name << " = " << v << ": " << err;
+      EXPECT_EQ(framesRead, 1u);
+    }
+  // The writer refuses what the reader would reject.
+  RunLogWriter w(dir + "/nan.cplog", testMeta());
+  Frame f = syntheticFrame(0, true, false, false);
+  f.timestamp = std::nan("");
+  EXPECT_THROW(w.writeFrame(f), std::invalid_argument);
+  f = syntheticFrame(0, true, false, false);
+  f.truePose->theta = HUGE_VAL;
+  EXPECT_THROW(w.writeFrame(f), std::invalid_argument);
+}
+
+// Probe finding 8: bytes appended after the end record named the (intact) end record.
+TEST(LogCorruption, BytesAfterTheEndRecordAreReportedAtTheirOffset) {
+  const std::string dir = tempDir("trailing");
+  const std::string path = writeLog(dir, 2);
+  auto bytes = readFileBytes(path);
+  const size_t end = bytes.size();
+  const size_t endRecord = recordOffsets(path).size();  // 4 records before the end record
+  bytes.insert(bytes.end(), {'x', 'y', 'z'});
+  const std::string bad = dir + "/bad.cplog";
+  writeBytes(bad, bytes, bytes.size());
+  uint64_t framesRead = 0;
+  const std::string err = readAllError(bad, &framesRead);
+  EXPECT_NE(err.find("3 unexpected bytes at byte offset " + std::to_string(end) + ", after the end record"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("record " + std::to_string(endRecord) + " ("), std::string::npos) << err;
+  EXPECT_EQ(framesRead, 2u);
+}
+
+TEST(LogHeader, FifoAndDevicesAreRefusedAtOnce) {
+  EXPECT_THROW(RunLogReader{"/dev/zero"}, InputError);
+  try {
+    RunLogReader r("/dev/null");
+    FAIL() << "/dev/null accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a device"), std::string::npos) << e.what();
+  }
 }
