@@ -8,6 +8,7 @@
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/util/read_file.hpp"
 
 namespace cp {
 
@@ -58,6 +59,23 @@ class Reader {
   double numberOr(const json& obj, const std::string& path, const char* key, double fallback) const {
     return hasMember(obj, key) ? number(obj.at(key), path + "." + key) : fallback;
   }
+  // `d` must lie in [lo, hi]; `what` names the quantity in the message.
+  double within(double d, const std::string& path, double lo, double hi, const char* what) const {
+    if (d < lo || d > hi)
+      fail(path, std::string("expected ") + what + " from " + fmt(lo) + " to " + fmt(hi) + ", got " + fmt(d));
+    return d;
+  }
+  double angleDeg(const json& obj, const std::string& path, const char* key) const {
+    const double a = numberOr(obj, path, key, 0);
+    return within(a, path + "." + key, -WorldLimits::maxAngleDeg, WorldLimits::maxAngleDeg, "an angle in degrees");
+  }
+  double coordinate(const json& v, const std::string& path) const {
+    return within(number(v, path), path, -WorldLimits::maxCoordinate, WorldLimits::maxCoordinate, "a coordinate (m)");
+  }
+  void maxCount(const json& arr, const std::string& path, size_t limit, const char* what) const {
+    if (arr.size() > limit)
+      fail(path, std::to_string(arr.size()) + " " + what + ", more than the limit of " + std::to_string(limit));
+  }
   std::string string(const json& v, const std::string& path) const {
     if (!v.is_string()) fail(path, "expected a string, got " + typeName(v));
     return v.get<std::string>();
@@ -73,6 +91,11 @@ class Reader {
   Eigen::Vector3d vec3(const json& v, const std::string& path) const {
     if (!v.is_array() || v.size() != 3) fail(path, "expected an array of 3 numbers");
     return {number(v[0], path + "[0]"), number(v[1], path + "[1]"), number(v[2], path + "[2]")};
+  }
+  Eigen::Vector3d position(const json& v, const std::string& path) const {
+    const Eigen::Vector3d p = vec3(v, path);
+    for (int k = 0; k < 3; ++k) coordinate(v[k], path + "[" + std::to_string(k) + "]");
+    return p;
   }
   Eigen::Vector2d vec2(const json& v, const std::string& path) const {
     if (!v.is_array() || v.size() != 2) fail(path, "expected an array of 2 numbers");
@@ -109,19 +132,26 @@ Illumination parseIllumination(const Reader& rd, const json& j, const std::strin
   rd.allowOnly(j, path, {"name", "ambient", "ambient_temperature_k", "intensity", "gradient", "lights"});
   il.name = rd.string(rd.member(j, path, "name"), path + ".name");
   il.ambient = rd.hasMember(j, "ambient") ? rd.nonNegative(j["ambient"], path + ".ambient") : il.ambient;
+  rd.within(il.ambient, path + ".ambient", 0, WorldLimits::maxLightLevel, "a light level");
   il.ambientTemperature = rd.numberOr(j, path, "ambient_temperature_k", il.ambientTemperature);
   il.intensity = rd.hasMember(j, "intensity") ? rd.positive(j["intensity"], path + ".intensity") : il.intensity;
+  rd.within(il.intensity, path + ".intensity", 0, WorldLimits::maxLightLevel, "a light level");
   if (rd.hasMember(j, "gradient")) il.gradient = rd.vec2(j["gradient"], path + ".gradient");
+  for (int k = 0; k < 2; ++k)
+    rd.within(il.gradient[k], path + ".gradient[" + std::to_string(k) + "]", -WorldLimits::maxGradient,
+              WorldLimits::maxGradient, "a gradient (per m)");
   if (il.ambientTemperature < 1000 || il.ambientTemperature > 20000)
     rd.fail(path + ".ambient_temperature_k", "expected a colour temperature between 1000 and 20000 K");
   if (rd.hasMember(j, "lights")) {
     const json& ls = rd.array(j["lights"], path + ".lights");
+    rd.maxCount(ls, path + ".lights", WorldLimits::maxLights, "lights");
     for (size_t i = 0; i < ls.size(); ++i) {
       const std::string lp = path + ".lights[" + std::to_string(i) + "]";
       Light l;
       rd.allowOnly(ls[i], lp, {"position", "intensity", "temperature_k"});
-      l.position = rd.vec3(rd.member(ls[i], lp, "position"), lp + ".position");
+      l.position = rd.position(rd.member(ls[i], lp, "position"), lp + ".position");
       l.intensity = rd.hasMember(ls[i], "intensity") ? rd.nonNegative(ls[i]["intensity"], lp + ".intensity") : 1.0;
+      rd.within(l.intensity, lp + ".intensity", 0, WorldLimits::maxLightLevel, "a light level");
       l.colorTemperature = rd.numberOr(ls[i], lp, "temperature_k", 5000);
       if (l.colorTemperature < 1000 || l.colorTemperature > 20000)
         rd.fail(lp + ".temperature_k", "expected a colour temperature between 1000 and 20000 K");
@@ -148,8 +178,10 @@ World parseWorld(const std::string& text, const std::string& source) {
   if (rd.hasMember(j, "format") && rd.string(j["format"], "$.format") != "chromaplan-world")
     rd.fail("$.format", "expected \"chromaplan-world\"");
   if (rd.hasMember(j, "version")) {
+    // The JSON text of the value, not a rounded print: 1.0000000001 must not read as "1".
     double v = rd.number(j["version"], "$.version");
-    if (v != 1) rd.fail("$.version", "unsupported version " + Reader::fmt(v) + " (this build reads version 1)");
+    if (v != 1)
+      rd.fail("$.version", "unsupported version " + j["version"].dump() + " (this build reads version 1, an integer)");
   }
 
   rd.allowOnly(
@@ -167,6 +199,10 @@ World parseWorld(const std::string& text, const std::string& source) {
     if (f.contains("width")) w.field.width = rd.positive(f["width"], "$.field.width");
     if (f.contains("border")) w.field.border = rd.nonNegative(f["border"], "$.field.border");
     if (f.contains("wall_height")) w.field.wallHeight = rd.nonNegative(f["wall_height"], "$.field.wall_height");
+    rd.within(w.field.length, "$.field.length", 0, WorldLimits::maxFieldSize, "a length (m)");
+    rd.within(w.field.width, "$.field.width", 0, WorldLimits::maxFieldSize, "a width (m)");
+    rd.within(w.field.border, "$.field.border", 0, WorldLimits::maxBorder, "a border (m)");
+    rd.within(w.field.wallHeight, "$.field.wall_height", 0, WorldLimits::maxBorder, "a wall height (m)");
   }
 
   // Colors: the palette. Names are labels; objects refer to them by name.
@@ -221,7 +257,8 @@ World parseWorld(const std::string& text, const std::string& source) {
     if (tl.is_object()) {
       limits = &tl;
     } else {
-      defaultLimit = rd.positive(tl, "$.learn.time_limit_s");
+      defaultLimit = rd.within(rd.positive(tl, "$.learn.time_limit_s"), "$.learn.time_limit_s", 0,
+                               WorldLimits::maxTimeLimit, "a time limit (s)");
     }
   }
   for (size_t i = 0; i < lc.size(); ++i) {
@@ -231,7 +268,9 @@ World parseWorld(const std::string& text, const std::string& source) {
     for (const auto& prev : w.schedule.colors)
       if (prev == n) rd.fail(p, "color '" + n + "' is listed twice");
     double lim = defaultLimit;
-    if (limits && limits->contains(n)) lim = rd.positive((*limits)[n], "$.learn.time_limit_s." + n);
+    if (limits && limits->contains(n))
+      lim = rd.within(rd.positive((*limits)[n], "$.learn.time_limit_s." + n), "$.learn.time_limit_s." + n, 0,
+                      WorldLimits::maxTimeLimit, "a time limit (s)");
     w.schedule.colors.push_back(n);
     w.schedule.timeLimit.push_back(lim);
   }
@@ -242,16 +281,17 @@ World parseWorld(const std::string& text, const std::string& source) {
       if (!listed) rd.fail("$.learn.time_limit_s." + it.key(), "time limit for a color that is not in $.learn.colors");
     }
   }
-  if (rd.hasMember(learn, "rotation_threshold_deg"))
-    w.schedule.rotationThreshold =
-        deg2rad(rd.positive(learn["rotation_threshold_deg"], "$.learn.rotation_threshold_deg"));
+  if (rd.hasMember(learn, "rotation_threshold_deg")) {
+    rd.positive(learn["rotation_threshold_deg"], "$.learn.rotation_threshold_deg");
+    w.schedule.rotationThreshold = deg2rad(rd.angleDeg(learn, "$.learn", "rotation_threshold_deg"));
+  }
 
   // Start pose.
   const json& st = rd.member(j, "$", "start");
   rd.allowOnly(st, "$.start", {"x", "y", "theta_deg"});
   w.start.x = rd.number(rd.member(st, "$.start", "x"), "$.start.x");
   w.start.y = rd.number(rd.member(st, "$.start", "y"), "$.start.y");
-  w.start.theta = deg2rad(rd.numberOr(st, "$.start", "theta_deg", 0));
+  w.start.theta = deg2rad(rd.angleDeg(st, "$.start", "theta_deg"));
   const double hx = w.field.length / 2 + w.field.border, hy = w.field.width / 2 + w.field.border;
   if (std::abs(w.start.x) > hx || std::abs(w.start.y) > hy)
     rd.fail("$.start", "start pose (" + Reader::fmt(w.start.x) + ", " + Reader::fmt(w.start.y) +
@@ -260,6 +300,7 @@ World parseWorld(const std::string& text, const std::string& source) {
   // Illumination presets.
   if (rd.hasMember(j, "illumination")) {
     const json& ils = rd.array(j["illumination"], "$.illumination");
+    rd.maxCount(ils, "$.illumination", WorldLimits::maxIlluminations, "illumination presets");
     std::set<std::string> names;
     for (size_t i = 0; i < ils.size(); ++i) {
       const std::string p = "$.illumination[" + std::to_string(i) + "]";
@@ -276,6 +317,8 @@ World parseWorld(const std::string& text, const std::string& source) {
 
   // Objects.
   const json& objs = rd.array(rd.member(j, "$", "objects"), "$.objects");
+  rd.maxCount(objs, "$.objects", WorldLimits::maxObjects, "objects");
+  size_t regionCount = 0;
   std::set<std::string> ids;
   for (size_t i = 0; i < objs.size(); ++i) {
     const std::string p = "$.objects[" + std::to_string(i) + "]";
@@ -294,7 +337,9 @@ World parseWorld(const std::string& text, const std::string& source) {
     rd.allowOnly(pose, p + ".pose", {"x", "y", "yaw_deg"});
     o.pose.x = rd.number(rd.member(pose, p + ".pose", "x"), p + ".pose.x");
     o.pose.y = rd.number(rd.member(pose, p + ".pose", "y"), p + ".pose.y");
-    o.pose.theta = deg2rad(rd.numberOr(pose, p + ".pose", "yaw_deg", 0));
+    o.pose.theta = deg2rad(rd.angleDeg(pose, p + ".pose", "yaw_deg"));
+    rd.coordinate(pose["x"], p + ".pose.x");
+    rd.coordinate(pose["y"], p + ".pose.y");
     // Clutter stands outside the walls by definition; everything else must be on the carpet.
     if (o.kind != ObjectKind::Clutter && (std::abs(o.pose.x) > hx + 1e-9 || std::abs(o.pose.y) > hy + 1e-9))
       rd.fail(p + ".pose", "object '" + o.id + "' at (" + Reader::fmt(o.pose.x) + ", " + Reader::fmt(o.pose.y) +
@@ -302,6 +347,10 @@ World parseWorld(const std::string& text, const std::string& source) {
                                ")");
     const json& regs = rd.array(rd.member(objs[i], p, "regions"), p + ".regions");
     if (regs.empty()) rd.fail(p + ".regions", "expected at least one region");
+    regionCount += regs.size();
+    if (regionCount > WorldLimits::maxRegions)
+      rd.fail(p + ".regions",
+              "more than the limit of " + std::to_string(WorldLimits::maxRegions) + " regions in all objects together");
     for (size_t r = 0; r < regs.size(); ++r) {
       const std::string rp = p + ".regions[" + std::to_string(r) + "]";
       RegionDef rg;
@@ -309,11 +358,13 @@ World parseWorld(const std::string& text, const std::string& source) {
       auto [n, idx] = resolveColor(rd.member(regs[r], rp, "color"), rp + ".color");
       rg.color = n;
       rg.colorIndex = idx;
-      if (rd.hasMember(regs[r], "offset")) rg.offset = rd.vec3(regs[r]["offset"], rp + ".offset");
-      rg.yaw = deg2rad(rd.numberOr(regs[r], rp, "yaw_deg", 0));
-      rg.tilt = deg2rad(rd.numberOr(regs[r], rp, "tilt_deg", 0));
+      if (rd.hasMember(regs[r], "offset")) rg.offset = rd.position(regs[r]["offset"], rp + ".offset");
+      rg.yaw = deg2rad(rd.angleDeg(regs[r], rp, "yaw_deg"));
+      rg.tilt = deg2rad(rd.angleDeg(regs[r], rp, "tilt_deg"));
       rg.width = rd.positive(rd.member(regs[r], rp, "width"), rp + ".width");
       rg.height = rd.positive(rd.member(regs[r], rp, "height"), rp + ".height");
+      rd.within(rg.width, rp + ".width", 0, WorldLimits::maxRegionSize, "a width (m)");
+      rd.within(rg.height, rp + ".height", 0, WorldLimits::maxRegionSize, "a height (m)");
       if (rd.hasMember(regs[r], "billboard")) rg.billboard = rd.boolean(regs[r]["billboard"], rp + ".billboard");
       o.regions.push_back(rg);
     }

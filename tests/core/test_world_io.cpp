@@ -1,13 +1,16 @@
 // World file parsing, including every error path: each bad input must throw
 // InputError naming the file and the JSON path at fault.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/read_file.hpp"
 #include "chromaplan/world/world_io.hpp"
 
 using nlohmann::json;
@@ -196,4 +199,110 @@ TEST(WorldIo, EveryBundledWorldLoads) {
     ++n;
   }
   EXPECT_GE(n, 22);
+}
+
+// Probe finding 5: values that validate accepted but later broke learn (vector max_size,
+// null in the results) are refused with their JSON path.
+TEST(WorldIo, RejectsValuesOutsideTheDocumentedRanges) {
+  struct Case {
+    std::function<void(json&)> edit;
+    std::vector<std::string> fragments;
+  };
+  const std::vector<Case> cases = {
+      {[](json& j) { j["field"]["length"] = 1e308; }, {"$.field.length", "from 0 to 100"}},
+      {[](json& j) { j["field"]["width"] = 100.5; }, {"$.field.width", "from 0 to 100"}},
+      {[](json& j) { j["field"]["border"] = 11; }, {"$.field.border"}},
+      {[](json& j) { j["field"]["wall_height"] = 1e9; }, {"$.field.wall_height"}},
+      {[](json& j) { j["start"]["theta_deg"] = 1e308; }, {"$.start.theta_deg", "an angle in degrees"}},
+      {[](json& j) { j["start"]["theta_deg"] = -1000001; }, {"$.start.theta_deg"}},
+      {[](json& j) { j["objects"][6]["pose"]["yaw_deg"] = 2e6; }, {"$.objects[6].pose.yaw_deg"}},
+      {[](json& j) { j["objects"][6]["regions"][0]["tilt_deg"] = 1e300; }, {"$.objects[6].regions[0].tilt_deg"}},
+      {[](json& j) { j["objects"][6]["regions"][0]["yaw_deg"] = -1e7; }, {"$.objects[6].regions[0].yaw_deg"}},
+      {[](json& j) { j["learn"]["rotation_threshold_deg"] = 1e20; }, {"$.learn.rotation_threshold_deg"}},
+      {[](json& j) { j["learn"]["time_limit_s"] = 1e12; }, {"$.learn.time_limit_s", "a time limit"}},
+      {[](json& j) { j["objects"][6]["regions"][0]["width"] = 251; }, {"$.objects[6].regions[0].width"}},
+      {[](json& j) { j["objects"][6]["regions"][0]["height"] = 1e100; }, {"$.objects[6].regions[0].height"}},
+      {[](json& j) { j["objects"][6]["regions"][0]["offset"][2] = 1e5; }, {"$.objects[6].regions[0].offset[2]"}},
+      {[](json& j) { j["objects"][12]["pose"]["x"] = 1e6; }, {"$.objects[12].pose.x", "a coordinate"}},  // clutter
+      {[](json& j) { j["illumination"][0]["lights"][0]["position"][0] = -1e4; },
+       {"$.illumination[0].lights[0].position[0]"}},
+      {[](json& j) { j["illumination"][0]["intensity"] = 1e300; }, {"$.illumination[0].intensity"}},
+      {[](json& j) { j["illumination"][0]["ambient"] = 2000; }, {"$.illumination[0].ambient"}},
+      {[](json& j) { j["illumination"][0]["gradient"][1] = -1e3; }, {"$.illumination[0].gradient[1]"}},
+      {[](json& j) { j["illumination"][0]["lights"][0]["intensity"] = 1e6; },
+       {"$.illumination[0].lights[0].intensity"}},
+  };
+  for (const auto& c : cases) {
+    json j = defaultJson();
+    c.edit(j);
+    expectError(j, c.fragments);
+  }
+  // The bounds themselves are inside.
+  json j = defaultJson();
+  j["start"]["theta_deg"] = 1e6;
+  j["objects"][6]["pose"]["yaw_deg"] = -1e6;
+  j["objects"][12]["pose"]["x"] = 1000;
+  EXPECT_NO_THROW(cp::parseWorld(j.dump(), "bounds.json"));
+  j = defaultJson();
+  j["field"]["length"] = 100;
+  j["field"]["width"] = 100;
+  EXPECT_NO_THROW(cp::parseWorld(j.dump(), "big_field.json"));
+}
+
+TEST(WorldIo, RejectsMoreObjectsThanTheLimit) {
+  json j = defaultJson();
+  j["objects"] = json::array();
+  for (size_t i = 0; i <= cp::WorldLimits::maxObjects; ++i) j["objects"].push_back(json::object());
+  expectError(j, {"$.objects", std::to_string(cp::WorldLimits::maxObjects + 1) + " objects, more than the limit"});
+  j = defaultJson();
+  j["illumination"][0]["lights"] = json::array();
+  for (size_t i = 0; i <= cp::WorldLimits::maxLights; ++i)
+    j["illumination"][0]["lights"].push_back({{"position", {0, 0, 3}}});
+  expectError(j, {"$.illumination[0].lights", "more than the limit"});
+}
+
+// Probe finding 8: "version": 1.0000000001 printed "unsupported version 1".
+TEST(WorldIo, VersionErrorShowsTheValueAsWritten) {
+  try {
+    cp::parseWorld(R"({"version": 1.0000000001, "colors": []})", "v.json");
+    FAIL() << "accepted";
+  } catch (const cp::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("$.version: unsupported version 1.0000000001 "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("an integer"), std::string::npos) << msg;
+  }
+  json j = defaultJson();
+  j["version"] = 2;
+  expectError(j, {"$.version", "unsupported version 2 "});
+  j["version"] = 1.0;
+  EXPECT_NO_THROW(cp::parseWorld(j.dump(), "v1.json"));
+}
+
+// Probe findings 6 and 8: a directory read as "malformed JSON at byte 1", /dev/zero never returned.
+TEST(WorldIo, DirectoriesDevicesAndFifosAreRefusedAtOnce) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_world_io_special";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto errorOf = [](const std::string& path) {
+    try {
+      cp::loadWorld(path);
+    } catch (const cp::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(errorOf(dir.string()).find(dir.string() + ": is a directory"), std::string::npos) << errorOf(dir.string());
+  EXPECT_NE(errorOf("/dev/zero").find("/dev/zero: is a device"), std::string::npos) << errorOf("/dev/zero");
+  const std::string fifo = (dir / "pipe.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(errorOf(fifo).find("is a FIFO"), std::string::npos) << errorOf(fifo);
+  // Larger than the cap: a sparse file, refused before anything is read.
+  const std::string big = (dir / "big.json").string();
+  { std::ofstream(big).put('{'); }
+  fs::resize_file(big, cp::kMaxInputFileBytes + 1);
+  EXPECT_NE(errorOf(big).find("more than the limit of " + std::to_string(cp::kMaxInputFileBytes) + " bytes"),
+            std::string::npos)
+      << errorOf(big);
+  EXPECT_NE(errorOf((dir / "missing.json").string()).find("does not exist"), std::string::npos);
 }
