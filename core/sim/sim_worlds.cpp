@@ -1,12 +1,13 @@
 #include "chromaplan/sim/sim_worlds.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "chromaplan/util/hash.hpp"
 #include "chromaplan/util/math.hpp"
 
 namespace cp::sim {
-
-namespace {}
 
 int addColor(World& w, const std::string& name, const Eigen::Vector3d& refl, bool background) {
   ColorDef c;
@@ -141,6 +142,52 @@ World makeSoccerWorld() {
       il.lights.push_back(l);
     }
   w.illuminations.push_back(il);
+  return w;
+}
+
+World makeCrowdedWorld(int landmarks, uint64_t seed, double spacing, bool mixed) {
+  World w;
+  w.name = "crowded_" + std::to_string(landmarks);
+  addColor(w, "white", {0.82, 0.82, 0.80});
+  addColor(w, "green", {0.10, 0.36, 0.12});
+  addColor(w, "yellow", {0.80, 0.68, 0.08});
+  addColor(w, "blue", {0.06, 0.22, 0.62});
+  addColor(w, "pink", {0.88, 0.30, 0.50});
+  const double side = std::max(1.0, spacing * std::sqrt(static_cast<double>(landmarks)));
+  w.field.length = w.field.width = side;
+  w.field.border = 0.3;
+  w.start = Pose2{0, 0, 0};
+  uint64_t counter = splitmix64(seed);
+  auto uniform = [&](double lo, double hi) {  // counter-based, the same on every platform
+    return lo + (hi - lo) * static_cast<double>(splitmix64(counter++) >> 11) * 0x1.0p-53;
+  };
+  const char* colors[] = {"yellow", "blue", "pink", "white"};
+  for (int i = 0; i < landmarks; ++i) {
+    const Pose2 pose{uniform(-side / 2, side / 2), uniform(-side / 2, side / 2), uniform(-kPi, kPi)};
+    const std::string id = "lm" + std::to_string(i);
+    const double kind = mixed ? uniform(0, 1) : 0;
+    const std::string color = colors[static_cast<int>(uniform(0, 4)) % 4];
+    if (kind < 0.5) {  // a two-band beacon: white pole, two bands
+      const std::string other = color == "pink" ? "yellow" : "pink";
+      const int o = addRegionObject(w, ObjectKind::Beacon, id, "white", pose, {0, 0, 0.1}, 0.1, 0.2, 0, 0, true);
+      for (int band = 0; band < 2; ++band) {
+        RegionDef r = w.objects[o].regions[0];
+        r.color = band ? other : color;
+        r.colorIndex = w.colorIndex(r.color);
+        r.offset = {0, 0, 0.25 + 0.1 * band};
+        r.height = 0.1;
+        w.objects[o].regions.push_back(r);
+      }
+    } else if (kind < 0.8) {  // a single-color panel in one of three sizes
+      const double width = 0.3 + 0.2 * static_cast<int>(uniform(0, 3));
+      addRegionObject(w, ObjectKind::Panel, id, color, pose, {0, 0, 0.15}, width, 0.3);
+    } else if (kind < 0.95) {  // a flat mat
+      addRegionObject(w, ObjectKind::Other, id, color, pose, {0, 0, 0.001}, uniform(0.2, 0.8), uniform(0.2, 0.8),
+                      kPi / 2);
+    } else {  // a wide panel, spanning many grid cells
+      addRegionObject(w, ObjectKind::Panel, id, color, pose, {0, 0, 0.3}, uniform(5, 20), 0.6);
+    }
+  }
   return w;
 }
 

@@ -4,13 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/util/read_file.hpp"
 
 namespace cp {
 
@@ -46,8 +46,7 @@ std::string lower(std::string s) {
 }  // namespace
 
 std::vector<PoseTrackRow> loadPoseTrack(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open pose track for reading");
+  std::istringstream in(readFileText(path));  // regular files only, bounded
   std::vector<PoseTrackRow> rows;
   std::string line;
   int lineNo = 0;

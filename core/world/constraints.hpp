@@ -28,7 +28,13 @@ struct ConstraintOptions {
   double viewDistance = 0.0;                               // 0 = use the canonical viewing distance (see .cpp)
 };
 
+// Near-linear: rule 1 pairs come from a uniform grid of footprint boxes, rule 2 pairs from
+// landmarks sorted by their dimensions. Violations in order: rule 1, rule 2, placement, each
+// by (objectA, objectB).
 std::vector<ConstraintViolation> checkConstraints(const World& w, const ConstraintOptions& opt = {});
+// The same check over every pair of landmarks (quadratic): the oracle for tests and the
+// baseline of tests/bench/bench_constraints.cpp. Gives exactly checkConstraints' result.
+std::vector<ConstraintViolation> checkConstraintsPairwise(const World& w, const ConstraintOptions& opt = {});
 
 // The canonical pose from which an object is learnt: facing its front, at a
 // distance where its largest single-color region spans about a third of the

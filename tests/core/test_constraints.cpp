@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
+#include "chromaplan/sim/sim_worlds.hpp"
 #include "chromaplan/world/constraints.hpp"
 #include "chromaplan/world/world_io.hpp"
 
@@ -80,4 +82,63 @@ TEST(Constraints, CanonicalViewPoseFacesTheObject) {
   EXPECT_LT(p.x, 2.2);
   EXPECT_NEAR(p.y, 0.0, 1e-6);
   EXPECT_NEAR(p.theta, 0.0, 1e-6);
+}
+
+namespace {
+
+// Field by field, bit for bit: the grid must give exactly what every-pair gives.
+void expectSameViolations(const std::vector<cp::ConstraintViolation>& fast,
+                          const std::vector<cp::ConstraintViolation>& oracle, const std::string& what) {
+  ASSERT_EQ(fast.size(), oracle.size()) << what;
+  for (size_t i = 0; i < fast.size(); ++i) {
+    EXPECT_EQ(fast[i].rule, oracle[i].rule) << what << " #" << i;
+    EXPECT_EQ(fast[i].objectA, oracle[i].objectA) << what << " #" << i;
+    EXPECT_EQ(fast[i].objectB, oracle[i].objectB) << what << " #" << i;
+    EXPECT_EQ(std::memcmp(&fast[i].value, &oracle[i].value, sizeof(double)), 0) << what << " #" << i;
+    EXPECT_EQ(fast[i].limit, oracle[i].limit) << what << " #" << i;
+    EXPECT_EQ(fast[i].message, oracle[i].message) << what << " #" << i;
+  }
+}
+
+}  // namespace
+
+// Probe finding 6: the check was quadratic. The grid and the dimension sort must find exactly
+// the violations, in the same order, that testing every pair finds.
+TEST(Constraints, GridGivesExactlyThePairwiseResult) {
+  size_t rule1 = 0, rule2 = 0, placement = 0;
+  for (uint64_t seed = 1; seed <= 2; ++seed)
+    for (int n : {30, 200})
+      for (double spacing : {0.6, 2.0})
+        for (bool mixed : {false, true}) {
+          const cp::World w = cp::sim::makeCrowdedWorld(n, seed, spacing, mixed);
+          for (double minDistance : {0.6, 0.0, 2.5}) {
+            cp::ConstraintOptions opt;
+            opt.minDistance = minDistance;
+            const auto fast = cp::checkConstraints(w, opt);
+            expectSameViolations(fast, cp::checkConstraintsPairwise(w, opt),
+                                 w.name + " seed " + std::to_string(seed) + " spacing " + std::to_string(spacing) +
+                                     " mixed " + std::to_string(mixed) + " min " + std::to_string(minDistance));
+            for (const auto& v : fast) {
+              rule1 += v.rule == cp::ConstraintViolation::Rule::MinDistance;
+              rule2 += v.rule == cp::ConstraintViolation::Rule::SameDimensionAngle;
+              placement += v.rule == cp::ConstraintViolation::Rule::Placement;
+            }
+          }
+        }
+  // The worlds exercise every rule, so the comparison is not vacuous.
+  EXPECT_GT(rule1, 500u) << rule1;
+  EXPECT_GT(rule2, 500u) << rule2;
+  EXPECT_GT(placement, 0u);
+}
+
+TEST(Constraints, GridGivesThePairwiseResultOnTheBundledAndEditedWorlds) {
+  namespace fs = std::filesystem;
+  for (auto& e : fs::recursive_directory_iterator(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds")) {
+    if (e.path().extension() != ".json") continue;
+    cp::World w = cp::loadWorld(e.path().string());
+    expectSameViolations(cp::checkConstraints(w), cp::checkConstraintsPairwise(w), e.path().string());
+    // Crowd the landmarks towards the centre so that pairs violate both rules.
+    for (auto& o : w.objects) o.pose.x *= 0.3, o.pose.y *= 0.3;
+    expectSameViolations(cp::checkConstraints(w), cp::checkConstraintsPairwise(w), e.path().string() + " crowded");
+  }
 }
