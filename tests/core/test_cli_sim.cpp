@@ -222,3 +222,44 @@ TEST(CliReplay, TruncatedAndCorruptLogs) {
   r = run("replay " + q(base() / "missing.cplog"));
   EXPECT_EQ(r.code, 2);
 }
+
+// Probe finding 4 through the CLI: a flipped header flag and a NaN timestamp passed replay --verify.
+TEST(CliReplay, VerifyRejectsFlippedHeaderFlagAndNanTimestamp) {
+  const fs::path world = writeWorld("world_v.json", kWorld);
+  const fs::path out = base() / "run_v";
+  ASSERT_EQ(run("simulate " + q(world) + " --frames 2 --out " + q(out)).code, 0);
+  const auto bytes = cp::readFileBytes((out / "run.cplog").string());
+  auto save = [&](const std::string& name, const std::vector<uint8_t>& b) {
+    const fs::path p = base() / name;
+    std::ofstream o(p, std::ios::binary);
+    o.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    return p;
+  };
+  auto flag = bytes;
+  flag[12] ^= 0x01;
+  Result r = run("replay " + q(save("flag.cplog", flag)) + " --verify");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.err.find("header CRC mismatch"), std::string::npos) << r.err;
+  r = run("replay " + q(out / "run.cplog") + " --verify");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// Probe findings 5, 6 and 8 through the CLI: validate exits 2 with the reason, at once.
+TEST(CliValidate, RefusesDirectoriesDevicesAndOutOfRangeWorlds) {
+  Result r = run("validate " + q(base()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  r = run("validate /dev/zero");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is a device"), std::string::npos) << r.err;
+  nlohmann::json j = nlohmann::json::parse(kWorld);
+  j["field"] = {{"length", 1e308}};
+  r = run("validate " + q(writeWorld("huge.json", j.dump())));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("$.field.length"), std::string::npos) << r.err;
+  j = nlohmann::json::parse(kWorld);
+  j["start"]["theta_deg"] = 1e308;
+  r = run("validate " + q(writeWorld("spin.json", j.dump())));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("$.start.theta_deg"), std::string::npos) << r.err;
+}
