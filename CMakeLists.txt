@@ -32,9 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
-if(CHROMAPLAN_BUILD_GUI)
-  add_subdirectory(views)
-endif()
+add_subdirectory(views)  # the GUI-free document always; the GUI only with CHROMAPLAN_BUILD_GUI
 add_subdirectory(app)
 
 if(CHROMAPLAN_BUILD_TESTS)

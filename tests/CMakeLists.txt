@@ -16,6 +16,7 @@ endfunction()
 
 chromaplan_add_gtest_dir(core core)
 chromaplan_add_gtest_dir(slow slow)
+add_subdirectory(unit)  # tests on views/document and app/common (no display)
 
 if(CHROMAPLAN_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,4 +1,21 @@
-# views/: VTK scenes and ImGui panels that draw core state. Filled in by the GUI issue.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views.cmake)
+# views/: what the GUI draws.
+#
+# Always built (no GL, VTK, ImGui or GLFW, so the sanitizer preset with the GUI off
+# builds and tests it too):
+#   chromaplan_views_document  the world being edited (document/): WorldDocument + EditHistory.
+#                              Its include root holds only chromaplan/views/document, so it
+#                              cannot include the GUI side.
+# With CHROMAPLAN_BUILD_GUI: the VTK views, ImGui panels and the Workbench (views.cmake).
+set(CHROMAPLAN_VIEWS_DOCUMENT_ROOT ${CMAKE_BINARY_DIR}/include/views_document)
+file(MAKE_DIRECTORY ${CHROMAPLAN_VIEWS_DOCUMENT_ROOT}/chromaplan/views)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/document ${CHROMAPLAN_VIEWS_DOCUMENT_ROOT}/chromaplan/views/document
+     SYMBOLIC)
+add_library(chromaplan_views_document STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/document/world_document.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/document/edit_history.cpp)
+target_include_directories(chromaplan_views_document PUBLIC ${CHROMAPLAN_VIEWS_DOCUMENT_ROOT})
+target_link_libraries(chromaplan_views_document PUBLIC chromaplan_world PRIVATE chromaplan_warnings)
+
+if(CHROMAPLAN_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/views.cmake)
 endif()

@@ -6,8 +6,8 @@
 #include "chromaplan/eval/evaluation.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/stats_json.hpp"
 #include "chromaplan/util/atomic_file.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace cp::cli {
 namespace {

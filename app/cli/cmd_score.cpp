@@ -8,8 +8,8 @@
 #include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/util/errors.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include "chromaplan/color/cpmap_io.hpp"
 #include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/segment.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace {
 

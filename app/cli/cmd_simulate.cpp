@@ -20,8 +20,8 @@
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/world_io.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace cp::cli {
 namespace {

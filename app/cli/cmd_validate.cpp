@@ -4,8 +4,8 @@
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/world/constraints.hpp"
 #include "chromaplan/world/world_io.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace {
 

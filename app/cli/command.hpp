@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace cp::cli {
+#include "common/exit_codes.hpp"
 
-// Exit codes shared by every subcommand (documented in README).
-enum ExitCode : int { kOk = 0, kRuntimeFailure = 1, kBadInput = 2, kInterrupted = 130 };
+namespace cp::cli {
 
 using CommandFn = std::function<int(const std::vector<std::string>& args)>;
 

@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "chromaplan/util/errors.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace cp::cli {
 

@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,26 +21,26 @@
 #include "chromaplan/color/cpmap_io.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
+#include "chromaplan/views/run/camera_stream.hpp"
 #include "chromaplan/views/workbench.hpp"
+#include "common/args.hpp"
 #include "script.hpp"
 #include "source_dir.hpp"
 
 namespace {
 
-struct Args {
+struct Options {
   std::string world, script, worldOpt, camera, map;
-  int w = 1600, h = 900;
-  int benchmark = 0;
+  cp::cli::Size2 size{1600, 900};
+  long benchmark = 0;
   uint64_t seed = 1;
-  bool noIni = false, noRun = false;
+  bool noIni = false, noRun = false, help = false;
 };
 
-void usage() {
-  std::fprintf(stderr,
-               "usage: chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]\n"
-               "                      [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]\n"
-               "                      [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n");
-}
+const char kUsage[] =
+    "usage: chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]\n"
+    "                      [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]\n"
+    "                      [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n";
 
 bool isLog(const std::string& p) {
   return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
@@ -61,35 +60,31 @@ cp::views::RgbaImage crop(const cp::views::RgbaImage& img, const cp::views::Scre
   return out;
 }
 
-bool parse(int argc, char** argv, Args& a) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    if (s == "--script" && i + 1 < argc) {
-      a.script = argv[++i];
-    } else if (s == "--benchmark-frames" && i + 1 < argc) {
-      a.benchmark = std::atoi(argv[++i]);
-      if (a.benchmark <= 0) return false;
-    } else if (s == "--size" && i + 1 < argc) {
-      if (std::sscanf(argv[++i], "%dx%d", &a.w, &a.h) != 2 || a.w < 64 || a.h < 64) return false;
-    } else if (s == "--no-ini") {
-      a.noIni = true;
-    } else if (s == "--no-run") {
-      a.noRun = true;
-    } else if (s == "--world" && i + 1 < argc) {
-      a.worldOpt = argv[++i];
-    } else if (s == "--camera" && i + 1 < argc) {
-      a.camera = argv[++i];
-    } else if (s == "--map" && i + 1 < argc) {
-      a.map = argv[++i];
-    } else if (s == "--seed" && i + 1 < argc) {
-      a.seed = std::strtoull(argv[++i], nullptr, 10);
-    } else if (!s.empty() && s[0] != '-' && a.world.empty()) {
-      a.world = s;
-    } else {
-      return false;
-    }
-  }
-  return true;
+// Throws cp::cli::UsageError (exit 2) naming the bad option.
+Options parse(int argc, char** argv) {
+  const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
+                           {"script", "benchmark-frames", "size", "world", "camera", "map", "seed"},
+                           {"no-ini", "no-run"});
+  Options o;
+  o.help = args.wantsHelp();
+  if (o.help) return o;
+  const auto& pos = args.positional();
+  if (pos.size() > 1)
+    throw cp::cli::UsageError("expected at most one WORLD or LOG, got '" + pos[0] + "' and '" + pos[1] + "'");
+  if (!pos.empty()) o.world = pos[0];
+  o.script = args.getOr("script", "");
+  o.worldOpt = args.getOr("world", "");
+  o.camera = args.getOr("camera", "");
+  o.map = args.getOr("map", "");
+  o.seed = args.getU64("seed", o.seed);
+  o.size = args.getSize("size", o.size, 64, 16384);
+  o.benchmark = args.getInt("benchmark-frames", 0);
+  if (args.has("benchmark-frames") && o.benchmark <= 0)
+    throw cp::cli::UsageError("option --benchmark-frames expects a positive integer, got '" +
+                              *args.get("benchmark-frames") + "'");
+  o.noIni = args.has("no-ini");
+  o.noRun = args.has("no-run");
+  return o;
 }
 
 std::string defaultWorld() {
@@ -99,15 +94,16 @@ std::string defaultWorld() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Args a;
-  if (!parse(argc, argv, a)) {
-    usage();
-    return 2;
-  }
+  Options a;
+  if (const auto rc = cp::cli::handleArguments("chromaplan-gui", kUsage, [&] {
+        a = parse(argc, argv);
+        return !a.help;
+      }))
+    return *rc;
   try {
     cp::views::ContextOptions co;
-    co.width = a.w;
-    co.height = a.h;
+    co.width = a.size.w;
+    co.height = a.size.h;
     co.title = "chromaplan workbench";
     co.vsync = a.benchmark == 0 && a.script.empty();
     auto ctx = cp::views::createGlfwContext(co);
@@ -124,22 +120,22 @@ int main(int argc, char** argv) {
       if (!wb.loadWorldFile(world, &err)) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
       if (!a.map.empty()) wb.setMapBundle(std::make_shared<cp::color::MapBundle>(cp::color::loadCpmap(a.map)));
       if (!a.camera.empty()) wb.setCameraStream(std::make_unique<cp::views::CameraStream>(a.camera, wb.mapBundle()));
-      wb.runRequest().seed = a.seed;
+      wb.player().request().seed = a.seed;
       std::unique_ptr<cp::gui::Script> script;
       if (!a.script.empty()) script = std::make_unique<cp::gui::Script>(a.script);
       if (log) {
         wb.startReplay(a.world);
       } else if (a.camera.empty() && !a.noRun && (!script || a.benchmark > 0)) {
-        wb.startLearningRun(wb.runRequest());  // on the worker thread; the GUI stays responsive
+        wb.startLearningRun(wb.player().request());  // on the worker thread; the GUI stays responsive
       }
       // Worlds opened later (File > Open) start their own run, except in scripted/camera modes.
       wb.setAutoRun(!script && a.benchmark == 0 && a.camera.empty() && !a.noRun);
       if (a.benchmark > 0) {  // measure with the real run loaded
-        wb.job().wait();
+        wb.player().job().wait();
         wb.pollJob();
         if (!wb.timeline())
           std::fprintf(stderr, "chromaplan-gui: benchmark without a run: %s\n", wb.statusMessage.c_str());
-        wb.setPlaying(true);
+        wb.player().setPlaying(true);
       }
 
       auto* win = static_cast<GLFWwindow*>(ctx->nativeWindow());
@@ -164,10 +160,10 @@ int main(int argc, char** argv) {
         }
         const double dt = std::chrono::duration<double>(t0 - last).count();
         last = t0;
-        wb.advance(a.benchmark > 0 || script ? 1.0 / 30.0 : dt);
-        if (a.benchmark > 0 && !wb.playing() && wb.timeline()) {  // loop the run while benchmarking
-          wb.setFrame(0);
-          wb.setPlaying(true);
+        wb.player().advance(a.benchmark > 0 || script ? 1.0 / 30.0 : dt);
+        if (a.benchmark > 0 && !wb.player().playing() && wb.timeline()) {  // loop the run while benchmarking
+          wb.player().setFrame(0);
+          wb.player().setPlaying(true);
         }
         session.beginFrame();
         wb.drawFrame();

@@ -14,143 +14,131 @@
 // planner (its world from the log metadata, or --world). Without a frame option: frame 0. --no-run renders the world
 // alone (editor snapshots). --export DIR writes the color-map exports of the chosen frame into DIR first (as the Export
 // panel's button does).
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
 #include "chromaplan/views/run/recorded_run.hpp"
+#include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
+#include "common/args.hpp"
 #include "source_dir.hpp"
 
 namespace {
 
-void usage() {
-  std::fprintf(stderr,
-               "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
-               "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
-               "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
-               "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export "
-               "DIR] [--map-slice Y] --out FILE.png\n");
-}
+const char kUsage[] =
+    "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
+    "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
+    "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
+    "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
+    "                           [--map-slice Y] --out FILE.png\n";
 
-struct Args {
-  std::string world, view = "all", out, frame = "0", afterColor, select, selectColor, at, learning, worldOpt,
-                     illumination, exportDir;
-  int w = 1280, h = 720;
+struct Options {
+  std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
+                     atText;
+  cp::views::Layout layout = cp::views::Layout::All;
+  cp::cli::Size2 size{1280, 720};
+  long frame = 0;
+  bool end = false;
+  std::optional<double> at;
   uint64_t seed = 1;
   int mapSlice = -1;
-  bool topDown = false, noRun = false, recovery = true;
+  bool topDown = false, noRun = false, recovery = true, help = false;
 };
 
 bool isLog(const std::string& p) {
   return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
 }
 
-bool parse(int argc, char** argv, Args& a) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](std::string& dst) {
-      if (i + 1 >= argc) return false;
-      dst = argv[++i];
-      return true;
-    };
-    if (s == "--view") {
-      if (!value(a.view)) return false;
-    } else if (s == "--out") {
-      if (!value(a.out)) return false;
-    } else if (s == "--frame") {
-      if (!value(a.frame)) return false;
-    } else if (s == "--after-color") {
-      if (!value(a.afterColor)) return false;
-    } else if (s == "--select") {
-      if (!value(a.select)) return false;
-    } else if (s == "--select-color") {
-      if (!value(a.selectColor)) return false;
-    } else if (s == "--at") {
-      if (!value(a.at)) return false;
-    } else if (s == "--map-slice") {
-      std::string v;
-      if (!value(v)) return false;
-      a.mapSlice = std::atoi(v.c_str());
-      if (a.mapSlice < 0 || a.mapSlice > 255) return false;
-    } else if (s == "--export") {
-      if (!value(a.exportDir)) return false;
-    } else if (s == "--learning") {
-      if (!value(a.learning)) return false;
-    } else if (s == "--end") {
-      a.frame = "end";
-    } else if (s == "--world") {
-      if (!value(a.worldOpt)) return false;
-    } else if (s == "--illumination") {
-      if (!value(a.illumination)) return false;
-    } else if (s == "--seed") {
-      std::string v;
-      if (!value(v)) return false;
-      char* e = nullptr;
-      a.seed = std::strtoull(v.c_str(), &e, 10);
-      if (!e || *e) return false;
-    } else if (s == "--no-recovery") {
-      a.recovery = false;
-    } else if (s == "--no-run") {
-      a.noRun = true;
-    } else if (s == "--top-down") {
-      a.topDown = true;
-    } else if (s == "--size") {
-      std::string v;
-      if (!value(v) || std::sscanf(v.c_str(), "%dx%d", &a.w, &a.h) != 2 || a.w < 64 || a.h < 64 || a.w > 8192 ||
-          a.h > 8192)
-        return false;
-    } else if (s == "-h" || s == "--help") {
-      return false;
-    } else if (!s.empty() && s[0] == '-') {
-      std::fprintf(stderr, "chromaplan-snapshot: unknown option %s\n", s.c_str());
-      return false;
-    } else if (a.world.empty()) {
-      a.world = s;
-    } else {
-      return false;
-    }
+// Every option is checked here, before any rendering. Throws cp::cli::UsageError (exit 2).
+Options parse(int argc, char** argv) {
+  using cp::cli::UsageError;
+  const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
+                           {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice",
+                            "export", "learning", "world", "illumination", "seed", "size"},
+                           {"end", "no-recovery", "no-run", "top-down"});
+  Options o;
+  o.help = args.wantsHelp();
+  if (o.help) return o;
+  const auto& pos = args.positional();
+  if (pos.size() != 1)
+    throw UsageError(pos.empty() ? "expected a WORLD or LOG"
+                                 : "expected one WORLD or LOG, got '" + pos[0] + "' and '" + pos[1] + "'");
+  o.world = pos[0];
+  o.out = args.getOr("out", "");
+  if (o.out.empty()) throw UsageError("option --out FILE.png is required");
+  o.view = args.getOr("view", o.view);
+  const auto layout = cp::views::layoutFromString(o.view);
+  if (!layout) throw UsageError("option --view: unknown view '" + o.view + "'");
+  o.layout = *layout;
+  o.frame = args.getInt("frame", 0);
+  if (o.frame < 0) throw UsageError("option --frame expects a frame number >= 0, got '" + *args.get("frame") + "'");
+  o.end = args.has("end");
+  if (args.has("at")) {
+    o.at = args.getDouble("at", 0);
+    o.atText = *args.get("at");
   }
-  return !a.world.empty() && !a.out.empty();
+  o.afterColor = args.getOr("after-color", "");
+  o.learning = args.getOr("learning", "");
+  o.select = args.getOr("select", "");
+  o.selectColor = args.getOr("select-color", "");
+  o.exportDir = args.getOr("export", "");
+  o.worldOpt = args.getOr("world", "");
+  o.illumination = args.getOr("illumination", "");
+  o.seed = args.getU64("seed", o.seed);
+  o.size = args.getSize("size", o.size, 64, 8192);
+  if (args.has("map-slice")) {
+    const long y = args.getInt("map-slice", 0);
+    if (y < 0 || y > 255)
+      throw UsageError("option --map-slice expects a luma 0..255, got '" + *args.get("map-slice") + "'");
+    o.mapSlice = static_cast<int>(y);
+  }
+  o.recovery = !args.has("no-recovery");
+  o.noRun = args.has("no-run");
+  o.topDown = args.has("top-down");
+  return o;
 }
 
-int resolveFrame(const cp::views::Workbench& wb, const Args& a) {
+int resolveFrame(const cp::views::Workbench& wb, const Options& a) {
   const auto* t = wb.timeline();
   if (!t) return 0;
   if (!a.afterColor.empty()) return t->frameAfterColor(a.afterColor);
   if (!a.learning.empty()) return t->frameLearning(a.learning);
-  if (!a.at.empty()) return t->frameAtTime(std::atof(a.at.c_str()));
-  if (a.frame == "end") return t->frameCount() - 1;
-  return std::atoi(a.frame.c_str());
+  if (a.at) return t->frameAtTime(*a.at);
+  if (a.end) return t->frameCount() - 1;
+  return static_cast<int>(std::min<long>(a.frame, t->frameCount() - 1));
+}
+
+std::string describeFrame(const Options& a) {
+  if (!a.afterColor.empty()) return "after " + a.afterColor;
+  if (!a.learning.empty()) return "learning " + a.learning;
+  if (a.at) return "at " + a.atText + " s";
+  return a.end ? "end" : std::to_string(a.frame);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Args a;
-  if (!parse(argc, argv, a)) {
-    usage();
-    return 2;
-  }
-  const auto layout = cp::views::layoutFromString(a.view);
-  if (!layout) {
-    std::fprintf(stderr, "chromaplan-snapshot: unknown view '%s'\n", a.view.c_str());
-    return 2;
-  }
+  Options a;
+  if (const auto rc = cp::cli::handleArguments("chromaplan-snapshot", kUsage, [&] {
+        a = parse(argc, argv);
+        return !a.help;
+      }))
+    return *rc;
   try {
     cp::views::ContextOptions co;
-    co.width = a.w;
-    co.height = a.h;
+    co.width = a.size.w;
+    co.height = a.size.h;
     auto ctx = cp::views::createOsmesaContext(co);
     cp::views::ImGuiSession session(*ctx, "", 1.0f);
     cp::views::WorkbenchOptions wo;
-    wo.layout = *layout;
+    wo.layout = a.layout;
     wo.fixedLayout = true;
-    wo.menuBar = *layout == cp::views::Layout::All;
+    wo.menuBar = a.layout == cp::views::Layout::All;
     {
       cp::views::Workbench wb(wo);
       std::string err;
@@ -162,14 +150,14 @@ int main(int argc, char** argv) {
         return 1;
       }
       if (log) {
-        wb.setTimeline(cp::views::recordReplay(wb.world(), a.world));
+        wb.player().setTimeline(cp::views::recordReplay(wb.world(), a.world));
       } else if (!a.noRun) {
         cp::views::LiveRunRequest req;
         req.seed = a.seed;
         req.illumination = a.illumination;
         req.recovery = a.recovery;
-        wb.runRequest() = req;
-        wb.setTimeline(cp::views::recordLearningRun(wb.world(), req));
+        wb.player().request() = req;
+        wb.player().setTimeline(cp::views::recordLearningRun(wb.world(), req));
       }
       if (wb.timeline()) {
         wb.statusMessage = wb.timeline()->describe();
@@ -184,7 +172,7 @@ int main(int argc, char** argv) {
                      a.afterColor.empty() ? "learnt from" : "finished");
         return 1;
       }
-      wb.setFrame(frame);
+      wb.player().setFrame(frame);
       if (a.topDown) wb.field().setTopDown(true);
       if (a.mapSlice >= 0) {
         wb.showMapSlice = true;
@@ -199,20 +187,20 @@ int main(int argc, char** argv) {
         }
       }
       if (!a.select.empty()) {
-        const int i = wb.objectIndex(a.select);
+        const int i = wb.document().objectIndex(a.select);
         if (i < 0) {
           std::fprintf(stderr, "chromaplan-snapshot: no object '%s'\n", a.select.c_str());
           return 1;
         }
-        wb.select(i);
+        wb.document().select(i);
       }
       if (!a.selectColor.empty()) {
-        const int c = wb.colorIndex(a.selectColor);
+        const int c = wb.document().colorIndex(a.selectColor);
         if (c < 0) {
           std::fprintf(stderr, "chromaplan-snapshot: no color '%s'\n", a.selectColor.c_str());
           return 1;
         }
-        wb.selectColor(c);
+        wb.document().selectColor(c);
       }
       // A few frames so auto-sized ImGui items settle; the last one is captured.
       for (int f = 0; f < 3; ++f) {
@@ -223,11 +211,8 @@ int main(int argc, char** argv) {
       }
       cp::views::writePngAtomic(ctx->readPixels(), a.out);
     }
-    std::printf("wrote %s (%dx%d, view %s, frame %s)\n", a.out.c_str(), a.w, a.h, a.view.c_str(),
-                !a.afterColor.empty() ? ("after " + a.afterColor).c_str()
-                : !a.learning.empty() ? ("learning " + a.learning).c_str()
-                : !a.at.empty()       ? ("at " + a.at + " s").c_str()
-                                      : a.frame.c_str());
+    std::printf("wrote %s (%dx%d, view %s, frame %s)\n", a.out.c_str(), a.size.w, a.size.h, a.view.c_str(),
+                describeFrame(a).c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "chromaplan-snapshot: %s\n", e.what());

@@ -103,6 +103,37 @@ add_custom_target(update-baselines
   DEPENDS chromaplan chromaplan-snapshot chromaplan-image-compare
   USES_TERMINAL)
 
+# ---- Arguments of the GUI executables (label "views", no display): the same parser as
+# the CLI (app/common/args.hpp), so a bad number or unknown option is exit 2 naming it.
+#   chromaplan_add_usage_test(NAME EXE RC REGEX ARGS...)
+function(chromaplan_add_usage_test name exe rc match)
+  string(REPLACE ";" "|" args "${ARGN}")
+  add_test(NAME usage.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> "-DARGS=${args}" -DEXPECT_RC=${rc} "-DMATCH=${match}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_usage_test.cmake)
+  set_tests_properties(usage.${name} PROPERTIES LABELS views TIMEOUT 30)
+endfunction()
+set(w ${PROJECT_SOURCE_DIR}/worlds/default.json)
+set(o ${CMAKE_CURRENT_BINARY_DIR}/usage_never_written.png)
+chromaplan_add_usage_test(snapshot_frame_abc     chromaplan-snapshot 2 "option --frame expects an integer, got 'abc'" ${w} --frame abc --out ${o})
+chromaplan_add_usage_test(snapshot_frame_negative chromaplan-snapshot 2 "option --frame" ${w} --frame -3 --out ${o})
+chromaplan_add_usage_test(snapshot_at_suffix     chromaplan-snapshot 2 "option --at expects a number, got '1.5s'" ${w} --at 1.5s --out ${o})
+chromaplan_add_usage_test(snapshot_seed_negative chromaplan-snapshot 2 "option --seed" ${w} --seed -1 --out ${o})
+chromaplan_add_usage_test(snapshot_map_slice     chromaplan-snapshot 2 "option --map-slice" ${w} --map-slice 300 --out ${o})
+chromaplan_add_usage_test(snapshot_size          chromaplan-snapshot 2 "option --size" ${w} --size 10x10 --out ${o})
+chromaplan_add_usage_test(snapshot_view          chromaplan-snapshot 2 "option --view: unknown view 'nope'" ${w} --view nope --out ${o})
+chromaplan_add_usage_test(snapshot_unknown       chromaplan-snapshot 2 "unknown option --bogus" ${w} --bogus --out ${o})
+chromaplan_add_usage_test(snapshot_no_out        chromaplan-snapshot 2 "--out" ${w})
+chromaplan_add_usage_test(snapshot_two_worlds    chromaplan-snapshot 2 "expected one WORLD or LOG" ${w} ${w} --out ${o})
+chromaplan_add_usage_test(snapshot_help          chromaplan-snapshot 0 "usage: chromaplan-snapshot" --help)
+chromaplan_add_usage_test(gui_benchmark_abc      chromaplan-gui 2 "option --benchmark-frames expects an integer, got 'abc'" --benchmark-frames abc)
+chromaplan_add_usage_test(gui_benchmark_zero     chromaplan-gui 2 "option --benchmark-frames expects a positive integer" --benchmark-frames 0)
+chromaplan_add_usage_test(gui_seed               chromaplan-gui 2 "option --seed" --seed x1)
+chromaplan_add_usage_test(gui_size               chromaplan-gui 2 "option --size" --size 1600)
+chromaplan_add_usage_test(gui_unknown            chromaplan-gui 2 "unknown option -x" ${w} -x)
+chromaplan_add_usage_test(gui_two_worlds         chromaplan-gui 2 "expected at most one WORLD or LOG" ${w} ${w})
+chromaplan_add_usage_test(gui_help               chromaplan-gui 0 "usage: chromaplan-gui" --help)
+
 # ---- RecordedRun without GL (label "views"): determinism, memory bound, lookups, replay == live
 find_package(GTest REQUIRED)
 add_executable(test_recorded_run test_recorded_run.cpp)
@@ -110,6 +141,11 @@ target_link_libraries(test_recorded_run PRIVATE chromaplan_views GTest::gtest_ma
 target_compile_definitions(test_recorded_run PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(test_recorded_run PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
+
+# ---- The Workbench's GL-free parts (run player, panel table, texture pixels): label "views"
+add_executable(test_workbench_parts test_workbench_parts.cpp)
+target_link_libraries(test_workbench_parts PRIVATE chromaplan_views GTest::gtest_main chromaplan_warnings)
+gtest_discover_tests(test_workbench_parts PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
 
 # ---- GUI under a real (virtual) display: label "views"
 find_program(CHROMAPLAN_XVFB_RUN xvfb-run)

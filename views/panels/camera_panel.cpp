@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/vtk/vtk_texture_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
@@ -42,7 +43,8 @@ void drawCameraPanel(Workbench& wb) {
   const CameraFrameView& cam = wb.runState().camera;
   const unsigned int tex = wb.cameraTexture();
   if (!tex) {
-    ImGui::TextDisabled(wb.job().running() ? "learning run in progress..." : "no frame (run learning or open a log)");
+    ImGui::TextDisabled(wb.player().job().running() ? "learning run in progress..."
+                                                    : "no frame (run learning or open a log)");
     ImGui::End();
     return;
   }

@@ -87,8 +87,9 @@ void drawColorsTablePanel(Workbench& wb) {
                          ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
       ImGui::SameLine();
       // Clicking a row selects the color in every panel (again: deselects).
-      const bool sel = wb.selectedColor() == ci;
-      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns)) wb.selectColor(sel ? -1 : ci);
+      const bool sel = wb.document().selectedColor() == ci;
+      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns))
+        wb.document().selectColor(sel ? -1 : ci);
       ImGui::TableNextColumn();
       if (g && g->samples > 0)
         ImGui::Text("%.0f %.0f %.0f", g->mean[0], g->mean[1], g->mean[2]);

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
@@ -18,9 +19,9 @@ void drawFieldPanel(Workbench& wb) {
   ImGui::SameLine();
   if (ImGui::Button("Reset camera")) view.resetCamera();
   ImGui::SameLine();
-  const auto bad = wb.violatingObjects();
-  if (!bad.empty())
-    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%zu constraint violation(s)", wb.violations().size());
+  WorldDocument& doc = wb.document();
+  if (!doc.violatingObjects().empty())
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%zu constraint violation(s)", doc.violations().size());
   else
     ImGui::TextDisabled(td ? "drag objects to move them" : "drag: orbit, right: pan, wheel: zoom");
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -28,19 +29,19 @@ void drawFieldPanel(Workbench& wb) {
 
   static World before;  // world at drag start (one drag at a time)
   if (auto d = view.takeDrag()) {
-    World& w = wb.mutableWorld();
+    World& w = doc.mutableWorld();
     if (d->object >= 0 && d->object < static_cast<int>(w.objects.size())) {
       if (d->phase == Field3DView::Drag::Phase::Begin) {
         before = w;
-        wb.select(d->object);
+        doc.select(d->object);
       }
       w.objects[d->object].pose.x = d->world.x();
       w.objects[d->object].pose.y = d->world.y();
-      wb.worldChanged();
+      doc.worldChanged();
       if (d->phase == Field3DView::Drag::Phase::End) {
         World after = w;
         w = before;
-        wb.edit("drag " + after.objects[d->object].id, [&](World& x) { x = after; });
+        doc.edit("drag " + after.objects[d->object].id, [&](World& x) { x = after; });
       }
     }
   }

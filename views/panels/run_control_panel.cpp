@@ -26,47 +26,48 @@ void drawRunControlPanel(Workbench& wb) {
     ImGui::End();
     return;
   }
-  const RunJob& job = wb.job();
+  RunPlayer& player = wb.player();
+  const RunJob& job = player.job();
   if (job.running()) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "learning: %s", job.status().c_str());
     ImGui::ProgressBar(job.progress(), ImVec2(-90, 0), buf);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(-1, 0))) wb.cancelRun();
+    if (ImGui::Button("Cancel", ImVec2(-1, 0))) player.job().cancel();
   } else {
     if (ImGui::Button("Run learning...")) wb.openRunDialog();
     ImGui::SameLine();
-    ImGui::TextDisabled("seed %llu%s%s", static_cast<unsigned long long>(wb.runRequest().seed),
-                        wb.runRequest().recovery ? ", recovery" : "",
-                        wb.runRequest().illumination.empty() ? "" : (", " + wb.runRequest().illumination).c_str());
+    ImGui::TextDisabled("seed %llu%s%s", static_cast<unsigned long long>(player.request().seed),
+                        player.request().recovery ? ", recovery" : "",
+                        player.request().illumination.empty() ? "" : (", " + player.request().illumination).c_str());
   }
-  const RunTimeline* t = wb.timeline();
+  const RunTimeline* t = player.timeline();
   if (!t) {
     ImGui::TextDisabled(wb.cameraStream() ? "live camera stream (no run)" : "no run loaded");
     if (!wb.statusMessage.empty()) ImGui::TextDisabled("%s", wb.statusMessage.c_str());
     ImGui::End();
     return;
   }
-  if (ImGui::Button("|<")) wb.setFrame(0);
+  if (ImGui::Button("|<")) player.setFrame(0);
   ImGui::SameLine();
-  if (ImGui::Button("<")) wb.setFrame(wb.frame() - 1);
+  if (ImGui::Button("<")) player.setFrame(player.frame() - 1);
   ImGui::SameLine();
-  if (ImGui::Button(wb.playing() ? "Pause" : "Play", ImVec2(60, 0))) wb.setPlaying(!wb.playing());
+  if (ImGui::Button(player.playing() ? "Pause" : "Play", ImVec2(60, 0))) player.setPlaying(!player.playing());
   ImGui::SameLine();
-  if (ImGui::Button(">")) wb.setFrame(wb.frame() + 1);
+  if (ImGui::Button(">")) player.setFrame(player.frame() + 1);
   ImGui::SameLine();
-  if (ImGui::Button("phase>")) wb.stepPhase();
+  if (ImGui::Button("phase>")) player.stepPhase();
   ImGui::SameLine();
-  if (ImGui::Button("color>")) wb.stepColor();
+  if (ImGui::Button("color>")) player.stepColor();
   ImGui::SameLine();
-  if (ImGui::Button(">|")) wb.setFrame(t->frameCount() - 1);
+  if (ImGui::Button(">|")) player.setFrame(t->frameCount() - 1);
   ImGui::SameLine();
-  int f = wb.frame();
+  int f = player.frame();
   ImGui::SetNextItemWidth(-1);
   char fmt[64];
   std::snprintf(fmt, sizeof fmt, "frame %%d  (%.2f s)", t->timeOf(f));
-  if (ImGui::SliderInt("##timeline", &f, 0, t->frameCount() - 1, fmt)) wb.setFrame(f);
-  const RunState& s = wb.runState();
+  if (ImGui::SliderInt("##timeline", &f, 0, t->frameCount() - 1, fmt)) player.setFrame(f);
+  const RunState& s = player.state();
   ImGui::Text("t = %.2f s   %s   color %s (%d/%d done)   target %s", s.time, s.phase.c_str(),
               s.currentColor.empty() ? "-" : s.currentColor.c_str(), s.colorsDone, s.colorsTotal,
               s.target.empty() ? "-" : s.target.c_str());

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "chromaplan/util/math.hpp"
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const ImVec4 kBad(1.0f, 0.35f, 0.35f, 1.0f);
 
 std::string uniqueId(const World& w, const std::string& base) {
@@ -72,6 +72,13 @@ bool dragDouble(const char* label, double& v, float speed, double lo, double hi,
   return ch;
 }
 
+// Call right after a drag widget whose value is already applied to doc.mutableWorld():
+// the whole drag becomes one undo step, a click without change none.
+void trackItemEdit(WorldDocument& doc, const char* what) {
+  if (ImGui::IsItemActivated()) doc.beginContinuousEdit();
+  if (ImGui::IsItemDeactivated()) doc.endContinuousEdit(what, ImGui::IsItemDeactivatedAfterEdit());
+}
+
 }  // namespace
 
 void drawWorldEditorPanel(Workbench& wb) {
@@ -79,69 +86,70 @@ void drawWorldEditorPanel(Workbench& wb) {
     ImGui::End();
     return;
   }
-  const World& w = wb.world();
-  const auto bad = wb.violatingObjects();
+  WorldDocument& doc = wb.document();
+  const World& w = doc.world();
+  const auto bad = doc.violatingObjects();
   auto isBad = [&](int i) { return std::binary_search(bad.begin(), bad.end(), i); };
-  ImGui::Text("%s%s", w.name.c_str(), wb.dirty() ? "  [unsaved]" : "");
-  ImGui::TextDisabled("%s", wb.worldPath().empty() ? "(not saved yet)" : wb.worldPath().c_str());
+  ImGui::Text("%s%s", w.name.c_str(), doc.dirty() ? "  [unsaved]" : "");
+  ImGui::TextDisabled("%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str());
 
   if (ImGui::Button("Add panel")) {
     WorldObject o = makePanel(w);
-    wb.edit("add " + o.id, [&](World& x) { x.objects.push_back(o); });
-    wb.select(static_cast<int>(wb.world().objects.size()) - 1);
+    doc.edit("add " + o.id, [&](World& x) { x.objects.push_back(o); });
+    doc.select(static_cast<int>(doc.world().objects.size()) - 1);
   }
   ImGui::SameLine();
   if (ImGui::Button("Add beacon")) {
     WorldObject o = makeBeacon(w);
-    wb.edit("add " + o.id, [&](World& x) { x.objects.push_back(o); });
-    wb.select(static_cast<int>(wb.world().objects.size()) - 1);
+    doc.edit("add " + o.id, [&](World& x) { x.objects.push_back(o); });
+    doc.select(static_cast<int>(doc.world().objects.size()) - 1);
   }
-  const int sel = wb.selected();
+  const int sel = doc.selected();
   ImGui::BeginDisabled(sel < 0);
   ImGui::SameLine();
   if (ImGui::Button("Duplicate") && sel >= 0) {
     WorldObject o = w.objects[sel];
     o.id = uniqueId(w, o.id + "_copy");
     o.pose.x += 0.3;
-    wb.edit("duplicate " + w.objects[sel].id, [&](World& x) { x.objects.push_back(o); });
-    wb.select(static_cast<int>(wb.world().objects.size()) - 1);
+    doc.edit("duplicate " + w.objects[sel].id, [&](World& x) { x.objects.push_back(o); });
+    doc.select(static_cast<int>(doc.world().objects.size()) - 1);
   }
   ImGui::SameLine();
   if (ImGui::Button("Remove") && sel >= 0) {
     const std::string id = w.objects[sel].id;
-    wb.edit("remove " + id, [&](World& x) { x.objects.erase(x.objects.begin() + sel); });
-    wb.select(-1);
+    doc.edit("remove " + id, [&](World& x) { x.objects.erase(x.objects.begin() + sel); });
+    doc.select(-1);
   }
   ImGui::EndDisabled();
 
   // Object list.
   const float listH = std::max(80.0f, ImGui::GetContentRegionAvail().y * 0.33f);
   if (ImGui::BeginChild("objects", ImVec2(0, listH), true)) {
-    for (int i = 0; i < static_cast<int>(wb.world().objects.size()); ++i) {
-      const WorldObject& o = wb.world().objects[i];
+    for (int i = 0; i < static_cast<int>(doc.world().objects.size()); ++i) {
+      const WorldObject& o = doc.world().objects[i];
       char label[160];
       std::snprintf(label, sizeof label, "%s%s  (%s)", isBad(i) ? "! " : "", o.id.c_str(), toString(o.kind));
       if (isBad(i)) ImGui::PushStyleColor(ImGuiCol_Text, kBad);
-      if (ImGui::Selectable(label, i == wb.selected())) wb.select(i);
+      if (ImGui::Selectable(label, i == doc.selected())) doc.select(i);
       if (isBad(i)) ImGui::PopStyleColor();
     }
   }
   ImGui::EndChild();
 
   // Selected object.
-  const int s = wb.selected();
-  if (s >= 0 && s < static_cast<int>(wb.world().objects.size())) {
-    World& mw = wb.mutableWorld();
+  const int s = doc.selected();
+  if (s >= 0 && s < static_cast<int>(doc.world().objects.size())) {
+    World& mw = doc.mutableWorld();
     WorldObject& o = mw.objects[s];
     ImGui::PushID(s);
     ImGui::Text("Object %s", o.id.c_str());
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-    if (dragDouble("x (m)", o.pose.x, 0.01f, -4, 4, "%.3f")) wb.worldChanged();
-    wb.trackItemEdit("move x");
-    if (dragDouble("y (m)", o.pose.y, 0.01f, -3, 3, "%.3f")) wb.worldChanged();
-    wb.trackItemEdit("move y");
-    if (dragDouble("yaw (deg)", o.pose.theta, 1.0f, -360, 360, "%.1f", kDeg)) wb.worldChanged();
-    wb.trackItemEdit("rotate");
+    if (dragDouble("x (m)", o.pose.x, 0.01f, -4, 4, "%.3f")) doc.worldChanged();
+    trackItemEdit(doc, "move x");
+    if (dragDouble("y (m)", o.pose.y, 0.01f, -3, 3, "%.3f")) doc.worldChanged();
+    trackItemEdit(doc, "move y");
+    if (dragDouble("yaw (deg)", o.pose.theta, 1.0f, -360, 360, "%.1f", kDegToRad)) doc.worldChanged();
+    trackItemEdit(doc, "rotate");
     for (int r = 0; r < static_cast<int>(o.regions.size()); ++r) {
       RegionDef& rd = o.regions[r];
       ImGui::PushID(r);
@@ -152,7 +160,7 @@ void drawWorldEditorPanel(Workbench& wb) {
           for (int c = 0; c < static_cast<int>(mw.colors.size()); ++c)
             if (ImGui::Selectable(mw.colors[c].name.c_str(), c == rd.colorIndex) && c != rd.colorIndex) {
               const std::string name = mw.colors[c].name;
-              wb.edit("recolor", [&](World& x) {
+              doc.edit("recolor", [&](World& x) {
                 x.objects[s].regions[r].color = name;
                 x.objects[s].regions[r].colorIndex = c;
               });
@@ -160,13 +168,13 @@ void drawWorldEditorPanel(Workbench& wb) {
           ImGui::EndCombo();
         }
         // `o`/`rd` may be stale after edit() above; re-fetch.
-        RegionDef& rr = wb.mutableWorld().objects[s].regions[r];
-        if (dragDouble("width (m)", rr.width, 0.005f, 0.01, 6, "%.3f")) wb.worldChanged();
-        wb.trackItemEdit("resize");
-        if (dragDouble("height (m)", rr.height, 0.005f, 0.01, 6, "%.3f")) wb.worldChanged();
-        wb.trackItemEdit("resize");
-        if (dragDouble("centre z (m)", rr.offset.z(), 0.005f, 0, 3, "%.3f")) wb.worldChanged();
-        wb.trackItemEdit("lift");
+        RegionDef& rr = doc.mutableWorld().objects[s].regions[r];
+        if (dragDouble("width (m)", rr.width, 0.005f, 0.01, 6, "%.3f")) doc.worldChanged();
+        trackItemEdit(doc, "resize");
+        if (dragDouble("height (m)", rr.height, 0.005f, 0.01, 6, "%.3f")) doc.worldChanged();
+        trackItemEdit(doc, "resize");
+        if (dragDouble("centre z (m)", rr.offset.z(), 0.005f, 0, 3, "%.3f")) doc.worldChanged();
+        trackItemEdit(doc, "lift");
         ImGui::TreePop();
       }
       ImGui::PopID();
@@ -179,22 +187,22 @@ void drawWorldEditorPanel(Workbench& wb) {
 
   ImGui::Separator();
   {
-    Pose2& st = wb.mutableWorld().start;
+    Pose2& st = doc.mutableWorld().start;
     ImGui::Text("Start pose");
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.28f);
-    if (dragDouble("##sx", st.x, 0.01f, -3, 3, "x %.2f")) wb.worldChanged();
-    wb.trackItemEdit("start x");
+    if (dragDouble("##sx", st.x, 0.01f, -3, 3, "x %.2f")) doc.worldChanged();
+    trackItemEdit(doc, "start x");
     ImGui::SameLine();
-    if (dragDouble("##sy", st.y, 0.01f, -2, 2, "y %.2f")) wb.worldChanged();
-    wb.trackItemEdit("start y");
+    if (dragDouble("##sy", st.y, 0.01f, -2, 2, "y %.2f")) doc.worldChanged();
+    trackItemEdit(doc, "start y");
     ImGui::SameLine();
-    if (dragDouble("##st", st.theta, 1.0f, -360, 360, "%.0f deg", kDeg)) wb.worldChanged();
-    wb.trackItemEdit("start heading");
+    if (dragDouble("##st", st.theta, 1.0f, -360, 360, "%.0f deg", kDegToRad)) doc.worldChanged();
+    trackItemEdit(doc, "start heading");
     ImGui::PopItemWidth();
   }
 
   ImGui::Separator();
-  const auto& vs = wb.violations();
+  const auto& vs = doc.violations();
   if (vs.empty()) {
     ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), "Constraints: OK");
   } else {
@@ -202,7 +210,7 @@ void drawWorldEditorPanel(Workbench& wb) {
     for (size_t i = 0; i < vs.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
       ImGui::PushStyleColor(ImGuiCol_Text, kBad);
-      if (ImGui::Selectable(vs[i].message.c_str(), false)) wb.select(vs[i].objectA);
+      if (ImGui::Selectable(vs[i].message.c_str(), false)) doc.select(vs[i].objectA);
       ImGui::PopStyleColor();
       ImGui::PopID();
     }

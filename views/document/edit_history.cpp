@@ -1,4 +1,4 @@
-#include "chromaplan/views/edit_history.hpp"
+#include "chromaplan/views/document/edit_history.hpp"
 
 namespace cp::views {
 namespace {

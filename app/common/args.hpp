@@ -1,8 +1,10 @@
-// Tiny argument parser shared by subcommands: positional arguments plus
-// `--flag value` / `--flag=value` options. Unknown options are a usage error.
+// Tiny argument parser shared by the CLI's subcommands and the two GUI executables:
+// positional arguments plus `--flag value` / `--flag=value` options. Unknown options
+// and malformed numbers are a UsageError naming the option (exit 2).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -14,6 +16,21 @@ namespace cp::cli {
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+// Whole-string numbers (no trailing characters; doubles finite); nullopt otherwise.
+std::optional<long> parseLong(const std::string& s);
+std::optional<uint64_t> parseU64(const std::string& s);  // decimal, no sign
+std::optional<double> parseDouble(const std::string& s);
+
+// main()'s argument handling: runs parse(), which fills the options and returns false
+// for --help. Returns the exit code main() must return: 0 after printing `usage` for
+// --help, kBadInput after printing "<program>: <message> (see --help)" for a UsageError;
+// nullopt to go on.
+std::optional<int> handleArguments(const char* program, const char* usage, const std::function<bool()>& parse);
+
+struct Size2 {
+  int w = 0, h = 0;
 };
 
 class Args {
@@ -32,6 +49,8 @@ class Args {
   // Unsigned 64-bit (seeds): the whole range, decimal.
   uint64_t getU64(const std::string& opt, uint64_t fallback) const;
   double getDouble(const std::string& opt, double fallback) const;
+  // `WxH` with both sides in [lo, hi].
+  Size2 getSize(const std::string& opt, Size2 fallback, int lo, int hi) const;
   const std::vector<std::string>& positional() const { return positional_; }
 
  private:

@@ -1,0 +1,62 @@
+#include "chromaplan/views/camera_image.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/segment.hpp"
+#include "chromaplan/color/ycbcr.hpp"
+
+namespace cp::views {
+
+cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSet* models,
+                           const CameraOverlayOptions& ov, int selectedColor) {
+  const cv::Mat& img = cam.ycbcr;
+  if (img.empty() || img.type() != CV_8UC3) return {};
+  // Core conversions: YCbCr -> BGR, label images through the run's models (display colors).
+  cv::Mat bgr = color::ycbcrToBgr(img);
+  if (models) {
+    // A selected color: only its label (value = World::colors index + 1) is drawn.
+    auto only = [&](const cv::Mat& labels) {
+      if (selectedColor < 0) return labels;
+      cv::Mat m = labels.clone();
+      m.setTo(0, labels != selectedColor + 1);
+      return m;
+    };
+    if (ov.groundTruth && cam.groundTruth.size() == img.size())
+      bgr = color::renderLabels(*models, only(cam.groundTruth), bgr, 1.0);
+    if (ov.segmentation && cam.segmentation.size() == img.size())
+      bgr = color::renderLabels(*models, only(cam.segmentation), bgr, ov.segmentationAlpha);
+  }
+  if (ov.accepted && cam.accepted.size() == img.size()) {
+    cv::Mat tint(bgr.size(), CV_8UC3, cv::Scalar(255, 255, 0));  // cyan (BGR)
+    cv::Mat blended;
+    cv::addWeighted(bgr, 0.45, tint, 0.55, 0, blended);
+    blended.copyTo(bgr, cam.accepted);
+  }
+  cv::Mat rgba;
+  cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
+  if (!rgba.isContinuous()) rgba = rgba.clone();
+  return rgba;
+}
+
+std::vector<uint8_t> mapSliceImage(const color::ColorMap& map, const color::ColorModelSet& set, int y) {
+  y = std::clamp(y, 0, 255);
+  const int n = color::ColorMap::kSide;
+  std::vector<uint8_t> rgba(static_cast<size_t>(n) * n * 4);
+  for (int icr = 0; icr < n; ++icr)
+    for (int icb = 0; icb < n; ++icb) {
+      const color::Label l = map.cell(y >> 1, icb, icr);
+      uint8_t* d = &rgba[(static_cast<size_t>(n - 1 - icr) * n + icb) * 4];  // Cr up
+      if (l > 0 && l <= set.size()) {
+        const auto& c = set.at(l).display;
+        d[0] = c.r, d[1] = c.g, d[2] = c.b;
+      } else {
+        d[0] = d[1] = d[2] = 28;
+      }
+      d[3] = 255;
+    }
+  return rgba;
+}
+
+}  // namespace cp::views

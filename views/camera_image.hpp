@@ -1,0 +1,39 @@
+// The pixels the Camera panel and the color-space map slice show, built on the CPU
+// (no GL): the Workbench uploads them as textures (views/gl_texture.hpp).
+#pragma once
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "chromaplan/views/view_data.hpp"
+
+namespace cp::color {
+class ColorMap;
+class ColorModelSet;
+}  // namespace cp::color
+
+namespace cp::views {
+
+struct CameraOverlayOptions {
+  bool segmentation = true;
+  float segmentationAlpha = 0.5f;
+  bool groundTruth = false;
+  bool expectedRegion = true;
+  bool foundRegion = true;
+  bool accepted = true;    // candidate mask (pixels learnt from)
+  bool detections = true;  // recognised landmark boxes
+};
+
+// The frame as RGBA (CV_8UC4, continuous) with the pixel overlays: ground truth and
+// segmentation through `models` (display colors; skipped if null), then the accepted
+// pixels tinted cyan. selectedColor >= 0 (World::colors index) draws only that label.
+// Empty if the frame has no CV_8UC3 image.
+cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSet* models,
+                           const CameraOverlayOptions& ov, int selectedColor);
+
+// The map's Cb x Cr plane at luma y (0..255) as kSide x kSide RGBA, x = Cb, Cr up;
+// each cell in its label's display color from `set`, unknown cells dark grey.
+std::vector<uint8_t> mapSliceImage(const color::ColorMap& map, const color::ColorModelSet& set, int y);
+
+}  // namespace cp::views

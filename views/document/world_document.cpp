@@ -1,0 +1,110 @@
+#include "chromaplan/views/document/world_document.hpp"
+
+#include <algorithm>
+
+#include "chromaplan/world/world_io.hpp"
+
+namespace cp::views {
+
+void WorldDocument::notify(DocumentChange c) const {
+  if (listener_) listener_(c);
+}
+
+void WorldDocument::set(const World& w, const std::string& path) {
+  world_ = w;
+  path_ = path;
+  history_.clear();
+  pendingBefore_.reset();
+  selected_ = -1;
+  selectedColor_ = -1;
+  worldChanged();
+  dirty_ = false;
+}
+
+void WorldDocument::load(const std::string& path) {
+  set(loadWorld(path), path);
+}
+
+void WorldDocument::save(const std::string& path) {
+  saveWorld(world_, path);
+  path_ = path;
+  dirty_ = false;
+}
+
+std::vector<int> WorldDocument::violatingObjects() const {
+  std::vector<int> out;
+  for (const auto& v : violations_) {
+    for (int i : {v.objectA, v.objectB})
+      if (i >= 0 && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int WorldDocument::objectIndex(const std::string& id) const {
+  for (int i = 0; i < static_cast<int>(world_.objects.size()); ++i)
+    if (world_.objects[i].id == id) return i;
+  return -1;
+}
+
+int WorldDocument::colorIndex(const std::string& name) const {
+  for (size_t i = 0; i < world_.colors.size(); ++i)
+    if (world_.colors[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void WorldDocument::selectColor(int colorIndex) {
+  if (colorIndex < 0 || colorIndex >= static_cast<int>(world_.colors.size())) colorIndex = -1;
+  if (colorIndex == selectedColor_) return;
+  selectedColor_ = colorIndex;
+  notify(DocumentChange::ColorSelection);
+}
+
+void WorldDocument::worldChanged() {
+  dirty_ = true;
+  checkError_.clear();
+  try {
+    violations_ = checkConstraints(world_);
+  } catch (const std::exception& e) {
+    violations_.clear();
+    checkError_ = e.what();
+  }
+  if (selected_ >= static_cast<int>(world_.objects.size())) selected_ = -1;
+  notify(DocumentChange::World);
+}
+
+void WorldDocument::edit(const std::string& what, const std::function<void(World&)>& f) {
+  history_.push(world_, what);
+  f(world_);
+  worldChanged();
+}
+
+void WorldDocument::endContinuousEdit(const std::string& what, bool edited) {
+  if (edited && pendingBefore_) history_.push(*pendingBefore_, what);
+  pendingBefore_.reset();
+}
+
+bool WorldDocument::moveObject(const std::string& id, double dx, double dy) {
+  const int i = objectIndex(id);
+  if (i < 0) return false;
+  edit("move " + id, [&](World& w) {
+    w.objects[i].pose.x += dx;
+    w.objects[i].pose.y += dy;
+  });
+  selected_ = i;
+  return true;
+}
+
+bool WorldDocument::undo() {
+  if (!history_.undo(world_)) return false;
+  worldChanged();
+  return true;
+}
+
+bool WorldDocument::redo() {
+  if (!history_.redo(world_)) return false;
+  worldChanged();
+  return true;
+}
+
+}  // namespace cp::views
