@@ -143,8 +143,11 @@ include(GoogleTest)
 gtest_discover_tests(test_recorded_run PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
 
 # ---- The Workbench's GL-free parts (run player, panel table, texture pixels): label "views"
+# The panel table pulls in the draw functions and so the Workbench's GL calls: link a GL
+# (the executables get theirs from the GLFW / OSMesa backends). No context is created.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 add_executable(test_workbench_parts test_workbench_parts.cpp)
-target_link_libraries(test_workbench_parts PRIVATE chromaplan_views GTest::gtest_main chromaplan_warnings)
+target_link_libraries(test_workbench_parts PRIVATE chromaplan_views OpenGL::GL GTest::gtest_main chromaplan_warnings)
 gtest_discover_tests(test_workbench_parts PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
 
 # ---- GUI under a real (virtual) display: label "views"
