@@ -50,6 +50,13 @@ target_link_libraries(chromaplan_views
   PRIVATE chromaplan_warnings)
 vtk_module_autoinit(TARGETS chromaplan_views MODULES ${VTK_LIBRARIES})
 
+# The headers panels share (workbench.hpp, panels.hpp, view_data.hpp, ...) must not
+# include VTK or ImGui: this object library compiles them without those include paths.
+add_library(chromaplan_views_shared_headers OBJECT ${CMAKE_CURRENT_LIST_DIR}/check/shared_headers.cpp)
+target_include_directories(chromaplan_views_shared_headers PRIVATE ${CMAKE_BINARY_DIR}/include/views)
+target_link_libraries(chromaplan_views_shared_headers PRIVATE chromaplan_views_document chromaplan_core
+                                                              chromaplan_warnings)
+
 add_library(chromaplan_views_glfw STATIC ${CMAKE_CURRENT_LIST_DIR}/backend/glfw_context.cpp)
 target_link_libraries(chromaplan_views_glfw
   PUBLIC chromaplan_views glfw OpenGL::GL

@@ -1,6 +1,6 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
-#            NAME, CHECK (none|moved-json|screenshot|run|benchmark).
+#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
 file(REMOVE_RECURSE "${OUTDIR}/${NAME}_export")
@@ -14,6 +14,12 @@ execute_process(
   COMMAND xvfb-run -a -s "-screen 0 1600x900x24" "${GUI}" --size 1600x900 ${args}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
+if(CHECK STREQUAL "script-error")
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "${NAME}.script:3: '2x' is not a number")
+    message(FATAL_ERROR "expected exit 1 and the bad number named, got exit ${rc}")
+  endif()
+  return()
+endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "chromaplan-gui exited with ${rc}")
 endif()
