@@ -1,7 +1,8 @@
 # views/: VTK scenes and ImGui panels that draw core state (issue 5).
 #
 # Libraries:
-#   chromaplan_views         VTK views rendered into textures + ImGui panels + the Workbench.
+#   chromaplan_views         VTK views rendered into textures + ImGui panels + the Workbench
+#                            (on chromaplan_views_document, views/CMakeLists.txt).
 #                            Backend-agnostic: it only needs *a* current GL context.
 #   chromaplan_views_glfw    RenderContext on a GLFW window (real display, normal libGL).
 #   chromaplan_views_osmesa  RenderContext on an OSMesa buffer (no X server).
@@ -45,9 +46,16 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include/views/chromaplan)
 file(CREATE_LINK ${CMAKE_CURRENT_LIST_DIR} ${CMAKE_BINARY_DIR}/include/views/chromaplan/views SYMBOLIC)
 target_include_directories(chromaplan_views PUBLIC ${CMAKE_BINARY_DIR}/include/views)
 target_link_libraries(chromaplan_views
-  PUBLIC chromaplan_core chromaplan_imgui ${VTK_LIBRARIES}
+  PUBLIC chromaplan_views_document chromaplan_core chromaplan_imgui ${VTK_LIBRARIES}
   PRIVATE chromaplan_warnings)
 vtk_module_autoinit(TARGETS chromaplan_views MODULES ${VTK_LIBRARIES})
+
+# The headers panels share (workbench.hpp, panels.hpp, view_data.hpp, ...) must not
+# include VTK or ImGui: this object library compiles them without those include paths.
+add_library(chromaplan_views_shared_headers OBJECT ${CMAKE_CURRENT_LIST_DIR}/check/shared_headers.cpp)
+target_include_directories(chromaplan_views_shared_headers PRIVATE ${CMAKE_BINARY_DIR}/include/views)
+target_link_libraries(chromaplan_views_shared_headers PRIVATE chromaplan_views_document chromaplan_core
+                                                              chromaplan_warnings)
 
 add_library(chromaplan_views_glfw STATIC ${CMAKE_CURRENT_LIST_DIR}/backend/glfw_context.cpp)
 target_link_libraries(chromaplan_views_glfw
