@@ -318,15 +318,10 @@ void Workbench::setCameraStream(std::unique_ptr<CameraStream> s) {
 
 // ---------------------------------------------------------------- export
 
-namespace {
-const char* const kExportFiles[] = {"colormap.cpmap", "colormap.col", "colors.txt", "colormap_atlas.png",
-                                    "colors.json"};
-}
-
 std::vector<std::string> Workbench::existingExportFiles(const std::string& dir) const {
   std::vector<std::string> out;
   std::error_code ec;
-  for (const char* f : kExportFiles) {
+  for (const std::string& f : colorMapExportFiles()) {
     const auto p = std::filesystem::path(dir) / f;
     if (std::filesystem::exists(p, ec)) out.push_back(p.string());
   }

@@ -29,9 +29,12 @@ color's region, learns it as a YCbCr Gaussian and localizes with what it knows.
 With --camera, a fixed camera with a known pose (metres, degrees; yaw about z,
 pitch positive up) learns the colors of the regions it sees, with no planning.
 
-Writes into DIR: colormap.cpmap, colormap.col, colors.txt (CMVision),
-colormap_atlas.png, colors.json (statistics), run.cplog (replayable log, not in
-camera mode), plan.json, trajectory.csv, report.md, summary.json.
+Writes into DIR the color map in every format (`chromaplan export --help`:
+colormap.cpmap, colormap.col, colors.txt, robocup-ssl-cam-0-lut-yuv.xml,
+colormap_atlas.png, colors.json), run.cplog (replayable log, not in camera
+mode), plan.json, trajectory.csv, report.md, summary.json. The set is
+committed as one: it is built beside DIR and swapped in when complete, so an
+interrupted or killed run leaves DIR as it was.
 
 Options:
   --illumination NAME  illumination preset of the world (default: its first)
@@ -41,7 +44,8 @@ Options:
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
   --debug-dir DIR      write an annotated image of every target search into DIR
-  --force              replace the contents of an existing non-empty DIR
+  --force              replace an earlier run's DIR (only if it holds nothing but
+                       the files above)
   --quiet              no progress output
 
 Exit codes: 0 every color learnt and valid, 1 some color not learnt (the report
@@ -72,17 +76,6 @@ std::vector<double> parseNumbers(const std::string& s, size_t n, const std::stri
   return v;
 }
 
-void prepareOutDir(const std::string& out, bool force) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec)) throw cp::InputError(out + ": exists and is not a directory");
-    if (!fs::is_empty(out, ec) && !force)
-      throw cp::InputError(out + ": directory is not empty (use --force to replace its results)");
-  }
-  cp::ensureDirectory(out);
-}
-
 int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::string& out) {
   auto pose = parseNumbers(*args.get("camera-pose"), 6, "camera-pose");
   const double d2r = M_PI / 180;
@@ -91,12 +84,12 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
   vc.fixedCameraPose = cp::CameraPose::fromEuler(Eigen::Vector3d(pose[0], pose[1], pose[2]), pose[3] * d2r,
                                                  pose[4] * d2r, pose[5] * d2r);
   cp::VideoSource src(vc);  // InputError on a bad path: before anything is written
-  prepareOutDir(out, args.has("force"));
+  cp::StagedDirectory staged(out, args.has("force"), cp::runOutputFiles());
   cp::PlannerOptions po;
   auto res = cp::learnStatic(world, src, *vc.fixedCameraPose, po, static_cast<int>(args.getInt("frames", 60)));
   cp::color::MapBundle b{res.models, res.map};
   std::vector<std::string> notes;
-  cp::writeColorMapExports(out, b, &notes);
+  cp::writeColorMapExports(staged.path(), b, &notes);
   nlohmann::json summary = {
       {"mode", "static-camera"}, {"world", world.name}, {"camera", vc.input}, {"frames_read", res.framesRead}};
   bool all = true;
@@ -105,7 +98,8 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
         {"learnt", c.learnt}, {"frames", c.framesUsed}, {"pixels", c.pixelsAccepted}, {"note", c.failure}};
     all = all && c.learnt;
   }
-  cp::writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
+  cp::writeFileAtomic(staged.path() + "/summary.json", summary.dump(2) + "\n");
+  staged.commit();
   std::cout << cp::colorTable(res.colors);
   for (const auto& n : notes) std::cout << "note: " << n << "\n";
   return all ? cp::cli::kOk : cp::cli::kRuntimeFailure;
@@ -136,8 +130,11 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.debugDir = args.getOr("debug-dir", "");
   if (!opt.planner.debugDir.empty()) cp::ensureDirectory(opt.planner.debugDir);
   if (!(opt.maxRobotTime > 0)) throw cp::cli::UsageError("--max-time must be positive");
-  prepareOutDir(*out, args.has("force"));
-  if (!args.has("no-log")) opt.logPath = *out + "/run.cplog";
+  // Every output goes into a staging directory beside DIR that replaces DIR in
+  // one rename at the end: a kill at any moment leaves the old set or the new.
+  cp::StagedDirectory staged(*out, args.has("force"), cp::runOutputFiles());
+  const std::string dir = staged.path();
+  if (!args.has("no-log")) opt.logPath = dir + "/run.cplog";
   opt.interrupt = &gInterrupted;
   std::signal(SIGINT, onSigint);
   const bool quiet = args.has("quiet");
@@ -154,10 +151,10 @@ int run(const std::vector<std::string>& argv) {
 
   cp::color::MapBundle b{res.models, res.map};
   std::vector<std::string> notes;
-  cp::writeColorMapExports(*out, b, &notes);
-  cp::writeTrajectoryCsv(*out + "/trajectory.csv", res.trajectory);
-  cp::writePlanJson(*out + "/plan.json", res.plan);
-  cp::writeFileAtomic(*out + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed));
+  cp::writeColorMapExports(dir, b, &notes);
+  cp::writeTrajectoryCsv(dir + "/trajectory.csv", res.trajectory);
+  cp::writePlanJson(dir + "/plan.json", res.plan);
+  cp::writeFileAtomic(dir + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed));
   nlohmann::json summary = {{"world", world.name},           {"illumination", illumination},
                             {"seed", opt.sim.seed},          {"recovery", opt.planner.recovery},
                             {"success", res.success},        {"interrupted", res.interrupted},
@@ -172,7 +169,8 @@ int run(const std::vector<std::string>& argv) {
                                  {"pixels_accepted", c.pixelsAccepted},
                                  {"attempts", c.attempts},
                                  {"note", c.failure}};
-  cp::writeFileAtomic(*out + "/summary.json", summary.dump(2) + "\n");
+  cp::writeFileAtomic(dir + "/summary.json", summary.dump(2) + "\n");
+  staged.commit();
 
   std::cout << cp::colorTable(res.colors);
   std::cout << "robot time " << res.robotTime << " s, wall " << res.wallSeconds << " s ("

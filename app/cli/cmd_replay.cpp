@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 
+#include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/ycbcr.hpp"
 #include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/util/atomic_file.hpp"
@@ -43,12 +43,6 @@ std::string numbered(const std::string& prefix, uint64_t i, const std::string& s
   char buf[32];
   std::snprintf(buf, sizeof buf, "%05llu", static_cast<unsigned long long>(i));
   return prefix + buf + suffix;
-}
-
-void writePng(const std::string& path, const cv::Mat& img) {
-  std::vector<uint8_t> buf;
-  if (!cv::imencode(".png", img, buf)) throw std::runtime_error(path + ": PNG encoding failed");
-  writeFileAtomic(path, buf.data(), buf.size());
 }
 
 int run(const std::vector<std::string>& argv) {
@@ -108,9 +102,10 @@ int run(const std::vector<std::string>& argv) {
       if (f.truePose) ++withTruth;
       if (framesOut) {
         if (f.image.type() == CV_8UC3)
-          writePng((fs::path(*framesOut) / numbered("frame_", f.index, ".png")).string(), color::ycbcrToBgr(f.image));
+          color::writeImageFile((fs::path(*framesOut) / numbered("frame_", f.index, ".png")).string(),
+                                color::ycbcrToBgr(f.image));
         if (!f.labels.empty())
-          writePng((fs::path(*framesOut) / numbered("label_", f.index, ".png")).string(), f.labels);
+          color::writeImageFile((fs::path(*framesOut) / numbered("label_", f.index, ".png")).string(), f.labels);
       }
     }
   } catch (const InputError& e) {

@@ -10,9 +10,9 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/ycbcr.hpp"
 #include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/stream/sim_source.hpp"
@@ -54,12 +54,6 @@ std::string numbered(const std::string& prefix, uint64_t i, const std::string& s
   char buf[32];
   std::snprintf(buf, sizeof buf, "%05llu", static_cast<unsigned long long>(i));
   return prefix + buf + suffix;
-}
-
-void writePng(const std::string& path, const cv::Mat& img) {
-  std::vector<uint8_t> buf;
-  if (!cv::imencode(".png", img, buf)) throw std::runtime_error(path + ": PNG encoding failed");
-  writeFileAtomic(path, buf.data(), buf.size());
 }
 
 nlohmann::json poseJson(const Pose2& p) {
@@ -188,9 +182,10 @@ int run(const std::vector<std::string>& argv) {
     renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
     log.writeFrame(f);
 
-    writePng((fs::path(framesDir) / numbered("frame_", f.index, ".png")).string(), color::ycbcrToBgr(f.image));
+    color::writeImageFile((fs::path(framesDir) / numbered("frame_", f.index, ".png")).string(),
+                          color::ycbcrToBgr(f.image));
     if (!f.labels.empty()) {
-      writePng((fs::path(labelsDir) / numbered("label_", f.index, ".png")).string(), f.labels);
+      color::writeImageFile((fs::path(labelsDir) / numbered("label_", f.index, ".png")).string(), f.labels);
       cv::Mat colored(f.labels.size(), CV_8UC3);
       for (int y = 0; y < f.labels.rows; ++y) {
         const uint8_t* l = f.labels.ptr<uint8_t>(y);
@@ -201,7 +196,7 @@ int run(const std::vector<std::string>& argv) {
         }
       }
       labelPixels += static_cast<uint64_t>(f.labels.total());
-      writePng((fs::path(labelsDir) / numbered("label_", f.index, "_color.png")).string(), colored);
+      color::writeImageFile((fs::path(labelsDir) / numbered("label_", f.index, "_color.png")).string(), colored);
     }
     const int decile = static_cast<int>((i + 1) * 10 / frames);
     if (decile != lastDecile) {

@@ -3,6 +3,9 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "chromaplan/color/color_formats.hpp"
+#include "chromaplan/color/file_io.hpp"
+
 namespace cp::color {
 
 cv::Mat renderAtlas(const MapBundle& b, int scale) {
@@ -41,6 +44,19 @@ cv::Mat renderAtlas(const MapBundle& b, int scale) {
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   return img;
+}
+
+ColorFormat pngAtlasFormat() {
+  ColorFormat f;
+  f.name = "png";
+  f.runFile = "colormap_atlas.png";
+  f.summary = "atlas of Cb x Cr slices at 16 Y values (for people; export only)";
+  f.exportOptions = {{"scale", "N", "atlas pixels per cell, 1..8 (default 2)"}};
+  f.encode = [](const MapBundle& b, const FormatOptions& o) {
+    const int scale = static_cast<int>(optionInt(o, "scale", 2, 1, 8));
+    return Encoded{encodeImage(renderAtlas(b, scale), ".png", "atlas"), {}};
+  };
+  return f;
 }
 
 }  // namespace cp::color

@@ -24,10 +24,15 @@ enum class ColUnmapped {
   kUndefined,  // write such colors as 0 UNDEFINED
 };
 
-std::vector<uint8_t> encodeCol(const MapBundle& bundle, ColUnmapped policy = ColUnmapped::kError);
+// A color without cells (never learnt) writes nothing and never fails. `notes`
+// (if given) names colors written as UNDEFINED and the --names that import
+// needs to give back our labels.
+std::vector<uint8_t> encodeCol(const MapBundle& bundle, ColUnmapped policy = ColUnmapped::kError,
+                               std::vector<std::string>* notes = nullptr);
 
-// names[i] names table value i+1; empty = utColNames() (values 1..7). Our label
-// k is table value k, so labels survive a round trip unchanged. The imported
+// names[k-1] becomes our label k: "name" is found in the table by its UT
+// number (utColNumber), "name=K" by table value K. Empty = utColNames() (label
+// k = table value k). A table value no name claims is an error. The imported
 // colors carry no Gaussian statistics.
 MapBundle decodeCol(const std::vector<uint8_t>& bytes, const std::string& source,
                     const std::vector<std::string>& names = {});

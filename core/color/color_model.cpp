@@ -9,8 +9,49 @@
 
 namespace cp::color {
 
-Label ColorModelSet::add(const std::string& name, Rgb display) {
+namespace {
+// Strict UTF-8 (RFC 3629): no overlong forms, no surrogates, nothing above U+10FFFF.
+bool validUtf8(const std::string& s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    uint32_t cp = 0, min = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1, cp = c & 0x1F, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2, cp = c & 0x0F, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3, cp = c & 0x07, min = 0x10000;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size()) return false;
+    for (int k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
+}
+}  // namespace
+
+void checkColorName(const std::string& name) {
   if (name.empty()) throw InputError("color name must not be empty");
+  for (char ch : name)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+      throw InputError("color name '" + name + "' contains a control character (NUL, tab, newline, ...)");
+  if (!validUtf8(name)) throw InputError("color name is not valid UTF-8");
+}
+
+Label ColorModelSet::add(const std::string& name, Rgb display) {
+  checkColorName(name);
   if (find(name) != 0) throw InputError("duplicate color name '" + name + "'");
   if (colors_.size() >= static_cast<size_t>(kMaxColors))
     throw InputError("too many colors (max " + std::to_string(kMaxColors) + ") adding '" + name + "'");

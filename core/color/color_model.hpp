@@ -46,8 +46,8 @@ struct ModelParams {
 
 class ColorModelSet {
  public:
-  // Adds a color and returns its label. Throws InputError on duplicates, empty
-  // names or more than kMaxColors colors.
+  // Adds a color and returns its label. Throws InputError on duplicates, bad
+  // names (checkColorName) or more than kMaxColors colors.
   Label add(const std::string& name, Rgb display);
   Label find(const std::string& name) const;  // 0 if absent (case-sensitive)
   size_t size() const { return colors_.size(); }
@@ -69,6 +69,10 @@ class ColorModelSet {
  private:
   std::vector<ColorModel> colors_;
 };
+
+// Throws InputError unless `name` is non-empty, valid UTF-8 and free of control
+// characters (NUL would truncate it in C readers such as CMVision).
+void checkColorName(const std::string& name);
 
 // Display color for common robot-soccer names (white, green, orange, ...);
 // other names get a deterministic hash color.

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "chromaplan/color/color_formats.hpp"
 #include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/byte_io.hpp"
 #include "chromaplan/util/crc32.hpp"
 #include "chromaplan/util/errors.hpp"
 
@@ -15,73 +17,19 @@ constexpr uint8_t kMagic[8] = {'C', 'P', 'M', 'A', 'P', 0x1A, '\n', 0};
 constexpr size_t kFixedHeader = 40;
 constexpr size_t kMaxName = 64;
 
-// Little-endian writer/reader; explicit byte order keeps files portable.
-struct Writer {
-  std::vector<uint8_t> out;
-  void u8(uint8_t v) { out.push_back(v); }
-  void u16(uint16_t v) {
-    for (int i = 0; i < 2; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-  }
-  void u32(uint32_t v) {
-    for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-  }
-  void u64(uint64_t v) {
-    for (int i = 0; i < 8; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-  }
-  void f64(double d) {
-    uint64_t v;
-    std::memcpy(&v, &d, 8);
-    u64(v);
-  }
-  void bytes(const void* p, size_t n) {
-    out.insert(out.end(), static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n);
-  }
-};
+constexpr uint8_t kKnownFlags = 1 | 2;  // bit 0 enabled, bit 1 valid
 
-struct Reader {
-  const std::vector<uint8_t>& in;
-  size_t pos;
-  size_t end;
-  const std::string& source;
-  void need(size_t n, const char* field) {
-    if (pos + n > end) throw InputError(source + ": truncated header while reading " + field);
-  }
-  uint8_t u8(const char* f) {
-    need(1, f);
-    return in[pos++];
-  }
-  uint16_t u16(const char* f) {
-    need(2, f);
-    uint16_t v = static_cast<uint16_t>(in[pos] | (in[pos + 1] << 8));
-    pos += 2;
-    return v;
-  }
-  uint32_t u32(const char* f) {
-    need(4, f);
-    uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(in[pos + i]) << (8 * i);
-    pos += 4;
-    return v;
-  }
-  uint64_t u64(const char* f) {
-    need(8, f);
-    uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(in[pos + i]) << (8 * i);
-    pos += 8;
-    return v;
-  }
-  double f64(const char* f) {
-    uint64_t v = u64(f);
-    double d;
-    std::memcpy(&d, &v, 8);
-    return d;
-  }
-};
+std::string hex2(uint8_t v) {
+  const char* d = "0123456789abcdef";
+  return {d[v >> 4], d[v & 15]};
+}
+
+MapBundle decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source);
 
 }  // namespace
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
-  Writer w;
+  LeWriter w;
   w.bytes(kMagic, 8);
   w.u16(kCpmapVersion);
   w.u8(static_cast<uint8_t>(b.set.convention));
@@ -92,7 +40,7 @@ std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
   w.u8(0);
   w.f64(b.set.params.unknownBound);
   w.f64(b.set.params.varianceFloor);
-  const size_t offsetPos = w.out.size();
+  const size_t offsetPos = w.size();
   w.u32(0);  // table offset, patched below
   w.u32(static_cast<uint32_t>(ColorMap::kCells));
   w.f64(b.set.params.lumaVarianceFloor);  // version 2
@@ -108,11 +56,10 @@ std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.mean(ch));
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.variance(ch));
   }
-  const uint32_t tableOffset = static_cast<uint32_t>(w.out.size());
-  for (int i = 0; i < 4; ++i) w.out[offsetPos + i] = static_cast<uint8_t>(tableOffset >> (8 * i));
+  w.patchU32(offsetPos, static_cast<uint32_t>(w.size()));
   w.bytes(b.map.data(), ColorMap::kCells);
-  w.u32(crc32(w.out.data(), w.out.size()));
-  return w.out;
+  w.u32(crc32(w.data(), w.size()));
+  return std::vector<uint8_t>(w.data(), w.data() + w.size());
 }
 
 MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source) {
@@ -121,18 +68,26 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
   if (std::memcmp(in.data(), kMagic, 8) != 0) throw InputError(source + ": bad magic, not a .cpmap file");
   // Size check first so truncation is reported as such rather than as a checksum error.
   {
-    Reader peek{in, 32, in.size(), source};
-    const uint64_t expected = uint64_t{peek.u32("table offset")} + peek.u32("table size") + 4;
+    const uint64_t expected = uint64_t{loadU32(in.data() + 32)} + loadU32(in.data() + 36) + 4;
     if (expected != in.size())
       throw InputError(source + ": file has " + std::to_string(in.size()) + " bytes but its header implies " +
                        std::to_string(expected) + " (truncated or not a .cpmap)");
   }
   const size_t body = in.size() - 4;
-  uint32_t stored = 0;
-  for (int i = 0; i < 4; ++i) stored |= static_cast<uint32_t>(in[body + i]) << (8 * i);
-  if (crc32(in.data(), body) != stored) throw InputError(source + ": checksum mismatch (file is corrupt or truncated)");
+  if (crc32(in.data(), body) != loadU32(in.data() + body))
+    throw InputError(source + ": checksum mismatch (file is corrupt or truncated)");
 
-  Reader r{in, 8, body, source};
+  try {
+    return decodeFields(in, body, source);
+  } catch (const std::length_error& e) {
+    throw InputError(source + ": truncated header: " + e.what());
+  }
+}
+
+namespace {
+
+MapBundle decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source) {
+  LeReader r(in.data(), body, 8);
   const uint16_t version = r.u16("version");
   if (version != 1 && version != kCpmapVersion)
     throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 and 2)");
@@ -144,8 +99,10 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
   if (bits != 7) throw InputError(source + ": bits per channel is " + std::to_string(bits) + ", only 7 supported");
   const uint8_t n = r.u8("color count");
   if (n > kMaxColors) throw InputError(source + ": color count " + std::to_string(n) + " exceeds 31");
-  r.pos += 3;
+  const uint8_t* reserved = r.take(3, "reserved bytes");
+  if (reserved[0] || reserved[1] || reserved[2]) throw InputError(source + ": reserved bytes 13..15 must be 0");
   b.set.params.unknownBound = r.f64("unknown bound");
+  if (std::isnan(b.set.params.unknownBound)) throw InputError(source + ": unknown bound is NaN");
   b.set.params.varianceFloor = r.f64("variance floor");
   if (!(b.set.params.varianceFloor > 0) || !std::isfinite(b.set.params.varianceFloor))
     throw InputError(source + ": variance floor must be positive");
@@ -163,9 +120,8 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
     const uint8_t len = r.u8("color name length");
     if (len == 0 || len > kMaxName)
       throw InputError(source + ": " + field + ": bad name length " + std::to_string(len));
-    r.need(len, "color name");
-    std::string name(reinterpret_cast<const char*>(in.data() + r.pos), len);
-    r.pos += len;
+    const uint8_t* np = r.take(len, "color name");
+    std::string name(reinterpret_cast<const char*>(np), len);
     Rgb rgb;
     rgb.r = r.u8("display color");
     rgb.g = r.u8("display color");
@@ -175,9 +131,9 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
     std::array<double, 3> mean{}, var{};
     for (auto& m : mean) m = r.f64("mean");
     for (auto& v : var) v = r.f64("variance");
-    for (int ch = 0; ch < 3; ++ch)
-      if (!std::isfinite(mean[ch]) || !std::isfinite(var[ch]) || var[ch] < 0)
-        throw InputError(source + ": " + field + " ('" + name + "'): non-finite mean or negative variance");
+    if (flags & ~kKnownFlags)
+      throw InputError(source + ": " + field + ": flags 0x" + hex2(flags) + " has undefined bits (only 0x03 defined)");
+    checkMoments(count, mean, var, source + ": " + field);
     Label l;
     try {
       l = b.set.add(name, rgb);
@@ -189,9 +145,9 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
     c.valid = flags & 2;
     c.stats = GaussStats::fromMoments(count, mean, var);
   }
-  if (r.pos != tableOffset)
+  if (r.pos() != tableOffset)
     throw InputError(source + ": table offset " + std::to_string(tableOffset) + " does not follow the color records (" +
-                     std::to_string(r.pos) + ")");
+                     std::to_string(r.pos()) + ")");
   if (static_cast<size_t>(tableOffset) + tableSize != body)
     throw InputError(source + ": file size " + std::to_string(in.size()) + " does not match header (expected " +
                      std::to_string(size_t{tableOffset} + tableSize + 4) + ")");
@@ -200,6 +156,8 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
   return b;
 }
 
+}  // namespace
+
 void saveCpmap(const std::string& path, const MapBundle& bundle) {
   const std::vector<uint8_t> bytes = encodeCpmap(bundle);
   writeFileAtomic(path, bytes.data(), bytes.size());
@@ -207,6 +165,18 @@ void saveCpmap(const std::string& path, const MapBundle& bundle) {
 
 MapBundle loadCpmap(const std::string& path) {
   return decodeCpmap(readFileBytes(path), path);
+}
+
+ColorFormat cpmapFormat() {
+  ColorFormat f;
+  f.name = "cpmap";
+  f.runFile = "colormap.cpmap";
+  f.summary = "chromaplan map: statistics and table (a verified copy)";
+  f.encode = [](const MapBundle& b, const FormatOptions&) { return Encoded{encodeCpmap(b), {}}; };
+  f.decode = [](const std::vector<uint8_t>& bytes, const std::string& source, const FormatOptions&) {
+    return Decoded{decodeCpmap(bytes, source), {}};
+  };
+  return f;
 }
 
 }  // namespace cp::color

@@ -87,26 +87,29 @@ std::map<int, std::string> parseClassList(const std::string& spec, const std::st
 void checkOutputPath(const std::string& path, bool force) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(path, ec)) {
-    if (fs::is_directory(path, ec)) throw InputError(path + ": output path is a directory");
-    if (!force) throw InputError(path + ": output file exists (use --force to overwrite)");
-  }
+  checkReplaceable(path);  // directories, devices, FIFOs and symlinks: never, even with --force
+  if (fs::exists(path, ec) && !force) throw InputError(path + ": output file exists (use --force to overwrite)");
   fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
     throw InputError(path + ": output directory " + parent.string() + " does not exist");
 }
 
-void writeImageFile(const std::string& path, const cv::Mat& image) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  if (ext.empty()) ext = ".png";
+std::vector<uint8_t> encodeImage(const cv::Mat& image, const std::string& ext, const std::string& what) {
   std::vector<uint8_t> buf;
   bool ok = false;
   try {
-    ok = cv::imencode(ext, image, buf);
+    ok = !image.empty() && cv::imencode(ext, image, buf);
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw InputError(path + ": cannot encode an image with extension '" + ext + "'");
+  if (!ok || buf.empty()) throw InputError(what + ": cannot encode an image with extension '" + ext + "'");
+  return buf;
+}
+
+void writeImageFile(const std::string& path, const cv::Mat& image) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (ext.empty()) ext = ".png";
+  const std::vector<uint8_t> buf = encodeImage(image, ext, path);
   writeFileAtomic(path, buf.data(), buf.size());
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace cp::color {
 
@@ -19,10 +20,14 @@ cv::Mat readLabelMask(const std::string& path, cv::Size expected);
 // "1=white,2=green" -> {1:"white", 2:"green"}; values 1..255, names unique.
 std::map<int, std::string> parseClassList(const std::string& spec, const std::string& what);
 
-// Refuses to overwrite an existing file unless force; also checks the directory exists.
+// Refuses to overwrite an existing file unless force, and anything but a
+// regular file even with force; also checks the directory exists.
 void checkOutputPath(const std::string& path, bool force);
 
-// Encodes by extension (.png, .jpg, ...) and writes atomically.
+// The one image encoder/writer (util has no OpenCV, so it lives here): checks
+// imencode's result and throws InputError naming `what` / `path` on failure.
+std::vector<uint8_t> encodeImage(const cv::Mat& image, const std::string& ext, const std::string& what);
+// Encodes by extension (.png, .jpg, ...; none = .png) and writes atomically.
 void writeImageFile(const std::string& path, const cv::Mat& image);
 
 }  // namespace cp::color

@@ -2,26 +2,30 @@
 
 #include <cmath>
 
+#include "chromaplan/color/color_formats.hpp"
 #include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
 
 using nlohmann::json;
 
-json statsToJson(const ColorModelSet& set) {
+json statsToJson(const ColorModelSet& set, bool includeUnlearnt) {
   json colors = json::array();
   for (size_t k = 1; k <= set.size(); ++k) {
     const ColorModel& c = set.at(static_cast<Label>(k));
+    const bool learnt = c.stats.count() > 0;
+    if (!learnt && !includeUnlearnt) continue;
     json mean = json::array(), var = json::array();
     for (int ch = 0; ch < 3; ++ch) {
       mean.push_back(c.stats.mean(ch));
       var.push_back(c.stats.variance(ch));
     }
-    colors.push_back({{"label", k},
+    colors.push_back({{"label", colors.size() + 1},
                       {"name", c.name},
                       {"display", {c.display.r, c.display.g, c.display.b}},
                       {"enabled", c.enabled},
-                      {"valid", c.valid},
+                      {"learnt", learnt},
+                      {"valid", c.valid && learnt},
                       {"count", c.stats.count()},
                       {"mean", mean},
                       {"variance", var}});
@@ -45,12 +49,29 @@ double number(const json& v, const std::string& path) {
   if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path + ": expected a finite number");
   return v.get<double>();
 }
+// An integer in [lo, hi] written as a JSON integer (1.5, 1e300 and 2^64 are refused, never wrapped).
+uint64_t integer(const json& v, uint64_t lo, uint64_t hi, const std::string& path) {
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0))
+    throw InputError(path + ": expected an integer " + std::to_string(lo) + ".." + std::to_string(hi));
+  const uint64_t x = v.get<uint64_t>();
+  if (x < lo || x > hi)
+    throw InputError(path + ": " + std::to_string(x) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  return x;
+}
+bool boolean(const json& c, const char* key, bool fallback, const std::string& path) {
+  if (!c.contains(key)) return fallback;
+  if (!c[key].is_boolean()) throw InputError(path + "." + key + ": expected true or false");
+  return c[key].get<bool>();
+}
 }  // namespace
 
 ColorModelSet statsFromJson(const json& j, const std::string& source) {
   const std::string root = source + ": $";
   if (field(j, "format", root) != "chromaplan-color-stats")
     throw InputError(root + ".format: not chromaplan-color-stats");
+  const json& version = field(j, "version", root);
+  if (!(version.is_number_integer() && version.get<int64_t>() == 1))
+    throw InputError(root + ".version: " + version.dump() + " is not supported (this build reads version 1)");
   ColorModelSet set;
   const std::string cs = field(j, "color_space", root).is_string() ? j["color_space"].get<std::string>() : "";
   if (cs.rfind("ycbcr-", 0) != 0)
@@ -69,7 +90,20 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
   }
   const json& colors = field(j, "colors", root);
   if (!colors.is_array()) throw InputError(root + ".colors: expected an array");
+  if (colors.size() > static_cast<size_t>(kMaxColors))
+    throw InputError(root + ".colors: " + std::to_string(colors.size()) + " colors (max 31)");
+  // Colors may be listed in any order; each goes to its label, which must be 1..N, each once.
+  std::vector<size_t> byLabel(colors.size() + 1, colors.size());
   for (size_t i = 0; i < colors.size(); ++i) {
+    const std::string p = root + ".colors[" + std::to_string(i) + "]";
+    const auto label = integer(field(colors[i], "label", p), 1, colors.size(), p + ".label");
+    if (byLabel[label] != colors.size())
+      throw InputError(p + ".label: " + std::to_string(label) + " is also the label of colors[" +
+                       std::to_string(byLabel[label]) + "]");
+    byLabel[label] = i;
+  }
+  for (size_t label = 1; label <= colors.size(); ++label) {
+    const size_t i = byLabel[label];
     const std::string p = root + ".colors[" + std::to_string(i) + "]";
     const json& c = colors[i];
     const json& name = field(c, "name", p);
@@ -77,11 +111,7 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
     const json& disp = field(c, "display", p);
     if (!disp.is_array() || disp.size() != 3) throw InputError(p + ".display: expected [r,g,b]");
     uint8_t rgb[3];
-    for (int ch = 0; ch < 3; ++ch) {
-      const double v = number(disp[ch], p + ".display");
-      if (v < 0 || v > 255 || v != std::floor(v)) throw InputError(p + ".display: components must be integers 0..255");
-      rgb[ch] = static_cast<uint8_t>(v);
-    }
+    for (int ch = 0; ch < 3; ++ch) rgb[ch] = static_cast<uint8_t>(integer(disp[ch], 0, 255, p + ".display"));
     Label l;
     try {
       l = set.add(name.get<std::string>(), {rgb[0], rgb[1], rgb[2]});
@@ -89,10 +119,9 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
       throw InputError(p + ".name: " + e.what());
     }
     ColorModel& m = set.at(l);
-    m.enabled = c.value("enabled", true);
-    m.valid = c.value("valid", true);
-    const double count = number(field(c, "count", p), p + ".count");
-    if (count < 0 || count != std::floor(count)) throw InputError(p + ".count: expected a non-negative integer");
+    m.enabled = boolean(c, "enabled", true, p);
+    m.valid = boolean(c, "valid", true, p);
+    const uint64_t count = integer(field(c, "count", p), 0, (uint64_t{1} << 63) - 1, p + ".count");
     std::array<double, 3> mean{}, var{};
     const json& jm = field(c, "mean", p);
     const json& jv = field(c, "variance", p);
@@ -101,11 +130,49 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
     for (int ch = 0; ch < 3; ++ch) {
       mean[ch] = number(jm[ch], p + ".mean");
       var[ch] = number(jv[ch], p + ".variance");
-      if (var[ch] < 0) throw InputError(p + ".variance: must be >= 0");
     }
-    m.stats = GaussStats::fromMoments(static_cast<uint64_t>(count), mean, var);
+    checkMoments(count, mean, var, p);
+    m.stats = GaussStats::fromMoments(count, mean, var);
   }
   return set;
+}
+
+ColorFormat jsonStatsFormat() {
+  ColorFormat f;
+  f.name = "json";
+  f.runFile = "colors.json";
+  f.summary = "color statistics (names, display colors, count, mean, variance); import rebuilds the map";
+  f.exportOptions = {{"include-unlearnt", "", "also write colors never learnt (count 0)"}};
+  f.encode = [](const MapBundle& b, const FormatOptions& o) {
+    const bool all = optionFlag(o, "include-unlearnt");
+    Encoded e;
+    std::string left;
+    for (size_t k = 1; k <= b.set.size(); ++k) {
+      const ColorModel& c = b.set.at(static_cast<Label>(k));
+      if (c.stats.count() == 0 && !all) {
+        left += (left.empty() ? "" : ", ") + c.name;
+      } else if (!left.empty()) {
+        e.notes.push_back("labels from '" + c.name +
+                          "' on are renumbered: never-learnt colors before it are left out "
+                          "(--include-unlearnt keeps them)");
+        break;
+      }
+    }
+    if (!left.empty()) e.notes.insert(e.notes.begin(), "never learnt, left out: " + left);
+    const std::string text = statsToJson(b.set, all).dump(2) + "\n";
+    e.bytes.assign(text.begin(), text.end());
+    return e;
+  };
+  f.decode = [](const std::vector<uint8_t>& bytes, const std::string& source, const FormatOptions&) {
+    json j;
+    try {
+      j = json::parse(bytes.begin(), bytes.end());
+    } catch (const json::exception& e) {
+      throw InputError(source + ": invalid JSON: " + e.what());
+    }
+    return Decoded{bundleFromSet(statsFromJson(j, source)), {}};
+  };
+  return f;
 }
 
 }  // namespace cp::color

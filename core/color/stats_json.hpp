@@ -9,8 +9,12 @@
 
 namespace cp::color {
 
-nlohmann::json statsToJson(const ColorModelSet& set);
-// Throws InputError naming `source` and the JSON path of a bad field.
+// Colors never learnt (count 0) are written only with includeUnlearnt, with
+// "learnt": false and "valid": false. Labels are numbered 1..N as written.
+nlohmann::json statsToJson(const ColorModelSet& set, bool includeUnlearnt = true);
+// Throws InputError naming `source` and the JSON path of a bad field: version
+// other than 1, labels not 1..N each once, counts outside 0..2^63-1, means
+// outside 0..255, variances outside 0..127.5^2, bad names.
 ColorModelSet statsFromJson(const nlohmann::json& j, const std::string& source);
 
 }  // namespace cp::color

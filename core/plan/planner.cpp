@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/regions.hpp"
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/color/ycbcr.hpp"
@@ -636,7 +636,7 @@ void Planner::dumpSearch(const Frame& frame) {
   char name[96];
   std::snprintf(name, sizeof name, "/search_%06.2f_%s.png", frame.timestamp,
                 state_.colorIndex >= 0 ? world_.colors[state_.colorIndex].name.c_str() : "none");
-  cv::imwrite(opt_.debugDir + name, big);
+  color::writeImageFile(opt_.debugDir + name, big);
 }
 
 std::string Planner::stateJson(double time) const {

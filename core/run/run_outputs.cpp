@@ -4,37 +4,37 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "chromaplan/color/atlas.hpp"
-#include "chromaplan/color/cmvision_io.hpp"
-#include "chromaplan/color/col_io.hpp"
-#include "chromaplan/color/cpmap_io.hpp"
-#include "chromaplan/color/file_io.hpp"
-#include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/color/color_formats.hpp"
+
 #include "chromaplan/util/atomic_file.hpp"
 
 namespace cp {
 
+std::vector<std::string> colorMapExportFiles() {
+  std::vector<std::string> names;
+  for (const color::ColorFormat& f : color::colorFormats())
+    if (!f.runFile.empty() && f.encode) names.push_back(f.runFile);
+  return names;
+}
+
+std::vector<std::string> runOutputFiles() {
+  std::vector<std::string> names = colorMapExportFiles();
+  for (const char* f : {"run.cplog", "plan.json", "trajectory.csv", "report.md", "summary.json"}) names.push_back(f);
+  return names;
+}
+
 std::vector<std::string> writeColorMapExports(const std::string& dir, const color::MapBundle& b,
                                               std::vector<std::string>* notes) {
   std::vector<std::string> out;
-  auto path = [&](const char* name) { return dir + "/" + name; };
-  color::saveCpmap(path("colormap.cpmap"), b);
-  out.push_back(path("colormap.cpmap"));
-  std::vector<uint8_t> col = color::encodeCol(b, color::ColUnmapped::kUndefined);
-  writeFileAtomic(path("colormap.col"), col.data(), col.size());
-  out.push_back(path("colormap.col"));
-  if (notes)
-    for (size_t i = 1; i <= b.set.size(); ++i) {
-      const auto& c = b.set.at(static_cast<color::Label>(i));
-      if (b.set.inMap(static_cast<color::Label>(i)) && color::utColNumber(c.name) < 0)
-        notes->push_back("colormap.col: '" + c.name + "' has no UT Austin Villa number and is written as UNDEFINED");
-    }
-  writeFileAtomic(path("colors.txt"), color::encodeCmvision(b));
-  out.push_back(path("colors.txt"));
-  color::writeImageFile(path("colormap_atlas.png"), color::renderAtlas(b));
-  out.push_back(path("colormap_atlas.png"));
-  writeFileAtomic(path("colors.json"), color::statsToJson(b.set).dump(2) + "\n");
-  out.push_back(path("colors.json"));
+  for (const color::ColorFormat& f : color::colorFormats()) {
+    if (f.runFile.empty() || !f.encode) continue;
+    const color::Encoded e = f.encode(b, f.runOptions);
+    const std::string path = dir + "/" + f.runFile;
+    writeFileAtomic(path, e.bytes.data(), e.bytes.size());
+    out.push_back(path);
+    if (notes)
+      for (const std::string& n : e.notes) notes->push_back(f.runFile + ": " + n);
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Files a learning run writes: the color map in every export format, the color
 // statistics, the plan, the trajectory and a Markdown report. Every file is
-// written atomically.
+// written atomically; `learn` writes them into a StagedDirectory so the set is
+// committed as one.
 #pragma once
 
 #include <string>
@@ -11,9 +12,17 @@
 
 namespace cp {
 
-// colormap.cpmap, colormap.col, colors.txt (CMVision), colormap_atlas.png, colors.json.
-// Returns the paths written. The .col export writes colors with no UT Austin
-// Villa number as UNDEFINED (0), and says so in the returned notes.
+// The color-map files of a run: every registry format with a run file name
+// (color_formats.hpp), in table order.
+std::vector<std::string> colorMapExportFiles();
+// Every file a learning run may write into its directory: the color maps,
+// run.cplog, plan.json, trajectory.csv, report.md and summary.json.
+std::vector<std::string> runOutputFiles();
+
+// Writes every colorMapExportFiles() entry with its format's run options (for
+// example .col writes colors without a UT Austin Villa number as UNDEFINED)
+// and returns the paths written. Each format's notes go to `notes`, prefixed
+// by the file name.
 std::vector<std::string> writeColorMapExports(const std::string& dir, const color::MapBundle& bundle,
                                               std::vector<std::string>* notes = nullptr);
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "chromaplan/util/byte_io.hpp"
 #include "chromaplan/util/crc32.hpp"
 #include "chromaplan/util/errors.hpp"
 
@@ -28,80 +29,9 @@ constexpr uint32_t kHasCameraPose = 1u << 1;
 constexpr uint32_t kHasLabels = 1u << 2;
 constexpr uint32_t kKnownFlags = kHasTruePose | kHasCameraPose | kHasLabels;
 
-// ---- little-endian encoding -------------------------------------------------
-
-class Enc {
- public:
-  void u32(uint32_t v) {
-    for (int i = 0; i < 4; ++i) s_.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
-  void u64(uint64_t v) {
-    for (int i = 0; i < 8; ++i) s_.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
-  void i32(int32_t v) { u32(static_cast<uint32_t>(v)); }
-  void f64(double d) {
-    uint64_t v;
-    std::memcpy(&v, &d, 8);  // scalar bit pattern, not a struct
-    u64(v);
-  }
-  void bytes(const void* p, size_t n) { s_.append(static_cast<const char*>(p), n); }
-  std::string& str() { return s_; }
-
- private:
-  std::string s_;
-};
-
-class Dec {
- public:
-  Dec(const uint8_t* p, size_t n) : p_(p), n_(n) {}
-  bool ok(size_t need) const { return n_ - i_ >= need; }
-  size_t pos() const { return i_; }
-  size_t left() const { return n_ - i_; }
-  uint32_t u32(const char* what) {
-    need(4, what);
-    uint32_t v = 0;
-    for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(p_[i_ + k]) << (8 * k);
-    i_ += 4;
-    return v;
-  }
-  uint64_t u64(const char* what) {
-    need(8, what);
-    uint64_t v = 0;
-    for (int k = 0; k < 8; ++k) v |= static_cast<uint64_t>(p_[i_ + k]) << (8 * k);
-    i_ += 8;
-    return v;
-  }
-  int32_t i32(const char* what) { return static_cast<int32_t>(u32(what)); }
-  double f64(const char* what) {
-    uint64_t v = u64(what);
-    double d;
-    std::memcpy(&d, &v, 8);
-    return d;
-  }
-  const uint8_t* take(size_t n, const char* what) {
-    need(n, what);
-    const uint8_t* r = p_ + i_;
-    i_ += n;
-    return r;
-  }
-
- private:
-  void need(size_t n, const char* what) {
-    if (!ok(n)) throw std::length_error(std::string("payload too short for ") + what);
-  }
-  const uint8_t* p_;
-  size_t n_, i_ = 0;
-};
-
-uint32_t getU32(const uint8_t* p) {
-  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
-         static_cast<uint32_t>(p[3]) << 24;
-}
-uint64_t getU64(const uint8_t* p) {
-  uint64_t v = 0;
-  for (int k = 0; k < 8; ++k) v |= static_cast<uint64_t>(p[k]) << (8 * k);
-  return v;
-}
+// Little-endian encoding: the one implementation in util/byte_io.hpp.
+using Enc = LeWriter;
+using Dec = LeReader;
 
 void encodeMat(Enc& e, const cv::Mat& m) {
   if (m.empty()) {
@@ -337,18 +267,18 @@ RunLogReader::RunLogReader(const std::string& path) : path_(path) {
     throw InputError(path + ": truncated header (" + std::to_string(size_) + " bytes)");
   }
   if (std::memcmp(h, kFileMagic, 8) != 0) throw InputError(path + ": not a chromaplan run log (bad magic)");
-  version_ = getU32(h + 8);
+  version_ = loadU32(h + 8);
   if (version_ != kRunLogVersion)
     throw InputError(path + ": unsupported run log version " + std::to_string(version_) +
                      " (this build reads version " + std::to_string(kRunLogVersion) + ")");
-  const uint64_t mlen = getU64(h + 16);
+  const uint64_t mlen = loadU64(h + 16);
   if (mlen > kMaxMetadata || kHeaderFixed + mlen + 4 > size_)
     throw InputError(path + ": truncated or corrupt header (metadata length " + std::to_string(mlen) + ")");
   std::string js(static_cast<size_t>(mlen), '\0');
   uint8_t crcb[4];
   if (!in_.read(js.data(), static_cast<std::streamsize>(mlen)) || !in_.read(reinterpret_cast<char*>(crcb), 4))
     throw InputError(path + ": read error in header");
-  if (crc32(js.data(), js.size()) != getU32(crcb))
+  if (crc32(js.data(), js.size()) != loadU32(crcb))
     throw InputError(path + ": header metadata CRC mismatch (corrupt header)");
   try {
     metaJson_ = nlohmann::json::parse(js);
@@ -374,8 +304,8 @@ bool RunLogReader::next(LogRecord& rec) {
          "truncated record header (" + std::to_string(remain) + " of " + std::to_string(kRecordHead) + " bytes)");
   uint8_t h[kRecordHead];
   if (!in_.read(reinterpret_cast<char*>(h), kRecordHead)) fail(start, "read error");
-  const uint32_t magic = getU32(h), type = getU32(h + 4);
-  const uint64_t len = getU64(h + 8);
+  const uint32_t magic = loadU32(h), type = loadU32(h + 4);
+  const uint64_t len = loadU64(h + 8);
   if (magic != kRecordMagic) fail(start, "bad record magic (corrupt data or not a record boundary)");
   if (type < 1 || type > 3) fail(start, "unknown record type " + std::to_string(type));
   if (len > kMaxPayload) fail(start, "implausible payload length " + std::to_string(len));
@@ -385,7 +315,7 @@ bool RunLogReader::next(LogRecord& rec) {
   std::vector<uint8_t> payload(static_cast<size_t>(len) + 4);
   if (!in_.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(payload.size())))
     fail(start, "read error");
-  const uint32_t stored = getU32(payload.data() + len);
+  const uint32_t stored = loadU32(payload.data() + len);
   const uint32_t actual = crc32(payload.data(), static_cast<size_t>(len));
   if (stored != actual) fail(start, "CRC mismatch (record is corrupt)");
   pos_ += kRecordHead + len + 4;

@@ -1,10 +1,9 @@
 #include "chromaplan/views/backend/render_context.hpp"
 
-#include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/color/file_io.hpp"
 
 #include <GL/gl.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -30,9 +29,7 @@ void writePngAtomic(const RgbaImage& img, const std::string& path) {
   cv::Mat rgba(img.height, img.width, CV_8UC4, const_cast<uint8_t*>(img.pixels.data()));
   cv::Mat bgr;
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", bgr, buf)) throw std::runtime_error("PNG encoding failed");
-  cp::writeFileAtomic(path, buf.data(), buf.size());
+  color::writeImageFile(path, bgr);
 }
 
 }  // namespace cp::views

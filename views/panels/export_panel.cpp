@@ -1,10 +1,13 @@
 // Export panel: the color models at the current frame (or the loaded map for a
-// camera stream) through core's exporters (writeColorMapExports: .cpmap, .col,
-// CMVision colors.txt, atlas PNG, colors.json), a stats JSON, and PNG snapshots
-// of a view. Every file is written atomically; existing files need confirmation.
+// camera stream) in every run-output format of the color-format registry
+// (writeColorMapExports), a stats JSON, and PNG snapshots of a view. Every file
+// is written atomically; existing files need confirmation.
 #include <imgui.h>
 
 #include <filesystem>
+#include <string>
+
+#include "chromaplan/color/color_formats.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/workbench.hpp"
@@ -30,8 +33,15 @@ void drawExportPanel(Workbench& wb) {
                              existing.front() + ").\nOverwrite them?",
                          [&wb, dir] { wb.exportColorMaps(dir, nullptr); });
   }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("colormap.cpmap, colormap.col (UT Austin), colors.txt (CMVision), atlas PNG, colors.json");
+  if (ImGui::IsItemHovered()) {
+    static const std::string files = [] {
+      std::string list;
+      for (const color::ColorFormat& f : color::colorFormats())
+        if (!f.runFile.empty() && f.encode) list += (list.empty() ? "" : "\n") + f.runFile + " (" + f.name + ")";
+      return list;
+    }();
+    ImGui::SetTooltip("%s", files.c_str());
+  }
   ImGui::SameLine();
   if (ImGui::Button("Stats JSON")) {
     const std::string path = (std::filesystem::path(dir) / "color_stats.json").string();
