@@ -44,9 +44,9 @@ bool validUtf8(const std::string& s) {
 
 void checkColorName(const std::string& name) {
   if (name.empty()) throw InputError("color name must not be empty");
-  for (char ch : name)
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
-      throw InputError("color name '" + name + "' contains a control character (NUL, tab, newline, ...)");
+  for (size_t i = 0; i < name.size(); ++i)
+    if (static_cast<unsigned char>(name[i]) < 0x20 || name[i] == 0x7f)  // not echoed: NUL would cut the message
+      throw InputError("color name contains a control character (NUL, tab, newline, ...) at byte " + std::to_string(i));
   if (!validUtf8(name)) throw InputError("color name is not valid UTF-8");
 }
 

@@ -2,6 +2,7 @@
 // segment, score, export, import. Checks exit codes (0 ok / 2 bad input) and
 // that no output file appears when the input is bad.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -10,9 +11,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "chromaplan/color/color_formats.hpp"
 #include "chromaplan/color/cpmap_io.hpp"
 #include "chromaplan/color/synthetic.hpp"
 #include "chromaplan/util/atomic_file.hpp"
+#include "chromaplan/util/crc32.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp::color;
@@ -149,22 +153,92 @@ TEST_F(CliColor, BadInputExitsTwoAndWritesNothing) {
 TEST_F(CliColor, ExportImportEveryFormat) {
   ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
   const MapBundle orig = loadCpmap(p("map.cpmap"));
-  for (const std::string f : {"col", "cmvision", "png", "json", "cpmap"}) {
-    ASSERT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + p("out." + f)), 0) << f << err();
-    EXPECT_GT(fs::file_size(p("out." + f)), 0u);
-    EXPECT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + p("out." + f)), 2) << f;  // exists
-  }
-  EXPECT_EQ(fs::file_size(p("out.col")), 2097152u);
-  EXPECT_FALSE(cv::imread(p("out.png")).empty());
-  for (const std::string f : {"col", "cmvision", "json", "cpmap"}) {
-    ASSERT_EQ(run("import " + p("out." + f) + " --format " + f + " --out " + p("in_" + f + ".cpmap")), 0) << f << err();
+  int formats = 0;
+  for (const ColorFormat& fmt : colorFormats()) {
+    const std::string f = fmt.name, file = p("out." + f);
+    if (fmt.encode) {
+      ASSERT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + file), 0) << f << err();
+      EXPECT_GT(fs::file_size(file), 0u);
+      EXPECT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + file), 2) << f;  // exists
+      ++formats;
+    }
+    if (!fmt.decode || !fmt.encode) continue;
+    ASSERT_EQ(run("import " + file + " --format " + f + " --out " + p("in_" + f + ".cpmap")), 0) << f << err();
     const MapBundle b = loadCpmap(p("in_" + f + ".cpmap"));
-    EXPECT_EQ(b.map.lookup(215, 128, 128) != 0, true) << f;
+    ASSERT_NE(b.map.lookup(215, 128, 128), 0) << f;
     EXPECT_EQ(b.set.at(b.map.lookup(215, 128, 128)).name, "white") << f;
     if (f == "cpmap" || f == "json") {
       EXPECT_TRUE(b.map == orig.map) << f;
     }
+    // export -> import -> export gives the same file.
+    ASSERT_EQ(run("export " + p("in_" + f + ".cpmap") + " --format " + f + " --out " + p("again." + f)), 0)
+        << f << err();
+    EXPECT_EQ(cp::readFileBytes(file), cp::readFileBytes(p("again." + f))) << f;
   }
-  EXPECT_EQ(run("import " + p("out.col") + " --format col --names g,w,o --out " + p("names.cpmap")), 0) << err();
+  EXPECT_GE(formats, 6);
+  EXPECT_EQ(fs::file_size(p("out.col")), 2097152u);
+  EXPECT_FALSE(cv::imread(p("out.png")).empty());
+  EXPECT_EQ(run("import " + p("out.col") + " --format col --names g=1,w=2,o=3 --out " + p("names.cpmap")), 0) << err();
   EXPECT_EQ(loadCpmap(p("names.cpmap")).set.at(2).name, "w");
+  EXPECT_EQ(run("export " + p("map.cpmap") + " --format col --sigma 2 --out " + p("x.col")), 2);
+  EXPECT_NE(err().find("--sigma applies to --format cmvision"), std::string::npos) << err();
+}
+
+// Finding 8 and item 9: unmapped .col colors are named in a note; a color that
+// was never learnt never blocks an export; the CMVision agreement is printed.
+TEST_F(CliColor, ExportNotesAndNeverLearntColors) {
+  ASSERT_EQ(run("learn-regions " + p("img.png") +
+                " --colors green,white,teal,clutter --region green:0,40,90,70 --region white:22,12,36,16"
+                " --region teal:102,62,36,36 --out " +
+                p("map.cpmap")),
+            0)
+      << err();
+  EXPECT_EQ(run("export " + p("map.cpmap") + " --format col --out " + p("a.col")), 2);
+  EXPECT_NE(err().find("'teal'"), std::string::npos) << err();
+  ASSERT_EQ(run("export " + p("map.cpmap") + " --format col --col-unmapped undefined --out " + p("a.col")), 0) << err();
+  EXPECT_NE(out().find("note: 'teal' has no UT Austin Villa number and is written as UNDEFINED"), std::string::npos)
+      << out();
+  EXPECT_EQ(out().find("'clutter' has no"), std::string::npos) << "never learnt: nothing to note";
+  ASSERT_EQ(run("export " + p("map.cpmap") + " --format cmvision --out " + p("c.txt")), 0) << err();
+  EXPECT_NE(out().find("note: the boxes agree with the map on "), std::string::npos) << out();
+  EXPECT_NE(out().find("never learnt, left out: clutter"), std::string::npos) << out();
+  ASSERT_EQ(run("export " + p("map.cpmap") + " --format json --out " + p("c.json")), 0) << err();
+  EXPECT_EQ(cp::readFileText(p("c.json")).find("clutter"), std::string::npos);
+}
+
+TEST_F(CliColor, ImportWarnsWhenCmvisionWouldMisreadTheFile) {
+  cp::writeFileAtomic(p("nb.txt"), std::string("[Colors]\n(1,2,3) 0.5 1 a\n[Thresholds]\n(0:9,0:9,0:9)\n"));
+  ASSERT_EQ(run("import " + p("nb.txt") + " --format cmvision --out " + p("nb.cpmap")), 0) << err();
+  EXPECT_NE(err().find("warning: " + p("nb.txt") + ":3: no blank line before [Thresholds]"), std::string::npos)
+      << err();
+}
+
+// Probe finding 2: --force replaces regular files only.
+TEST_F(CliColor, ForceNeverReplacesSpecialFiles) {
+  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
+  ASSERT_EQ(::mkfifo(p("fifo").c_str(), 0644), 0);
+  fs::create_symlink(p("map.cpmap"), p("link.cpmap"));
+  for (const std::string node : {"fifo", "link.cpmap"}) {
+    EXPECT_EQ(run("export " + p("map.cpmap") + " --format json --out " + p(node) + " --force"), 2) << node;
+    EXPECT_NE(err().find("not a regular file"), std::string::npos) << err();
+    EXPECT_EQ(run("import " + p("map.cpmap") + " --format cpmap --out " + p(node) + " --force"), 2) << node;
+  }
+  EXPECT_TRUE(fs::is_fifo(p("fifo")));
+  EXPECT_TRUE(fs::is_symlink(p("link.cpmap")));
+  // Every writer goes through writeFileAtomic, which refuses too.
+  EXPECT_THROW(cp::writeFileAtomic(p("fifo"), std::string("x")), cp::InputError);
+  EXPECT_TRUE(fs::is_fifo(p("fifo")));
+}
+
+// Probe finding 7: a name with invalid UTF-8 is refused on load (exit 2, not a raw JSON exception).
+TEST_F(CliColor, InvalidUtf8NameIsRefusedOnLoad) {
+  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
+  auto bytes = cp::readFileBytes(p("map.cpmap"));
+  bytes[49] = 0xFF;  // first byte of the first color's name
+  const uint32_t c = cp::crc32(bytes.data(), bytes.size() - 4);
+  for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<uint8_t>(c >> (8 * i));
+  cp::writeFileAtomic(p("bad.cpmap"), bytes.data(), bytes.size());
+  EXPECT_EQ(run("export " + p("bad.cpmap") + " --format json --out " + p("bad.json")), 2);
+  EXPECT_NE(err().find("not valid UTF-8"), std::string::npos) << err();
+  EXPECT_FALSE(fs::exists(p("bad.json")));
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include "chromaplan/run/run_outputs.hpp"
 #include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -31,14 +32,15 @@ std::string q(const fs::path& p) {
   return cp::test::quote(p);
 }
 
-const char* kPromised[] = {"colormap.cpmap", "colormap.col", "colors.txt",     "colormap_atlas.png", "colors.json",
-                           "run.cplog",      "plan.json",    "trajectory.csv", "report.md",          "summary.json"};
+// Every file learn promises: the registry's color-map formats plus the run files.
+const std::vector<std::string> kPromised = cp::runOutputFiles();
 
 TEST(CliLearn, DefaultWorldWritesEveryPromisedFileAndPrintsPerColorLines) {
   const fs::path out = base() / "out";
   const Result r = run("learn " + q(kWorld) + " --seed 3 --quiet --out " + q(out));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  for (const char* f : kPromised) {
+  ASSERT_GE(kPromised.size(), 11u);
+  for (const std::string& f : kPromised) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
     if (fs::exists(out / f)) {
       EXPECT_GT(fs::file_size(out / f), 0u) << f;
@@ -101,10 +103,62 @@ TEST(CliLearn, NonEmptyOutDirNeedsForce) {
   EXPECT_NE(r.err.find("force"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(out / "keep.txt"), "precious");
   EXPECT_FALSE(fs::exists(out / "summary.json"));
+  // --force replaces only a directory of learn's own files: never a user's file.
+  r = run("learn " + q(kWorld) + " --quiet --no-log --force --out " + q(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("keep.txt"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out / "keep.txt"), "precious");
+  fs::remove(out / "keep.txt");
+  r = run("learn " + q(kWorld) + " --quiet --force --out " + q(out));
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = run("learn " + q(kWorld) + " --quiet --out " + q(out));
+  EXPECT_EQ(r.code, 2) << "an earlier run's directory still needs --force";
   r = run("learn " + q(kWorld) + " --quiet --no-log --force --out " + q(out));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
-  EXPECT_FALSE(fs::exists(out / "run.cplog")) << "--no-log";
+  EXPECT_FALSE(fs::exists(out / "run.cplog")) << "--no-log: the old log goes with the old set";
+  for (const auto& e : fs::directory_iterator(base()))
+    EXPECT_EQ(e.path().filename().string().find(".partial."), std::string::npos) << "staging left behind";
+}
+
+// Probe finding 1: `learn --force` over an earlier run, killed with SIGKILL at
+// any moment, leaves the earlier set or the new one, never a mixture.
+TEST(CliLearn, KilledForceRunLeavesTheOldSetOrTheNew) {
+  const fs::path oldRef = base() / "old", newRef = base() / "new";
+  ASSERT_EQ(run("learn " + q(kWorld) + " --seed 1 --quiet --out " + q(oldRef)).code, 0);
+  ASSERT_EQ(run("learn " + q(kWorld) + " --seed 2 --quiet --out " + q(newRef)).code, 0);
+  // Every file but report.md and summary.json (wall times) is deterministic;
+  // summary.json names its seed.
+  auto setOf = [&](const fs::path& d) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string n = e.path().filename().string();
+      if (n == "summary.json")
+        files[n] = std::to_string(nlohmann::json::parse(slurp(e.path())).value("seed", 0));
+      else if (n != "report.md")
+        files[n] = slurp(e.path());
+      else
+        files[n] = "";
+    }
+    return files;
+  };
+  const auto oldSet = setOf(oldRef), newSet = setOf(newRef);
+  ASSERT_NE(oldSet, newSet);
+  int sawOld = 0, sawNew = 0;
+  for (int ms : {50, 150, 300, 450, 600, 750, 900, 1100, 1400, 1800, 2500, 4000}) {
+    const fs::path out = base() / ("kill_" + std::to_string(ms));
+    fs::copy(oldRef, out);
+    const std::string cmd = "'" + std::string(CHROMAPLAN_CLI) + "' learn " + q(kWorld) +
+                            " --seed 2 --quiet --force --out " + q(out) + " >/dev/null 2>&1 & pid=$!; sleep " +
+                            std::to_string(ms / 1000.0) + "; kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null; true";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const auto got = setOf(out);
+    EXPECT_TRUE(got == oldSet || got == newSet) << "mixed set after a kill at " << ms << " ms";
+    sawOld += got == oldSet;
+    sawNew += got == newSet;
+  }
+  EXPECT_GT(sawOld, 0) << "no kill landed before the commit";
+  EXPECT_GT(sawNew, 0) << "no run finished";
 }
 
 TEST(CliLearn, ColorWithNoRegionIsReportedWithExitOneAndTheMapIsStillWritten) {

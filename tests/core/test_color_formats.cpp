@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <tuple>
 
 #include "chromaplan/color/atlas.hpp"
 #include "chromaplan/color/cmvision_io.hpp"
@@ -142,22 +145,29 @@ TEST(Col, UnmappableNamesAndBadFiles) {
   auto bad = col;
   bad[5] = 8;
   EXPECT_NE(inputErrorOf([&] { decodeCol(bad, "v.col"); }).find("label 8"), std::string::npos);
-  EXPECT_EQ(decodeCol(bad, "v.col", {"a", "b", "c", "d", "e", "f", "g", "h"}).set.at(8).name, "h");
+  EXPECT_EQ(decodeCol(bad, "v.col", {"a=1", "b=2", "c=3", "d=4", "e=5", "f=6", "g=7", "h=8"}).set.at(8).name, "h");
+  // Names are matched to their UT number, so any order gives our labels back.
+  const MapBundle named =
+      decodeCol(encodeCol(b, ColUnmapped::kUndefined), "n.col", {"white", "green", "orange", "pink", "blue", "teal=9"});
+  EXPECT_EQ(named.set.at(1).name, "white");
+  EXPECT_EQ(named.map.lookup(215, 128, 128), 1);
+  EXPECT_EQ(named.map.lookup(110, 105, 100), 2);
+  EXPECT_NE(inputErrorOf([&] { decodeCol(col, "n.col", {"teal"}); }).find("teal=K"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { decodeCol(col, "n.col", {"white", "w2=2"}); }).find("named twice"), std::string::npos);
   EXPECT_EQ(utColNumber("Field_Green"), 1);
   EXPECT_EQ(utColNumber("ROBOT WHITE"), 7);
   EXPECT_EQ(utColNumber("teal"), -1);
 }
 
-TEST(Cmvision, BoxSemantics) {
+TEST(Cmvision, SigmaBoxSemantics) {
   const MapBundle a = bundleFromSet(soccerModelSet());
   for (double k : {2.0, 3.0}) {
     const std::string text = encodeCmvision(a, k);
-    EXPECT_NE(text.find("[Colors]"), std::string::npos);
-    EXPECT_NE(text.find("[Thresholds]"), std::string::npos);
     const MapBundle b = decodeCmvision(text, "colors.txt");
     ASSERT_EQ(b.set.size(), 5u);
-    // Boxes are mean +- k sigma; a cell is in a box if either of its two values
-    // is; overlaps go to the first color. Checked independently of the decoder.
+    // Boxes are mean +- k sigma widened to whole cells; a cell is in a box only
+    // if both of its values are; overlaps go to the first color. Checked
+    // independently of the decoder.
     int lo[5][3], hi[5][3];
     for (int l = 0; l < 5; ++l) {
       EXPECT_EQ(b.set.at(static_cast<Label>(l + 1)).name, a.set.at(static_cast<Label>(l + 1)).name);
@@ -165,8 +175,8 @@ TEST(Cmvision, BoxSemantics) {
       for (int c = 0; c < 3; ++c) {
         const double m = a.set.at(static_cast<Label>(l + 1)).stats.mean(c),
                      s = std::sqrt(a.set.variance(static_cast<Label>(l + 1), c));
-        lo[l][c] = std::max(0, static_cast<int>(std::lround(m - k * s)));
-        hi[l][c] = std::min(255, static_cast<int>(std::lround(m + k * s)));
+        lo[l][c] = std::max(0, static_cast<int>(std::lround(m - k * s))) / 2 * 2;
+        hi[l][c] = std::min(255, static_cast<int>(std::lround(m + k * s))) / 2 * 2 + 1;
       }
     }
     for (int iy = 0; iy < 128; ++iy)
@@ -176,12 +186,11 @@ TEST(Cmvision, BoxSemantics) {
           Label want = 0;
           for (int l = 0; l < 5 && !want; ++l) {
             bool in = true;
-            for (int c = 0; c < 3; ++c) in = in && lo[l][c] <= 2 * v[c] + 1 && 2 * v[c] <= hi[l][c];
+            for (int c = 0; c < 3; ++c) in = in && lo[l][c] <= 2 * v[c] && 2 * v[c] + 1 <= hi[l][c];
             if (in) want = static_cast<Label>(l + 1);
           }
           ASSERT_EQ(b.map.cell(iy, icb, icr), want);
         }
-    // Means of the well-separated colors keep their label.
     EXPECT_EQ(b.map.lookup(215, 128, 128), 2);
     EXPECT_EQ(b.map.lookup(140, 80, 200), 3);
   }
@@ -189,10 +198,10 @@ TEST(Cmvision, BoxSemantics) {
 
 TEST(Cmvision, ParsesHandWrittenAndRejectsMalformed) {
   const std::string ok =
-      "# comment\n[Colors]\n(255,128,  0) 0.5000 3 Ball Orange\n(0,0,255) 0.5 1 Blue\n\n[Thresholds]\n"
+      "# comment\n[Colors]\n(255,128,  0) 0.5000 3 Ball_Orange\n(0,0,255) 0.5 1 Blue\n\n[Thresholds]\n"
       "( 10:20, 30:40, 50:60)\n(0:255,0:255,0:255)\n";
   const MapBundle b = decodeCmvision(ok, "c.txt");
-  EXPECT_EQ(b.set.at(1).name, "Ball Orange");
+  EXPECT_EQ(b.set.at(1).name, "Ball_Orange");
   EXPECT_EQ(b.map.lookup(15, 35, 55), 1);  // overlap: first color wins
   EXPECT_EQ(b.map.lookup(100, 35, 55), 2);
   EXPECT_NE(
@@ -246,4 +255,109 @@ TEST(Atlas, ShowsDisplayColors) {
   const int s = 13, ox = 6 + (s % 4) * (256 + 6), oy = 6 + (s / 4) * (256 + 18 + 6) + 18;
   const cv::Vec3b px = img.at<cv::Vec3b>(oy + (127 - 64) * 2, ox + 64 * 2);
   EXPECT_EQ(px, cv::Vec3b(255, 255, 255));
+}
+
+// Probe finding 7: crafted maps whose checksum is right but whose fields are not.
+TEST(Cpmap, RejectsCraftedFieldsByName) {
+  const auto good = encodeCpmap(sampleBundle());
+  auto crafted = [&](size_t at, const void* bytes, size_t n) {
+    auto b = good;
+    std::memcpy(b.data() + at, bytes, n);
+    rewriteCrc(b);
+    return inputErrorOf([&] { decodeCpmap(b, "x.cpmap"); });
+  };
+  const double nan = std::nan(""), huge = 1e308;
+  EXPECT_NE(crafted(16, &nan, 8).find("unknown bound is NaN"), std::string::npos);
+  const uint8_t one = 1;
+  EXPECT_NE(crafted(14, &one, 1).find("reserved bytes"), std::string::npos);
+  // Color 1 ("green", 5 bytes) starts at 48: len, name, r g b, flags at 48+1+5+3.
+  const uint8_t flags = 0x83;
+  EXPECT_NE(crafted(57, &flags, 1).find("color 1: flags 0x83 has undefined bits"), std::string::npos);
+  EXPECT_NE(crafted(58 + 8, &huge, 8).find("color 1: mean Y = "), std::string::npos);
+  const double bigVar = 2e4;
+  EXPECT_NE(crafted(58 + 8 + 24 + 8, &bigVar, 8).find("variance Cb"), std::string::npos);
+  const uint64_t zero = 0;
+  EXPECT_NE(crafted(58, &zero, 8).find("color 1: pixel count is 0 but the statistics are not"), std::string::npos);
+  const uint8_t bad[2] = {0xC3, 0x28};  // invalid UTF-8 in the name
+  EXPECT_NE(crafted(49, bad, 2).find("not valid UTF-8"), std::string::npos);
+  const uint8_t nul = 0;
+  EXPECT_NE(crafted(50, &nul, 1).find("control character"), std::string::npos);
+}
+
+TEST(StatsJson, RejectsBadLabelsCountsVersionsAndMeans) {
+  const auto j = statsToJson(sampleBundle().set);
+  auto err = [&](const std::function<void(nlohmann::json&)>& edit) {
+    auto b = j;
+    edit(b);
+    return inputErrorOf([&] { statsFromJson(b, "s.json"); });
+  };
+  EXPECT_NE(err([](auto& b) { b["colors"][0]["label"] = 0; }).find("$.colors[0].label: 0 is outside 1..5"),
+            std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][0]["label"] = 99; }).find("99 is outside 1..5"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][1]["label"] = 1; }).find("also the label of colors[0]"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][0].erase("label"); }).find("label: missing"), std::string::npos);
+  EXPECT_NE(err([](auto& b) {
+              b["colors"][0]["count"] = 18446744073709551615ull;
+            }).find("count: 18446744073709551615 is outside"),
+            std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][0]["count"] = 9223372036854775808ull; }).find(".count:"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][0]["count"] = 1.8446744073709552e19; }).find(".count: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["version"] = 2; }).find("$.version: 2 is not supported"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["version"] = 1.0000000001; }).find("$.version"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][2]["mean"][1] = 300; }).find("colors[2]: mean Cb = 300"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][2]["mean"][0] = -1; }).find("mean Y"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["colors"][2]["enabled"] = 3; }).find("enabled: expected true or false"),
+            std::string::npos);
+  // Labels are honoured: colors listed in another order go to their labels.
+  auto swapped = j;
+  std::swap(swapped["colors"][0], swapped["colors"][1]);
+  const ColorModelSet s = statsFromJson(swapped, "s.json");
+  EXPECT_EQ(s.at(1).name, sampleBundle().set.at(1).name);
+  EXPECT_EQ(s.at(2).name, sampleBundle().set.at(2).name);
+}
+
+TEST(Cmvision, RejectsNulAndSpacesAndWarnsWithoutBlankLine) {
+  const std::string nul = std::string("[Colors]\n(1,2,3) 0.5 1 a") + '\0' + "b\n\n[Thresholds]\n(0:1,0:1,0:1)\n";
+  EXPECT_NE(inputErrorOf([&] { decodeCmvision(nul, "n.txt"); }).find("control character"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] {
+              decodeCmvision("[Colors]\n(1,2,3) 0.5 1 robot white\n\n[Thresholds]\n(0:1,0:1,0:1)\n", "s.txt");
+            }).find("s.txt:2: color name 'robot white' contains a space"),
+            std::string::npos);
+  std::vector<std::string> warnings;
+  decodeCmvision("[Colors]\n(1,2,3) 0.5 1 a\n[Thresholds]\n(0:1,0:1,0:1)\n", "w.txt", &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("w.txt:3: no blank line before [Thresholds]"), std::string::npos);
+  warnings.clear();
+  decodeCmvision("[Colors]\n(1,2,3) 0.5 1 a\n\n[Thresholds]\n(0:1,0:1,0:1)\n", "w.txt", &warnings);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(Cmvision, ImportNeverWidensABox) {
+  // 118:138 holds cells 59..69 fully; 119:139 only 60..69 (cell 59 has 118, which is outside).
+  for (const auto& [box, lo, hi] :
+       {std::tuple{"(118:138,0:255,0:255)", 59, 68}, std::tuple{"(119:139,0:255,0:255)", 60, 69}}) {
+    const MapBundle b =
+        decodeCmvision(std::string("[Colors]\n(1,2,3) 0.5 1 a\n\n[Thresholds]\n") + box + "\n", "c.txt");
+    for (int iy = 0; iy < 128; ++iy) EXPECT_EQ(b.map.cell(iy, 5, 5) == 1, iy >= lo && iy <= hi) << box << " " << iy;
+  }
+}
+
+TEST(Utf8, ColorNamesMustBeValid) {
+  ColorModelSet s;
+  EXPECT_NO_THROW(s.add("gr\xC3\xBCn", {}));  // "grün"
+  EXPECT_THROW(s.add("bad\xC3", {}), cp::InputError);
+  EXPECT_THROW(s.add("\xC0\xAF", {}), cp::InputError);          // overlong '/'
+  EXPECT_THROW(s.add("\xED\xA0\x80", {}), cp::InputError);      // surrogate
+  EXPECT_THROW(s.add("\xF4\x90\x80\x80", {}), cp::InputError);  // above U+10FFFF
+  EXPECT_THROW(s.add("tab\there", {}), cp::InputError);
+}
+
+TEST(GaussStats, VarianceFromAFileIsReturnedExactly) {
+  const std::array<double, 3> m{100, 120, 130}, v{0.1, 1.0 / 3, 17.7};
+  const GaussStats s = GaussStats::fromMoments(3, m, v);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(s.variance(c), v[c]);
+  GaussStats t = s;
+  t.add(100, 120, 130);  // then it is a running statistic again
+  EXPECT_NEAR(t.variance(0), 0.1 * 3 / 4, 1e-12);
 }

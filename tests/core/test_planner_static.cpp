@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/run/run_outputs.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
 #include "chromaplan/world/world_io.hpp"
 #include "cli_test_support.hpp"
@@ -102,8 +103,7 @@ void learnFromFixedCamera(const std::string& name, const StaticPose& pose, const
   if (!absent.empty()) {
     EXPECT_EQ(r.code, 1) << "some colors are not visible, so not every color is learnt";
   }
-  for (const char* f : {"colormap.cpmap", "colormap.col", "colors.txt", "colormap_atlas.png", "colors.json"})
-    EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const std::string& f : cp::colorMapExportFiles()) EXPECT_TRUE(fs::exists(out / f)) << f;
   EXPECT_FALSE(fs::exists(out / "run.cplog")) << "no log in camera mode";
 }
 
