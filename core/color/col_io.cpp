@@ -124,17 +124,7 @@ ColorFormat colFormat() {
     return e;
   };
   f.decode = [](const std::vector<uint8_t>& bytes, const std::string& source, const FormatOptions& o) {
-    std::vector<std::string> names;
-    if (auto it = o.find("names"); it != o.end()) {
-      size_t s = 0;
-      while (s <= it->second.size()) {
-        size_t e = it->second.find(',', s);
-        if (e == std::string::npos) e = it->second.size();
-        names.push_back(it->second.substr(s, e - s));
-        s = e + 1;
-      }
-    }
-    return Decoded{decodeCol(bytes, source, names), {}};
+    return Decoded{decodeCol(bytes, source, optionList(o, "names")), {}};
   };
   return f;
 }

@@ -1,5 +1,6 @@
 #include "chromaplan/color/color_formats.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -68,6 +69,18 @@ std::string optionChoice(const FormatOptions& o, const std::string& name, const 
 
 bool optionFlag(const FormatOptions& o, const std::string& name) {
   return o.count(name) != 0;
+}
+
+std::vector<std::string> optionList(const FormatOptions& o, const std::string& name) {
+  std::vector<std::string> items;
+  const auto it = o.find(name);
+  if (it == o.end()) return items;
+  for (size_t s = 0; s <= it->second.size();) {
+    const size_t e = std::min(it->second.find(',', s), it->second.size());
+    items.push_back(it->second.substr(s, e - s));
+    s = e + 1;
+  }
+  return items;
 }
 
 std::vector<size_t> labelCellCounts(const ColorMap& map) {

@@ -56,6 +56,8 @@ double optionDouble(const FormatOptions& o, const std::string& name, double fall
 long optionInt(const FormatOptions& o, const std::string& name, long fallback, long lo, long hi);
 std::string optionChoice(const FormatOptions& o, const std::string& name, const std::vector<std::string>& choices);
 bool optionFlag(const FormatOptions& o, const std::string& name);
+// "a,b=2,c" -> {"a", "b=2", "c"}; an absent option gives {}.
+std::vector<std::string> optionList(const FormatOptions& o, const std::string& name);
 
 // A color is learnt if it has statistics or cells in the table. Never-learnt
 // colors (a world's clutter the run never reached) are left out of exports.

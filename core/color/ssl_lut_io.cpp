@@ -184,21 +184,14 @@ ColorFormat sslLutFormat() {
     const bool clear = optionChoice(o, "ssl-unmapped", {"error", "clear"}) == "clear";
     std::vector<uint8_t> channelOf(256, 0);
     std::vector<int> given(b.set.size() + 1, -1);
-    if (auto it = o.find("ssl-channels"); it != o.end()) {
-      size_t s = 0;
-      while (s < it->second.size()) {
-        size_t e = it->second.find(',', s);
-        if (e == std::string::npos) e = it->second.size();
-        const std::string item = it->second.substr(s, e - s);
-        const size_t eq = item.rfind('=');
-        const std::string k = eq == std::string::npos ? "" : item.substr(eq + 1);
-        if (eq == std::string::npos || k.size() != 1 || k[0] < '0' || k[0] > '9')
-          throw InputError("--ssl-channels: '" + item + "' is not NAME=K with K 0..9");
-        const Label l = b.set.find(item.substr(0, eq));
-        if (l == 0) throw InputError("--ssl-channels: the map has no color '" + item.substr(0, eq) + "'");
-        given[l] = k[0] - '0';
-        s = e + 1;
-      }
+    for (const std::string& item : optionList(o, "ssl-channels")) {
+      const size_t eq = item.rfind('=');
+      const std::string k = eq == std::string::npos ? "" : item.substr(eq + 1);
+      if (k.size() != 1 || k[0] < '0' || k[0] > '9')
+        throw InputError("--ssl-channels: '" + item + "' is not NAME=K with K 0..9");
+      const Label l = b.set.find(item.substr(0, eq));
+      if (l == 0) throw InputError("--ssl-channels: the map has no color '" + item.substr(0, eq) + "'");
+      given[l] = k[0] - '0';
     }
     Encoded out;
     const std::vector<size_t> cells = labelCellCounts(b.map);
