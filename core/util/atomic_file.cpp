@@ -93,10 +93,6 @@ void ensureDirectory(const std::string& path) {
   if (ec) throw InputError(path + ": cannot create directory: " + ec.message());
 }
 
-}  // namespace cp
-
-namespace cp {
-
 namespace {
 void fsyncPath(const std::string& p, int flags) {
   const int fd = ::open(p.c_str(), flags | O_CLOEXEC);

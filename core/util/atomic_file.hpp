@@ -26,10 +26,6 @@ std::string readFileText(const std::string& path);
 // Creates a directory (and parents). Throws InputError if the path exists and is not a directory.
 void ensureDirectory(const std::string& path);
 
-}  // namespace cp
-
-namespace cp {
-
 // A directory whose contents are committed as one set: files are written into
 // a sibling staging directory, then commit() swaps it with the target in one
 // atomic rename (renameat2 RENAME_EXCHANGE), so a kill at any moment leaves
