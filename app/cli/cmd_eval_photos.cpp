@@ -8,8 +8,8 @@
 #include "chromaplan/color/file_io.hpp"
 #include "chromaplan/eval/photo_benchmark.hpp"
 #include "chromaplan/util/atomic_file.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "common/args.hpp"
 
 namespace {
 
