@@ -32,9 +32,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
-if(CHROMAPLAN_BUILD_GUI)
-  add_subdirectory(views)
-endif()
+# views/ builds its GUI-free libraries always and the GUI only with CHROMAPLAN_BUILD_GUI.
+add_subdirectory(views)
 add_subdirectory(app)
 
 if(CHROMAPLAN_BUILD_TESTS)

@@ -26,10 +26,10 @@ chromaplan_core_module(robot DEPS world EXTERNAL Eigen3::Eigen)
 chromaplan_core_module(sim DEPS robot world util EXTERNAL ${OpenCV_LIBS})
 chromaplan_core_module(stream DEPS sim robot world color util)
 chromaplan_core_module(perception DEPS robot world color)
-chromaplan_core_module(localization DEPS perception robot world)
+chromaplan_core_module(localization DEPS perception stream robot world color)
 chromaplan_core_module(plan DEPS localization perception stream robot world color)
 chromaplan_core_module(run DEPS plan stream color util)
-chromaplan_core_module(eval DEPS run plan perception world color util)
+chromaplan_core_module(eval DEPS run plan localization perception world color util)
 
 # Everything, for the executables and tests.
 add_library(chromaplan_core INTERFACE)

@@ -1,13 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file. tests/core -> label "core", tests/slow -> label "slow".
+# One executable per test file. tests/core -> label "core", tests/slow -> label "slow",
+# tests/views (GUI-free view libraries, no display) -> label "core" so the sanitizer preset runs them.
+# Extra arguments: libraries to link besides chromaplan_core.
 function(chromaplan_add_gtest_dir dir label)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE chromaplan_core GTest::gtest_main chromaplan_warnings)
+    target_link_libraries(${name} PRIVATE chromaplan_core ${ARGN} GTest::gtest_main chromaplan_warnings)
     target_compile_definitions(${name} PRIVATE CHROMAPLAN_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                                                CHROMAPLAN_CLI="$<TARGET_FILE:chromaplan>")
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
@@ -16,6 +18,7 @@ endfunction()
 
 chromaplan_add_gtest_dir(core core)
 chromaplan_add_gtest_dir(slow slow)
+chromaplan_add_gtest_dir(views core chromaplan_views_run)
 
 if(CHROMAPLAN_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,4 +1,20 @@
-# views/: VTK scenes and ImGui panels that draw core state. Filled in by the GUI issue.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views.cmake)
+# views/: what the GUI draws. The GUI-free part is built always (so the sanitizer
+# preset, which turns the GUI off, builds and tests it); VTK scenes, ImGui panels
+# and the Workbench only with CHROMAPLAN_BUILD_GUI (views.cmake).
+#
+#   chromaplan_views_run  plain view data, RecordedRun (the run timeline of live runs and
+#                         replays), the background run job and the camera stream. Needs
+#                         only core: no VTK, ImGui, GLFW or GL.
+
+# Included as "chromaplan/views/...": the root holds one link, chromaplan/views -> views/.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include/views/chromaplan)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/include/views/chromaplan/views SYMBOLIC)
+
+file(GLOB CHROMAPLAN_VIEWS_RUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)
+add_library(chromaplan_views_run STATIC ${CHROMAPLAN_VIEWS_RUN_SOURCES})
+target_include_directories(chromaplan_views_run PUBLIC ${CMAKE_BINARY_DIR}/include/views)
+target_link_libraries(chromaplan_views_run PUBLIC chromaplan_core PRIVATE chromaplan_warnings)
+
+if(CHROMAPLAN_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/views.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/views.cmake)
 endif()

@@ -1,7 +1,8 @@
 # views/: VTK scenes and ImGui panels that draw core state (issue 5).
 #
 # Libraries:
-#   chromaplan_views         VTK views rendered into textures + ImGui panels + the Workbench.
+#   chromaplan_views         VTK views rendered into textures + ImGui panels + the Workbench
+#                            (on chromaplan_views_run, views/CMakeLists.txt).
 #                            Backend-agnostic: it only needs *a* current GL context.
 #   chromaplan_views_glfw    RenderContext on a GLFW window (real display, normal libGL).
 #   chromaplan_views_osmesa  RenderContext on an OSMesa buffer (no X server).
@@ -37,15 +38,10 @@ file(GLOB CHROMAPLAN_VIEWS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/panels/*.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/run/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/backend/render_context.cpp)
 add_library(chromaplan_views STATIC ${CHROMAPLAN_VIEWS_SOURCES})
-# Included as "chromaplan/views/...": the root holds one link, chromaplan/views -> views/.
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include/views/chromaplan)
-file(CREATE_LINK ${CMAKE_CURRENT_LIST_DIR} ${CMAKE_BINARY_DIR}/include/views/chromaplan/views SYMBOLIC)
-target_include_directories(chromaplan_views PUBLIC ${CMAKE_BINARY_DIR}/include/views)
 target_link_libraries(chromaplan_views
-  PUBLIC chromaplan_core chromaplan_imgui ${VTK_LIBRARIES}
+  PUBLIC chromaplan_views_run chromaplan_imgui ${VTK_LIBRARIES}
   PRIVATE chromaplan_warnings)
 vtk_module_autoinit(TARGETS chromaplan_views MODULES ${VTK_LIBRARIES})
 

@@ -752,31 +752,7 @@ void Workbench::drawFrame() {
   pollJob();
   if (stream_) {
     if (auto v = stream_->takeFrame()) {
-      state_.camera = std::move(*v);
-      state_.samples.clear();
-      const cv::Mat& im = state_.camera.ycbcr;
-      for (int y = 2; y < im.rows; y += 4)
-        for (int x = 2; x < im.cols; x += 4) {
-          const cv::Vec3b p = im.at<cv::Vec3b>(y, x);
-          const int l = state_.camera.segmentation.empty() ? 0 : state_.camera.segmentation.at<uint8_t>(y, x);
-          state_.samples.push_back({{p[0], p[1], p[2]}, l > 0 ? l - 1 : -1});
-        }
-      state_.gaussians.clear();
-      if (loadedMap_)
-        for (size_t i = 0; i < loadedMap_->set.size(); ++i) {
-          const auto label = static_cast<color::Label>(i + 1);
-          const auto& m = loadedMap_->set.at(label);
-          GaussianDisplay g;
-          g.name = m.name;
-          g.rgb = {m.display.r, m.display.g, m.display.b};
-          g.samples = static_cast<int>(m.stats.count());
-          g.valid = m.valid;
-          for (int c = 0; c < 3; ++c) {
-            g.mean[c] = m.stats.mean(c);
-            g.var[c] = loadedMap_->set.variance(label, c);
-          }
-          state_.gaussians.push_back(g);
-        }
+      showStreamFrame(state_, std::move(*v), loadedMap_.get());
       applyState();
     }
   }

@@ -12,8 +12,8 @@
 #include <thread>
 
 #include "chromaplan/color/segment.hpp"
+#include "chromaplan/localization/localization_pipeline.hpp"
 #include "chromaplan/perception/model_projection.hpp"
-#include "chromaplan/perception/recognition.hpp"
 #include "chromaplan/plan/path_follower.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/hash.hpp"
@@ -83,8 +83,10 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
   SimSourceConfig sc = run.sim;
   sc.seed = seed;
   SimSource src(world, sc);
-  ParticleFilter pf(world, run.planner.localization, seed ^ 0x5eedull);
-  pf.reset(world.start, 0.02, 0.02);
+  // The planner's own localization pipeline (odometry batching included), so the
+  // drive measures what `learn` runs.
+  LocalizationPipeline loc(world, run.planner.localization, sc.robot, seed ^ 0x5eedull);
+  loc.filter().reset(world.start, 0.02, 0.02);
   PathPlanner pp(world);
   const RobotConfig& rc = sc.robot;
   std::vector<bool> known(world.colors.size(), false);
@@ -92,9 +94,7 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
     const auto l = static_cast<color::Label>(i + 1);
     known[i] = models.at(l).enabled && models.at(l).stats.count() > 0;
   }
-  const Camera rel0(rc.camera, CameraPose::fromRobot(Pose2{}, HeadAngles{}, rc.head));
   Frame f;
-  cv::Mat labels;
   int imageCount = 0;
   for (const Pose2& goal : testPoses(world)) {
     std::vector<Eigen::Vector2d> path;
@@ -106,11 +106,8 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
       const bool vision = (k % 3 == 0);
       src.setRenderImage(vision);
       src.next(f);
-      pf.predict(f.odometry);
+      loc.step(f, map, known);
       if (!f.image.empty()) {
-        color::segment(map, f.image, labels);
-        Camera rel(rc.camera, CameraPose::fromRobot(Pose2{}, f.head, rc.head));
-        pf.update(recognizeObjects(world, known, labels, rel));
         ++imageCount;
         if (frames && imageCount % keepEvery == 0 && f.truePose) {
           DriveFrame df;
@@ -125,7 +122,7 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
           frames->push_back(df);
         }
       }
-      const Pose2 est = pf.estimate();
+      const Pose2 est = loc.estimate();
       if (!planned || k % 90 == 0) {
         path = pp.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(goal.x, goal.y));
         wp = 0;
@@ -145,7 +142,7 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
       src.command(cmd);
     }
     if (!f.truePose) continue;
-    const Pose2 est = pf.estimate();
+    const Pose2 est = loc.estimate();
     out.ex.push_back(std::abs(est.x - f.truePose->x));
     out.ey.push_back(std::abs(est.y - f.truePose->y));
     out.eth.push_back(std::abs(wrapAngle(est.theta - f.truePose->theta)));

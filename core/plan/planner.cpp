@@ -51,12 +51,16 @@ const char* toString(PlannerPhase p) {
 }
 
 Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
-    : world_(world), opt_(opt), regions_(world.placedRegions()), paths_(world), pf_(world, opt.localization, seed) {
+    : world_(world),
+      opt_(opt),
+      regions_(world.placedRegions()),
+      paths_(world),
+      loc_(world, opt.localization, opt.robot, seed) {
   // Model labels equal ground-truth labels: every palette color, in palette order.
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
   models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
   models_.params.unknownBound = opt_.unknownBound;
-  pf_.reset(world_.start, 0.02, 0.02);
+  loc_.filter().reset(world_.start, 0.02, 0.02);
   for (size_t i = 0; i < world_.schedule.colors.size(); ++i) {
     ColorProgress p;
     p.name = world_.schedule.colors[i];
@@ -81,7 +85,7 @@ ColorProgress& Planner::current() {
 
 Camera Planner::estimatedCamera(const HeadAngles& head) const {
   const auto& rc = opt_.robot;
-  return Camera(rc.camera, CameraPose::fromRobot(pf_.estimate(), head, rc.head));
+  return Camera(rc.camera, CameraPose::fromRobot(loc_.estimate(), head, rc.head));
 }
 
 // ---------------------------------------------------------------- planning ---
@@ -301,7 +305,7 @@ cv::Point Planner::knownPartShift(const ModelProjection& mp) const {
   // with the part's offset, so a bearing error does not push the region out of the
   // search radius.
   const PlacedRegion& r = regions_[state_.targetRegion];
-  if (lastLabels_.empty()) return {0, 0};
+  if (loc_.lastSegmentation().empty()) return {0, 0};
   const std::vector<bool> known = knownColors();
   int anchor = -1, anchorArea = 0;
   for (size_t i = 0; i < regions_.size(); ++i) {
@@ -320,13 +324,13 @@ cv::Point Planner::knownPartShift(const ModelProjection& mp) const {
   const cv::Point ec(eb.x + eb.width / 2, eb.y + eb.height / 2);
   cv::Point best(0, 0);
   double bestDist = std::numeric_limits<double>::infinity();
-  for (const color::Region& g : color::findRegions(lastLabels_)) {
+  for (const color::Region& g : color::findRegions(loc_.lastSegmentation())) {
     if (g.label != want) continue;
     // The same part: about its expected size, within a third of the image sideways
     // and a quarter vertically (a larger offset is another object of that color).
     if (agree(g.width, eb.width) * agree(g.height, eb.height) < 0.4) continue;
     const cv::Point d(g.x + g.width / 2 - ec.x, g.y + g.height / 2 - ec.y);
-    if (std::abs(d.x) > lastLabels_.cols / 3 || std::abs(d.y) > lastLabels_.rows / 4) continue;
+    if (std::abs(d.x) > loc_.lastSegmentation().cols / 3 || std::abs(d.y) > loc_.lastSegmentation().rows / 4) continue;
     const double dist = std::hypot(d.x, d.y);
     if (dist < bestDist) {
       bestDist = dist;
@@ -365,245 +369,257 @@ bool Planner::wantsImage() const {
 }
 
 WalkCommand Planner::step(const Frame& frame) {
-  const double now = frame.timestamp;
-  lastTime_ = now;
-  lastHead_ = frame.head;
+  lastTime_ = frame.timestamp;
   ++state_.phaseFrames;
-
-  // --- Localization: odometry every frame, vision when there is an image. ---
-  // Odometry is folded in per frame but the particles move only when vision
-  // needs them (or every 10 frames): composing the increments first is exact
-  // for the mean and keeps the motion noise proportional to the motion.
-  const Pose2 acc = compose(Pose2{pendingOdo_.dx, pendingOdo_.dy, pendingOdo_.dtheta}, frame.odometry);
-  pendingOdo_ = OdometryDelta{acc.x, acc.y, acc.theta};
-  if (!frame.image.empty() || ++pendingFrames_ >= 10) {
-    pf_.predict(pendingOdo_);
-    pendingOdo_ = OdometryDelta{};
-    pendingFrames_ = 0;
-  }
   // RotationAngle counts the in-place search rotation only, not turns made while walking.
   if (state_.phase == PlannerPhase::Rotate) state_.rotation += std::abs(frame.odometry.dtheta);
   const std::vector<bool> known = knownColors();
-  bool haveImage = !frame.image.empty();
-  if (haveImage) {
-    color::segment(map_, frame.image, lastLabels_);
-    // The stricter map only bounds the target search (Search, Learn, Validate).
-    if (state_.phase == PlannerPhase::Search || state_.phase == PlannerPhase::Learn ||
-        state_.phase == PlannerPhase::Validate)
-      color::segment(blockMap_, frame.image, lastBlock_);
-    const auto& rc = opt_.robot;
-    Camera rel(rc.camera, CameraPose::fromRobot(Pose2{0, 0, 0}, frame.head, rc.head));
-    lastObs_ = recognizeObjects(world_, known, lastLabels_, rel);
-    pf_.update(lastObs_);
-  } else {
-    lastObs_ = Observations{};
-  }
-  const Pose2 est = pf_.estimate();
-
-  // --- Algorithm 1's end-of-turn test: Time[Color] and Ang_th. ---
-  if (state_.colorIndex >= 0 && state_.phase != PlannerPhase::Learn && state_.phase != PlannerPhase::Validate) {
-    if (now - state_.colorStartTime >= state_.timeLimit) {
-      finishColor(false, "time limit of " + std::to_string(static_cast<int>(state_.timeLimit)) + " s reached", now);
-    } else if (state_.rotation >= world_.schedule.rotationThreshold &&
-               (state_.phase == PlannerPhase::Rotate || state_.phase == PlannerPhase::Search)) {
-      finishColor(false, "rotation threshold reached without finding the region", now);
-    }
-  }
-
-  WalkCommand cmd;
-  cmd.headTarget = frame.head;
+  loc_.step(frame, map_, known);
+  // The stricter map only bounds the target search (Search, Learn, Validate).
+  if (!frame.image.empty() && (state_.phase == PlannerPhase::Search || state_.phase == PlannerPhase::Learn ||
+                               state_.phase == PlannerPhase::Validate))
+    color::segment(blockMap_, frame.image, lastBlock_);
+  const Tick t{frame, frame.timestamp, loc_.estimate(), known, !frame.image.empty()};
+  endOfTurnTest(t.now);
 
   switch (state_.phase) {
-    case PlannerPhase::SelectColor: {
-      if (state_.queue.empty()) {
-        if (!mapBuilt_) rebuildMap(now);  // the final map exists even if nothing was learnt
-        enter(PlannerPhase::Done, "all colors had their turn");
-        break;
-      }
-      TargetChoice choice;
-      int c = bestColorToLearn(state_.queue, est, known, &choice);
-      if (c < 0) {
-        // Nothing learnable right now: the first queued color takes its turn and fails with a reason.
-        state_.colorIndex = state_.queue.front();
-        ColorProgress& p = current();
-        ++p.attempts;
-        if (p.startTime < 0) p.startTime = now;
-        TargetChoice t = bestTargetPose(state_.colorIndex, est, known);
-        finishColor(false, t.reason, now);
-        break;
-      }
-      state_.colorIndex = c;
-      ColorProgress& p = current();
-      ++p.attempts;
-      if (p.startTime < 0) p.startTime = now;
-      state_.colorStartTime = now;
-      for (size_t i = 0; i < world_.schedule.colors.size(); ++i)
-        if (world_.colorIndex(world_.schedule.colors[i]) == c) state_.timeLimit = world_.schedule.timeLimit[i];
-      state_.rotation = 0;
-      state_.searchFailures = 0;
-      state_.validationRetries = 0;
-      state_.learnCount = 0;
-      state_.targetRegion = choice.region;
-      state_.targetPose = choice.pose;
-      state_.targetHead = choice.head;
-      enter(PlannerPhase::PlanTarget, "next color: " + p.name);
-      [[fallthrough]];
-    }
-    case PlannerPhase::PlanTarget: {
-      if (state_.phaseFrames > 1 || state_.targetRegion < 0) {
-        // Re-planning (after slippage or recovery): keep the color, re-choose the pose from here.
-        TargetChoice t = bestTargetPose(state_.colorIndex, est, known);
-        if (!t.ok) {
-          finishColor(false, t.reason, now);
-          break;
-        }
-        state_.targetRegion = t.region;
-        state_.targetPose = t.pose;
-        state_.targetHead = t.head;
-      }
-      state_.path =
-          paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
-      state_.waypoint = 0;
-      if (state_.path.empty()) {
-        finishColor(false, "no collision-free path to the target pose", now);
-        break;
-      }
-      enter(PlannerPhase::Walk, "walking " + std::to_string(paths_.pathLength(state_.path)).substr(0, 4) +
-                                    " m to view " + world_.objects[regions_[state_.targetRegion].objectIndex].id);
-      cmd = walk(est);
-      break;
-    }
-    case PlannerPhase::Walk: {
-      const double dist = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y);
-      const double e = std::abs(wrapAngle(state_.targetPose.theta - est.theta));
-      if (dist < opt_.arriveDistance && e < opt_.arriveAngle) {
-        enter(PlannerPhase::Settle, "arrived at target pose");
-        cmd.headTarget = state_.targetHead;
-        break;
-      }
-      // Monitored execution: re-plan every 3 s of walking so corrected estimates take effect.
-      if (state_.phaseFrames % 90 == 0) {
-        auto np = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
-        if (!np.empty()) {
-          state_.path = np;
-          state_.waypoint = 0;
-        }
-      }
-      cmd = walk(est);
-      break;
-    }
-    case PlannerPhase::Settle: {
-      cmd.headTarget = state_.targetHead;
-      if (state_.phaseFrames >= opt_.settleFrames) enter(PlannerPhase::Search, "");
-      break;
-    }
-    case PlannerPhase::Search: {
-      cmd.headTarget = state_.targetHead;
-      if (!haveImage) break;
-      TargetSearchOptions so = opt_.search;
-      if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
-      lastExpected_ = expectedMask(frame.head);
-      state_.candidate = findTargetRegion(frame.image, lastBlock_, lastExpected_, so);
-      if (!opt_.debugDir.empty()) dumpSearch(frame);
-      if (state_.candidate.found) {
-        enter(PlannerPhase::Learn,
-              "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");
-        state_.learnCount = 0;
-        state_.lastMapUpdate = now;  // UpdateColorMap runs every mapUpdateInterval from here
-        learnFrame(frame, now);
-      } else {
-        ++state_.searchFailures;
-        if (opt_.recovery && state_.searchFailures == 2) {
-          // Recovery 1: re-localize - widen the particle cloud so the landmarks
-          // already known can pull the estimate back after slippage.
-          pf_.reset(pf_.estimate(), 0.30, 0.40);
-          ++state_.recoveries;
-        }
-        state_.rotateTarget = state_.rotation + opt_.rotateStep;
-        enter(PlannerPhase::Rotate, "target region not found: " + state_.candidate.reason);
-      }
-      break;
-    }
-    case PlannerPhase::Learn: {
-      // Sweep the head a little between learning frames: the region then crosses
-      // different parts of the image, so the Gaussian also sees the vignetted
-      // corners instead of one fixed patch.
-      static constexpr double kSweep[] = {0.0, 0.12, -0.12, 0.06, -0.06, 0.0};
-      cmd.headTarget = state_.targetHead;
-      if (opt_.learnHeadSweep) cmd.headTarget.pan += kSweep[(state_.learnCount + 1) % 6];
-      if (!haveImage) break;
-      // Track the region on each new frame (the robot stands still, the image jitters).
-      // Pixels already labelled with the color being learnt are candidates, not obstacles.
-      lastExpected_ = expectedMask(frame.head);
-      cv::Mat others = lastBlock_.clone();
-      others.setTo(0, lastBlock_ == state_.colorIndex + 1);
-      state_.candidate = findTargetRegion(frame.image, others, lastExpected_, opt_.search);
-      learnFrame(frame, now);
-      break;
-    }
-    case PlannerPhase::Validate: {
-      cmd.headTarget = state_.targetHead;
-      if (!haveImage) break;
-      // Valid(): the region expected for the color - re-found on this frame as
-      // in TargetRegionFound, so a small localization offset does not fail it -
-      // must come out mostly in the learnt color.
-      lastExpected_ = expectedMask(frame.head);
-      cv::Mat others = lastBlock_.clone();
-      others.setTo(0, lastBlock_ == state_.colorIndex + 1);
-      TargetSearchOptions so = opt_.search;
-      if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
-      CandidateRegion again = findTargetRegion(frame.image, others, lastExpected_, so);
-      cv::Mat core;
-      cv::erode(again.found ? again.mask : lastExpected_, core,
-                cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-      if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
-      const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
-      const bool ok =
-          models_.at(label).stats.count() > 0 && color::isValid(map_, frame.image, core, label, opt_.validFraction);
-      if (ok) {
-        models_.at(label).valid = true;
-        finishColor(true, "", now);
-      } else {
-        // RemoveFromMap: disable the color, forget its statistics, rebuild both maps.
-        color::removeFromMap(models_, label, map_);
-        models_.at(label).stats = color::GaussStats();
-        rebuildMap(now);
-        if (state_.validationRetries < opt_.maxValidationRetries) {
-          ++state_.validationRetries;
-          enter(PlannerPhase::Search, "Valid() failed: removed from the map, searching again");
-        } else {
-          finishColor(false, "Valid() failed: the expected region is not labelled with the learnt color", now);
-        }
-      }
-      break;
-    }
-    case PlannerPhase::Rotate: {
-      // Rotate in place: slippage may have put the robot off target.
-      cmd.turn = 0.8;
-      cmd.headTarget = HeadAngles{0, std::max(state_.targetHead.tilt, -0.35)};
-      if (state_.rotation >= state_.rotateTarget) {
-        const double off = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y);
-        if (opt_.recovery && off > 2 * opt_.arriveDistance) {
-          // Recovery 2: the estimate says we are off target - go back to the pose with the known view.
-          ++state_.recoveries;
-          enter(PlannerPhase::PlanTarget, "off target by " + std::to_string(off).substr(0, 4) + " m: re-planning");
-          state_.phaseFrames = 2;  // forces a fresh target choice from the current estimate
-        } else {
-          // Turn back towards the target heading before searching again.
-          state_.path = {Eigen::Vector2d(est.x, est.y)};
-          state_.waypoint = 0;
-          if (std::abs(wrapAngle(state_.targetPose.theta - est.theta)) < opt_.arriveAngle * 2 || !opt_.recovery)
-            enter(PlannerPhase::Settle, "");
-          else {
-            state_.path = {Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y)};
-            enter(PlannerPhase::Walk, "turning back to the target heading");
-          }
-        }
-      }
-      break;
-    }
+    case PlannerPhase::SelectColor:
+      return selectColor(t) ? planTarget(t) : t.hold();
+    case PlannerPhase::PlanTarget:
+      return planTarget(t);
+    case PlannerPhase::Walk:
+      return walkToTarget(t);
+    case PlannerPhase::Settle:
+      return settle(t);
+    case PlannerPhase::Search:
+      return search(t);
+    case PlannerPhase::Learn:
+      return learn(t);
+    case PlannerPhase::Validate:
+      return validate(t);
+    case PlannerPhase::Rotate:
+      return rotate(t);
     case PlannerPhase::Done:
       break;
+  }
+  return t.hold();
+}
+
+WalkCommand Planner::Tick::hold() const {
+  WalkCommand cmd;
+  cmd.headTarget = frame.head;
+  return cmd;
+}
+
+WalkCommand Planner::Tick::look(const HeadAngles& head) const {
+  WalkCommand cmd;
+  cmd.headTarget = head;
+  return cmd;
+}
+
+void Planner::endOfTurnTest(double now) {
+  // Algorithm 1's end of a color's turn: Time[Color] and Ang_th.
+  if (state_.colorIndex < 0 || state_.phase == PlannerPhase::Learn || state_.phase == PlannerPhase::Validate) return;
+  if (now - state_.colorStartTime >= state_.timeLimit) {
+    finishColor(false, "time limit of " + std::to_string(static_cast<int>(state_.timeLimit)) + " s reached", now);
+  } else if (state_.rotation >= world_.schedule.rotationThreshold &&
+             (state_.phase == PlannerPhase::Rotate || state_.phase == PlannerPhase::Search)) {
+    finishColor(false, "rotation threshold reached without finding the region", now);
+  }
+}
+
+bool Planner::selectColor(const Tick& t) {
+  const double now = t.now;
+  if (state_.queue.empty()) {
+    if (!mapBuilt_) rebuildMap(now);  // the final map exists even if nothing was learnt
+    enter(PlannerPhase::Done, "all colors had their turn");
+    return false;
+  }
+  TargetChoice choice;
+  int c = bestColorToLearn(state_.queue, t.est, t.known, &choice);
+  if (c < 0) {
+    // Nothing learnable right now: the first queued color takes its turn and fails with a reason.
+    state_.colorIndex = state_.queue.front();
+    ColorProgress& p = current();
+    ++p.attempts;
+    if (p.startTime < 0) p.startTime = now;
+    TargetChoice tp = bestTargetPose(state_.colorIndex, t.est, t.known);
+    finishColor(false, tp.reason, now);
+    return false;
+  }
+  state_.colorIndex = c;
+  ColorProgress& p = current();
+  ++p.attempts;
+  if (p.startTime < 0) p.startTime = now;
+  state_.colorStartTime = now;
+  for (size_t i = 0; i < world_.schedule.colors.size(); ++i)
+    if (world_.colorIndex(world_.schedule.colors[i]) == c) state_.timeLimit = world_.schedule.timeLimit[i];
+  state_.rotation = 0;
+  state_.searchFailures = 0;
+  state_.validationRetries = 0;
+  state_.learnCount = 0;
+  state_.targetRegion = choice.region;
+  state_.targetPose = choice.pose;
+  state_.targetHead = choice.head;
+  enter(PlannerPhase::PlanTarget, "next color: " + p.name);
+  return true;
+}
+
+WalkCommand Planner::planTarget(const Tick& t) {
+  const Pose2& est = t.est;
+  if (state_.phaseFrames > 1 || state_.targetRegion < 0) {
+    // Re-planning (after slippage or recovery): keep the color, re-choose the pose from here.
+    TargetChoice tp = bestTargetPose(state_.colorIndex, est, t.known);
+    if (!tp.ok) {
+      finishColor(false, tp.reason, t.now);
+      return t.hold();
+    }
+    state_.targetRegion = tp.region;
+    state_.targetPose = tp.pose;
+    state_.targetHead = tp.head;
+  }
+  state_.path = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+  state_.waypoint = 0;
+  if (state_.path.empty()) {
+    finishColor(false, "no collision-free path to the target pose", t.now);
+    return t.hold();
+  }
+  enter(PlannerPhase::Walk, "walking " + std::to_string(paths_.pathLength(state_.path)).substr(0, 4) + " m to view " +
+                                world_.objects[regions_[state_.targetRegion].objectIndex].id);
+  return walk(est);
+}
+
+WalkCommand Planner::walkToTarget(const Tick& t) {
+  const Pose2& est = t.est;
+  const double dist = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y);
+  const double e = std::abs(wrapAngle(state_.targetPose.theta - est.theta));
+  if (dist < opt_.arriveDistance && e < opt_.arriveAngle) {
+    enter(PlannerPhase::Settle, "arrived at target pose");
+    return t.look(state_.targetHead);
+  }
+  // Monitored execution: re-plan every 3 s of walking so corrected estimates take effect.
+  if (state_.phaseFrames % 90 == 0) {
+    auto np = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+    if (!np.empty()) {
+      state_.path = np;
+      state_.waypoint = 0;
+    }
+  }
+  return walk(est);
+}
+
+WalkCommand Planner::settle(const Tick& t) {
+  if (state_.phaseFrames >= opt_.settleFrames) enter(PlannerPhase::Search, "");
+  return t.look(state_.targetHead);
+}
+
+TargetSearchOptions Planner::searchOptions() const {
+  // Recovery widens the search after each failure.
+  TargetSearchOptions so = opt_.search;
+  if (opt_.recovery && state_.searchFailures > 0) so.searchRadius *= 1.0 + 0.5 * std::min(state_.searchFailures, 4);
+  return so;
+}
+
+cv::Mat Planner::blockingOthers() const {
+  // Pixels already labelled with the color being learnt are candidates, not obstacles.
+  cv::Mat others = lastBlock_.clone();
+  others.setTo(0, lastBlock_ == state_.colorIndex + 1);
+  return others;
+}
+
+WalkCommand Planner::search(const Tick& t) {
+  if (!t.haveImage) return t.look(state_.targetHead);
+  lastExpected_ = expectedMask(t.frame.head);
+  state_.candidate = findTargetRegion(t.frame.image, lastBlock_, lastExpected_, searchOptions());
+  if (!opt_.debugDir.empty()) dumpSearch(t.frame);
+  if (state_.candidate.found) {
+    enter(PlannerPhase::Learn,
+          "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");
+    state_.learnCount = 0;
+    state_.lastMapUpdate = t.now;  // UpdateColorMap runs every mapUpdateInterval from here
+    learnFrame(t.frame, t.now);
+  } else {
+    ++state_.searchFailures;
+    if (opt_.recovery && state_.searchFailures == 2) {
+      // Recovery 1: re-localize - widen the particle cloud so the landmarks
+      // already known can pull the estimate back after slippage.
+      loc_.filter().reset(loc_.estimate(), 0.30, 0.40);
+      ++state_.recoveries;
+    }
+    state_.rotateTarget = state_.rotation + opt_.rotateStep;
+    enter(PlannerPhase::Rotate, "target region not found: " + state_.candidate.reason);
+  }
+  return t.look(state_.targetHead);
+}
+
+WalkCommand Planner::learn(const Tick& t) {
+  // Sweep the head a little between learning frames: the region then crosses
+  // different parts of the image, so the Gaussian also sees the vignetted
+  // corners instead of one fixed patch.
+  static constexpr double kSweep[] = {0.0, 0.12, -0.12, 0.06, -0.06, 0.0};
+  WalkCommand cmd = t.look(state_.targetHead);
+  if (opt_.learnHeadSweep) cmd.headTarget.pan += kSweep[(state_.learnCount + 1) % 6];
+  if (!t.haveImage) return cmd;
+  // Track the region on each new frame (the robot stands still, the image jitters).
+  lastExpected_ = expectedMask(t.frame.head);
+  state_.candidate = findTargetRegion(t.frame.image, blockingOthers(), lastExpected_, opt_.search);
+  learnFrame(t.frame, t.now);
+  return cmd;
+}
+
+WalkCommand Planner::validate(const Tick& t) {
+  if (!t.haveImage) return t.look(state_.targetHead);
+  // Valid(): the region expected for the color - re-found on this frame as
+  // in TargetRegionFound, so a small localization offset does not fail it -
+  // must come out mostly in the learnt color.
+  lastExpected_ = expectedMask(t.frame.head);
+  CandidateRegion again = findTargetRegion(t.frame.image, blockingOthers(), lastExpected_, searchOptions());
+  cv::Mat core;
+  cv::erode(again.found ? again.mask : lastExpected_, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
+  const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
+  const bool ok =
+      models_.at(label).stats.count() > 0 && color::isValid(map_, t.frame.image, core, label, opt_.validFraction);
+  if (ok) {
+    models_.at(label).valid = true;
+    finishColor(true, "", t.now);
+  } else {
+    // RemoveFromMap: disable the color, forget its statistics, rebuild both maps.
+    color::removeFromMap(models_, label, map_);
+    models_.at(label).stats = color::GaussStats();
+    rebuildMap(t.now);
+    if (state_.validationRetries < opt_.maxValidationRetries) {
+      ++state_.validationRetries;
+      enter(PlannerPhase::Search, "Valid() failed: removed from the map, searching again");
+    } else {
+      finishColor(false, "Valid() failed: the expected region is not labelled with the learnt color", t.now);
+    }
+  }
+  return t.look(state_.targetHead);
+}
+
+WalkCommand Planner::rotate(const Tick& t) {
+  // Rotate in place: slippage may have put the robot off target.
+  const Pose2& est = t.est;
+  WalkCommand cmd = t.look(HeadAngles{0, std::max(state_.targetHead.tilt, -0.35)});
+  cmd.turn = 0.8;
+  if (state_.rotation < state_.rotateTarget) return cmd;
+  const double off = std::hypot(state_.targetPose.x - est.x, state_.targetPose.y - est.y);
+  if (opt_.recovery && off > 2 * opt_.arriveDistance) {
+    // Recovery 2: the estimate says we are off target - go back to the pose with the known view.
+    ++state_.recoveries;
+    enter(PlannerPhase::PlanTarget, "off target by " + std::to_string(off).substr(0, 4) + " m: re-planning");
+    state_.phaseFrames = 2;  // forces a fresh target choice from the current estimate
+    return cmd;
+  }
+  // Turn back towards the target heading before searching again.
+  state_.path = {Eigen::Vector2d(est.x, est.y)};
+  state_.waypoint = 0;
+  if (std::abs(wrapAngle(state_.targetPose.theta - est.theta)) < opt_.arriveAngle * 2 || !opt_.recovery) {
+    enter(PlannerPhase::Settle, "");
+  } else {
+    state_.path = {Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y)};
+    enter(PlannerPhase::Walk, "turning back to the target heading");
   }
   return cmd;
 }
@@ -641,7 +657,7 @@ void Planner::dumpSearch(const Frame& frame) {
 
 std::string Planner::stateJson(double time) const {
   nlohmann::json j;
-  const Pose2 e = pf_.estimate();
+  const Pose2 e = loc_.estimate();
   j["t"] = time;
   j["phase"] = toString(state_.phase);
   j["color"] = state_.colorIndex >= 0 ? world_.colors[state_.colorIndex].name : "";

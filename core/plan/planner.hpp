@@ -23,6 +23,7 @@
 #include "chromaplan/color/color_model.hpp"
 #include "chromaplan/color/learn.hpp"
 #include "chromaplan/localization/localization.hpp"
+#include "chromaplan/localization/localization_pipeline.hpp"
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/perception/observation.hpp"
 #include "chromaplan/perception/target_search.hpp"
@@ -121,9 +122,9 @@ class Planner {
   const std::vector<ColorProgress>& progress() const { return progress_; }
   const color::ColorModelSet& models() const { return models_; }
   const color::ColorMap& map() const { return map_; }
-  const ParticleFilter& localization() const { return pf_; }
-  const Observations& lastObservations() const { return lastObs_; }
-  const cv::Mat& lastSegmentation() const { return lastLabels_; }
+  const ParticleFilter& localization() const { return loc_.filter(); }
+  const Observations& lastObservations() const { return loc_.lastObservations(); }
+  const cv::Mat& lastSegmentation() const { return loc_.lastSegmentation(); }
   const cv::Mat& lastExpectedMask() const { return lastExpected_; }
   const World& world() const { return world_; }
   const PlannerOptions& options() const { return opt_; }
@@ -150,6 +151,29 @@ class Planner {
                        TargetChoice* choice = nullptr) const;
 
  private:
+  // What every phase handler sees of the current frame.
+  struct Tick {
+    const Frame& frame;
+    double now;
+    Pose2 est;                       // the estimate after this frame's localization
+    const std::vector<bool>& known;  // colors learnt so far, by palette index
+    bool haveImage;
+    WalkCommand hold() const;                        // stand still, head where it is
+    WalkCommand look(const HeadAngles& head) const;  // stand still, head to `head`
+  };
+  // One handler per phase; each returns the command for the next frame.
+  void endOfTurnTest(double now);
+  bool selectColor(const Tick& t);  // true when a color was chosen (PlanTarget follows at once)
+  WalkCommand planTarget(const Tick& t);
+  WalkCommand walkToTarget(const Tick& t);
+  WalkCommand settle(const Tick& t);
+  WalkCommand search(const Tick& t);
+  WalkCommand learn(const Tick& t);
+  WalkCommand validate(const Tick& t);
+  WalkCommand rotate(const Tick& t);
+  TargetSearchOptions searchOptions() const;
+  cv::Mat blockingOthers() const;
+
   void enter(PlannerPhase p, const std::string& event);
   void finishColor(bool success, const std::string& why, double now);
   WalkCommand walk(const Pose2& est);
@@ -164,22 +188,16 @@ class Planner {
   PlannerOptions opt_;
   std::vector<PlacedRegion> regions_;
   PathPlanner paths_;
-  ParticleFilter pf_;
+  LocalizationPipeline loc_;
   color::ColorModelSet models_;
   color::ColorMap map_;
   PlannerState state_;
   std::vector<ColorProgress> progress_;  // indexed like world_.schedule.colors
   std::vector<int> requeued_;            // colors already re-queued once by recovery
-  Observations lastObs_;
-  cv::Mat lastLabels_, lastExpected_, lastBlock_;
+  cv::Mat lastExpected_, lastBlock_;
   bool mapBuilt_ = false;  // rebuildMap() has run at least once
   color::ColorMap blockMap_;
-  HeadAngles lastHead_;
-  OdometryDelta pendingOdo_;  // odometry not yet applied to the particles
-  int pendingFrames_ = 0;
   double lastTime_ = 0;
-  double lastThetaOdo_ = 0;
-  bool haveLastTheta_ = false;
 };
 
 }  // namespace cp

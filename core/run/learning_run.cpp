@@ -5,6 +5,7 @@
 
 #include "chromaplan/stream/log_source.hpp"
 #include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/errors.hpp"
 
 namespace cp {
 
@@ -107,22 +108,72 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
   return res;
 }
 
-LearnRunResult replayLearning(const World& world, const std::string& logPath, const PlannerOptions& opt,
-                              uint64_t seed) {
+LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::string& source) {
+  LoggedRunSettings out;
+  const auto& extra = meta.extra;
+  // runLearning writes strings; accept a plain JSON value too (hand-made logs).
+  auto text = [&](const char* key) {
+    const auto& v = extra.at(key);
+    return v.is_string() ? v.get<std::string>() : v.dump();
+  };
+  if (extra.contains("seed")) {
+    const std::string v = text("seed");
+    size_t used = 0;
+    try {
+      out.seed = std::stoull(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v.size() || v.front() == '-')
+      throw InputError(source + ": metadata: bad seed '" + v + "'");
+  }
+  if (extra.contains("recovery")) {
+    const std::string v = text("recovery");
+    if (v != "on" && v != "off" && v != "true" && v != "false")
+      throw InputError(source + ": metadata: bad recovery '" + v + "' (on or off)");
+    out.recovery = v == "on" || v == "true";
+  }
+  return out;
+}
+
+LearnRunResult replayLearning(const World& world, const std::string& logPath, const ReplayOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   LearnRunResult res;
-  Planner planner(world, opt, seed);
   LogSource src(logPath);
+  const LoggedRunSettings logged = loggedRunSettings(src.metadata(), logPath);
+  PlannerOptions po = opt.planner;
+  po.recovery = opt.recovery.value_or(logged.recovery);
+  Planner planner(world, po, opt.seed.value_or(logged.seed));
+  auto loggedEvent = [&] {
+    if (opt.onLoggedEvent && !src.eventsBeforeLastFrame().empty())
+      opt.onLoggedEvent(src.eventsBeforeLastFrame().back());
+  };
   std::string lastPhase, lastEvent;
   Frame f;
-  while (src.next(f)) {
+  bool more = true;
+  while ((more = src.next(f))) {
+    if (res.frames > 0) loggedEvent();  // the record that followed the previous frame
     ++res.frames;
     res.images += !f.image.empty();
     planner.step(f);
     record(res, f, planner, lastPhase, lastEvent);
+    if (opt.onFrame) opt.onFrame(f, planner);
     res.robotTime = f.timestamp;
     if (f.truePose) res.finalTruth = *f.truePose;
     if (planner.done()) break;
+    if (opt.interrupt && opt.interrupt->load()) {
+      res.interrupted = true;
+      break;
+    }
+  }
+  // The last frame's record: at the end of the log it is already read; when the
+  // planner finished first it precedes the next frame (read only if wanted).
+  if (opt.onLoggedEvent && !res.interrupted && res.frames > 0) {
+    if (more) {
+      Frame tail;
+      src.next(tail);
+    }
+    loggedEvent();
   }
   finish(res, planner);
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -6,11 +6,13 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "chromaplan/plan/planner.hpp"
 #include "chromaplan/stream/frame.hpp"
+#include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/stream/sim_source.hpp"
 
 namespace cp {
@@ -56,9 +58,31 @@ struct LearnRunResult {
 
 LearnRunResult runLearning(const World& world, const LearnRunOptions& opt);
 
-// Replays a recorded run log through a fresh planner with the same options and
-// seed. The planner is a function of its input frames, so the color map equals
-// the one the live run produced.
-LearnRunResult replayLearning(const World& world, const std::string& logPath, const PlannerOptions& opt, uint64_t seed);
+// The planner settings a run log records (its metadata's "seed" and "recovery").
+// Logs without them replay with the defaults of a live run: seed 1, recovery on.
+struct LoggedRunSettings {
+  uint64_t seed = 1;
+  bool recovery = true;
+};
+// Throws InputError naming `source` on an ill-formed value.
+LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::string& source);
+
+struct ReplayOptions {
+  PlannerOptions planner;                        // recovery is taken from the log unless overridden below
+  std::optional<uint64_t> seed;                  // default: the log's seed
+  std::optional<bool> recovery;                  // default: the log's recovery setting
+  const std::atomic<bool>* interrupt = nullptr;  // as for a live run
+  // Called after every planner step, as in a live run.
+  std::function<void(const Frame&, const Planner&)> onFrame;
+  // Called with the last event record the log holds after the frame last passed to
+  // onFrame (the recording planner's state on that frame), before the next onFrame.
+  std::function<void(const std::string& json)> onLoggedEvent;
+};
+
+// Replays a recorded run log through a fresh planner with the log's seed and
+// recovery setting. The planner is a function of its input frames, so the color
+// map equals the one the live run produced. Colors the replay never reached get
+// the same failure text as in a live run.
+LearnRunResult replayLearning(const World& world, const std::string& logPath, const ReplayOptions& opt = {});
 
 }  // namespace cp

@@ -2,15 +2,19 @@
 // replay of its log through a fresh planner reproducing the same color map.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "chromaplan/world/world_io.hpp"
 
 namespace fs = std::filesystem;
@@ -116,9 +120,8 @@ TEST(LearningRun, ReplayOfTheLogReproducesTheColorMapExactly) {
   ASSERT_TRUE(fs::exists(opt.logPath));
   ASSERT_GT(fs::file_size(opt.logPath), 0u);
 
-  cp::PlannerOptions po = opt.planner;
-  po.robot = opt.sim.robot;
-  const cp::LearnRunResult replay = cp::replayLearning(w, opt.logPath, po, opt.sim.seed);
+  // Seed and recovery come from the log's metadata.
+  const cp::LearnRunResult replay = cp::replayLearning(w, opt.logPath);
   printRun(replay);
   EXPECT_EQ(replay.frames, live.frames);
   EXPECT_EQ(replay.images, live.images);
@@ -135,12 +138,91 @@ TEST(LearningRun, ReplayOfTheLogReproducesTheColorMapExactly) {
   EXPECT_EQ(replay.success, live.success);
   // A different planner seed changes only the particle filter; the replay is still a
   // function of the frames, so it must not crash and must finish.
-  EXPECT_GT(cp::replayLearning(w, opt.logPath, po, opt.sim.seed + 1).frames, 0);
+  cp::ReplayOptions other;
+  other.seed = opt.sim.seed + 1;
+  EXPECT_GT(cp::replayLearning(w, opt.logPath, other).frames, 0);
+}
+
+TEST(LearningRun, ReplayTakesTheOptionsOfALiveRun) {
+  const cp::World w = defaultWorld();
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 4;
+  opt.planner.recovery = false;
+  opt.logPath = (scratch("replay_options") / "run.cplog").string();
+  int liveFrames = 0;
+  opt.onFrame = [&](const cp::Frame&, const cp::Planner&) { ++liveFrames; };
+  const cp::LearnRunResult live = cp::runLearning(w, opt);
+  ASSERT_EQ(liveFrames, live.frames);
+
+  // Every frame reaches onFrame, and every frame's logged planner state reaches
+  // onLoggedEvent after it, with the phase the replaying planner is in.
+  cp::ReplayOptions ro;
+  int frames = 0, events = 0, mismatches = 0;
+  std::string phase;
+  ro.onFrame = [&](const cp::Frame&, const cp::Planner& p) {
+    ASSERT_EQ(events, frames);
+    ++frames;
+    phase = cp::toString(p.state().phase);
+    EXPECT_FALSE(p.options().recovery) << "recovery must come from the log";
+  };
+  ro.onLoggedEvent = [&](const std::string& json) {
+    ++events;
+    mismatches += nlohmann::json::parse(json).value("phase", "") != phase;
+  };
+  const cp::LearnRunResult rep = cp::replayLearning(w, opt.logPath, ro);
+  EXPECT_EQ(frames, live.frames);
+  EXPECT_EQ(events, live.frames);
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_TRUE(rep.map == live.map);
+
+  // Interrupted after 20 frames: colors the replay never reached say so, as in a live run.
+  std::atomic<bool> stop{false};
+  cp::ReplayOptions cut;
+  cut.onFrame = [&](const cp::Frame& f, const cp::Planner&) { stop = f.index >= 19; };
+  cut.interrupt = &stop;
+  const cp::LearnRunResult part = cp::replayLearning(w, opt.logPath, cut);
+  EXPECT_TRUE(part.interrupted);
+  EXPECT_EQ(part.frames, 20);
+  int unreached = 0;
+  for (const auto& c : part.colors) {
+    EXPECT_EQ(c.failure.empty(), c.learnt) << c.name;
+    if (c.attempts == 0) {
+      ++unreached;
+      EXPECT_NE(c.failure.find("before this color's turn"), std::string::npos) << c.failure;
+    }
+  }
+  EXPECT_GT(unreached, 0);
+}
+
+TEST(LearningRun, LoggedRunSettingsReadTheMetadata) {
+  cp::RunLogMetadata m;
+  cp::LoggedRunSettings s = cp::loggedRunSettings(m, "x.cplog");  // an old log without them
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_TRUE(s.recovery);
+  m.extra["seed"] = "18446744073709551615";
+  m.extra["recovery"] = "off";
+  s = cp::loggedRunSettings(m, "x.cplog");
+  EXPECT_EQ(s.seed, 18446744073709551615ull);
+  EXPECT_FALSE(s.recovery);
+  m.extra["seed"] = 7;  // a JSON number, as a hand-written log may hold
+  EXPECT_EQ(cp::loggedRunSettings(m, "x.cplog").seed, 7u);
+  for (const char* bad : {"", "-1", "12abc", "1e3", "99999999999999999999"}) {
+    m.extra["seed"] = bad;
+    try {
+      cp::loggedRunSettings(m, "x.cplog");
+      ADD_FAILURE() << "seed '" << bad << "' accepted";
+    } catch (const cp::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("x.cplog: metadata: bad seed"), std::string::npos) << e.what();
+    }
+  }
+  m.extra["seed"] = "3";
+  m.extra["recovery"] = "maybe";
+  EXPECT_THROW(cp::loggedRunSettings(m, "x.cplog"), cp::InputError);
 }
 
 TEST(LearningRun, ReplayOfAMissingLogIsAnInputError) {
   const cp::World w = defaultWorld();
-  EXPECT_ANY_THROW(cp::replayLearning(w, (scratch("missing") / "nope.cplog").string(), cp::PlannerOptions{}, 1));
+  EXPECT_THROW(cp::replayLearning(w, (scratch("missing") / "nope.cplog").string()), cp::InputError);
 }
 
 }  // namespace

@@ -97,9 +97,7 @@ TEST(LearningSweep, ReplayReproducesTheMapForManySeeds) {
       opt.planner.recovery = recovery;
       opt.logPath = (dir / ("run_" + std::to_string(s) + "_" + std::to_string(recovery) + ".cplog")).string();
       const cp::LearnRunResult live = cp::runLearning(w, opt);
-      cp::PlannerOptions po = opt.planner;
-      po.robot = opt.sim.robot;
-      const cp::LearnRunResult rep = cp::replayLearning(w, opt.logPath, po, s);
+      const cp::LearnRunResult rep = cp::replayLearning(w, opt.logPath);  // seed and recovery from the log
       EXPECT_TRUE(rep.map == live.map) << "seed " << s << " recovery " << recovery;
       ASSERT_EQ(rep.colors.size(), live.colors.size());
       for (size_t i = 0; i < live.colors.size(); ++i)

@@ -103,14 +103,6 @@ add_custom_target(update-baselines
   DEPENDS chromaplan chromaplan-snapshot chromaplan-image-compare
   USES_TERMINAL)
 
-# ---- RecordedRun without GL (label "views"): determinism, memory bound, lookups, replay == live
-find_package(GTest REQUIRED)
-add_executable(test_recorded_run test_recorded_run.cpp)
-target_link_libraries(test_recorded_run PRIVATE chromaplan_views GTest::gtest_main chromaplan_warnings)
-target_compile_definitions(test_recorded_run PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-include(GoogleTest)
-gtest_discover_tests(test_recorded_run PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
-
 # ---- GUI under a real (virtual) display: label "views"
 find_program(CHROMAPLAN_XVFB_RUN xvfb-run)
 if(CHROMAPLAN_XVFB_RUN)

@@ -4,6 +4,7 @@
 
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/stream/video_source.hpp"
+#include "chromaplan/views/run/state_views.hpp"
 
 namespace cp::views {
 
@@ -73,6 +74,16 @@ std::optional<CameraFrameView> CameraStream::takeFrame() {
   std::optional<CameraFrameView> v = std::move(latest_);
   latest_.reset();
   return v;
+}
+
+void showStreamFrame(RunState& state, CameraFrameView frame, const color::MapBundle* map) {
+  state.camera = std::move(frame);
+  state.samples =
+      colorSamples(state.camera.ycbcr, state.camera.segmentation, 4, [](int l) { return l > 0 ? l - 1 : -1; });
+  state.gaussians.clear();
+  if (map)
+    for (size_t i = 0; i < map->set.size(); ++i)
+      state.gaussians.push_back(gaussianDisplay(map->set, static_cast<color::Label>(i + 1)));
 }
 
 std::string CameraStream::error() const {

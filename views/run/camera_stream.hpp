@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/views/run_timeline.hpp"
 #include "chromaplan/views/view_data.hpp"
 
 namespace cp::views {
@@ -39,5 +40,10 @@ class CameraStream {
   std::string error_;
   std::thread thread_;
 };
+
+// The state the GUI shows for a stream frame: the frame itself, color-space samples
+// labelled by its segmentation (label k = the map's color k-1) and the map's
+// Gaussians (none without a map). The run fields of `state` are left as they are.
+void showStreamFrame(RunState& state, CameraFrameView frame, const color::MapBundle* map);
 
 }  // namespace cp::views

@@ -7,9 +7,9 @@
 
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/perception/model_projection.hpp"
-#include "chromaplan/stream/log_source.hpp"
 #include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/views/run/state_views.hpp"
 #include "chromaplan/world/world_io.hpp"
 
 namespace cp::views {
@@ -305,17 +305,7 @@ RunState RecordedRun::state(int frame) const {
       st.gaussians.push_back(g);
       continue;
     }
-    const auto label = static_cast<color::Label>(ci + 1);
-    const color::ColorModel& m = set.at(label);
-    g.rgb = world_.colors[ci].display;
-    g.samples = static_cast<int>(m.stats.count());
-    g.valid = m.valid;
-    if (g.samples > 0)
-      for (int c = 0; c < 3; ++c) {
-        g.mean[c] = m.stats.mean(c);
-        g.var[c] = set.variance(label, c);
-      }
-    st.gaussians.push_back(g);
+    st.gaussians.push_back(gaussianDisplay(set, static_cast<color::Label>(ci + 1)));
   }
 
   // Camera: the latest kept image at or before this frame, with that frame's overlays.
@@ -346,15 +336,9 @@ RunState RecordedRun::state(int frame) const {
     // Color-space samples: an even grid over the image, labelled by the segmentation.
     const int n = im.ycbcr.rows * im.ycbcr.cols;
     const int stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n) / opt_.maxSamples))));
-    for (int y = stride / 2; y < im.ycbcr.rows; y += stride)
-      for (int x = stride / 2; x < im.ycbcr.cols; x += stride) {
-        const cv::Vec3b p = im.ycbcr.at<cv::Vec3b>(y, x);
-        ColorSample s;
-        s.ycbcr = {p[0], p[1], p[2]};
-        const int l = im.segmentation.empty() ? 0 : im.segmentation.at<uint8_t>(y, x);
-        s.label = l > 0 && l - 1 < static_cast<int>(paletteToSchedule_.size()) ? paletteToSchedule_[l - 1] : -1;
-        st.samples.push_back(s);
-      }
+    st.samples = colorSamples(im.ycbcr, im.segmentation, stride, [this](int l) {
+      return l > 0 && l - 1 < static_cast<int>(paletteToSchedule_.size()) ? paletteToSchedule_[l - 1] : -1;
+    });
   }
   return st;
 }
@@ -409,74 +393,32 @@ std::unique_ptr<RecordedRun> recordLearningRun(const World& world, const LiveRun
 std::unique_ptr<RecordedRun> recordReplay(const World& world, const std::string& logPath, const RunProgressFn& progress,
                                           const std::atomic<bool>* cancel) {
   auto run = std::make_unique<RecordedRun>(world);
-  LogSource src(logPath);
-  const auto& extra = src.metadata().extra;
-  auto meta = [&](const char* key, const std::string& def) {
-    if (!extra.contains(key)) return def;
-    const auto& v = extra[key];
-    return v.is_string() ? v.get<std::string>() : v.dump();
-  };
-  uint64_t seed = 1;
-  try {
-    seed = std::stoull(meta("seed", "1"));
-  } catch (const std::exception&) {
-    throw InputError(logPath + ": metadata: bad seed '" + meta("seed", "") + "'");
-  }
-  PlannerOptions po;
-  po.recovery = meta("recovery", "on") != "off";
-  Planner planner(world, po, seed);
-  LearnRunResult& res = run->result;
-  Frame f;
-  bool done = false;
-  const uint64_t size = std::max<uint64_t>(1, src.reader().fileSize());
-  while (src.next(f)) {
-    if (!src.eventsBeforeLastFrame().empty()) run->attachLoggedEvent(src.eventsBeforeLastFrame().back());
-    ++res.frames;
-    res.images += !f.image.empty();
-    planner.step(f);
-    run->capture(f, planner);
-    res.robotTime = f.timestamp;
-    if (f.truePose) res.finalTruth = *f.truePose;
+  const RunLogMetadata meta = RunLogReader(logPath).metadata();
+  const LoggedRunSettings logged = loggedRunSettings(meta, logPath);
+  ReplayOptions opt;
+  opt.interrupt = cancel;
+  RecordedRun* r = run.get();
+  opt.onLoggedEvent = [r](const std::string& json) { r->attachLoggedEvent(json); };
+  const float total = std::max<size_t>(1, world.schedule.colors.size());
+  opt.onFrame = [&](const Frame& f, const Planner& p) {
+    r->capture(f, p);
     if (progress && f.index % 10 == 0) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "replaying t %.1f s", f.timestamp);
-      (void)size;
-      progress(std::min(1.0f, planner.state().orderIndex / std::max(1.0f, float(world.schedule.colors.size()))), buf);
+      progress(std::min(1.0f, p.state().orderIndex / total), buf);
     }
-    if (planner.done()) {
-      done = true;
-      break;
-    }
-    if (cancel && cancel->load()) {
-      res.interrupted = true;
-      break;
-    }
-  }
-  if (done) {
-    Frame tail;
-    if (!src.next(tail) && !src.eventsBeforeLastFrame().empty())
-      run->attachLoggedEvent(src.eventsBeforeLastFrame().back());
-  } else if (!res.interrupted && !src.eventsBeforeLastFrame().empty()) {
-    run->attachLoggedEvent(src.eventsBeforeLastFrame().back());
-  }
-  res.colors = planner.progress();
-  res.models = planner.models();
-  res.map = planner.map();
-  res.recoveries = planner.state().recoveries;
-  res.finalEstimate = planner.localization().estimate();
-  res.success = !res.colors.empty();
-  for (const auto& c : res.colors) res.success = res.success && c.learnt && c.valid;
+  };
+  run->result = replayLearning(world, logPath, opt);
   run->finish();
   std::string extraText = "log " + std::filesystem::path(logPath).filename().string() + ", seed " +
-                          std::to_string(seed) + ", recovery " + (po.recovery ? "on" : "off");
+                          std::to_string(logged.seed) + ", recovery " + (logged.recovery ? "on" : "off");
   if (run->loggedEvents() > 0)
     extraText += run->logMismatches() == 0
                      ? ", matches the logged planner state"
                      : ", planner differs from the recording one in " + std::to_string(run->logMismatches()) +
                            " frames (state shown from the log, models re-learnt)";
-  if (!src.metadata().world.empty() && src.metadata().world != world.name)
-    extraText += " (log recorded in world '" + src.metadata().world + "')";
-  run->setDescription(describeRun("replayed run", world, res, extraText));
+  if (!meta.world.empty() && meta.world != world.name) extraText += " (log recorded in world '" + meta.world + "')";
+  run->setDescription(describeRun("replayed run", world, run->result, extraText));
   if (progress) progress(1.0f, "done");
   return run;
 }

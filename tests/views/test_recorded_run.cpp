@@ -1,6 +1,7 @@
 // RecordedRun (views/run/recorded_run.hpp) without any GL: a live learning run is
 // recorded deterministically and with bounded memory, lookups find the planner's
-// events, and a replay of the run's own log reproduces it frame by frame.
+// events, and a replay of the run's own log reproduces it frame by frame. Built on
+// the GUI-free chromaplan_views_run, so it runs with label "core" (sanitizers too).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -83,6 +84,37 @@ TEST(RecordedRun, ReplayOfItsOwnLogMatches) {
   EXPECT_TRUE(replay->result.map == live->result.map);
   EXPECT_EQ(findWorldForLog(req.logPath, "", {CHROMAPLAN_SOURCE_DIR}),
             (std::filesystem::path(CHROMAPLAN_SOURCE_DIR) / "worlds" / "default.json").lexically_normal().string());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecordedRun, ReplayOfACutRunExplainsEveryColorItNeverLearnt) {
+  // Regression: the replay recorder used to copy the planner's progress without the
+  // run's closing step, so colors the run never reached had no failure text.
+  const World w = defaultWorld();
+  const auto dir = std::filesystem::temp_directory_path() / "chromaplan_recorded_run_cut";
+  std::filesystem::create_directories(dir);
+  LiveRunRequest req;
+  req.seed = 2;
+  req.maxRobotTime = 4;  // robot seconds: the run ends during its first colors
+  req.logPath = (dir / "run.cplog").string();
+  auto live = recordLearningRun(w, req);
+  auto replay = recordReplay(w, req.logPath);
+  ASSERT_EQ(replay->result.colors.size(), live->result.colors.size());
+  int unreached = 0;
+  for (size_t i = 0; i < live->result.colors.size(); ++i) {
+    const auto& c = replay->result.colors[i];
+    EXPECT_EQ(c.failure, live->result.colors[i].failure) << c.name;
+    if (!c.learnt) {
+      EXPECT_FALSE(c.failure.empty()) << c.name;
+    }
+    unreached += c.attempts == 0;
+  }
+  EXPECT_GT(unreached, 0) << "the cut run reached every color; shorten it";
+  EXPECT_EQ(replay->frameCount(), live->frameCount());
+  EXPECT_EQ(replay->logMismatches(), 0);
+  // Every replayed frame got its logged event (the last one from the log's tail).
+  EXPECT_EQ(replay->loggedEvents(), replay->frameCount());
+  EXPECT_FALSE(replay->result.success);
   std::filesystem::remove_all(dir);
 }
 
