@@ -16,6 +16,25 @@ World defaultWorld() {
   return loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
 }
 
+// A live run recorded with its log in a fresh scratch directory `name`.
+struct LoggedRun {
+  std::filesystem::path dir;
+  LiveRunRequest req;
+  std::unique_ptr<RecordedRun> live;
+  ~LoggedRun() { std::filesystem::remove_all(dir); }
+};
+std::unique_ptr<LoggedRun> recordWithLog(const World& w, const char* name, uint64_t seed, double maxRobotTime = 420) {
+  auto r = std::make_unique<LoggedRun>();
+  r->dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(r->dir);
+  std::filesystem::create_directories(r->dir);
+  r->req.seed = seed;
+  r->req.maxRobotTime = maxRobotTime;
+  r->req.logPath = (r->dir / "run.cplog").string();
+  r->live = recordLearningRun(w, r->req);
+  return r;
+}
+
 TEST(RecordedRun, LiveRunIsDeterministicBoundedAndSearchable) {
   const World w = defaultWorld();
   LiveRunRequest req;
@@ -69,36 +88,27 @@ TEST(RecordedRun, LiveRunIsDeterministicBoundedAndSearchable) {
 
 TEST(RecordedRun, ReplayOfItsOwnLogMatches) {
   const World w = defaultWorld();
-  const auto dir = std::filesystem::temp_directory_path() / "chromaplan_recorded_run_test";
-  std::filesystem::create_directories(dir);
-  LiveRunRequest req;
-  req.seed = 3;
-  req.logPath = (dir / "run.cplog").string();
-  auto live = recordLearningRun(w, req);
-  auto replay = recordReplay(w, req.logPath);
+  const auto run = recordWithLog(w, "chromaplan_recorded_run_test", 3);
+  const auto& live = run->live;
+  auto replay = recordReplay(w, run->req.logPath);
   EXPECT_EQ(replay->frameCount(), live->frameCount());
   EXPECT_EQ(replay->logMismatches(), 0);
   EXPECT_GT(replay->loggedEvents(), 0);
   const int n = std::min(replay->frameCount(), live->frameCount());
   for (int f = 0; f < n; ++f) ASSERT_EQ(replay->frames()[f].phase, live->frames()[f].phase) << f;
   EXPECT_TRUE(replay->result.map == live->result.map);
-  EXPECT_EQ(findWorldForLog(req.logPath, "", {CHROMAPLAN_SOURCE_DIR}),
+  EXPECT_EQ(findWorldForLog(run->req.logPath, "", {CHROMAPLAN_SOURCE_DIR}),
             (std::filesystem::path(CHROMAPLAN_SOURCE_DIR) / "worlds" / "default.json").lexically_normal().string());
-  std::filesystem::remove_all(dir);
 }
 
 TEST(RecordedRun, ReplayOfACutRunExplainsEveryColorItNeverLearnt) {
   // Regression: the replay recorder used to copy the planner's progress without the
   // run's closing step, so colors the run never reached had no failure text.
   const World w = defaultWorld();
-  const auto dir = std::filesystem::temp_directory_path() / "chromaplan_recorded_run_cut";
-  std::filesystem::create_directories(dir);
-  LiveRunRequest req;
-  req.seed = 2;
-  req.maxRobotTime = 4;  // robot seconds: the run ends during its first colors
-  req.logPath = (dir / "run.cplog").string();
-  auto live = recordLearningRun(w, req);
-  auto replay = recordReplay(w, req.logPath);
+  // 4 robot seconds: the run ends during its first colors.
+  const auto run = recordWithLog(w, "chromaplan_recorded_run_cut", 2, 4);
+  const auto& live = run->live;
+  auto replay = recordReplay(w, run->req.logPath);
   ASSERT_EQ(replay->result.colors.size(), live->result.colors.size());
   int unreached = 0;
   for (size_t i = 0; i < live->result.colors.size(); ++i) {
@@ -115,7 +125,6 @@ TEST(RecordedRun, ReplayOfACutRunExplainsEveryColorItNeverLearnt) {
   // Every replayed frame got its logged event (the last one from the log's tail).
   EXPECT_EQ(replay->loggedEvents(), replay->frameCount());
   EXPECT_FALSE(replay->result.success);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
