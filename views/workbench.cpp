@@ -13,7 +13,6 @@
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/views/gl_texture.hpp"
 #include "chromaplan/views/run/camera_stream.hpp"
-#include "chromaplan/views/run/stream_state.hpp"
 #include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 
@@ -157,7 +156,7 @@ void Workbench::setCameraStream(std::unique_ptr<CameraStream> s) {
 void Workbench::takeStreamFrame() {
   if (!stream_) return;
   if (auto v = stream_->takeFrame())
-    player_.updateState([&](RunState& s) { applyStreamFrame(std::move(*v), loadedMap_.get(), s); });
+    player_.updateState([&](RunState& s) { showStreamFrame(s, std::move(*v), loadedMap_.get()); });
 }
 
 // ---------------------------------------------------------------- export

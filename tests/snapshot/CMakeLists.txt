@@ -134,14 +134,6 @@ chromaplan_add_usage_test(gui_unknown            chromaplan-gui 2 "unknown optio
 chromaplan_add_usage_test(gui_two_worlds         chromaplan-gui 2 "expected at most one WORLD or LOG" ${w} ${w})
 chromaplan_add_usage_test(gui_help               chromaplan-gui 0 "usage: chromaplan-gui" --help)
 
-# ---- RecordedRun without GL (label "views"): determinism, memory bound, lookups, replay == live
-find_package(GTest REQUIRED)
-add_executable(test_recorded_run test_recorded_run.cpp)
-target_link_libraries(test_recorded_run PRIVATE chromaplan_views GTest::gtest_main chromaplan_warnings)
-target_compile_definitions(test_recorded_run PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-include(GoogleTest)
-gtest_discover_tests(test_recorded_run PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
-
 # ---- The Workbench's GL-free parts (run player, panel table, texture pixels): label "views"
 # The panel table pulls in the draw functions and so the Workbench's GL calls: link a GL
 # (the executables get theirs from the GLFW / OSMesa backends). No context is created.

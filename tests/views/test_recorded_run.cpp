@@ -1,6 +1,7 @@
 // RecordedRun (views/run/recorded_run.hpp) without any GL: a live learning run is
 // recorded deterministically and with bounded memory, lookups find the planner's
-// events, and a replay of the run's own log reproduces it frame by frame.
+// events, and a replay of the run's own log reproduces it frame by frame. Built on
+// the GUI-free chromaplan_views_run, so it runs with label "core" (sanitizers too).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,6 +14,25 @@ namespace {
 
 World defaultWorld() {
   return loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
+
+// A live run recorded with its log in a fresh scratch directory `name`.
+struct LoggedRun {
+  std::filesystem::path dir;
+  LiveRunRequest req;
+  std::unique_ptr<RecordedRun> live;
+  ~LoggedRun() { std::filesystem::remove_all(dir); }
+};
+std::unique_ptr<LoggedRun> recordWithLog(const World& w, const char* name, uint64_t seed, double maxRobotTime = 420) {
+  auto r = std::make_unique<LoggedRun>();
+  r->dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(r->dir);
+  std::filesystem::create_directories(r->dir);
+  r->req.seed = seed;
+  r->req.maxRobotTime = maxRobotTime;
+  r->req.logPath = (r->dir / "run.cplog").string();
+  r->live = recordLearningRun(w, r->req);
+  return r;
 }
 
 TEST(RecordedRun, LiveRunIsDeterministicBoundedAndSearchable) {
@@ -68,22 +88,43 @@ TEST(RecordedRun, LiveRunIsDeterministicBoundedAndSearchable) {
 
 TEST(RecordedRun, ReplayOfItsOwnLogMatches) {
   const World w = defaultWorld();
-  const auto dir = std::filesystem::temp_directory_path() / "chromaplan_recorded_run_test";
-  std::filesystem::create_directories(dir);
-  LiveRunRequest req;
-  req.seed = 3;
-  req.logPath = (dir / "run.cplog").string();
-  auto live = recordLearningRun(w, req);
-  auto replay = recordReplay(w, req.logPath);
+  const auto run = recordWithLog(w, "chromaplan_recorded_run_test", 3);
+  const auto& live = run->live;
+  auto replay = recordReplay(w, run->req.logPath);
   EXPECT_EQ(replay->frameCount(), live->frameCount());
   EXPECT_EQ(replay->logMismatches(), 0);
   EXPECT_GT(replay->loggedEvents(), 0);
   const int n = std::min(replay->frameCount(), live->frameCount());
   for (int f = 0; f < n; ++f) ASSERT_EQ(replay->frames()[f].phase, live->frames()[f].phase) << f;
   EXPECT_TRUE(replay->result.map == live->result.map);
-  EXPECT_EQ(findWorldForLog(req.logPath, "", {CHROMAPLAN_SOURCE_DIR}),
+  EXPECT_EQ(findWorldForLog(run->req.logPath, "", {CHROMAPLAN_SOURCE_DIR}),
             (std::filesystem::path(CHROMAPLAN_SOURCE_DIR) / "worlds" / "default.json").lexically_normal().string());
-  std::filesystem::remove_all(dir);
+}
+
+TEST(RecordedRun, ReplayOfACutRunExplainsEveryColorItNeverLearnt) {
+  // Regression: the replay recorder used to copy the planner's progress without the
+  // run's closing step, so colors the run never reached had no failure text.
+  const World w = defaultWorld();
+  // 4 robot seconds: the run ends during its first colors.
+  const auto run = recordWithLog(w, "chromaplan_recorded_run_cut", 2, 4);
+  const auto& live = run->live;
+  auto replay = recordReplay(w, run->req.logPath);
+  ASSERT_EQ(replay->result.colors.size(), live->result.colors.size());
+  int unreached = 0;
+  for (size_t i = 0; i < live->result.colors.size(); ++i) {
+    const auto& c = replay->result.colors[i];
+    EXPECT_EQ(c.failure, live->result.colors[i].failure) << c.name;
+    if (!c.learnt) {
+      EXPECT_FALSE(c.failure.empty()) << c.name;
+    }
+    unreached += c.attempts == 0;
+  }
+  EXPECT_GT(unreached, 0) << "the cut run reached every color; shorten it";
+  EXPECT_EQ(replay->frameCount(), live->frameCount());
+  EXPECT_EQ(replay->logMismatches(), 0);
+  // Every replayed frame got its logged event (the last one from the log's tail).
+  EXPECT_EQ(replay->loggedEvents(), replay->frameCount());
+  EXPECT_FALSE(replay->result.success);
 }
 
 }  // namespace
