@@ -155,12 +155,20 @@ int run(const std::vector<std::string>& argv) {
   cp::writeTrajectoryCsv(dir + "/trajectory.csv", res.trajectory);
   cp::writePlanJson(dir + "/plan.json", res.plan);
   cp::writeFileAtomic(dir + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed));
-  nlohmann::json summary = {{"world", world.name},           {"illumination", illumination},
-                            {"seed", opt.sim.seed},          {"recovery", opt.planner.recovery},
-                            {"success", res.success},        {"interrupted", res.interrupted},
-                            {"robot_time_s", res.robotTime}, {"wall_time_s", res.wallSeconds},
-                            {"frames", res.frames},          {"images", res.images},
-                            {"slip_events", res.slipEvents}, {"recoveries", res.recoveries}};
+  nlohmann::json summary = {{"world", world.name},
+                            {"illumination", illumination},
+                            {"seed", opt.sim.seed},
+                            {"recovery", opt.planner.recovery},
+                            {"success", res.success},
+                            {"interrupted", res.interrupted},
+                            {"robot_time_s", res.robotTime},
+                            {"wall_time_s", res.wallSeconds},
+                            {"frames", res.frames},
+                            {"images", res.images},
+                            {"slip_events", res.slipEvents},
+                            {"recoveries", res.recoveries},
+                            {"blocked_events", res.blockedEvents},
+                            {"blocked_s", res.blockedSeconds}};
   for (const auto& c : res.colors)
     summary["colors"][c.name] = {{"learnt", c.learnt},
                                  {"valid", c.valid},

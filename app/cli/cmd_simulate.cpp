@@ -234,6 +234,7 @@ int run(const std::vector<std::string>& argv) {
                               {"distance", std::hypot(op.x - tp.x, op.y - tp.y)},
                               {"dtheta_deg", wrapAngle(op.theta - tp.theta) * 180 / kPi}}},
                             {"slip_events", robot.slipEvents()},
+                            {"blocked_events", robot.blockedEvents()},
                             {"label_pixel_fractions", fractions},
                             {"log",
                              {{"path", "run.cplog"},

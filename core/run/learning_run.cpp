@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "chromaplan/stream/log_source.hpp"
 #include "chromaplan/stream/run_log.hpp"
@@ -37,6 +38,13 @@ void record(LearnRunResult& res, const Frame& f, const Planner& p, std::string& 
     lastPhase = tp.phase;
     lastEvent = s.lastEvent;
   }
+}
+
+// {"event":"blocked","t":..,"truth":[x,y,theta]}: where the body met something solid.
+std::string blockedEventJson(const Frame& f) {
+  nlohmann::json j = {{"event", "blocked"}, {"t", f.timestamp}};
+  if (f.truePose) j["truth"] = {f.truePose->x, f.truePose->y, f.truePose->theta};
+  return j.dump();
 }
 
 void finish(LearnRunResult& res, const Planner& p) {
@@ -79,6 +87,7 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
   std::string lastPhase, lastEvent;
   Frame f;
   const double dt = 1.0 / opt.sim.robot.camera.fps;
+  bool wasBlocked = false;
   while (true) {
     src.setRenderImage(planner.wantsImage() || res.frames == 0);
     if (!src.next(f)) break;
@@ -86,11 +95,25 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
     res.images += !f.image.empty();
     WalkCommand cmd = planner.step(f);
     src.command(cmd);
+    // A new contact with the solid world: the robot pushes while its odometry runs on.
+    const bool blocked = src.robot().blocked();
+    const bool newContact = blocked && !wasBlocked;
+    wasBlocked = blocked;
     if (log) {
       log->writeFrame(f);
+      // Before the planner's state, so the state stays the last record after each frame.
+      if (newContact) log->writeEvent(blockedEventJson(f));
       log->writeEvent(planner.stateJson(f.timestamp));
     }
     record(res, f, planner, lastPhase, lastEvent);
+    if (newContact) {
+      PlanEvent e;
+      e.t = f.timestamp;
+      e.phase = lastPhase;
+      e.event = "blocked";
+      if (f.truePose) e.targetPose = *f.truePose;
+      res.plan.push_back(e);
+    }
     if (opt.onFrame) opt.onFrame(f, planner);
     res.robotTime = f.timestamp;
     if (f.truePose) res.finalTruth = *f.truePose;
@@ -102,6 +125,8 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
     if (f.timestamp + dt > opt.maxRobotTime) break;
   }
   res.slipEvents = src.robot().slipEvents();
+  res.blockedEvents = src.robot().blockedEvents();
+  res.blockedSeconds = src.robot().blockedSteps() * dt;
   finish(res, planner);
   if (log) log->close();
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -47,6 +47,8 @@ struct LearnRunResult {
   double wallSeconds = 0;
   int frames = 0, images = 0;
   int slipEvents = 0;
+  int blockedEvents = 0;      // contacts with the solid world (walls, goals, beacons)
+  double blockedSeconds = 0;  // robot time spent pressed against something
   int recoveries = 0;
   std::vector<ColorProgress> colors;
   std::vector<TrajectoryPoint> trajectory;

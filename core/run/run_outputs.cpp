@@ -87,7 +87,8 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
      << " s (the paper: under 300 s); wall time " << std::setprecision(2) << r.wallSeconds << " s ("
      << std::setprecision(0) << (r.wallSeconds > 0 ? r.robotTime / r.wallSeconds : 0) << "x real time)\n";
   md << "- frames: " << r.frames << " (" << r.images << " with images), slip events: " << r.slipEvents
-     << ", recoveries: " << r.recoveries << "\n";
+     << ", blocked by walls or objects: " << r.blockedEvents << " times (" << std::setprecision(1) << r.blockedSeconds
+     << " s), recoveries: " << r.recoveries << "\n";
   md << std::setprecision(3) << "- final pose: true (" << r.finalTruth.x << ", " << r.finalTruth.y << ", "
      << r.finalTruth.theta << "), estimated (" << r.finalEstimate.x << ", " << r.finalEstimate.y << ", "
      << r.finalEstimate.theta << ")\n\n";
