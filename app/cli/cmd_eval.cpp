@@ -1,8 +1,15 @@
 // `chromaplan eval`: reproduce the paper's Table 1 over many worlds and trials.
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "chromaplan/color/file_io.hpp"
+#include "chromaplan/eval/eval_shard.hpp"
 #include "chromaplan/eval/evaluation.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
@@ -13,8 +20,8 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 10] [--jobs N] [--seed S]
                        [--illumination NAME] [--shard i/N] [--no-localization]
-                       [--no-baseline] [--quiet] --json OUT.json --report OUT.md [--force]
-       chromaplan eval merge RESULTS.json... --json OUT.json --report OUT.md [--force]
+                       [--no-baseline] [--quiet] --json OUT.json [--report OUT.md] [--force]
+       chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
 Runs planned learning on each world (a directory means every *.json directly in it)
 for --trials trials. Each trial runs with recovery and, unless --no-baseline,
@@ -23,14 +30,20 @@ the learnt map and with a supervised reference map to measure localization
 error, and scores both maps' segmentation against ground truth.
 
 --jobs runs trials in parallel; results do not depend on the job count.
---shard i/N runs every N-th trial starting at i (0-based), for job arrays;
-`eval merge` combines shard result files into one table and report.
+--shard i/N runs only trial t of world w (in the order given) when
+(w * trials + t) mod N == i, for job arrays; its OUT.json is a partial result.
+`eval merge` combines the N partial results of one sweep (in any order) into
+the results and report one unsharded run writes (wall times aside).
+The report is printed to stdout and, with --report, written to OUT.md.
+Output paths are checked before the first trial. Progress lines on stderr give
+an ETA (--quiet: none).
 
 Exit codes: 0 done, 1 a trial failed to run, 2 bad input or usage.
 )";
 
+namespace fs = std::filesystem;
+
 std::vector<std::string> expandWorlds(const std::vector<std::string>& in) {
-  namespace fs = std::filesystem;
   std::vector<std::string> out;
   for (const auto& p : in) {
     std::error_code ec;
@@ -48,17 +61,68 @@ std::vector<std::string> expandWorlds(const std::vector<std::string>& in) {
   return out;
 }
 
-void checkOut(const std::string& path, bool force) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !force) throw cp::InputError(path + ": exists (use --force to overwrite)");
+// Every output is checked before the first trial: a sweep of hours must not
+// fail at its end for a missing directory.
+void checkWritable(const std::string& path, bool force) {
+  cp::color::checkOutputPath(path, force);
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  if (::access(dir.c_str(), W_OK) != 0) throw cp::InputError(path + ": output directory " + dir + " is not writable");
 }
 
-int writeResults(const std::vector<cp::TrialResult>& trials, const cp::EvalOptions& opt, const cp::cli::Args& args) {
+// "1h02m", "3m05s", "42s".
+std::string duration(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s / 60 % 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", s);
+  return buf;
+}
+
+// "eval: 3/150 trials, 2m05s elapsed, ETA 1h41m" from the mean time per finished
+// trial. On a terminal the line is rewritten in place; in a log (a batch job's
+// output) each update is its own line.
+class Progress {
+ public:
+  void operator()(int done, int total) const {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::cerr << (tty_ ? "\r" : "") << "eval: " << done << "/" << total << " trials, " << duration(elapsed)
+              << " elapsed";
+    if (done < total) std::cerr << ", ETA " << duration(elapsed / done * (total - done)) << (tty_ ? "   " : "");
+    std::cerr << (done == total || !tty_ ? "\n" : "") << std::flush;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  bool tty_ = ::isatty(STDERR_FILENO) != 0;
+};
+
+int writeResults(const nlohmann::json& json, const std::vector<cp::TrialResult>& trials, const cp::cli::Args& args) {
   const std::string report = cp::evaluationReport(trials);
-  cp::writeFileAtomic(*args.get("json"), cp::trialsToJson(trials, opt).dump(1) + "\n");
-  cp::writeFileAtomic(*args.get("report"), report);
+  cp::writeFileAtomic(*args.get("json"), json.dump(1) + "\n");
+  if (auto md = args.get("report")) cp::writeFileAtomic(*md, report);
   std::cout << report;
   return cp::cli::kOk;
+}
+
+int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
+  if (files.empty()) throw cp::cli::UsageError("eval merge needs the shard result files");
+  std::vector<cp::ShardFile> parts;
+  for (const auto& path : files) {
+    cp::ShardFile part{path, {}};
+    try {
+      part.json = nlohmann::json::parse(cp::readFileText(path));
+    } catch (const nlohmann::json::exception& e) {
+      throw cp::InputError(path + ": malformed JSON: " + e.what());
+    }
+    parts.push_back(std::move(part));
+  }
+  const cp::MergedResults m = cp::mergeShards(parts);
+  return writeResults(cp::trialsToJson(m.trials, m.options), m.trials, args);
 }
 
 int run(const std::vector<std::string>& argv) {
@@ -68,43 +132,13 @@ int run(const std::vector<std::string>& argv) {
     std::cout << kHelp;
     return cp::cli::kOk;
   }
-  if (!args.get("json") || !args.get("report"))
-    throw cp::cli::UsageError("--json OUT and --report OUT.md are required");
-  checkOut(*args.get("json"), args.has("force"));
-  checkOut(*args.get("report"), args.has("force"));
+  if (!args.get("json")) throw cp::cli::UsageError("--json OUT.json is required");
+  checkWritable(*args.get("json"), args.has("force"));
+  if (auto md = args.get("report")) checkWritable(*md, args.has("force"));
   auto pos = args.positional();
-  cp::EvalOptions opt;
-  if (!pos.empty() && pos[0] == "merge") {
-    std::vector<cp::TrialResult> all;
-    for (size_t i = 1; i < pos.size(); ++i) {
-      nlohmann::json j;
-      try {
-        j = nlohmann::json::parse(cp::readFileText(pos[i]));
-      } catch (const nlohmann::json::exception& e) {
-        throw cp::InputError(pos[i] + ": malformed JSON: " + e.what());
-      }
-      auto t = cp::trialsFromJson(j, pos[i]);
-      // Shards of one sweep share its settings; refuse to merge different sweeps.
-      const int tpw = j.value("trials_per_world", 0);
-      const uint64_t seed = j.value("base_seed", uint64_t{0});
-      if (i == 1) {
-        opt.trials = tpw;
-        opt.seed = seed;
-      } else if (tpw != opt.trials || seed != opt.seed) {
-        throw cp::InputError(pos[i] + ": trials_per_world/base_seed (" + std::to_string(tpw) + "/" +
-                             std::to_string(seed) + ") differ from " + pos[1] + " (" + std::to_string(opt.trials) +
-                             "/" + std::to_string(opt.seed) + "): not shards of one sweep");
-      }
-      all.insert(all.end(), t.begin(), t.end());
-    }
-    if (all.empty()) throw cp::cli::UsageError("eval merge needs at least one results file");
-    // Same order whatever the shard split: by world path, then trial.
-    std::sort(all.begin(), all.end(), [](const cp::TrialResult& a, const cp::TrialResult& b) {
-      return std::tie(a.worldPath, a.illumination, a.trial) < std::tie(b.worldPath, b.illumination, b.trial);
-    });
-    return writeResults(all, opt, args);
-  }
+  if (!pos.empty() && pos[0] == "merge") return merge({pos.begin() + 1, pos.end()}, args);
   if (pos.empty()) throw cp::cli::UsageError("expected at least one WORLD file or directory");
+  cp::EvalOptions opt;
   opt.trials = static_cast<int>(args.getInt("trials", 10));
   opt.jobs = static_cast<int>(args.getInt("jobs", 1));
   opt.seed = args.getU64("seed", 1);
@@ -113,24 +147,16 @@ int run(const std::vector<std::string>& argv) {
   opt.withoutRecovery = !args.has("no-baseline");
   if (opt.trials < 1 || opt.jobs < 1) throw cp::cli::UsageError("--trials and --jobs must be at least 1");
   if (auto s = args.get("shard")) {
-    auto slash = s->find('/');
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument(*s);
-      opt.shardIndex = std::stoi(s->substr(0, slash));
-      opt.shardCount = std::stoi(s->substr(slash + 1));
-    } catch (const std::exception&) {
-      throw cp::cli::UsageError("--shard expects i/N, got '" + *s + "'");
-    }
-    if (opt.shardCount < 1 || opt.shardIndex < 0 || opt.shardIndex >= opt.shardCount)
-      throw cp::cli::UsageError("--shard i/N needs 0 <= i < N");
+    const cp::ShardSpec shard = cp::parseShard(*s);
+    opt.shardIndex = shard.index;
+    opt.shardCount = shard.count;
   }
   const auto worlds = expandWorlds(pos);
-  const bool quiet = args.has("quiet");
+  const Progress progress;
   auto trials = cp::runEvaluation(worlds, opt, [&](int done, int total) {
-    if (!quiet)
-      std::cerr << "\reval: " << done << "/" << total << " trials" << (done == total ? "\n" : "") << std::flush;
+    if (!args.has("quiet")) progress(done, total);
   });
-  return writeResults(trials, opt, args);
+  return writeResults(cp::shardResultsToJson(trials, opt, worlds), trials, args);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "chromaplan/color/segment.hpp"
+#include "chromaplan/eval/eval_shard.hpp"
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/perception/recognition.hpp"
 #include "chromaplan/plan/path_follower.hpp"
@@ -251,14 +252,8 @@ std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPath
   // Load every world first: a bad file fails before any work starts.
   std::vector<World> worlds;
   for (const auto& p : worldPaths) worlds.push_back(loadWorld(p));
-  struct Job {
-    int world, trial;
-  };
-  std::vector<Job> jobs;
-  int global = 0;
-  for (size_t w = 0; w < worlds.size(); ++w)
-    for (int t = 0; t < opt.trials; ++t, ++global)
-      if (global % opt.shardCount == opt.shardIndex) jobs.push_back({static_cast<int>(w), t});
+  const std::vector<TrialSlot> jobs =
+      shardSlots(static_cast<int>(worlds.size()), opt.trials, ShardSpec{opt.shardIndex, opt.shardCount});
   std::vector<TrialResult> results(jobs.size());
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
@@ -268,7 +263,7 @@ std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPath
   auto worker = [&]() {
     for (size_t j = next++; j < jobs.size(); j = next++) {
       try {
-        const Job& jb = jobs[j];
+        const TrialSlot& jb = jobs[j];
         const World& w = worlds[jb.world];
         results[j] = runTrial(w, worldPaths[jb.world], jb.trial, trialSeed(opt.seed, w.name, jb.trial), opt);
       } catch (...) {
