@@ -42,6 +42,21 @@ bool Args::has(const std::string& opt) const {
   return flags_.count(opt) || values_.count(opt);
 }
 
+const std::vector<std::string>& Args::requirePositional(const std::vector<std::string>& names) const {
+  if (positional_.size() == names.size()) return positional_;
+  std::string expected, problem;
+  for (const auto& n : names) expected += (expected.empty() ? "" : " ") + n;
+  for (size_t i = positional_.size(); i < names.size(); ++i) problem += " " + names[i];
+  if (!problem.empty()) throw UsageError("expected " + expected + "; missing" + problem);
+  bool bracketed = false;
+  for (size_t i = names.size(); i < positional_.size(); ++i) {
+    problem += (problem.empty() ? "'" : ", '") + positional_[i] + "'";
+    bracketed |= positional_[i].rfind('[', 0) == 0;
+  }
+  throw UsageError("expected " + expected + "; unexpected argument " + problem +
+                   (bracketed ? " (square brackets in a usage line mark an optional part: leave them out)" : ""));
+}
+
 std::optional<std::string> Args::get(const std::string& opt) const {
   auto it = values_.find(opt);
   if (it == values_.end()) return std::nullopt;

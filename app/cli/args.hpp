@@ -33,6 +33,9 @@ class Args {
   uint64_t getU64(const std::string& opt, uint64_t fallback) const;
   double getDouble(const std::string& opt, double fallback) const;
   const std::vector<std::string>& positional() const { return positional_; }
+  // The positional arguments, which must be exactly `names` (e.g. {"MAP", "IMAGE"});
+  // otherwise a UsageError naming the missing ones or quoting the stray ones.
+  const std::vector<std::string>& requirePositional(const std::vector<std::string>& names) const;
 
  private:
   std::multimap<std::string, std::string> values_;

@@ -118,7 +118,7 @@ int run(const std::vector<std::string>& argv) {
     std::cout << kHelp;
     return cp::cli::kOk;
   }
-  if (args.positional().size() != 1) throw cp::cli::UsageError("expected exactly one WORLD file");
+  args.requirePositional({"WORLD"});
   const auto out = args.get("out");
   if (!out) throw cp::cli::UsageError("--out DIR is required");
   // Validate every input before creating anything.

@@ -31,8 +31,11 @@ const char* kHelp =
     "  --regions FILE.json      {\"regions\":[{\"color\":\"white\",\"rect\":[x,y,w,h],\n"
     "                           \"image\":\"a.png\"}]}; \"image\" is optional (default: every\n"
     "                           IMAGE) and relative to the JSON file's directory\n"
-    "  --mask MASK.png          label mask for the preceding image (or every image);\n"
-    "  --classes 1=white,...    mask value -> color; value 0 and unlisted values are ignored\n"
+    "  --mask MASK.png          label mask for the preceding image (or every image): 8-bit,\n"
+    "                           single-channel, or grey stored as RGB/RGBA (all channels\n"
+    "                           equal; any other colour mask is refused)\n"
+    "  --classes 1=white,...    mask value -> color; value 0 and unlisted values are ignored;\n"
+    "                           a listed value that no mask holds is an error\n"
     "Options:\n"
     "  --out MAP                output .cpmap (refuses to overwrite without --force)\n"
     "  --force                  overwrite --out\n"
@@ -43,7 +46,8 @@ const char* kHelp =
     "  --variance-floor V       per-channel variance floor (default 2.25)\n"
     "  --reject-distance T      reject pixels within T sigma of an earlier color (default 3.5)\n"
     "Colors are learnt in label order; each one rejects pixels close to the colors\n"
-    "learnt before it, as in the paper's LearnGaussParams.\n";
+    "learnt before it, as in the paper's LearnGaussParams. A color with no accepted\n"
+    "pixel stays out of the map (a warning).\n";
 
 const std::set<std::string> kValueOpts = {"region",        "regions",        "mask",           "classes",
                                           "out",           "colors",         "display",        "ycbcr",
@@ -212,6 +216,7 @@ int run(const std::vector<std::string>& argv) {
   for (const std::string& path : images)
     ycbcr.push_back(toYcbcr(readImageBgr(path), ChannelOrder::kBgr, set.convention));
   std::map<std::pair<std::string, int>, cv::Mat> maskCache;
+  std::map<int, int64_t> maskHits;  // pixels per --classes value over every mask
   // Per color: (image index, candidate mask) in the order given.
   std::vector<std::vector<std::pair<int, cv::Mat>>> work(set.size() + 1);
   for (const Job& j : jobs) {
@@ -232,10 +237,17 @@ int run(const std::vector<std::string>& argv) {
         auto key = std::make_pair(j.maskPath, k);
         if (!maskCache.count(key)) maskCache[key] = readLabelMask(j.maskPath, ycbcr[k].size());
         mask = maskCache[key] == j.maskValue;
+        maskHits[j.maskValue] += cv::countNonZero(mask);
       }
       work[set.find(j.color)].emplace_back(k, mask);
     }
   }
+
+  // A class that no mask holds is a wrong --classes or a wrong mask, not a color to skip.
+  for (const auto& [value, name] : classes)
+    if (maskHits[value] == 0)
+      throw cp::InputError("--classes " + std::to_string(value) + "=" + name + ": no pixel of any --mask has value " +
+                           std::to_string(value));
 
   for (size_t l = 1; l <= set.size(); ++l) {
     LearnResult total;

@@ -21,18 +21,19 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kHelp =
-    "usage: chromaplan replay LOG [--frames-out DIR] [--verify]\n"
+    "usage: chromaplan replay LOG [--frames-out DIR [--force]] [--verify]\n"
     "\n"
     "Reads a run log (docs/log-format.md), checking every record's CRC, and prints a\n"
     "summary: frames, duration, source metadata and number of event records.\n"
     "\n"
     "options:\n"
     "  --frames-out DIR  write DIR/frame_NNNNN.png (BGR) and, when the log has labels,\n"
-    "                    DIR/label_NNNNN.png\n"
+    "                    DIR/label_NNNNN.png; DIR must be empty or absent\n"
+    "  --force           write into a non-empty DIR, removing its earlier frame_*/label_* PNGs\n"
     "  --verify          also check the stream: frame indices increase, timestamps do\n"
     "                    not decrease, images are 8-bit 3-channel of the recorded size,\n"
     "                    labels match the image size (frames without an image, as\n"
-    "                    planned runs record while walking, are allowed)\n"
+    "                    `learn` records while walking, are allowed: its logs pass)\n"
     "  --help            this text\n"
     "\n"
     "A truncated or corrupt log: every intact record before the bad one is replayed,\n"
@@ -51,16 +52,32 @@ void writePng(const std::string& path, const cv::Mat& img) {
   writeFileAtomic(path, buf.data(), buf.size());
 }
 
+// Frames of another log must not be overwritten silently, nor mixed with this
+// one's: DIR must be empty unless --force, which removes the earlier frames.
+void checkFramesDir(const std::string& dir, bool force) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": --frames-out exists and is not a directory");
+  if (fs::is_empty(dir, ec)) return;
+  if (!force) throw InputError(dir + ": --frames-out directory is not empty (use --force to replace its frames)");
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (e.is_regular_file() && (n.rfind("frame_", 0) == 0 || n.rfind("label_", 0) == 0) &&
+        e.path().extension() == ".png")
+      fs::remove(e.path());
+  }
+}
+
 int run(const std::vector<std::string>& argv) {
-  Args args(argv, {"frames-out"}, {"verify"});
+  Args args(argv, {"frames-out"}, {"verify", "force"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return kOk;
   }
-  if (args.positional().size() != 1) throw UsageError("expected exactly one LOG file");
-  const std::string path = args.positional()[0];
+  const std::string path = args.requirePositional({"LOG"})[0];
   const bool verify = args.has("verify");
   const auto framesOut = args.get("frames-out");
+  if (framesOut) checkFramesDir(*framesOut, args.has("force"));
 
   RunLogReader reader(path);  // bad header -> InputError -> exit 2
   const RunLogMetadata& meta = reader.metadata();

@@ -1,10 +1,12 @@
 // `chromaplan segment`: runs a photo through a color map and writes a
 // color-coded overlay (and optionally the raw label image).
+#include <filesystem>
 #include <iostream>
 
 #include "chromaplan/color/cpmap_io.hpp"
 #include "chromaplan/color/file_io.hpp"
 #include "chromaplan/color/segment.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 
@@ -24,13 +26,21 @@ const char* kHelp =
     "  --ycbcr CONV       override the map's convention (bt601-full|bt601-limited)\n"
     "  --force            overwrite existing output files\n";
 
+// A directory opens as a stream and fails only when read, with a library
+// message (exit 1); name it as bad input instead.
+void requireRegularFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw cp::InputError(path + ": is a directory, not a file");
+}
+
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv, {"out", "blend", "labels-out", "ycbcr"}, {"force"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
   }
-  if (args.positional().size() != 2) throw cp::cli::UsageError("expected MAP IMAGE");
+  const auto& pos = args.requirePositional({"MAP", "IMAGE"});
+  for (const auto& in : pos) requireRegularFile(in);
   const auto out = args.get("out");
   if (!out) throw cp::cli::UsageError("--out SEG.png is required");
   const bool force = args.has("force");
@@ -40,8 +50,8 @@ int run(const std::vector<std::string>& argv) {
   const double alpha = args.getDouble("blend", 0);
   if (args.has("blend") && !(alpha > 0 && alpha <= 1)) throw cp::cli::UsageError("--blend must be in (0, 1]");
 
-  const MapBundle b = loadCpmap(args.positional()[0]);
-  const cv::Mat bgr = readImageBgr(args.positional()[1]);
+  const MapBundle b = loadCpmap(pos[0]);
+  const cv::Mat bgr = readImageBgr(pos[1]);
   const YcbcrConvention conv = args.has("ycbcr") ? parseConvention(*args.get("ycbcr")) : b.set.convention;
   const cv::Mat labels = segment(b.map, toYcbcr(bgr, ChannelOrder::kBgr, conv));
   writeImageFile(*out, renderLabels(b.set, labels, args.has("blend") ? bgr : cv::Mat(), alpha));
