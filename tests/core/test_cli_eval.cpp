@@ -1,7 +1,9 @@
 // `chromaplan eval --shard` / `eval merge` and eval's output checks, run as the real binary.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 
@@ -97,6 +99,33 @@ TEST(CliEvalShard, ProgressLinesGiveAnEta) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("eval: 1/2 trials, [0-9]+s elapsed, ETA [0-9]+s"))) << r.err;
   EXPECT_NE(r.err.find("eval: 2/2 trials"), std::string::npos) << r.err;
+}
+
+// scripts/slurm-eval.sh against a stand-in sbatch that runs each job (every array
+// index in turn) at once: the merged result is the unsharded one.
+TEST(CliEvalShard, SlurmScriptShardsAndMerges) {
+  const fs::path bin = base() / "bin", out = base() / "sweep out";
+  fs::create_directories(bin);
+  std::ofstream(bin / "sbatch") << R"(#!/usr/bin/env bash
+wrap= ; array= ; log=
+for a in "$@"; do case "$a" in --wrap=*) wrap=${a#--wrap=};; --array=*) array=${a#--array=};;
+  --output=*) log=${a#--output=};; esac; done
+if [ -n "$array" ]; then
+  for i in $(seq "${array%-*}" "${array#*-}"); do SLURM_ARRAY_TASK_ID=$i bash -c "$wrap" >"${log//%a/$i}" 2>&1 || exit 1; done
+else bash -c "$wrap" >"$log" 2>&1 || exit 1; fi
+echo 42
+)";
+  fs::permissions(bin / "sbatch", fs::perms::owner_all);
+  const std::string sweep =
+      q(kWorlds + "default.json") + " " + q(kWorlds + "home_room.json") + " --trials 2 --no-localization --no-baseline";
+  const std::string cmd = "PATH=" + q(bin) + ":\"$PATH\" CHROMAPLAN=" + q(CHROMAPLAN_CLI) + " bash " +
+                          q(fs::path(CHROMAPLAN_SOURCE_DIR) / "scripts" / "slurm-eval.sh") + " 3 " + q(out) + " " +
+                          sweep + " >" + q(base() / "slurm.txt") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(base() / "slurm.txt");
+  ASSERT_EQ(run("eval " + sweep + " --quiet --json " + q(base() / "one.json")).code, 0);
+  EXPECT_EQ(withoutWallTimes(slurp(out / "eval.json")), withoutWallTimes(slurp(base() / "one.json")));
+  EXPECT_TRUE(fs::exists(out / "eval.md"));
+  EXPECT_NE(slurp(out / "logs" / "shard-0.out").find("ETA"), std::string::npos) << "progress in the job logs";
 }
 
 }  // namespace
