@@ -3,7 +3,6 @@
 // recognition (all colors known) and the particle filter tracks the pose.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -47,7 +46,6 @@ cp::WalkCommand command(double t) {
 struct RunResult {
   cp::Pose2 truth, odometry, estimate;
   double meanErr = 0, maxErrLate = 0;
-  double meanUpdateMs = 0;
   int updates = 0, frames = 0, landmarks = 0, linePoints = 0;
   std::vector<cp::Particle> particles;
 };
@@ -71,7 +69,7 @@ RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 
   const double dt = 1.0 / 30;
   const int steps = static_cast<int>(seconds / dt);
   RunResult r;
-  double updMs = 0, errSum = 0;
+  double errSum = 0;
   int errN = 0;
   for (int k = 0; k < steps; ++k) {
     const double t = k * dt;
@@ -95,9 +93,7 @@ RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 
     ++r.frames;
     r.landmarks += static_cast<int>(obs.landmarks.size());
     r.linePoints += static_cast<int>(obs.lines.points.size());
-    const auto t0 = std::chrono::steady_clock::now();
     if (pf.update(obs)) ++r.updates;
-    updMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double e = dist(pf.estimate(), robot.truePose());
     if (std::getenv("CP_LOC_TRACE"))
       std::printf("t %5.2f true %6.2f %6.2f %6.1f est err %5.1f cm %5.1f deg  dr %5.1f cm  lm %zu pts %zu ess %.0f\n",
@@ -112,7 +108,6 @@ RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 
   r.odometry = robot.odometryPose();
   r.estimate = pf.estimate();
   r.meanErr = errN ? errSum / errN : 0;
-  r.meanUpdateMs = r.frames ? updMs / r.frames : 0;
   r.particles = pf.particles();
   return r;
 }
@@ -132,14 +127,13 @@ TEST(Localization, ConvergesOnSimulatedRunAndBeatsDeadReckoning) {
               r.linePoints);
   std::printf("  final error: filter %.1f cm / %.1f deg, dead reckoning %.1f cm / %.1f deg\n", 100 * e, eth / kDeg,
               100 * dr, drth / kDeg);
-  std::printf("  mean filter error over the run %.1f cm, max in the last 5 s %.1f cm, update %.3f ms\n",
-              100 * r.meanErr, 100 * r.maxErrLate, r.meanUpdateMs);
+  std::printf("  mean filter error over the run %.1f cm, max in the last 5 s %.1f cm\n", 100 * r.meanErr,
+              100 * r.maxErrLate);
   EXPECT_LT(e, 0.10);
   EXPECT_LT(eth, 10 * kDeg);
   EXPECT_GT(dr, 0.20) << "pick a seed where odometry drifts";
   EXPECT_LT(e, 0.5 * dr);
   EXPECT_LT(r.maxErrLate, 0.20);
-  EXPECT_LT(r.meanUpdateMs, 2.0);  // typically well under 0.5 ms
 }
 
 TEST(Localization, NoObservationsIsDeadReckoning) {

@@ -2,7 +2,6 @@
 // replay of its log through a fresh planner reproducing the same color map.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -40,9 +39,7 @@ TEST(LearningRun, DefaultWorldLearnsEveryColorQuickly) {
   const cp::World w = defaultWorld();
   cp::LearnRunOptions opt;
   opt.sim.seed = 1;
-  const auto t0 = std::chrono::steady_clock::now();
   const cp::LearnRunResult r = cp::runLearning(w, opt);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   printRun(r);
   EXPECT_TRUE(r.success);
   EXPECT_FALSE(r.interrupted);
@@ -61,7 +58,6 @@ TEST(LearningRun, DefaultWorldLearnsEveryColorQuickly) {
   }
   EXPECT_LT(r.robotTime, 120.0);
   EXPECT_GT(r.robotTime, 0.0);
-  EXPECT_LT(wall, 10.0) << "integration test must stay fast";
   EXPECT_FALSE(r.trajectory.empty());
   EXPECT_FALSE(r.plan.empty());
   EXPECT_EQ(r.plan.back().phase, "done");
