@@ -28,7 +28,7 @@ struct Header {
   int trialsPerWorld = 0;
   uint64_t baseSeed = 0;
   ShardSpec shard;
-  nlohmann::json sweep;  // null for a file written without --shard
+  const nlohmann::json* sweep = nullptr;  // into the file's JSON; null without --shard
 };
 
 Header readHeader(const ShardFile& f) {
@@ -39,14 +39,15 @@ Header readHeader(const ShardFile& f) {
     const auto& s = f.json.at("shard");
     if (!s.is_array() || s.size() != 2) throw InputError(f.path + ": $.shard: expected [i, N]");
     h.shard = {s[0].get<int>(), s[1].get<int>()};
-    if (f.json.contains("sweep")) h.sweep = f.json["sweep"];
+    if (f.json.contains("sweep")) h.sweep = &f.json["sweep"];
   } catch (const nlohmann::json::exception& e) {
     throw InputError(f.path + ": " + e.what());
   }
   if (h.trialsPerWorld < 1) throw InputError(f.path + ": $.trials_per_world: must be at least 1");
   if (h.shard.count < 1 || h.shard.index < 0 || h.shard.index >= h.shard.count)
     throw InputError(f.path + ": $.shard: needs 0 <= i < N");
-  if (h.shard.count > 1 && (!h.sweep.is_object() || !h.sweep.contains("worlds") || !h.sweep["worlds"].is_array()))
+  if (h.shard.count > 1 &&
+      (!h.sweep || !h.sweep->is_object() || !h.sweep->contains("worlds") || !(*h.sweep)["worlds"].is_array()))
     throw InputError(f.path + ": $.sweep.worlds: missing (a shard file is written by eval --shard)");
   return h;
 }
@@ -94,10 +95,16 @@ MergedResults mergeShards(const std::vector<ShardFile>& files) {
     m.trials = trialsFromJson(files[0].json, files[0].path);
     return m;
   }
-  const auto worlds = first.sweep["worlds"].get<std::vector<std::string>>();
-  m.options.illumination = first.sweep.value("illumination", "");
-  m.options.withoutRecovery = first.sweep.value("baseline", true);
-  m.options.measureLocalization = first.sweep.value("localization", true);
+  const nlohmann::json& sweep = *first.sweep;
+  std::vector<std::string> worlds;
+  try {
+    worlds = sweep.at("worlds").get<std::vector<std::string>>();
+    m.options.illumination = sweep.value("illumination", "");
+    m.options.withoutRecovery = sweep.value("baseline", true);
+    m.options.measureLocalization = sweep.value("localization", true);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(files[0].path + ": $.sweep: " + e.what());
+  }
 
   const int count = first.shard.count;
   std::vector<const ShardFile*> byIndex(count, nullptr);
@@ -105,7 +112,7 @@ MergedResults mergeShards(const std::vector<ShardFile>& files) {
   for (const ShardFile& f : files) {
     const Header h = readHeader(f);
     if (h.shard.count != count || h.trialsPerWorld != first.trialsPerWorld || h.baseSeed != first.baseSeed ||
-        h.sweep != first.sweep)
+        *h.sweep != sweep)
       throw InputError(f.path + ": shard " + shardName(h.shard) + " of another sweep than " + files[0].path +
                        " (shard count, trials per world, base seed, worlds and settings must all match)");
     if (byIndex[h.shard.index])
