@@ -251,6 +251,7 @@ std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPath
                                        const std::function<void(int, int)>& progress) {
   // Load every world first: a bad file fails before any work starts.
   std::vector<World> worlds;
+  worlds.reserve(worldPaths.size());
   for (const auto& p : worldPaths) worlds.push_back(loadWorld(p));
   const std::vector<TrialSlot> jobs =
       shardSlots(static_cast<int>(worlds.size()), opt.trials, ShardSpec{opt.shardIndex, opt.shardCount});

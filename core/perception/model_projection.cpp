@@ -35,9 +35,11 @@ bool isGround(const PlacedRegion& r) {
 std::vector<cv::Point2f> projectRegionPolygon(const PlacedRegion& region, const Camera& camera) {
   auto corners = regionCorners(region, camera.pose().t);
   std::vector<Eigen::Vector3d> pc;
+  pc.reserve(corners.size());
   for (const auto& c : corners) pc.push_back(camera.toCamera(c));
   pc = clipNear(pc);
   std::vector<cv::Point2f> out;
+  out.reserve(pc.size());
   const auto& k = camera.intrinsics();
   for (const auto& p : pc)
     out.emplace_back(static_cast<float>(k.cx() + k.fx() * p.x() / p.z()),

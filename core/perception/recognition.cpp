@@ -14,6 +14,7 @@ std::vector<Eigen::Vector2d> evenSubset(std::vector<Eigen::Vector2d> pts, int n)
   n = std::max(1, n);
   if (static_cast<int>(pts.size()) <= n) return pts;
   std::vector<Eigen::Vector2d> sub;
+  sub.reserve(n);
   for (int i = 0; i < n; ++i) sub.push_back(pts[static_cast<size_t>(i) * pts.size() / n]);
   return sub;
 }

@@ -66,6 +66,7 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   // Thin regions or too many seeds: keep an even subset.
   if (static_cast<int>(seeds.size()) > opt.maxSeeds) {
     std::vector<cv::Point> sub;
+    sub.reserve(opt.maxSeeds);
     for (int k = 0; k < opt.maxSeeds; ++k) sub.push_back(seeds[k * seeds.size() / opt.maxSeeds]);
     seeds.swap(sub);
   }

@@ -177,6 +177,7 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
       // Unoccluded: most of the in-image polygon must be visible.
       cv::Mat full(k.height, k.width, CV_8UC1, cv::Scalar(0));
       std::vector<cv::Point> pts;
+      pts.reserve(poly.size());
       for (const auto& p : poly)
         pts.emplace_back(cvRound(std::clamp(p.x, -1e4f, 1e4f)), cvRound(std::clamp(p.y, -1e4f, 1e4f)));
       cv::fillConvexPoly(full, pts, cv::Scalar(255));

@@ -178,8 +178,6 @@ class Planner {
   OdometryDelta pendingOdo_;  // odometry not yet applied to the particles
   int pendingFrames_ = 0;
   double lastTime_ = 0;
-  double lastThetaOdo_ = 0;
-  bool haveLastTheta_ = false;
 };
 
 }  // namespace cp

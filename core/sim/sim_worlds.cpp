@@ -55,7 +55,7 @@ World makeSoccerWorld() {
   // 12 line segments: sides (2 halves each), ends, halfway, penalty boxes.
   auto line = [&](double x, double y, double len, bool alongX) {
     addRegionObject(w, ObjectKind::Line, "line" + std::to_string(w.objects.size()), "white", {}, {x, y, lz},
-                    alongX ? lw : len, alongX ? len : lw, flat, alongX ? 0 : 0);
+                    alongX ? lw : len, alongX ? len : lw, flat, 0);
   };
   // Regions with yaw 0, tilt 90: width spans y, height spans x.
   line(-L / 4, Wd / 2, L / 2, true);
