@@ -52,6 +52,9 @@ class Args {
   // `WxH` with both sides in [lo, hi].
   Size2 getSize(const std::string& opt, Size2 fallback, int lo, int hi) const;
   const std::vector<std::string>& positional() const { return positional_; }
+  // The positional arguments, which must be exactly `names` (e.g. {"MAP", "IMAGE"});
+  // otherwise a UsageError naming the missing ones or quoting the stray ones.
+  const std::vector<std::string>& requirePositional(const std::vector<std::string>& names) const;
 
  private:
   std::multimap<std::string, std::string> values_;
