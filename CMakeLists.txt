@@ -15,6 +15,7 @@ option(CHROMAPLAN_BUILD_GUI "Build views/ and the GUI executables (needs VTK, Im
 option(CHROMAPLAN_BUILD_TESTS "Build tests" ON)
 option(CHROMAPLAN_BUILD_BENCH "Build benchmarks" ON)
 option(CHROMAPLAN_SANITIZE "Build with ASan+UBSan" OFF)
+option(CHROMAPLAN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; docs/fuzzing.md)" OFF)
 
 add_library(chromaplan_warnings INTERFACE)
 target_compile_options(chromaplan_warnings INTERFACE -Wall -Wextra)
@@ -23,6 +24,14 @@ if(CHROMAPLAN_WERROR)
 endif()
 if(CHROMAPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CHROMAPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CHROMAPLAN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  # Coverage instrumentation and halting ASan+UBSan everywhere; the targets add -fsanitize=fuzzer at link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

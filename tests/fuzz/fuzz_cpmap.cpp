@@ -1,0 +1,52 @@
+// libFuzzer target: chromaplan .cpmap files (cp::color::decodeCpmap).
+//
+// Each input is decoded twice:
+//  - as it is (reaches the size, magic and checksum checks);
+//  - as "header + run-length table": the bytes before the header's table offset
+//    (u32 at byte 32) are the header and color records, the rest is the table
+//    run-length encoded (fuzz_common.hpp); the target appends the 2 MiB table and a
+//    correct CRC-32 so mutations get past the checksum.
+// Oracle: a decoded map encodes, and the encoding decodes again.
+#include <cstring>
+#include <vector>
+
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/util/crc32.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "fuzz_common.hpp"
+
+namespace {
+
+void decodeAndCheck(const std::vector<uint8_t>& bytes) {
+  using namespace cp::color;
+  MapBundle b;
+  try {
+    b = decodeCpmap(bytes, "fuzz.cpmap");
+  } catch (const cp::InputError&) {
+    return;
+  }
+  try {
+    decodeCpmap(encodeCpmap(b), "re-encoded");
+  } catch (const cp::InputError& e) {
+    cp::fuzz::oracleFailed("a decoded .cpmap does not survive encode -> decode", e);
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using cp::color::ColorMap;
+  decodeAndCheck(std::vector<uint8_t>(data, data + size));
+  if (size < 40) return 0;
+  uint32_t tableOffset = 0;
+  for (int i = 0; i < 4; ++i) tableOffset |= static_cast<uint32_t>(data[32 + i]) << (8 * i);
+  const size_t head = tableOffset < size ? tableOffset : size;
+  static std::vector<uint8_t> table;
+  cp::fuzz::expandTable(data + head, size - head, table, ColorMap::kCells);
+  std::vector<uint8_t> file(data, data + head);
+  file.insert(file.end(), table.begin(), table.end());
+  const uint32_t crc = cp::crc32(file.data(), file.size());
+  for (int i = 0; i < 4; ++i) file.push_back(static_cast<uint8_t>(crc >> (8 * i)));
+  decodeAndCheck(file);
+  return 0;
+}
