@@ -45,6 +45,11 @@ double number(const json& v, const std::string& path) {
   if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path + ": expected a finite number");
   return v.get<double>();
 }
+bool flag(const json& obj, const char* key, const std::string& path) {
+  if (!obj.contains(key)) return true;
+  if (!obj.at(key).is_boolean()) throw InputError(path + "." + key + ": expected true or false");
+  return obj.at(key).get<bool>();
+}
 }  // namespace
 
 ColorModelSet statsFromJson(const json& j, const std::string& source) {
@@ -89,10 +94,11 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
       throw InputError(p + ".name: " + e.what());
     }
     ColorModel& m = set.at(l);
-    m.enabled = c.value("enabled", true);
-    m.valid = c.value("valid", true);
+    m.enabled = flag(c, "enabled", p);
+    m.valid = flag(c, "valid", p);
     const double count = number(field(c, "count", p), p + ".count");
-    if (count < 0 || count != std::floor(count)) throw InputError(p + ".count: expected a non-negative integer");
+    if (count < 0 || count != std::floor(count) || count >= 0x1p64)
+      throw InputError(p + ".count: expected a non-negative integer below 2^64");
     std::array<double, 3> mean{}, var{};
     const json& jm = field(c, "mean", p);
     const json& jv = field(c, "variance", p);
@@ -102,6 +108,8 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
       mean[ch] = number(jm[ch], p + ".mean");
       var[ch] = number(jv[ch], p + ".variance");
       if (var[ch] < 0) throw InputError(p + ".variance: must be >= 0");
+      // The set stores count * variance; it must stay finite to be written back.
+      if (!std::isfinite(var[ch] * count)) throw InputError(p + ".variance: too large for the count");
     }
     m.stats = GaussStats::fromMoments(static_cast<uint64_t>(count), mean, var);
   }
