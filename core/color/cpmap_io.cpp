@@ -178,6 +178,10 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
     for (int ch = 0; ch < 3; ++ch)
       if (!std::isfinite(mean[ch]) || !std::isfinite(var[ch]) || var[ch] < 0)
         throw InputError(source + ": " + field + " ('" + name + "'): non-finite mean or negative variance");
+    // The set stores count * variance; it must stay finite to be written back.
+    for (int ch = 0; ch < 3; ++ch)
+      if (!std::isfinite(var[ch] * static_cast<double>(count)))
+        throw InputError(source + ": " + field + " ('" + name + "'): variance too large for the count");
     Label l;
     try {
       l = b.set.add(name, rgb);
