@@ -128,12 +128,13 @@ cv::Mat decodeMat(Dec& d, const char* what) {
   const int depth = CV_MAT_DEPTH(type), ch = CV_MAT_CN(type);
   if (type < 0 || depth > CV_64F || depth == 7 || ch < 1 || ch > 4 || type != CV_MAKETYPE(depth, ch))
     throw std::length_error(std::string(what) + ": invalid OpenCV type code " + std::to_string(type));
-  cv::Mat m(rows, cols, type);
-  const uint64_t expect = static_cast<uint64_t>(rows) * cols * m.elemSize();
+  // Size checks before the allocation: the header alone may claim 65536 x 65536 x 32 bytes.
+  const uint64_t expect = static_cast<uint64_t>(rows) * static_cast<uint64_t>(cols) * CV_ELEM_SIZE(type);
   if (n != expect)
     throw std::length_error(std::string(what) + ": byte count " + std::to_string(n) + " does not match " +
                             std::to_string(rows) + "x" + std::to_string(cols) + " type " + std::to_string(type));
   const uint8_t* src = d.take(static_cast<size_t>(n), what);
+  cv::Mat m(rows, cols, type);
   std::memcpy(m.data, src, static_cast<size_t>(n));  // freshly allocated Mat is continuous
   return m;
 }
