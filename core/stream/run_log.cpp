@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -230,7 +231,12 @@ RunLogMetadata metadataFromJson(const nlohmann::json& j, const std::string& sour
     double w = m.intrinsics.width, h = m.intrinsics.height;
     num("width", w), num("height", h), num("hfov_rad", m.intrinsics.hfov), num("vfov_rad", m.intrinsics.vfov);
     num("fps", m.intrinsics.fps);
-    m.intrinsics.width = static_cast<int>(w), m.intrinsics.height = static_cast<int>(h);
+    auto size = [&](const char* key, double v) {  // checked before the cast, which is UB out of range
+      if (!(v >= 0 && v <= 65536) || v != std::floor(v))
+        bad(std::string("'intrinsics.") + key + "' must be an integer 0..65536");
+      return static_cast<int>(v);
+    };
+    m.intrinsics.width = size("width", w), m.intrinsics.height = size("height", h);
   }
   if (j.contains("extra")) m.extra = j["extra"];
   return m;
