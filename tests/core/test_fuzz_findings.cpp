@@ -1,0 +1,125 @@
+// Regression tests for what the fuzz targets (tests/fuzz, docs/fuzzing.md) found; the
+// inputs themselves are replayed by the `fuzz` label from tests/data/fuzz/.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/color/synthetic.hpp"
+#include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/crc32.hpp"
+#include "chromaplan/util/errors.hpp"
+
+using namespace cp::color;
+
+namespace {
+
+template <class F>
+std::string inputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const cp::InputError& e) {
+    return e.what();
+  }
+  return "<no InputError>";
+}
+
+nlohmann::json oneColorStats() {
+  return nlohmann::json::parse(R"({"format":"chromaplan-color-stats","version":1,"color_space":"ycbcr-bt601-full",
+    "unknown_bound":9,"variance_floor":4,"colors":[{"name":"pink","display":[255,105,180],"count":10,
+    "mean":[140,120,160],"variance":[20,5,5]}]})");
+}
+
+}  // namespace
+
+TEST(FuzzFindings, StatsJsonCountMustFitUint64) {
+  auto j = oneColorStats();
+  ASSERT_EQ(statsFromJson(j, "s.json").at(1).stats.count(), 10u);
+  j["colors"][0]["count"] = 1e20;  // was a float-to-integer overflow (UB)
+  EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find("s.json: $.colors[0].count"), std::string::npos);
+  j["colors"][0]["count"] = 0x1p64;
+  EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find("below 2^64"), std::string::npos);
+}
+
+TEST(FuzzFindings, StatsJsonFlagsMustBeBooleans) {
+  for (const char* key : {"enabled", "valid"}) {
+    auto j = oneColorStats();
+    j["colors"][0][key] = "yes";  // was a raw nlohmann::json::type_error
+    EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find(std::string("$.colors[0].") + key),
+              std::string::npos)
+        << key;
+    j["colors"][0][key] = false;
+    EXPECT_FALSE(key == std::string("enabled") ? statsFromJson(j, "s.json").at(1).enabled
+                                               : statsFromJson(j, "s.json").at(1).valid);
+  }
+}
+
+TEST(FuzzFindings, StatsJsonVarianceTimesCountStaysFinite) {
+  auto j = oneColorStats();
+  j["colors"][0]["variance"][0] = 1e308;  // count * variance overflowed: the set wrote back null
+  EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find("$.colors[0].variance: too large"),
+            std::string::npos);
+}
+
+TEST(FuzzFindings, CpmapVarianceTimesCountStaysFinite) {
+  ColorModelSet s = soccerModelSet();
+  s.at(1).stats = GaussStats::fromMoments(2, {100, 120, 130}, {1e300, 4, 4});
+  std::vector<uint8_t> bytes = encodeCpmap(bundleFromSet(s));
+  // Patch the first color's Y variance to 1e308 (finite alone, infinite times the count).
+  const double big = 1e308;
+  const size_t at = 48 + 1 + s.at(1).name.size() + 4 + 8 + 24;
+  std::memcpy(bytes.data() + at, &big, 8);
+  const uint32_t crc = cp::crc32(bytes.data(), bytes.size() - 4);
+  for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<uint8_t>(crc >> (8 * i));
+  EXPECT_NE(inputErrorOf([&] { decodeCpmap(bytes, "v.cpmap"); }).find("v.cpmap: color 1"), std::string::npos);
+}
+
+TEST(FuzzFindings, RunLogImageSizeCheckedBeforeAllocation) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_fuzz_findings";
+  fs::create_directories(dir);
+  const std::string path = (dir / "big.cplog").string();
+  {
+    cp::RunLogWriter w(path, cp::RunLogMetadata{});
+    cp::Frame f;
+    f.image = cv::Mat(3, 4, CV_8UC3, cv::Scalar(1, 2, 3));
+    w.writeFrame(f);
+    w.close();
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  // The frame record follows the header; its image header (rows, cols, type) follows 84 payload bytes.
+  uint64_t mlen = 0;
+  std::memcpy(&mlen, b.data() + 16, 8);
+  const size_t payload = 24 + mlen + 4 + 16, image = payload + 84;
+  const int32_t claim[3] = {65536, 65536, CV_64FC4};  // 128 GiB, with the 36 bytes of the 4x3 image
+  std::memcpy(b.data() + image, claim, sizeof claim);
+  uint64_t len = 0;
+  std::memcpy(&len, b.data() + payload - 8, 8);
+  const uint32_t crc = cp::crc32(b.data() + payload, len);
+  std::memcpy(b.data() + payload + len, &crc, 4);
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), b.size());
+
+  cp::RunLogReader r(path);
+  cp::LogRecord rec;
+  EXPECT_NE(inputErrorOf([&] { r.next(rec); })
+                .find("record 0 (byte offset " + std::to_string(payload - 16) +
+                      "): image: byte count 36 does not match 65536x65536"),
+            std::string::npos);
+}
+
+TEST(FuzzFindings, RunLogIntrinsicsSizeIsAnIntegerInRange) {
+  nlohmann::json j = cp::metadataToJson(cp::RunLogMetadata{});
+  EXPECT_EQ(cp::metadataFromJson(j, "m.cplog").intrinsics.width, 208);
+  for (double bad : {1e308, -1.0, 65537.0, 2.5}) {
+    j["intrinsics"]["width"] = bad;  // 1e308 was a float-to-integer overflow (UB)
+    EXPECT_NE(inputErrorOf([&] { cp::metadataFromJson(j, "m.cplog"); }).find("'intrinsics.width' must be an integer"),
+              std::string::npos)
+        << bad;
+  }
+}
