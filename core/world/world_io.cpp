@@ -55,6 +55,11 @@ class Reader {
     if (d < 0) fail(path, "expected a non-negative number, got " + fmt(d));
     return d;
   }
+  // Angles are stored in radians; past this bound the way back (x 180/pi) may overflow to inf.
+  double radians(double degrees, const std::string& path) const {
+    if (std::fabs(degrees) > 1e6) fail(path, "expected an angle within +-1e6 degrees, got " + fmt(degrees));
+    return deg2rad(degrees);
+  }
   double numberOr(const json& obj, const std::string& path, const char* key, double fallback) const {
     return hasMember(obj, key) ? number(obj.at(key), path + "." + key) : fallback;
   }
@@ -244,14 +249,15 @@ World parseWorld(const std::string& text, const std::string& source) {
   }
   if (rd.hasMember(learn, "rotation_threshold_deg"))
     w.schedule.rotationThreshold =
-        deg2rad(rd.positive(learn["rotation_threshold_deg"], "$.learn.rotation_threshold_deg"));
+        rd.radians(rd.positive(learn["rotation_threshold_deg"], "$.learn.rotation_threshold_deg"),
+                   "$.learn.rotation_threshold_deg");
 
   // Start pose.
   const json& st = rd.member(j, "$", "start");
   rd.allowOnly(st, "$.start", {"x", "y", "theta_deg"});
   w.start.x = rd.number(rd.member(st, "$.start", "x"), "$.start.x");
   w.start.y = rd.number(rd.member(st, "$.start", "y"), "$.start.y");
-  w.start.theta = deg2rad(rd.numberOr(st, "$.start", "theta_deg", 0));
+  w.start.theta = rd.radians(rd.numberOr(st, "$.start", "theta_deg", 0), "$.start.theta_deg");
   const double hx = w.field.length / 2 + w.field.border, hy = w.field.width / 2 + w.field.border;
   if (std::abs(w.start.x) > hx || std::abs(w.start.y) > hy)
     rd.fail("$.start", "start pose (" + Reader::fmt(w.start.x) + ", " + Reader::fmt(w.start.y) +
@@ -294,7 +300,7 @@ World parseWorld(const std::string& text, const std::string& source) {
     rd.allowOnly(pose, p + ".pose", {"x", "y", "yaw_deg"});
     o.pose.x = rd.number(rd.member(pose, p + ".pose", "x"), p + ".pose.x");
     o.pose.y = rd.number(rd.member(pose, p + ".pose", "y"), p + ".pose.y");
-    o.pose.theta = deg2rad(rd.numberOr(pose, p + ".pose", "yaw_deg", 0));
+    o.pose.theta = rd.radians(rd.numberOr(pose, p + ".pose", "yaw_deg", 0), p + ".pose.yaw_deg");
     // Clutter stands outside the walls by definition; everything else must be on the carpet.
     if (o.kind != ObjectKind::Clutter && (std::abs(o.pose.x) > hx + 1e-9 || std::abs(o.pose.y) > hy + 1e-9))
       rd.fail(p + ".pose", "object '" + o.id + "' at (" + Reader::fmt(o.pose.x) + ", " + Reader::fmt(o.pose.y) +
@@ -310,8 +316,8 @@ World parseWorld(const std::string& text, const std::string& source) {
       rg.color = n;
       rg.colorIndex = idx;
       if (rd.hasMember(regs[r], "offset")) rg.offset = rd.vec3(regs[r]["offset"], rp + ".offset");
-      rg.yaw = deg2rad(rd.numberOr(regs[r], rp, "yaw_deg", 0));
-      rg.tilt = deg2rad(rd.numberOr(regs[r], rp, "tilt_deg", 0));
+      rg.yaw = rd.radians(rd.numberOr(regs[r], rp, "yaw_deg", 0), rp + ".yaw_deg");
+      rg.tilt = rd.radians(rd.numberOr(regs[r], rp, "tilt_deg", 0), rp + ".tilt_deg");
       rg.width = rd.positive(rd.member(regs[r], rp, "width"), rp + ".width");
       rg.height = rd.positive(rd.member(regs[r], rp, "height"), rp + ".height");
       if (rd.hasMember(regs[r], "billboard")) rg.billboard = rd.boolean(regs[r]["billboard"], rp + ".billboard");
