@@ -11,8 +11,10 @@
 #include "chromaplan/color/stats_json.hpp"
 #include "chromaplan/color/synthetic.hpp"
 #include "chromaplan/stream/run_log.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/crc32.hpp"
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/world_io.hpp"
 
 using namespace cp::color;
 
@@ -122,4 +124,20 @@ TEST(FuzzFindings, RunLogIntrinsicsSizeIsAnIntegerInRange) {
               std::string::npos)
         << bad;
   }
+}
+
+TEST(FuzzFindings, WorldAnglesAreBounded) {
+  const std::string text = cp::readFileText(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+  auto j = nlohmann::json::parse(text);
+  const cp::World w = cp::parseWorld(cp::worldToJson(cp::parseWorld(text, "default.json")), "again.json");
+  EXPECT_EQ(w.objects.size(), j["objects"].size());
+  j["start"]["theta_deg"] = 1e308;  // loaded, but worldToJson wrote null: the saved world did not load
+  EXPECT_NE(
+      inputErrorOf([&] { cp::parseWorld(j.dump(), "w.json"); }).find("w.json: $.start.theta_deg: expected an angle"),
+      std::string::npos);
+  j["start"]["theta_deg"] = -1e6;  // the bound itself is accepted and survives the round trip
+  EXPECT_NO_THROW(cp::parseWorld(cp::worldToJson(cp::parseWorld(j.dump(), "w.json")), "again.json"));
+  j["objects"][0]["pose"]["yaw_deg"] = 2e6;
+  EXPECT_NE(inputErrorOf([&] { cp::parseWorld(j.dump(), "w.json"); }).find("$.objects[0].pose.yaw_deg"),
+            std::string::npos);
 }
