@@ -52,7 +52,7 @@ fi
 work="$build/tests/fuzz/work"
 summary=()
 for t in "${targets[@]}"; do
-  opts=(-artifact_prefix="$work/$t/" -print_final_stats=1)
+  opts=(-artifact_prefix="$work/$t/" -print_final_stats=1 -timeout=60)
   [[ -f tests/fuzz/$t.dict ]] && opts+=(-dict="tests/fuzz/$t.dict")
   if [[ -n "$runs" ]]; then opts+=(-runs="$runs"); else opts+=(-max_total_time="$seconds"); fi
   dirs=("$work/$t/corpus" "tests/fuzz/corpus/$t")
