@@ -20,14 +20,15 @@ using namespace cp::color;
 
 namespace {
 
+// Expects f() to throw an InputError whose message contains `part`.
 template <class F>
-std::string inputErrorOf(F&& f) {
+void expectInputError(F&& f, const std::string& part) {
   try {
     f();
+    ADD_FAILURE() << "no InputError; expected one containing: " << part;
   } catch (const cp::InputError& e) {
-    return e.what();
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   }
-  return "<no InputError>";
 }
 
 nlohmann::json oneColorStats() {
@@ -42,18 +43,17 @@ TEST(FuzzFindings, StatsJsonCountMustFitUint64) {
   auto j = oneColorStats();
   ASSERT_EQ(statsFromJson(j, "s.json").at(1).stats.count(), 10u);
   j["colors"][0]["count"] = 1e20;  // was a float-to-integer overflow (UB)
-  EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find("s.json: $.colors[0].count"), std::string::npos);
+  expectInputError([&] { statsFromJson(j, "s.json"); }, "s.json: $.colors[0].count");
   j["colors"][0]["count"] = 0x1p64;
-  EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find("below 2^64"), std::string::npos);
+  expectInputError([&] { statsFromJson(j, "s.json"); }, "below 2^64");
 }
 
 TEST(FuzzFindings, StatsJsonFlagsMustBeBooleans) {
   for (const char* key : {"enabled", "valid"}) {
+    SCOPED_TRACE(key);
     auto j = oneColorStats();
     j["colors"][0][key] = "yes";  // was a raw nlohmann::json::type_error
-    EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find(std::string("$.colors[0].") + key),
-              std::string::npos)
-        << key;
+    expectInputError([&] { statsFromJson(j, "s.json"); }, std::string("$.colors[0].") + key);
     j["colors"][0][key] = false;
     EXPECT_FALSE(key == std::string("enabled") ? statsFromJson(j, "s.json").at(1).enabled
                                                : statsFromJson(j, "s.json").at(1).valid);
@@ -63,8 +63,7 @@ TEST(FuzzFindings, StatsJsonFlagsMustBeBooleans) {
 TEST(FuzzFindings, StatsJsonVarianceTimesCountStaysFinite) {
   auto j = oneColorStats();
   j["colors"][0]["variance"][0] = 1e308;  // count * variance overflowed: the set wrote back null
-  EXPECT_NE(inputErrorOf([&] { statsFromJson(j, "s.json"); }).find("$.colors[0].variance: too large"),
-            std::string::npos);
+  expectInputError([&] { statsFromJson(j, "s.json"); }, "$.colors[0].variance: too large");
 }
 
 TEST(FuzzFindings, CpmapVarianceTimesCountStaysFinite) {
@@ -77,7 +76,7 @@ TEST(FuzzFindings, CpmapVarianceTimesCountStaysFinite) {
   std::memcpy(bytes.data() + at, &big, 8);
   const uint32_t crc = cp::crc32(bytes.data(), bytes.size() - 4);
   for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<uint8_t>(crc >> (8 * i));
-  EXPECT_NE(inputErrorOf([&] { decodeCpmap(bytes, "v.cpmap"); }).find("v.cpmap: color 1"), std::string::npos);
+  expectInputError([&] { decodeCpmap(bytes, "v.cpmap"); }, "v.cpmap: color 1");
 }
 
 TEST(FuzzFindings, RunLogImageSizeCheckedBeforeAllocation) {
@@ -109,20 +108,17 @@ TEST(FuzzFindings, RunLogImageSizeCheckedBeforeAllocation) {
 
   cp::RunLogReader r(path);
   cp::LogRecord rec;
-  EXPECT_NE(inputErrorOf([&] { r.next(rec); })
-                .find("record 0 (byte offset " + std::to_string(payload - 16) +
-                      "): image: byte count 36 does not match 65536x65536"),
-            std::string::npos);
+  expectInputError([&] { r.next(rec); }, "record 0 (byte offset " + std::to_string(payload - 16) +
+                                             "): image: byte count 36 does not match 65536x65536");
 }
 
 TEST(FuzzFindings, RunLogIntrinsicsSizeIsAnIntegerInRange) {
   nlohmann::json j = cp::metadataToJson(cp::RunLogMetadata{});
   EXPECT_EQ(cp::metadataFromJson(j, "m.cplog").intrinsics.width, 208);
   for (double bad : {1e308, -1.0, 65537.0, 2.5}) {
+    SCOPED_TRACE(bad);
     j["intrinsics"]["width"] = bad;  // 1e308 was a float-to-integer overflow (UB)
-    EXPECT_NE(inputErrorOf([&] { cp::metadataFromJson(j, "m.cplog"); }).find("'intrinsics.width' must be an integer"),
-              std::string::npos)
-        << bad;
+    expectInputError([&] { cp::metadataFromJson(j, "m.cplog"); }, "'intrinsics.width' must be an integer");
   }
 }
 
@@ -132,12 +128,9 @@ TEST(FuzzFindings, WorldAnglesAreBounded) {
   const cp::World w = cp::parseWorld(cp::worldToJson(cp::parseWorld(text, "default.json")), "again.json");
   EXPECT_EQ(w.objects.size(), j["objects"].size());
   j["start"]["theta_deg"] = 1e308;  // loaded, but worldToJson wrote null: the saved world did not load
-  EXPECT_NE(
-      inputErrorOf([&] { cp::parseWorld(j.dump(), "w.json"); }).find("w.json: $.start.theta_deg: expected an angle"),
-      std::string::npos);
+  expectInputError([&] { cp::parseWorld(j.dump(), "w.json"); }, "w.json: $.start.theta_deg: expected an angle");
   j["start"]["theta_deg"] = -1e6;  // the bound itself is accepted and survives the round trip
   EXPECT_NO_THROW(cp::parseWorld(cp::worldToJson(cp::parseWorld(j.dump(), "w.json")), "again.json"));
   j["objects"][0]["pose"]["yaw_deg"] = 2e6;
-  EXPECT_NE(inputErrorOf([&] { cp::parseWorld(j.dump(), "w.json"); }).find("$.objects[0].pose.yaw_deg"),
-            std::string::npos);
+  expectInputError([&] { cp::parseWorld(j.dump(), "w.json"); }, "$.objects[0].pose.yaw_deg");
 }
