@@ -56,6 +56,11 @@ class Reader {
     if (d < 0) fail(path, "expected a non-negative number, got " + fmt(d));
     return d;
   }
+  // Angles are stored in radians; past this bound the way back (x 180/pi) may overflow to inf.
+  double radians(double degrees, const std::string& path) const {
+    if (std::fabs(degrees) > 1e6) fail(path, "expected an angle within +-1e6 degrees, got " + fmt(degrees));
+    return deg2rad(degrees);
+  }
   double numberOr(const json& obj, const std::string& path, const char* key, double fallback) const {
     return hasMember(obj, key) ? number(obj.at(key), path + "." + key) : fallback;
   }
