@@ -9,6 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev libimgui-dev libstb-dev libfreetype-dev libglfw3-dev libosmesa6-dev
   xvfb xauth
+  clang clang-format clang-tidy libclang-rt-14-dev
 )
 
 missing=()
