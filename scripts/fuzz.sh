@@ -55,7 +55,8 @@ for t in "${targets[@]}"; do
   opts=(-artifact_prefix="$work/$t/" -print_final_stats=1 -timeout=60)
   [[ -f tests/fuzz/$t.dict ]] && opts+=(-dict="tests/fuzz/$t.dict")
   if [[ -n "$runs" ]]; then opts+=(-runs="$runs"); else opts+=(-max_total_time="$seconds"); fi
-  dirs=("$work/$t/corpus" "tests/fuzz/corpus/$t")
+  dirs=("$work/$t/corpus")
+  [[ -d tests/fuzz/corpus/$t ]] && dirs+=("tests/fuzz/corpus/$t")
   [[ -d "$build/tests/fuzz/seeds/$t" ]] && dirs+=("$build/tests/fuzz/seeds/$t")
   mkdir -p "$work/$t/corpus"
   echo "== $t"

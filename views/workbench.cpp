@@ -55,24 +55,28 @@ void Workbench::worldReplaced() {
 }
 
 bool Workbench::loadWorldFile(const std::string& path, std::string* error) {
-  try {
-    doc_.load(path);
-    worldReplaced();
-    statusMessage = "loaded " + path;
-    if (autoRun_) startLearningRun(player_.request());
-    return true;
-  } catch (const std::exception& e) {
-    lastError_ = e.what();
-    statusMessage = lastError_;
-    if (error) *error = lastError_;
-    return false;
-  }
+  return reportFailure(
+      [&] {
+        doc_.load(path);
+        worldReplaced();
+        statusMessage = "loaded " + path;
+        if (autoRun_) startLearningRun(player_.request());
+      },
+      error);
 }
 
 bool Workbench::saveWorldFile(const std::string& path, std::string* error) {
+  return reportFailure(
+      [&] {
+        doc_.save(path);
+        statusMessage = "saved " + path;
+      },
+      error);
+}
+
+bool Workbench::reportFailure(const std::function<void()>& action, std::string* error) {
   try {
-    doc_.save(path);
-    statusMessage = "saved " + path;
+    action();
     return true;
   } catch (const std::exception& e) {
     lastError_ = e.what();

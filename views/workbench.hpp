@@ -118,6 +118,8 @@ class Workbench {
   std::string statusMessage;
 
  private:
+  // Runs a file action; on an exception shows it in the status line and in *error, and returns false.
+  bool reportFailure(const std::function<void()>& action, std::string* error);
   // workbench.cpp
   void onDocumentChange(DocumentChange c);
   void worldReplaced();  // new camera, the run dropped

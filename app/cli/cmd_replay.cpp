@@ -13,6 +13,7 @@
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
 #include "cli/command.hpp"
+#include "cli/frame_files.hpp"
 #include "common/args.hpp"
 
 namespace cp::cli {
@@ -39,12 +40,6 @@ const char* kHelp =
     "A truncated or corrupt log: every intact record before the bad one is replayed,\n"
     "the error (with record number and byte offset) goes to stderr, exit code 2.\n"
     "exit codes: 0 ok, 1 runtime failure, 2 bad input (corrupt log, failed --verify) or usage\n";
-
-std::string numbered(const std::string& prefix, uint64_t i, const std::string& suffix) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%05llu", static_cast<unsigned long long>(i));
-  return prefix + buf + suffix;
-}
 
 // Frames of another log must not be overwritten silently, nor mixed with this
 // one's: DIR must be empty unless --force, which removes the earlier frames.
@@ -119,10 +114,11 @@ int run(const std::vector<std::string>& argv) {
       if (f.truePose) ++withTruth;
       if (framesOut) {
         if (f.image.type() == CV_8UC3)
-          color::writeImageFile((fs::path(*framesOut) / numbered("frame_", f.index, ".png")).string(),
+          color::writeImageFile((fs::path(*framesOut) / cp::cli::numberedFile("frame_", f.index, ".png")).string(),
                                 color::ycbcrToBgr(f.image));
         if (!f.labels.empty())
-          color::writeImageFile((fs::path(*framesOut) / numbered("label_", f.index, ".png")).string(), f.labels);
+          color::writeImageFile((fs::path(*framesOut) / cp::cli::numberedFile("label_", f.index, ".png")).string(),
+                                f.labels);
       }
     }
   } catch (const InputError& e) {

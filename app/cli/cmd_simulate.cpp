@@ -21,6 +21,7 @@
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/world_io.hpp"
 #include "cli/command.hpp"
+#include "cli/frame_files.hpp"
 #include "common/args.hpp"
 
 namespace cp::cli {
@@ -49,12 +50,6 @@ const char* kHelp =
     "  --help                this text\n"
     "\n"
     "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage\n";
-
-std::string numbered(const std::string& prefix, uint64_t i, const std::string& suffix) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%05llu", static_cast<unsigned long long>(i));
-  return prefix + buf + suffix;
-}
 
 nlohmann::json poseJson(const Pose2& p) {
   return {{"x", p.x}, {"y", p.y}, {"theta_deg", p.theta * 180 / kPi}};
@@ -182,10 +177,11 @@ int run(const std::vector<std::string>& argv) {
     renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
     log.writeFrame(f);
 
-    color::writeImageFile((fs::path(framesDir) / numbered("frame_", f.index, ".png")).string(),
+    color::writeImageFile((fs::path(framesDir) / cp::cli::numberedFile("frame_", f.index, ".png")).string(),
                           color::ycbcrToBgr(f.image));
     if (!f.labels.empty()) {
-      color::writeImageFile((fs::path(labelsDir) / numbered("label_", f.index, ".png")).string(), f.labels);
+      color::writeImageFile((fs::path(labelsDir) / cp::cli::numberedFile("label_", f.index, ".png")).string(),
+                            f.labels);
       cv::Mat colored(f.labels.size(), CV_8UC3);
       for (int y = 0; y < f.labels.rows; ++y) {
         const uint8_t* l = f.labels.ptr<uint8_t>(y);
@@ -196,7 +192,8 @@ int run(const std::vector<std::string>& argv) {
         }
       }
       labelPixels += static_cast<uint64_t>(f.labels.total());
-      color::writeImageFile((fs::path(labelsDir) / numbered("label_", f.index, "_color.png")).string(), colored);
+      color::writeImageFile((fs::path(labelsDir) / cp::cli::numberedFile("label_", f.index, "_color.png")).string(),
+                            colored);
     }
     const int decile = static_cast<int>((i + 1) * 10 / frames);
     if (decile != lastDecile) {

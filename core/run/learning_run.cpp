@@ -47,6 +47,20 @@ std::string blockedEventJson(const Frame& f) {
   return j.dump();
 }
 
+// What a live run and a replay do after each planner step; true when the run ends there.
+bool endOfStep(LearnRunResult& res, const Frame& f, const Planner& planner,
+               const std::function<void(const Frame&, const Planner&)>& onFrame, const std::atomic<bool>* interrupt) {
+  if (onFrame) onFrame(f, planner);
+  res.robotTime = f.timestamp;
+  if (f.truePose) res.finalTruth = *f.truePose;
+  if (planner.done()) return true;
+  if (interrupt && interrupt->load()) {
+    res.interrupted = true;
+    return true;
+  }
+  return false;
+}
+
 void finish(LearnRunResult& res, const Planner& p) {
   res.colors = p.progress();
   for (auto& c : res.colors)
@@ -114,14 +128,7 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
       if (f.truePose) e.targetPose = *f.truePose;
       res.plan.push_back(e);
     }
-    if (opt.onFrame) opt.onFrame(f, planner);
-    res.robotTime = f.timestamp;
-    if (f.truePose) res.finalTruth = *f.truePose;
-    if (planner.done()) break;
-    if (opt.interrupt && opt.interrupt->load()) {
-      res.interrupted = true;
-      break;
-    }
+    if (endOfStep(res, f, planner, opt.onFrame, opt.interrupt)) break;
     if (f.timestamp + dt > opt.maxRobotTime) break;
   }
   res.slipEvents = src.robot().slipEvents();
@@ -182,14 +189,7 @@ LearnRunResult replayLearning(const World& world, const std::string& logPath, co
     res.images += !f.image.empty();
     planner.step(f);
     record(res, f, planner, lastPhase, lastEvent);
-    if (opt.onFrame) opt.onFrame(f, planner);
-    res.robotTime = f.timestamp;
-    if (f.truePose) res.finalTruth = *f.truePose;
-    if (planner.done()) break;
-    if (opt.interrupt && opt.interrupt->load()) {
-      res.interrupted = true;
-      break;
-    }
+    if (endOfStep(res, f, planner, opt.onFrame, opt.interrupt)) break;
   }
   // The last frame's record: at the end of the log it is already read; when the
   // planner finished first it precedes the next frame (read only if wanted).

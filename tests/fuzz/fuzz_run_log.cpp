@@ -4,7 +4,7 @@
 // The reader takes a path, so the input goes into a memfd and the reader opens
 // /proc/self/fd/N (no files on disk, nothing shared between fuzzer processes).
 // Each input is read twice: as it is, and with every CRC-32 it frames (the header
-// metadata's and each record's) recomputed, so mutations get past the checksums.
+// (version 2: the whole header's) and each record's) recomputed, so mutations get past the checksums.
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -36,7 +36,13 @@ void repairCrcs(std::vector<uint8_t>& b) {
   if (b.size() < kHeader) return;
   const uint64_t mlen = getLe(b, 16, 8);
   if (mlen > b.size() - kHeader || b.size() - kHeader - mlen < 4) return;
-  putCrc(b, kHeader, static_cast<size_t>(mlen));
+  if (getLe(b, 8, 4) >= 2) {  // version 2: the header CRC covers the fixed header bytes and the metadata
+    uint32_t crc = cp::crc32(b.data(), kHeader);
+    crc = cp::crc32(b.data() + kHeader, static_cast<size_t>(mlen), crc);
+    for (int i = 0; i < 4; ++i) b[kHeader + mlen + i] = static_cast<uint8_t>(crc >> (8 * i));
+  } else {
+    putCrc(b, kHeader, static_cast<size_t>(mlen));
+  }
   size_t pos = kHeader + static_cast<size_t>(mlen) + 4;
   while (b.size() - pos >= kRecordHead) {
     const uint64_t len = getLe(b, pos + 8, 8);
