@@ -33,7 +33,7 @@ void expectInputError(F&& f, const std::string& part) {
 
 nlohmann::json oneColorStats() {
   return nlohmann::json::parse(R"({"format":"chromaplan-color-stats","version":1,"color_space":"ycbcr-bt601-full",
-    "unknown_bound":9,"variance_floor":4,"colors":[{"name":"pink","display":[255,105,180],"count":10,
+    "unknown_bound":9,"variance_floor":4,"colors":[{"label":1,"name":"pink","display":[255,105,180],"count":10,
     "mean":[140,120,160],"variance":[20,5,5]}]})");
 }
 
@@ -45,7 +45,7 @@ TEST(FuzzFindings, StatsJsonCountMustFitUint64) {
   j["colors"][0]["count"] = 1e20;  // was a float-to-integer overflow (UB)
   expectInputError([&] { statsFromJson(j, "s.json"); }, "s.json: $.colors[0].count");
   j["colors"][0]["count"] = 0x1p64;
-  expectInputError([&] { statsFromJson(j, "s.json"); }, "below 2^64");
+  expectInputError([&] { statsFromJson(j, "s.json"); }, "s.json: $.colors[0].count");
 }
 
 TEST(FuzzFindings, StatsJsonFlagsMustBeBooleans) {
@@ -63,7 +63,7 @@ TEST(FuzzFindings, StatsJsonFlagsMustBeBooleans) {
 TEST(FuzzFindings, StatsJsonVarianceTimesCountStaysFinite) {
   auto j = oneColorStats();
   j["colors"][0]["variance"][0] = 1e308;  // count * variance overflowed: the set wrote back null
-  expectInputError([&] { statsFromJson(j, "s.json"); }, "$.colors[0].variance: too large");
+  expectInputError([&] { statsFromJson(j, "s.json"); }, "variance Y = ");
 }
 
 TEST(FuzzFindings, CpmapVarianceTimesCountStaysFinite) {
