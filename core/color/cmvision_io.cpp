@@ -221,6 +221,7 @@ std::string encodeCmvision(const MapBundle& b, double k, std::vector<std::string
   // Shrink each box to the cells it wins (first listed wins, as in CMVision):
   // the classification is unchanged, and an imported file exports as it was.
   std::vector<YuvBox> boxes;
+  boxes.reserve(cells.size());
   for (const CellBox& c : cells) boxes.push_back(toValues(c));
   ColorMap won;
   rasterizeBoxes(boxes, won);

@@ -98,7 +98,7 @@ class Reader {
     return {number(v[0], path + "[0]"), number(v[1], path + "[1]"), number(v[2], path + "[2]")};
   }
   Eigen::Vector3d position(const json& v, const std::string& path) const {
-    const Eigen::Vector3d p = vec3(v, path);
+    Eigen::Vector3d p = vec3(v, path);
     for (int k = 0; k < 3; ++k) coordinate(v[k], path + "[" + std::to_string(k) + "]");
     return p;
   }
