@@ -10,10 +10,24 @@ if(CHECK STREQUAL "benchmark")
 else()
   set(args --script "${script}")
 endif()
+# xvfb-run's own exit code is not the GUI's: its clean-up can fail (exit 5, "problem while
+# cleaning up temporary directory") after the GUI has exited cleanly, which made CI fail on a
+# test whose GUI did exactly what was expected. So the GUI's status is written to a file by a
+# shell between xvfb-run and the GUI, and that status is the one the checks below read.
+set(rc_file "${OUTDIR}/${NAME}.exit-code")
+file(REMOVE "${rc_file}")
 execute_process(
-  COMMAND xvfb-run -a -s "-screen 0 1600x900x24" "${GUI}" --size 1600x900 ${args}
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
+          sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 1600x900 ${args}
+  RESULT_VARIABLE xvfb_rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
+if(NOT EXISTS "${rc_file}")
+  message(FATAL_ERROR "chromaplan-gui did not run under xvfb-run (xvfb-run exited with ${xvfb_rc})")
+endif()
+file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
+if(NOT xvfb_rc EQUAL rc)
+  message(STATUS "xvfb-run exited with ${xvfb_rc}; chromaplan-gui exited with ${rc}")
+endif()
 if(CHECK STREQUAL "script-error")
   if(NOT rc EQUAL 1 OR NOT err MATCHES "${NAME}.script:3: '2x' is not a number")
     message(FATAL_ERROR "expected exit 1 and the bad number named, got exit ${rc}")
