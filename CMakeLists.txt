@@ -31,9 +31,15 @@ if(CHROMAPLAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CHROMAPLAN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
   endif()
-  # Coverage instrumentation and halting ASan+UBSan everywhere; the targets add -fsanitize=fuzzer at link.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
+  # Coverage instrumentation and halting sanitizers everywhere; the targets add -fsanitize=fuzzer at link.
+  # ASan+UBSan by default. "undefined" alone is for the long campaigns of the 2 MiB-table targets:
+  # ASan's allocator maps every 2 MiB table afresh, and those page faults are most of an execution
+  # (docs/fuzzing.md, "Speed").
+  set(CHROMAPLAN_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build (address,undefined or undefined)")
+  add_compile_options(-fsanitize=fuzzer-no-link,${CHROMAPLAN_FUZZ_SANITIZERS} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/bulk_loops.ignorelist)
+  add_link_options(-fsanitize=${CHROMAPLAN_FUZZ_SANITIZERS})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

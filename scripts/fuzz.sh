@@ -9,6 +9,9 @@
 #   --time S     seconds per target (default 600)
 #   --runs N     stop a target after N executions instead (e.g. --runs 1000000)
 #   --no-build   skip configure + build
+#   --ubsan-only build without ASan (UBSan and coverage only) in build/fuzz-ubsan: for the
+#                long campaigns of fuzz_col and fuzz_cpmap, whose 2 MiB tables ASan's
+#                allocator maps afresh on every input (docs/fuzzing.md, "Speed")
 #   --list       print the target names and exit
 # Further libFuzzer flags go after `--`, e.g. `scripts/fuzz.sh fuzz_cpmap -- -max_len=65536`.
 # New corpus entries go to build/fuzz/tests/fuzz/work/TARGET/corpus, crashes to
@@ -18,6 +21,7 @@ cd "$(dirname "$0")/.."
 
 targets_all=(fuzz_world_json fuzz_run_log fuzz_cpmap fuzz_col fuzz_cmvision fuzz_stats_json)
 build=build/fuzz
+sanitizers=address,undefined
 ci=0 build_it=1 seconds=600 runs="" targets=() extra=()
 while (($#)); do
   case "$1" in
@@ -25,8 +29,9 @@ while (($#)); do
     --time) seconds="$2"; shift ;;
     --runs) runs="$2"; shift ;;
     --no-build) build_it=0 ;;
+    --ubsan-only) build=build/fuzz-ubsan sanitizers=undefined ;;
     --list) printf '%s\n' "${targets_all[@]}"; exit 0 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     fuzz_*) targets+=("$1") ;;
     *) echo "fuzz.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -41,7 +46,7 @@ done
 if ((build_it)); then
   command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_C_COMPILER=clang -DCHROMAPLAN_FUZZ=ON -DCHROMAPLAN_BUILD_GUI=OFF -DCHROMAPLAN_BUILD_BENCH=OFF >/dev/null
+    -DCMAKE_C_COMPILER=clang -DCHROMAPLAN_FUZZ=ON -DCHROMAPLAN_FUZZ_SANITIZERS="$sanitizers" -DCHROMAPLAN_BUILD_GUI=OFF -DCHROMAPLAN_BUILD_BENCH=OFF >/dev/null
   cmake --build "$build" -j"${FUZZ_BUILD_JOBS:-2}" --target chromaplan_fuzzers
 fi
 

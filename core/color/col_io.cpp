@@ -4,6 +4,7 @@
 #include <set>
 
 #include "chromaplan/color/color_formats.hpp"
+#include "chromaplan/color/table_pass.hpp"
 #include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
@@ -31,9 +32,9 @@ int utColNumber(const std::string& name) {
 
 std::vector<uint8_t> encodeCol(const MapBundle& b, ColUnmapped policy, std::vector<std::string>* notes) {
   const std::vector<size_t> cells = labelCellCounts(b.map);
-  std::array<uint8_t, 256> lut{};  // our label -> UT number; 0 stays 0
-  std::string names;               // the --names that import needs to give back our labels
-  int freeValue = 8;               // first value above the UT numbers
+  LabelLut lut{};     // our label -> UT number; 0 stays 0
+  std::string names;  // the --names that import needs to give back our labels
+  int freeValue = 8;  // first value above the UT numbers
   for (size_t k = 1; k <= b.set.size(); ++k) {
     const std::string& name = b.set.at(static_cast<Label>(k)).name;
     const int ut = utColNumber(name);
@@ -51,8 +52,7 @@ std::vector<uint8_t> encodeCol(const MapBundle& b, ColUnmapped policy, std::vect
   }
   if (notes && !names.empty()) notes->push_back("import with --names " + names + " to keep these labels");
   std::vector<uint8_t> out(ColorMap::kCells);
-  const uint8_t* t = b.map.data();
-  for (size_t i = 0; i < ColorMap::kCells; ++i) out[i] = lut[t[i]];
+  translateLabels(b.map.data(), out.data(), ColorMap::kCells, lut, LabelLut{});
   return out;
 }
 
@@ -82,7 +82,7 @@ MapBundle decodeCol(const std::vector<uint8_t>& bytes, const std::string& source
   if (bytes.size() != ColorMap::kCells)
     throw InputError(source + ": a .col table has exactly 2097152 bytes, this file has " +
                      std::to_string(bytes.size()));
-  std::array<uint8_t, 256> lut{};  // table value -> our label; 0 = not named
+  LabelLut lut{};  // table value -> our label; 0 = not named
   MapBundle b;
   std::set<int> seen;
   for (const std::string& spec : names.empty() ? utColNames() : names) {
@@ -95,11 +95,12 @@ MapBundle decodeCol(const std::vector<uint8_t>& bytes, const std::string& source
       throw InputError(source + ": --names: " + e.what());
     }
   }
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    if (bytes[i] != 0 && lut[bytes[i]] == 0)
-      throw InputError(source + ": byte " + std::to_string(i) + " has label " + std::to_string(bytes[i]) +
-                       " but no color is named for it (pass --names)");
-    b.map.data()[i] = lut[bytes[i]];
+  LabelLut unnamed{};
+  for (size_t v = 1; v < lut.size(); ++v) unnamed[v] = lut[v] == 0;
+  if (translateLabels(bytes.data(), b.map.data(), bytes.size(), lut, unnamed)) {
+    const size_t i = firstFlagged(bytes.data(), bytes.size(), unnamed);
+    throw InputError(source + ": byte " + std::to_string(i) + " has label " + std::to_string(bytes[i]) +
+                     " but no color is named for it (pass --names)");
   }
   return b;
 }

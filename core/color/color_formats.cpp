@@ -83,13 +83,6 @@ std::vector<std::string> optionList(const FormatOptions& o, const std::string& n
   return items;
 }
 
-std::vector<size_t> labelCellCounts(const ColorMap& map) {
-  std::vector<size_t> n(256, 0);
-  const uint8_t* t = map.data();
-  for (size_t i = 0; i < ColorMap::kCells; ++i) ++n[t[i]];
-  return n;
-}
-
 bool isLearnt(const MapBundle& b, Label label) {
   if (b.set.at(label).stats.count() > 0) return true;
   const uint8_t* t = b.map.data();

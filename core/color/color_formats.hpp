@@ -62,8 +62,6 @@ std::vector<std::string> optionList(const FormatOptions& o, const std::string& n
 // A color is learnt if it has statistics or cells in the table. Never-learnt
 // colors (a world's clutter the run never reached) are left out of exports.
 bool isLearnt(const MapBundle& b, Label label);
-// Cells per label (index 0 = unknown).
-std::vector<size_t> labelCellCounts(const ColorMap& map);
 
 // Key for matching color names to another tool's names: lower case, letters
 // and digits only ("Field_Green", "field green" -> "fieldgreen").

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "chromaplan/color/table_pass.hpp"
 #include "chromaplan/util/errors.hpp"
 
 namespace cp::color {
@@ -15,10 +16,12 @@ MapBundle bundleFromSet(const ColorModelSet& set) {
 
 void checkTableLabels(const MapBundle& b, const std::string& source) {
   const uint8_t* t = b.map.data();
-  for (size_t i = 0; i < ColorMap::kCells; ++i)
-    if (t[i] > b.set.size())
-      throw InputError(source + ": table cell " + std::to_string(i) + " has label " + std::to_string(t[i]) +
-                       " but only " + std::to_string(b.set.size()) + " colors are defined");
+  if (maxLabel(t, ColorMap::kCells) <= b.set.size()) return;
+  LabelLut undefined{};
+  for (size_t v = b.set.size() + 1; v < undefined.size(); ++v) undefined[v] = 1;
+  const size_t i = firstFlagged(t, ColorMap::kCells, undefined);
+  throw InputError(source + ": table cell " + std::to_string(i) + " has label " + std::to_string(t[i]) + " but only " +
+                   std::to_string(b.set.size()) + " colors are defined");
 }
 
 }  // namespace cp::color

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "chromaplan/color/color_formats.hpp"
+#include "chromaplan/color/table_pass.hpp"
 #include "chromaplan/util/errors.hpp"
 
 namespace cp::color {

@@ -10,6 +10,11 @@
 #include "chromaplan/util/errors.hpp"
 #include "fuzz_common.hpp"
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  cp::fuzz::keepLargeBlocksOnTheHeap();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace cp::color;
   if (size == 0) return 0;

@@ -5,10 +5,12 @@
 // input as a crash. Failed oracle checks abort the same way, naming the check.
 #pragma once
 
+#include <malloc.h>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <vector>
 
@@ -23,6 +25,15 @@ namespace cp::fuzz {
   std::abort();
 }
 
+// glibc maps a 2 MiB block afresh on every allocation and returns it on free, so each
+// table a target builds costs 512 page faults, the larger part of an execution in a VM.
+// Keeping large blocks on the heap lets them be reused. (The ASan build has its own
+// allocator and ignores this; see docs/fuzzing.md, "Speed".)
+inline void keepLargeBlocksOnTheHeap() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
 // The color tables (.col, .cpmap) hold 2 MiB, far more than a mutator can handle
 // usefully, so those targets take the table run-length encoded: groups of 3 bytes
 // (label, run length - 1 as u16 little-endian) fill the cells in order; cells after
@@ -33,7 +44,8 @@ inline void expandTable(const uint8_t* p, size_t n, std::vector<uint8_t>& table,
   for (size_t i = 0; i + 3 <= n && at < cells; i += 3) {
     const size_t run = (static_cast<size_t>(p[i + 1]) | static_cast<size_t>(p[i + 2]) << 8) + 1;
     const size_t end = at + run < cells ? at + run : cells;
-    for (; at < end; ++at) table[at] = p[i];
+    std::memset(table.data() + at, p[i], end - at);
+    at = end;
   }
 }
 

@@ -34,6 +34,11 @@ void decodeAndCheck(const std::vector<uint8_t>& bytes) {
 
 }  // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  cp::fuzz::keepLargeBlocksOnTheHeap();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using cp::color::ColorMap;
   decodeAndCheck(std::vector<uint8_t>(data, data + size));
