@@ -24,8 +24,8 @@
 #include "chromaplan/views/run/camera_stream.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
+#include "gui_common.hpp"
 #include "script.hpp"
-#include "source_dir.hpp"
 
 namespace {
 
@@ -41,10 +41,6 @@ const char kUsage[] =
     "usage: chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]\n"
     "                      [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]\n"
     "                      [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n";
-
-bool isLog(const std::string& p) {
-  return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
-}
 
 cp::views::RgbaImage crop(const cp::views::RgbaImage& img, const cp::views::ScreenshotRequest& r) {
   if (r.w <= 0 || r.h <= 0) return img;
@@ -101,9 +97,7 @@ int main(int argc, char** argv) {
       }))
     return *rc;
   try {
-    cp::views::ContextOptions co;
-    co.width = a.size.w;
-    co.height = a.size.h;
+    cp::views::ContextOptions co = cp::gui::contextOfSize(a.size);
     co.title = "chromaplan workbench";
     co.vsync = a.benchmark == 0 && a.script.empty();
     auto ctx = cp::views::createGlfwContext(co);
@@ -114,7 +108,7 @@ int main(int argc, char** argv) {
     {
       cp::views::Workbench wb;
       std::string err;
-      const bool log = isLog(a.world);
+      const bool log = cp::gui::isRunLog(a.world);
       std::string world = a.world.empty() ? defaultWorld() : a.world;
       if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()});
       if (!wb.loadWorldFile(world, &err)) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());

@@ -26,7 +26,7 @@
 #include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
-#include "source_dir.hpp"
+#include "gui_common.hpp"
 
 namespace {
 
@@ -49,10 +49,6 @@ struct Options {
   int mapSlice = -1;
   bool topDown = false, noRun = false, recovery = true, help = false;
 };
-
-bool isLog(const std::string& p) {
-  return p.size() > 6 && p.compare(p.size() - 6, 6, ".cplog") == 0;
-}
 
 // Every option is checked here, before any rendering. Throws cp::cli::UsageError (exit 2).
 Options parse(int argc, char** argv) {
@@ -130,9 +126,7 @@ int main(int argc, char** argv) {
       }))
     return *rc;
   try {
-    cp::views::ContextOptions co;
-    co.width = a.size.w;
-    co.height = a.size.h;
+    cp::views::ContextOptions co = cp::gui::contextOfSize(a.size);
     auto ctx = cp::views::createOsmesaContext(co);
     cp::views::ImGuiSession session(*ctx, "", 1.0f);
     cp::views::WorkbenchOptions wo;
@@ -142,7 +136,7 @@ int main(int argc, char** argv) {
     {
       cp::views::Workbench wb(wo);
       std::string err;
-      const bool log = isLog(a.world);
+      const bool log = cp::gui::isRunLog(a.world);
       const std::string world =
           log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()}) : a.world;
       if (!wb.loadWorldFile(world, &err)) {
