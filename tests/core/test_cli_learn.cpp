@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -126,7 +127,11 @@ TEST(CliLearn, NonEmptyOutDirNeedsForce) {
 TEST(CliLearn, KilledForceRunLeavesTheOldSetOrTheNew) {
   const fs::path oldRef = base() / "old", newRef = base() / "new";
   ASSERT_EQ(run("learn " + q(kWorld) + " --seed 1 --quiet --out " + q(oldRef)).code, 0);
+  // The kill offsets are fractions of how long this very run takes here: fixed offsets
+  // missed the commit altogether under ASan on a loaded machine (the run took > 4 s).
+  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(run("learn " + q(kWorld) + " --seed 2 --quiet --out " + q(newRef)).code, 0);
+  const double runMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   // Every file but report.md and summary.json (wall times) is deterministic;
   // summary.json names its seed.
   auto setOf = [&](const fs::path& d) {
@@ -145,7 +150,10 @@ TEST(CliLearn, KilledForceRunLeavesTheOldSetOrTheNew) {
   const auto oldSet = setOf(oldRef), newSet = setOf(newRef);
   ASSERT_NE(oldSet, newSet);
   int sawOld = 0, sawNew = 0;
-  for (int ms : {50, 150, 300, 450, 600, 750, 900, 1100, 1400, 1800, 2500, 4000}) {
+  // Up to the end of the run (staging, then the swap near the end), and well past it so that one
+  // kill surely lands after the commit.
+  for (double f : {0.02, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 3.0}) {
+    const int ms = static_cast<int>(f * runMs);
     const fs::path out = base() / ("kill_" + std::to_string(ms));
     fs::copy(oldRef, out);
     const std::string cmd = "'" + std::string(CHROMAPLAN_CLI) + "' learn " + q(kWorld) +
