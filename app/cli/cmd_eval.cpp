@@ -26,8 +26,15 @@ constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 1
 Runs planned learning on each world (a directory means every *.json directly in it)
 for --trials trials. Each trial runs with recovery and, unless --no-baseline,
 again without it (the paper's behaviour); then drives to six test poses with
-the learnt map and with a supervised reference map to measure localization
-error, and scores both maps' segmentation against ground truth.
+the learnt map and with two reference maps built from ground truth of other
+views (HLabel, a lookup table like the paper's hand-labelled map, and a
+Gaussian fit) to measure localization error, and scores every map per color
+against ground truth on the drive and on views of every landmark. A trial
+succeeds only if the run certified itself and every learnt color reaches 80%
+recall and precision over at least 500 scored pixels (--no-localization: not
+scored, so no trial counts as a checked success). The report also gives the
+failure categories and the honesty checks (true pose off the carpet, body
+overlapping something solid).
 
 --jobs runs trials in parallel; results do not depend on the job count.
 --shard i/N runs only trial t of world w (in the order given) when
@@ -101,8 +108,9 @@ class Progress {
   bool tty_ = ::isatty(STDERR_FILENO) != 0;
 };
 
-int writeResults(const nlohmann::json& json, const std::vector<cp::TrialResult>& trials, const cp::cli::Args& args) {
-  const std::string report = cp::evaluationReport(trials);
+int writeResults(const nlohmann::json& json, const std::vector<cp::TrialResult>& trials, const cp::EvalOptions& opt,
+                 const cp::cli::Args& args) {
+  const std::string report = cp::evaluationReport(trials, opt);
   cp::writeFileAtomic(*args.get("json"), json.dump(1) + "\n");
   if (auto md = args.get("report")) cp::writeFileAtomic(*md, report);
   std::cout << report;
@@ -122,7 +130,7 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
     parts.push_back(std::move(part));
   }
   const cp::MergedResults m = cp::mergeShards(parts);
-  return writeResults(cp::trialsToJson(m.trials, m.options), m.trials, args);
+  return writeResults(cp::trialsToJson(m.trials, m.options), m.trials, m.options, args);
 }
 
 int run(const std::vector<std::string>& argv) {
@@ -156,7 +164,7 @@ int run(const std::vector<std::string>& argv) {
   auto trials = cp::runEvaluation(worlds, opt, [&](int done, int total) {
     if (!args.has("quiet")) progress(done, total);
   });
-  return writeResults(cp::shardResultsToJson(trials, opt, worlds), trials, args);
+  return writeResults(cp::shardResultsToJson(trials, opt, worlds), trials, opt, args);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -13,6 +14,8 @@
 
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/eval/eval_shard.hpp"
+#include "chromaplan/eval/eval_views.hpp"
+#include "chromaplan/eval/hlabel_map.hpp"
 #include "chromaplan/localization/localization_pipeline.hpp"
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/plan/path_follower.hpp"
@@ -26,31 +29,6 @@ namespace {
 
 uint64_t splitmix(uint64_t x) {
   return splitmix64(x);
-}
-
-struct MeanSd {
-  double mean = 0, sd = 0;
-  int n = 0;
-};
-MeanSd meanSd(const std::vector<double>& v) {
-  MeanSd m;
-  m.n = static_cast<int>(v.size());
-  if (v.empty()) return m;
-  m.mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-  double s = 0;
-  for (double x : v) s += (x - m.mean) * (x - m.mean);
-  m.sd = v.size() > 1 ? std::sqrt(s / (v.size() - 1)) : 0;
-  return m;
-}
-
-std::string fmt(double v, int prec) {
-  std::ostringstream ss;
-  ss << std::fixed << std::setprecision(prec) << v;
-  return ss.str();
-}
-std::string pm(const MeanSd& m, double scale, int prec, const char* unit) {
-  if (m.n == 0) return "n/a";
-  return fmt(m.mean * scale, prec) + " ± " + fmt(m.sd * scale, prec) + unit;
 }
 
 }  // namespace
@@ -79,7 +57,7 @@ std::vector<Pose2> testPoses(const World& world) {
 
 PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& models, const color::ColorMap& map,
                               const LearnRunOptions& run, uint64_t seed, std::vector<DriveFrame>* frames,
-                              int keepEvery) {
+                              int keepEvery, HonestyChecker* honesty) {
   PoseErrorStats out;
   SimSourceConfig sc = run.sim;
   sc.seed = seed;
@@ -108,18 +86,17 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
       src.setRenderImage(vision);
       src.next(f);
       loc.step(f, map, known);
+      if (honesty && f.truePose) honesty->check(*f.truePose);
       if (!f.image.empty()) {
         ++imageCount;
         if (frames && imageCount % keepEvery == 0 && f.truePose) {
           DriveFrame df;
           df.image = f.image.clone();
           df.labels = f.labels.clone();
-          Camera trueCam(rc.camera, f.cameraPose ? *f.cameraPose : CameraPose::fromRobot(*f.truePose, f.head, rc.head));
-          // "On or around the field": pixels the world model covers (carpet, lines,
-          // walls, goals, beacons) grown by 2 px for their borders, and below the horizon.
-          cv::Mat onField = projectModel(world, trueCam).regionIds != 0;
-          cv::dilate(onField, onField, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
-          df.roi = belowHorizonMask(trueCam) & onField;
+          df.seed = simFrameSeed(sc.seed, f.index);
+          df.pose = *f.truePose;
+          df.roi = scoringRoi(
+              world, Camera(rc.camera, f.cameraPose ? *f.cameraPose : CameraPose::fromRobot(*f.truePose, f.head, rc.head)));
           frames->push_back(df);
         }
       }
@@ -176,27 +153,30 @@ color::ColorModelSet supervisedModels(const World& world, const std::vector<Driv
   return set;
 }
 
-double segmentationAccuracy(const color::ColorMap& map, const std::vector<DriveFrame>& frames) {
-  int64_t total = 0, correct = 0;
-  cv::Mat pred;
-  for (const auto& f : frames) {
-    color::segment(map, f.image, pred);
-    for (int y = 0; y < pred.rows; ++y) {
-      const uint8_t* p = pred.ptr<uint8_t>(y);
-      const uint8_t* g = f.labels.ptr<uint8_t>(y);
-      const uint8_t* r = f.roi.ptr<uint8_t>(y);
-      for (int x = 0; x < pred.cols; ++x)
-        if (r[x]) {
-          ++total;
-          correct += p[x] == g[x];
-        }
-    }
-  }
-  return total ? static_cast<double>(correct) / total : 0.0;
+namespace {
+
+// A run's self-certified verdict, its ground-truth check and its failures, on `scored`.
+struct Verdict {
+  bool selfCertified = false, success = false;
+  CheckOutcome check = CheckOutcome::NotScored;
+  MapScore score;
+  std::vector<TrialFailure> failures;
+};
+Verdict judge(const World& world, const LearnRunResult& res, const std::vector<DriveFrame>* scored) {
+  Verdict v;
+  v.selfCertified = res.success;
+  if (scored) v.score = scoreMap(world, res.map, *scored);
+  v.check = checkOutcome(v.score);
+  v.success = v.selfCertified && v.check == CheckOutcome::Verified;
+  v.failures = classifyFailures(res, scored ? &v.score : nullptr);
+  return v;
 }
+
+}  // namespace
 
 TrialResult runTrial(const World& world, const std::string& worldPath, int trial, uint64_t seed,
                      const EvalOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
   TrialResult tr;
   tr.world = world.name;
   tr.worldPath = worldPath;
@@ -206,41 +186,65 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
   run.sim.seed = seed;
   run.sim.illumination = opt.illumination;
   run.logPath.clear();
-  run.onFrame = nullptr;
   tr.illumination = opt.illumination.empty() ? world.illuminations.front().name : opt.illumination;
+  const RobotConfig& rc = run.sim.robot;
+  HonestyChecker honesty(world, rc.body);
+  run.onFrame = [&honesty](const Frame& f, const Planner&) {
+    if (f.truePose) honesty.check(*f.truePose);
+  };
 
   run.planner.recovery = true;
-  LearnRunResult res = runLearning(world, run);
-  tr.success = res.success;
+  const LearnRunResult res = runLearning(world, run);
   tr.timeToLearn = res.robotTime;
-  tr.wallSeconds = res.wallSeconds;
   tr.recoveries = res.recoveries;
+  tr.blockedEvents = res.blockedEvents;
   for (const auto& c : res.colors)
     if (!c.learnt) tr.failedColors.push_back(c.name);
 
+  LearnRunResult resNo;
   if (opt.withoutRecovery) {
     LearnRunOptions r2 = run;
     r2.planner.recovery = false;
-    LearnRunResult res2 = runLearning(world, r2);
-    tr.successNoRecovery = res2.success;
+    resNo = runLearning(world, r2);
     tr.ranNoRecovery = true;
   }
 
+  std::vector<DriveFrame> scored;
   if (opt.measureLocalization) {
-    // Both drives use the same seed: the same slippage and noise sequence.
+    // The drives share one seed: the same slippage and noise sequence.
     const uint64_t driveSeed = splitmix(seed ^ 0xd41e);
-    std::vector<DriveFrame> frames;
-    tr.locLearnt = driveTestPoses(world, res.models, res.map, run, driveSeed, &frames);
-    // Supervised map from the even frames; both maps are scored on the odd ones.
-    std::vector<DriveFrame> fit, test;
-    for (size_t i = 0; i < frames.size(); ++i) (i % 2 ? test : fit).push_back(frames[i]);
-    color::ColorModelSet sup = supervisedModels(world, fit, res.models.params);
-    color::ColorMap supMap;
-    color::buildColorMap(sup, supMap);
-    tr.segLearnt = segmentationAccuracy(res.map, test);
-    tr.segSupervised = segmentationAccuracy(supMap, test);
-    tr.locSupervised = driveTestPoses(world, sup, supMap, run, driveSeed);
+    tr.locLearnt = driveTestPoses(world, res.models, res.map, run, driveSeed, &scored, 16, &honesty);
+    const CameraSimulator sim(world, world.illumination(tr.illumination), run.sim.simulator);
+    for (auto& f : landmarkViews(world, sim, rc, seed)) scored.push_back(std::move(f));
+    // The references never see a scored frame: other poses, other noise seeds.
+    const std::vector<DriveFrame> training = referenceTrainingViews(world, sim, rc, seed);
+    color::ColorMap hlabel, gauss;
+    buildHLabelMap(world, training, hlabel);
+    const color::ColorModelSet sup = supervisedModels(world, training, res.models.params);
+    color::buildColorMap(sup, gauss);
+    tr.segHLabel = scoreMap(world, hlabel, scored);
+    tr.segSupervised = scoreMap(world, gauss, scored);
+    // The HLabel drive localizes with every schedule color known, as the Gaussian one does.
+    tr.locHLabel = driveTestPoses(world, sup, hlabel, run, driveSeed, nullptr, 16, &honesty);
+    tr.locSupervised = driveTestPoses(world, sup, gauss, run, driveSeed, nullptr, 16, &honesty);
   }
+  const std::vector<DriveFrame>* s = opt.measureLocalization ? &scored : nullptr;
+  Verdict v = judge(world, res, s);
+  tr.selfCertified = v.selfCertified;
+  tr.success = v.success;
+  tr.check = v.check;
+  tr.segLearnt = std::move(v.score);
+  tr.failures = std::move(v.failures);
+  if (tr.ranNoRecovery) {
+    Verdict vn = judge(world, resNo, s);
+    tr.selfCertifiedNoRecovery = vn.selfCertified;
+    tr.successNoRecovery = vn.success;
+    tr.checkNoRecovery = vn.check;
+    tr.segNoRecovery = std::move(vn.score);
+    tr.failuresNoRecovery = std::move(vn.failures);
+  }
+  tr.honesty = honesty.count();
+  tr.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return tr;
 }
 
@@ -284,29 +288,86 @@ std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPath
   return results;
 }
 
+namespace {
+
+constexpr int kFormatVersion = 2;
+
+nlohmann::json locJson(const PoseErrorStats& s) {
+  return {{"ex", s.ex}, {"ey", s.ey}, {"eth", s.eth}};
+}
+void locFromJson(const nlohmann::json& l, PoseErrorStats& s) {
+  s.ex = l.at("ex").get<std::vector<double>>();
+  s.ey = l.at("ey").get<std::vector<double>>();
+  s.eth = l.at("eth").get<std::vector<double>>();
+}
+
+nlohmann::json scoreJson(const MapScore& m) {
+  nlohmann::json colors = nlohmann::json::array();
+  for (const auto& c : m.colors)
+    colors.push_back({{"color", c.color}, {"truth", c.truth}, {"predicted", c.predicted}, {"correct", c.correct}});
+  return {{"pixels", m.pixels}, {"correct", m.correct}, {"colors", colors}};
+}
+MapScore scoreFromJson(const nlohmann::json& j) {
+  MapScore m;
+  m.pixels = j.at("pixels").get<int64_t>();
+  m.correct = j.at("correct").get<int64_t>();
+  for (const auto& c : j.at("colors"))
+    m.colors.push_back(ColorScore{c.at("color").get<std::string>(), c.at("truth").get<int64_t>(),
+                                  c.at("predicted").get<int64_t>(), c.at("correct").get<int64_t>()});
+  return m;
+}
+
+nlohmann::json failuresJson(const std::vector<TrialFailure>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& f : v) a.push_back({{"category", f.category}, {"color", f.color}, {"detail", f.detail}});
+  return a;
+}
+std::vector<TrialFailure> failuresFromJson(const nlohmann::json& a) {
+  std::vector<TrialFailure> v;
+  for (const auto& f : a)
+    v.push_back({f.at("category").get<std::string>(), f.at("color").get<std::string>(),
+                 f.at("detail").get<std::string>()});
+  return v;
+}
+
+}  // namespace
+
 nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOptions& opt) {
   nlohmann::json arr = nlohmann::json::array();
   for (const auto& t : trials) {
-    arr.push_back(
-        {{"world", t.world},
-         {"world_path", t.worldPath},
-         {"trial", t.trial},
-         {"seed", t.seed},
-         {"illumination", t.illumination},
-         {"success", t.success},
-         {"success_no_recovery", t.successNoRecovery},
-         {"ran_no_recovery", t.ranNoRecovery},
-         {"time_to_learn_s", t.timeToLearn},
-         {"wall_s", t.wallSeconds},
-         {"recoveries", t.recoveries},
-         {"failed_colors", t.failedColors},
-         {"loc_learnt", {{"ex", t.locLearnt.ex}, {"ey", t.locLearnt.ey}, {"eth", t.locLearnt.eth}}},
-         {"loc_supervised", {{"ex", t.locSupervised.ex}, {"ey", t.locSupervised.ey}, {"eth", t.locSupervised.eth}}},
-         {"seg_learnt", t.segLearnt},
-         {"seg_supervised", t.segSupervised}});
+    arr.push_back({{"world", t.world},
+                   {"world_path", t.worldPath},
+                   {"trial", t.trial},
+                   {"seed", t.seed},
+                   {"illumination", t.illumination},
+                   {"self_certified", t.selfCertified},
+                   {"success", t.success},
+                   {"check", toString(t.check)},
+                   {"ran_no_recovery", t.ranNoRecovery},
+                   {"self_certified_no_recovery", t.selfCertifiedNoRecovery},
+                   {"success_no_recovery", t.successNoRecovery},
+                   {"check_no_recovery", toString(t.checkNoRecovery)},
+                   {"time_to_learn_s", t.timeToLearn},
+                   {"wall_s", t.wallSeconds},
+                   {"recoveries", t.recoveries},
+                   {"blocked_events", t.blockedEvents},
+                   {"failed_colors", t.failedColors},
+                   {"failures", failuresJson(t.failures)},
+                   {"failures_no_recovery", failuresJson(t.failuresNoRecovery)},
+                   {"honesty",
+                    {{"poses", t.honesty.poses},
+                     {"off_carpet", t.honesty.offCarpet},
+                     {"body_overlaps", t.honesty.bodyOverlaps}}},
+                   {"loc_learnt", locJson(t.locLearnt)},
+                   {"loc_hlabel", locJson(t.locHLabel)},
+                   {"loc_supervised", locJson(t.locSupervised)},
+                   {"seg_learnt", scoreJson(t.segLearnt)},
+                   {"seg_hlabel", scoreJson(t.segHLabel)},
+                   {"seg_supervised", scoreJson(t.segSupervised)},
+                   {"seg_no_recovery", scoreJson(t.segNoRecovery)}});
   }
   return {{"format", "chromaplan-eval"},
-          {"version", 1},
+          {"version", kFormatVersion},
           {"trials_per_world", opt.trials},
           {"base_seed", opt.seed},
           {"shard", {opt.shardIndex, opt.shardCount}},
@@ -318,122 +379,58 @@ std::vector<TrialResult> trialsFromJson(const nlohmann::json& j, const std::stri
       !j["results"].is_array())
     throw InputError(source +
                      ": not a chromaplan-eval results file (expected format \"chromaplan-eval\" and results[])");
+  // Version 1 files have no ground-truth check: their "success" is what version 2
+  // calls "self_certified", and they lack HLabel and per-color scores. Reading
+  // them with defaults would pass self-certified runs off as checked ones.
+  const int version = j.value("version", 1);
+  if (version != kFormatVersion)
+    throw InputError(source + ": $.version: " + std::to_string(version) + " (this chromaplan reads version " +
+                     std::to_string(kFormatVersion) +
+                     "; version 1 lacks results[].self_certified, check, seg_hlabel and the per-color scores: "
+                     "re-run eval)");
   std::vector<TrialResult> out;
   size_t i = 0;
   try {
     for (; i < j["results"].size(); ++i) {
       const auto& r = j["results"][i];
       TrialResult t;
+      const std::string where = source + ": results[" + std::to_string(i) + "]";
       t.world = r.at("world").get<std::string>();
-      t.worldPath = r.value("world_path", "");
+      t.worldPath = r.at("world_path").get<std::string>();
       t.trial = r.at("trial").get<int>();
       t.seed = r.at("seed").get<uint64_t>();
-      t.illumination = r.value("illumination", "");
+      t.illumination = r.at("illumination").get<std::string>();
+      t.selfCertified = r.at("self_certified").get<bool>();
       t.success = r.at("success").get<bool>();
-      t.successNoRecovery = r.value("success_no_recovery", false);
-      t.ranNoRecovery = r.value("ran_no_recovery", false);
+      t.check = checkOutcomeFromString(r.at("check").get<std::string>(), where + ".check");
+      t.ranNoRecovery = r.at("ran_no_recovery").get<bool>();
+      t.selfCertifiedNoRecovery = r.at("self_certified_no_recovery").get<bool>();
+      t.successNoRecovery = r.at("success_no_recovery").get<bool>();
+      t.checkNoRecovery =
+          checkOutcomeFromString(r.at("check_no_recovery").get<std::string>(), where + ".check_no_recovery");
       t.timeToLearn = r.at("time_to_learn_s").get<double>();
-      t.wallSeconds = r.value("wall_s", 0.0);
-      t.recoveries = r.value("recoveries", 0);
-      t.failedColors = r.value("failed_colors", std::vector<std::string>{});
-      auto loc = [](const nlohmann::json& l, PoseErrorStats& s) {
-        s.ex = l.at("ex").get<std::vector<double>>();
-        s.ey = l.at("ey").get<std::vector<double>>();
-        s.eth = l.at("eth").get<std::vector<double>>();
-      };
-      loc(r.at("loc_learnt"), t.locLearnt);
-      loc(r.at("loc_supervised"), t.locSupervised);
-      t.segLearnt = r.at("seg_learnt").get<double>();
-      t.segSupervised = r.at("seg_supervised").get<double>();
+      t.wallSeconds = r.at("wall_s").get<double>();
+      t.recoveries = r.at("recoveries").get<int>();
+      t.blockedEvents = r.at("blocked_events").get<int>();
+      t.failedColors = r.at("failed_colors").get<std::vector<std::string>>();
+      t.failures = failuresFromJson(r.at("failures"));
+      t.failuresNoRecovery = failuresFromJson(r.at("failures_no_recovery"));
+      const auto& h = r.at("honesty");
+      t.honesty = {h.at("poses").get<int64_t>(), h.at("off_carpet").get<int64_t>(),
+                   h.at("body_overlaps").get<int64_t>()};
+      locFromJson(r.at("loc_learnt"), t.locLearnt);
+      locFromJson(r.at("loc_hlabel"), t.locHLabel);
+      locFromJson(r.at("loc_supervised"), t.locSupervised);
+      t.segLearnt = scoreFromJson(r.at("seg_learnt"));
+      t.segHLabel = scoreFromJson(r.at("seg_hlabel"));
+      t.segSupervised = scoreFromJson(r.at("seg_supervised"));
+      t.segNoRecovery = scoreFromJson(r.at("seg_no_recovery"));
       out.push_back(t);
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source + ": results[" + std::to_string(i) + "]: " + e.what());
   }
   return out;
-}
-
-std::string evaluationReport(const std::vector<TrialResult>& trials) {
-  std::map<std::string, std::vector<const TrialResult*>> byWorld;
-  std::vector<std::string> order;
-  for (const auto& t : trials) {
-    const std::string key = t.world + (t.illumination.empty() ? "" : " / " + t.illumination);
-    if (!byWorld.count(key)) order.push_back(key);
-    byWorld[key].push_back(&t);
-  }
-  std::ostringstream md;
-  md << "# chromaplan evaluation\n\n";
-  md << "Trials: " << trials.size()
-     << ". A trial succeeds if every color is learnt and valid. Localization error is "
-        "the absolute error at 6 test poses reached using only the map; segmentation accuracy counts pixels on or "
-        "around the field (the world model's projection grown by 2 px) below the horizon, against ground truth. The "
-        "supervised map is fitted to ground-truth "
-        "labels of the same drive (the paper's hand-labelled baseline).\n\n";
-  md << "| configuration | trials | success | success w/o recovery | loc X learnt | loc Y learnt | loc θ learnt | loc "
-        "X "
-        "supervised | loc Y supervised | loc θ supervised | seg learnt | seg supervised | time to learn |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::vector<double> rates, ratesNo;
-  PoseErrorStats allL, allS;
-  std::vector<double> segL, segS, ttl;
-  for (const auto& key : order) {
-    const auto& v = byWorld[key];
-    int ok = 0, okNo = 0, ranNo = 0;
-    PoseErrorStats l, s;
-    std::vector<double> sl, ss, tt;
-    for (const auto* t : v) {
-      ok += t->success;
-      okNo += t->successNoRecovery;
-      ranNo += t->ranNoRecovery;
-      auto app = [](std::vector<double>& a, const std::vector<double>& b) { a.insert(a.end(), b.begin(), b.end()); };
-      app(l.ex, t->locLearnt.ex), app(l.ey, t->locLearnt.ey), app(l.eth, t->locLearnt.eth);
-      app(s.ex, t->locSupervised.ex), app(s.ey, t->locSupervised.ey), app(s.eth, t->locSupervised.eth);
-      if (t->segLearnt >= 0) sl.push_back(t->segLearnt), ss.push_back(t->segSupervised);
-      if (t->success) tt.push_back(t->timeToLearn);
-    }
-    const double rate = static_cast<double>(ok) / v.size();
-    rates.push_back(rate);
-    if (ranNo) ratesNo.push_back(static_cast<double>(okNo) / ranNo);
-    md << "| " << key << " | " << v.size() << " | " << fmt(100 * rate, 0) << "% | "
-       << (ranNo ? fmt(100.0 * okNo / ranNo, 0) + "%" : "n/a") << " | " << pm(meanSd(l.ex), 100, 1, " cm") << " | "
-       << pm(meanSd(l.ey), 100, 1, " cm") << " | " << pm(meanSd(l.eth), 180 / M_PI, 1, "°") << " | "
-       << pm(meanSd(s.ex), 100, 1, " cm") << " | " << pm(meanSd(s.ey), 100, 1, " cm") << " | "
-       << pm(meanSd(s.eth), 180 / M_PI, 1, "°") << " | " << (sl.empty() ? "n/a" : fmt(100 * meanSd(sl).mean, 1) + "%")
-       << " | " << (ss.empty() ? "n/a" : fmt(100 * meanSd(ss).mean, 1) + "%") << " | " << pm(meanSd(tt), 1, 1, " s")
-       << " |\n";
-    allL.ex.insert(allL.ex.end(), l.ex.begin(), l.ex.end());
-    allL.ey.insert(allL.ey.end(), l.ey.begin(), l.ey.end());
-    allL.eth.insert(allL.eth.end(), l.eth.begin(), l.eth.end());
-    allS.ex.insert(allS.ex.end(), s.ex.begin(), s.ex.end());
-    allS.ey.insert(allS.ey.end(), s.ey.begin(), s.ey.end());
-    allS.eth.insert(allS.eth.end(), s.eth.begin(), s.eth.end());
-    segL.insert(segL.end(), sl.begin(), sl.end());
-    segS.insert(segS.end(), ss.begin(), ss.end());
-    ttl.insert(ttl.end(), tt.begin(), tt.end());
-  }
-  const MeanSd r = meanSd(rates), rn = meanSd(ratesNo);
-  const double worst = rates.empty() ? 0 : *std::min_element(rates.begin(), rates.end());
-  const double best = rates.empty() ? 0 : *std::max_element(rates.begin(), rates.end());
-  const double worstNo = ratesNo.empty() ? 0 : *std::min_element(ratesNo.begin(), ratesNo.end());
-  md << "\n## Overall, beside the paper (Sridharan & Stone, Table 1)\n\n";
-  md << "| measure | paper, greedy | paper, hand-labelled | ICINCO 2008 | chromaplan (recovery) | chromaplan (no "
-        "recovery) | chromaplan supervised map |\n";
-  md << "|---|---|---|---|---|---|---|\n";
-  md << "| planning success, average | 90.0 ± 10.7% | | 100% | " << fmt(100 * r.mean, 1) << " ± " << fmt(100 * r.sd, 1)
-     << "% | " << (ratesNo.empty() ? "n/a" : fmt(100 * rn.mean, 1) + " ± " + fmt(100 * rn.sd, 1) + "%") << " | |\n";
-  md << "| planning success, worst | 70% | | | " << fmt(100 * worst, 0) << "% | "
-     << (ratesNo.empty() ? "n/a" : fmt(100 * worstNo, 0) + "%") << " | |\n";
-  md << "| planning success, best | 100% | | | " << fmt(100 * best, 0) << "% | | |\n";
-  md << "| localization error X | 8.6 ± 3.7 cm | ≈6 cm | 7.6 cm | " << pm(meanSd(allL.ex), 100, 1, " cm") << " | | "
-     << pm(meanSd(allS.ex), 100, 1, " cm") << " |\n";
-  md << "| localization error Y | 13.1 ± 5.3 cm | ≈8 cm | 11.1 cm | " << pm(meanSd(allL.ey), 100, 1, " cm") << " | | "
-     << pm(meanSd(allS.ey), 100, 1, " cm") << " |\n";
-  md << "| localization error θ | 9.0 ± 7.7° | ≈4° | 9° | " << pm(meanSd(allL.eth), 180 / M_PI, 1, "°") << " | | "
-     << pm(meanSd(allS.eth), 180 / M_PI, 1, "°") << " |\n";
-  md << "| segmentation accuracy | 96.7% | 99% | | " << (segL.empty() ? "n/a" : fmt(100 * meanSd(segL).mean, 1) + "%")
-     << " | | " << (segS.empty() ? "n/a" : fmt(100 * meanSd(segS).mean, 1) + "%") << " |\n";
-  md << "| time to learn (robot) | < 5 min | > 1 h labelling | ≈6 min | " << pm(meanSd(ttl), 1, 1, " s") << " | | |\n";
-  return md.str();
 }
 
 }  // namespace cp

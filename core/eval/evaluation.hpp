@@ -1,20 +1,25 @@
-// `chromaplan eval`: reproduces the paper's Table 1 on the simulator.
+// `chromaplan eval`: reproduces the paper's Table 1 on the simulator, and
+// evaluates like a reviewer would (docs/planner.md, "Evaluation protocol").
 // Per trial: a learning run (with recovery, and again without it for the
-// paper-style success rate), then drives to fixed test poses using only the
-// learnt map to measure localization error, and the same drive with a
-// supervised reference map fitted from ground-truth labels (the paper's
-// hand-labelled baseline). Segmentation accuracy of both maps is measured
-// against ground truth on frames of the drive, counting only pixels on or
-// around the field (covered by the world model's projection, grown by 2 px)
-// and below the horizon.
+// paper-style success rate); then the test drive to fixed poses using only the
+// learnt map (localization error), and the same drive with two reference maps
+// built from ground truth: HLabel (a lookup table, hlabel_map.hpp, standing in
+// for the paper's hand-labelled map) and a Gaussian fit (supervisedModels).
+// Both references are built from views other than the scored ones
+// (eval_views.hpp). Every map is scored per color on the drive's frames plus
+// standing views of every landmark (map_score.hpp). A trial succeeds only if the
+// run certified itself AND every learnt color passes the ground-truth check.
 // Trials run in parallel; each has its own seed, so results do not depend on
 // the job count.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "chromaplan/eval/map_score.hpp"
+#include "chromaplan/eval/trial_audit.hpp"
 #include "chromaplan/run/learning_run.hpp"
 
 namespace cp {
@@ -40,15 +45,21 @@ struct TrialResult {
   int trial = 0;
   uint64_t seed = 0;
   std::string illumination;
-  bool success = false;  // with recovery
-  bool successNoRecovery = false;
+  bool selfCertified = false;  // the run's own verdict: every color learnt and Valid()
+  bool success = false;        // selfCertified and the ground-truth check verified every color
+  CheckOutcome check = CheckOutcome::NotScored;
   bool ranNoRecovery = false;
+  bool selfCertifiedNoRecovery = false, successNoRecovery = false;
+  CheckOutcome checkNoRecovery = CheckOutcome::NotScored;
   double timeToLearn = 0;  // robot seconds until the run finished (successful runs)
-  double wallSeconds = 0;
+  double wallSeconds = 0;  // the whole trial: both runs, drives, views and scoring
   int recoveries = 0;
+  int blockedEvents = 0;  // contacts with the solid world in the run with recovery
   std::vector<std::string> failedColors;
-  PoseErrorStats locLearnt, locSupervised;
-  double segLearnt = -1, segSupervised = -1;  // accuracy in [0,1], -1 if not measured
+  std::vector<TrialFailure> failures, failuresNoRecovery;  // empty for a success
+  HonestyCount honesty;                                    // every run and drive of the trial
+  PoseErrorStats locLearnt, locHLabel, locSupervised;
+  MapScore segLearnt, segHLabel, segSupervised, segNoRecovery;  // unscored (pixels 0) if not measured
 };
 
 // Runs one trial (deterministic for its seed).
@@ -61,28 +72,26 @@ std::vector<TrialResult> runEvaluation(const std::vector<std::string>& worldPath
 
 nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOptions& opt);
 std::vector<TrialResult> trialsFromJson(const nlohmann::json& j, const std::string& source);
-// The Markdown report: per-configuration table plus the overall figures beside the paper's.
-std::string evaluationReport(const std::vector<TrialResult>& trials);
+// The Markdown report: per-configuration table, the overall figures beside the
+// paper's, the targets against HLabel, per-color scores, failure categories and
+// the honesty checks. `opt` gives the base seed and trials per world.
+std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalOptions& opt);
 
 // Per-trial seed: a mix of the base seed, the world's name and the trial number.
 uint64_t trialSeed(uint64_t base, const std::string& world, int trial);
 
 // Localization test drive (also used by tests): drives from the world's start to
 // each test pose using `map`, returns the absolute pose errors at each arrival,
-// and collects every `keepEvery`-th image with ground truth for segmentation scoring.
-struct DriveFrame {
-  cv::Mat image, labels, roi;
-};
+// collects every `keepEvery`-th image with ground truth for segmentation scoring,
+// and checks every true pose with `honesty` (if given).
 PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& models, const color::ColorMap& map,
                               const LearnRunOptions& run, uint64_t seed, std::vector<DriveFrame>* frames = nullptr,
-                              int keepEvery = 8);
+                              int keepEvery = 16, HonestyChecker* honesty = nullptr);
 std::vector<Pose2> testPoses(const World& world);
 
 // The supervised reference map: Gaussians fitted to the ground-truth labels of
 // `frames` (boundary pixels excluded, as a careful labeller would).
 color::ColorModelSet supervisedModels(const World& world, const std::vector<DriveFrame>& frames,
                                       const color::ModelParams& params);
-// Fraction of ROI pixels whose map label equals the ground truth (0 = background must stay unknown).
-double segmentationAccuracy(const color::ColorMap& map, const std::vector<DriveFrame>& frames);
 
 }  // namespace cp
