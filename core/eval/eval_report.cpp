@@ -155,10 +155,10 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
     }
     md << "| " << key << " | " << c.trials << " | " << c.successCell() << " | " << pctOf(c.self, c.trials) << " | "
        << c.successNoCell() << " | " << (c.ranNo ? pctOf(c.selfNo, c.ranNo) : "n/a") << " | " << locCell(c.locL)
-       << " | " << locCell(c.locH) << " | " << locCell(c.locS) << " | " << segCell(c.segL) << " | "
-       << segCell(c.segH) << " | " << segCell(c.segS) << " | " << recallCell(c.segL) << " | " << recallCell(c.segH)
-       << " | " << c.categoriesCell() << " | " << pm(meanSd(c.timeToLearn), 1, 1, " s") << " | "
-       << fmt(meanSd(c.wall).mean, 1) << " s wall |\n";
+       << " | " << locCell(c.locH) << " | " << locCell(c.locS) << " | " << segCell(c.segL) << " | " << segCell(c.segH)
+       << " | " << segCell(c.segS) << " | " << recallCell(c.segL) << " | " << recallCell(c.segH) << " | "
+       << c.categoriesCell() << " | " << pm(meanSd(c.timeToLearn), 1, 1, " s") << " | " << fmt(meanSd(c.wall).mean, 1)
+       << " s wall |\n";
   }
   auto worstOf = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); };
   auto bestOf = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
@@ -183,15 +183,12 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
      << avg(ratesSelfNo, ranNo) << " | | |\n";
   md << "| planning success (self-certified), worst | | | | " << pctIf(worstOf(ratesSelf), true) << " | "
      << pctIf(worstOf(ratesSelfNo), ranNo) << " | | |\n";
-  md << "| localization error X | 8.6 ± 3.7 cm | ≈6 cm | 7.6 cm | " << pm(meanSd(all.locL.ex), 100, 1, " cm")
-     << " | | " << pm(meanSd(all.locH.ex), 100, 1, " cm") << " | " << pm(meanSd(all.locS.ex), 100, 1, " cm")
-     << " |\n";
+  md << "| localization error X | 8.6 ± 3.7 cm | ≈6 cm | 7.6 cm | " << pm(meanSd(all.locL.ex), 100, 1, " cm") << " | | "
+     << pm(meanSd(all.locH.ex), 100, 1, " cm") << " | " << pm(meanSd(all.locS.ex), 100, 1, " cm") << " |\n";
   md << "| localization error Y | 13.1 ± 5.3 cm | ≈8 cm | 11.1 cm | " << pm(meanSd(all.locL.ey), 100, 1, " cm")
-     << " | | " << pm(meanSd(all.locH.ey), 100, 1, " cm") << " | " << pm(meanSd(all.locS.ey), 100, 1, " cm")
-     << " |\n";
-  md << "| localization error θ | 9.0 ± 7.7° | ≈4° | 9° | " << pm(meanSd(all.locL.eth), 180 / M_PI, 1, "°")
-     << " | | " << pm(meanSd(all.locH.eth), 180 / M_PI, 1, "°") << " | "
-     << pm(meanSd(all.locS.eth), 180 / M_PI, 1, "°") << " |\n";
+     << " | | " << pm(meanSd(all.locH.ey), 100, 1, " cm") << " | " << pm(meanSd(all.locS.ey), 100, 1, " cm") << " |\n";
+  md << "| localization error θ | 9.0 ± 7.7° | ≈4° | 9° | " << pm(meanSd(all.locL.eth), 180 / M_PI, 1, "°") << " | | "
+     << pm(meanSd(all.locH.eth), 180 / M_PI, 1, "°") << " | " << pm(meanSd(all.locS.eth), 180 / M_PI, 1, "°") << " |\n";
   MapScore segNo;
   for (const auto& t : trials) segNo.add(t.segNoRecovery);
   md << "| segmentation accuracy | 96.7% | 99% | | " << segCell(all.segL) << " | " << segCell(segNo) << " | "
@@ -224,9 +221,9 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
         if (c.truth >= ColorCheck::kMinPixels && c.recall() < worstWorldRecall)
           worstWorldRecall = c.recall(), worstWorld = key + ", " + c.color;
     md << "| every color's recall >= 90% (learnt map) | worst color over the set: "
-       << (worstColor ? worstColor->color + " " + pct(worstColor->recall()) : "n/a") << "; worst in one configuration: "
-       << worstWorld << " " << (worstWorldRecall <= 1 ? pct(worstWorldRecall) : "") << " | "
-       << met(worstColor && worstColor->recall() >= 0.9) << " |\n";
+       << (worstColor ? worstColor->color + " " + pct(worstColor->recall()) : "n/a")
+       << "; worst in one configuration: " << worstWorld << " " << (worstWorldRecall <= 1 ? pct(worstWorldRecall) : "")
+       << " | " << met(worstColor && worstColor->recall() >= 0.9) << " |\n";
   } else {
     md << "| segmentation and per-color recall | n/a (not scored: --no-localization) | |\n";
   }
@@ -238,8 +235,8 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
        << fmt(100 * dy, 1) << " cm, θ " << fmt(dt, 1) << "° | " << met(dx <= 0.02 && dy <= 0.02 && dt <= 2) << " |\n";
   }
   md << "| true pose never leaves the carpet | " << all.honesty.offCarpet << " of " << all.honesty.poses
-     << " true poses off the carpet, in " << all.offCarpetTrials << " trial(s) | "
-     << met(all.honesty.offCarpet == 0) << " |\n";
+     << " true poses off the carpet, in " << all.offCarpetTrials << " trial(s) | " << met(all.honesty.offCarpet == 0)
+     << " |\n";
   md << "| body never overlaps anything solid | " << all.honesty.bodyOverlaps << " of " << all.honesty.poses
      << " true poses overlapping a landmark, goal or wall, in " << all.overlapTrials << " trial(s) | "
      << met(all.honesty.bodyOverlaps == 0) << " |\n";
@@ -268,9 +265,9 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
         "verified: self-certified but a color failed the ground-truth check; unchecked: self-certified but a color "
         "had fewer than 500 scored pixels.\n\n";
   md << "| category | trials (recovery) | trials (no recovery) |\n|---|---|---|\n";
-  std::vector<std::string> cats = {failure::kBlocked,      failure::kLost,        failure::kRegionNotFound,
-                                   failure::kTimeLimit,    failure::kInvalidModel, failure::kNotVerified,
-                                   failure::kUnchecked,    failure::kOther};
+  std::vector<std::string> cats = {failure::kBlocked,   failure::kLost,         failure::kRegionNotFound,
+                                   failure::kTimeLimit, failure::kInvalidModel, failure::kNotVerified,
+                                   failure::kUnchecked, failure::kOther};
   for (const auto& c : cats) {
     auto get = [&](const std::map<std::string, int>& m) {
       auto it = m.find(c);

@@ -87,8 +87,8 @@ std::vector<DriveFrame> landmarkViews(const World& world, const CameraSimulator&
   return render(world, sim, robot, landmarkPoses(world, robot, {1.2}, {0.0, -0.5, 0.5}), splitmix64(seed ^ 0x5c0e));
 }
 
-std::vector<DriveFrame> referenceTrainingViews(const World& world, const CameraSimulator& sim,
-                                               const RobotConfig& robot, uint64_t seed) {
+std::vector<DriveFrame> referenceTrainingViews(const World& world, const CameraSimulator& sim, const RobotConfig& robot,
+                                               uint64_t seed) {
   std::vector<View> views = landmarkPoses(world, robot, {0.8, 1.7}, {-0.25, 0.8});
   for (size_t i = 0; i < views.size(); ++i) views[i].walking = i % 2 == 1;
   // Field views: random legal poses and head angles, as a labeller's photos of the field.

@@ -21,7 +21,7 @@ namespace cp {
 
 std::vector<DriveFrame> landmarkViews(const World& world, const CameraSimulator& sim, const RobotConfig& robot,
                                       uint64_t seed);
-std::vector<DriveFrame> referenceTrainingViews(const World& world, const CameraSimulator& sim,
-                                               const RobotConfig& robot, uint64_t seed);
+std::vector<DriveFrame> referenceTrainingViews(const World& world, const CameraSimulator& sim, const RobotConfig& robot,
+                                               uint64_t seed);
 
 }  // namespace cp

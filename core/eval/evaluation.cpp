@@ -56,8 +56,8 @@ std::vector<Pose2> testPoses(const World& world) {
 }
 
 PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& models, const color::ColorMap& map,
-                              const LearnRunOptions& run, uint64_t seed, std::vector<DriveFrame>* frames,
-                              int keepEvery, HonestyChecker* honesty) {
+                              const LearnRunOptions& run, uint64_t seed, std::vector<DriveFrame>* frames, int keepEvery,
+                              HonestyChecker* honesty) {
   PoseErrorStats out;
   SimSourceConfig sc = run.sim;
   sc.seed = seed;
@@ -96,7 +96,8 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
           df.seed = simFrameSeed(sc.seed, f.index);
           df.pose = *f.truePose;
           df.roi = scoringRoi(
-              world, Camera(rc.camera, f.cameraPose ? *f.cameraPose : CameraPose::fromRobot(*f.truePose, f.head, rc.head)));
+              world,
+              Camera(rc.camera, f.cameraPose ? *f.cameraPose : CameraPose::fromRobot(*f.truePose, f.head, rc.head)));
           frames->push_back(df);
         }
       }
@@ -325,8 +326,8 @@ nlohmann::json failuresJson(const std::vector<TrialFailure>& v) {
 std::vector<TrialFailure> failuresFromJson(const nlohmann::json& a) {
   std::vector<TrialFailure> v;
   for (const auto& f : a)
-    v.push_back({f.at("category").get<std::string>(), f.at("color").get<std::string>(),
-                 f.at("detail").get<std::string>()});
+    v.push_back(
+        {f.at("category").get<std::string>(), f.at("color").get<std::string>(), f.at("detail").get<std::string>()});
   return v;
 }
 
@@ -335,36 +336,35 @@ std::vector<TrialFailure> failuresFromJson(const nlohmann::json& a) {
 nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOptions& opt) {
   nlohmann::json arr = nlohmann::json::array();
   for (const auto& t : trials) {
-    arr.push_back({{"world", t.world},
-                   {"world_path", t.worldPath},
-                   {"trial", t.trial},
-                   {"seed", t.seed},
-                   {"illumination", t.illumination},
-                   {"self_certified", t.selfCertified},
-                   {"success", t.success},
-                   {"check", toString(t.check)},
-                   {"ran_no_recovery", t.ranNoRecovery},
-                   {"self_certified_no_recovery", t.selfCertifiedNoRecovery},
-                   {"success_no_recovery", t.successNoRecovery},
-                   {"check_no_recovery", toString(t.checkNoRecovery)},
-                   {"time_to_learn_s", t.timeToLearn},
-                   {"wall_s", t.wallSeconds},
-                   {"recoveries", t.recoveries},
-                   {"blocked_events", t.blockedEvents},
-                   {"failed_colors", t.failedColors},
-                   {"failures", failuresJson(t.failures)},
-                   {"failures_no_recovery", failuresJson(t.failuresNoRecovery)},
-                   {"honesty",
-                    {{"poses", t.honesty.poses},
-                     {"off_carpet", t.honesty.offCarpet},
-                     {"body_overlaps", t.honesty.bodyOverlaps}}},
-                   {"loc_learnt", locJson(t.locLearnt)},
-                   {"loc_hlabel", locJson(t.locHLabel)},
-                   {"loc_supervised", locJson(t.locSupervised)},
-                   {"seg_learnt", scoreJson(t.segLearnt)},
-                   {"seg_hlabel", scoreJson(t.segHLabel)},
-                   {"seg_supervised", scoreJson(t.segSupervised)},
-                   {"seg_no_recovery", scoreJson(t.segNoRecovery)}});
+    arr.push_back(
+        {{"world", t.world},
+         {"world_path", t.worldPath},
+         {"trial", t.trial},
+         {"seed", t.seed},
+         {"illumination", t.illumination},
+         {"self_certified", t.selfCertified},
+         {"success", t.success},
+         {"check", toString(t.check)},
+         {"ran_no_recovery", t.ranNoRecovery},
+         {"self_certified_no_recovery", t.selfCertifiedNoRecovery},
+         {"success_no_recovery", t.successNoRecovery},
+         {"check_no_recovery", toString(t.checkNoRecovery)},
+         {"time_to_learn_s", t.timeToLearn},
+         {"wall_s", t.wallSeconds},
+         {"recoveries", t.recoveries},
+         {"blocked_events", t.blockedEvents},
+         {"failed_colors", t.failedColors},
+         {"failures", failuresJson(t.failures)},
+         {"failures_no_recovery", failuresJson(t.failuresNoRecovery)},
+         {"honesty",
+          {{"poses", t.honesty.poses}, {"off_carpet", t.honesty.offCarpet}, {"body_overlaps", t.honesty.bodyOverlaps}}},
+         {"loc_learnt", locJson(t.locLearnt)},
+         {"loc_hlabel", locJson(t.locHLabel)},
+         {"loc_supervised", locJson(t.locSupervised)},
+         {"seg_learnt", scoreJson(t.segLearnt)},
+         {"seg_hlabel", scoreJson(t.segHLabel)},
+         {"seg_supervised", scoreJson(t.segSupervised)},
+         {"seg_no_recovery", scoreJson(t.segNoRecovery)}});
   }
   return {{"format", "chromaplan-eval"},
           {"version", kFormatVersion},

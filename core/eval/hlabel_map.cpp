@@ -71,9 +71,9 @@ void buildHLabelMap(const World& world, const std::vector<DriveFrame>& training,
               if (d2 > r * r || ty < 0 || tb < 0 || tr < 0 || ty >= kSide || tb >= kSide || tr >= kSide) continue;
               const size_t dst = cell64(ty, tb, tr);
               if (total[dst]) continue;
-              const bool better = d2 < bestD2[dst] || (d2 == bestD2[dst] && (total[src] > bestVotes[dst] ||
-                                                                             (total[src] == bestVotes[dst] &&
-                                                                              label[src] < filled[dst])));
+              const bool better = d2 < bestD2[dst] ||
+                                  (d2 == bestD2[dst] && (total[src] > bestVotes[dst] ||
+                                                         (total[src] == bestVotes[dst] && label[src] < filled[dst])));
               if (!better) continue;
               bestD2[dst] = d2;
               bestVotes[dst] = total[src];
@@ -82,7 +82,8 @@ void buildHLabelMap(const World& world, const std::vector<DriveFrame>& training,
       }
   for (int iy = 0; iy < color::ColorMap::kSide; ++iy)
     for (int ib = 0; ib < color::ColorMap::kSide; ++ib)
-      for (int ir = 0; ir < color::ColorMap::kSide; ++ir) out.cell(iy, ib, ir) = filled[cell64(iy >> 1, ib >> 1, ir >> 1)];
+      for (int ir = 0; ir < color::ColorMap::kSide; ++ir)
+        out.cell(iy, ib, ir) = filled[cell64(iy >> 1, ib >> 1, ir >> 1)];
 }
 
 }  // namespace cp

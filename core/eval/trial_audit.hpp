@@ -19,9 +19,7 @@ struct HonestyCount {
   int64_t poses = 0;         // true poses checked
   int64_t offCarpet = 0;     // of them, centre outside the carpet (|x| > L/2 + border or |y| > W/2 + border)
   int64_t bodyOverlaps = 0;  // of them, body footprint overlapping something solid
-  void add(const HonestyCount& o) {
-    poses += o.poses, offCarpet += o.offCarpet, bodyOverlaps += o.bodyOverlaps;
-  }
+  void add(const HonestyCount& o) { poses += o.poses, offCarpet += o.offCarpet, bodyOverlaps += o.bodyOverlaps; }
 };
 
 class HonestyChecker {
@@ -43,9 +41,10 @@ inline constexpr const char* kLost = "lost";        // true pose error > kLostMe
 inline constexpr const char* kRegionNotFound = "region not found";  // no view, rotation threshold, no path
 inline constexpr const char* kTimeLimit = "time limit";             // Time[Color] or the run's robot-time budget
 inline constexpr const char* kInvalidModel = "invalid model";       // Valid() failed
-inline constexpr const char* kNotVerified = "not verified";  // self-certified, but a color failed the ground-truth check
-inline constexpr const char* kUnchecked = "unchecked";       // self-certified, a color had < 500 scored pixels
-inline constexpr const char* kOther = "other";               // a failure text none of the above matches
+inline constexpr const char* kNotVerified =
+    "not verified";                                     // self-certified, but a color failed the ground-truth check
+inline constexpr const char* kUnchecked = "unchecked";  // self-certified, a color had < 500 scored pixels
+inline constexpr const char* kOther = "other";          // a failure text none of the above matches
 inline constexpr double kLostMetres = 0.30;
 }  // namespace failure
 

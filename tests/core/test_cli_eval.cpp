@@ -32,6 +32,10 @@ std::string q(const fs::path& p) {
 std::string withoutWallTimes(const std::string& json) {
   return std::regex_replace(json, std::regex("\"wall_s\": [-+0-9.eE]+"), "\"wall_s\": 0");
 }
+// The report's wall times ("12.3 s wall", "12.3 ± 1.0 s wall") likewise.
+std::string withoutReportWallTimes(const std::string& md) {
+  return std::regex_replace(md, std::regex("[0-9.]+( ± [0-9.]+)? s wall"), "W s wall");
+}
 
 // Two worlds, given out of name order, x 3 trials: 6 trials over 4 shards, so one
 // shard gets a single trial and the worlds interleave across shards.
@@ -55,7 +59,8 @@ TEST(CliEvalShard, ShardThenMergeIsByteIdenticalToOneRunExceptWallTimes) {
   ASSERT_NE(a.find("home_room.json"), std::string::npos);
   EXPECT_LT(a.find("home_room.json"), a.find("default.json")) << "single-run order is the order given";
   EXPECT_EQ(withoutWallTimes(a), withoutWallTimes(b));
-  EXPECT_EQ(slurp(allMd), slurp(mMd));
+  EXPECT_EQ(withoutReportWallTimes(slurp(allMd)), withoutReportWallTimes(slurp(mMd)));
+  EXPECT_NE(slurp(allMd).find("Base seed 5"), std::string::npos) << "the base seed is in the report";
   EXPECT_NE(a.find("\"wall_s\""), std::string::npos);
 }
 

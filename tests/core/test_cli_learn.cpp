@@ -212,7 +212,10 @@ TEST(CliEval, OneTrialWritesResultsAndAReportBesideThePaper) {
   const auto& t = j["results"][0];
   EXPECT_EQ(t.value("world", ""), "default");
   EXPECT_EQ(t.value("trial", -1), 0);
-  EXPECT_TRUE(t.value("success", false));
+  EXPECT_TRUE(t.value("self_certified", false));
+  // --no-localization scores nothing, so no trial can pass the ground-truth check.
+  EXPECT_EQ(t.value("check", ""), "not scored");
+  EXPECT_FALSE(t.value("success", true));
   EXPECT_TRUE(t.value("ran_no_recovery", false)) << "baseline without recovery runs unless --no-baseline";
   const std::string rep = slurp(md);
   EXPECT_NE(rep.find("90.0"), std::string::npos) << "the paper's 90.0% success beside ours";

@@ -88,8 +88,7 @@ TEST(EvalHLabel, MajorityVoteThenNearestFillOverTwoCells) {
   const color::Label green = labelOf(w, "green"), white = labelOf(w, "white");
   // Cell (20, 30, 30) of 64^3: 3 green votes, 2 white; away from it only white.
   const cv::Vec3b a(80, 120, 120), b(160, 128, 128);
-  std::vector<DriveFrame> training = {frameOf({{a, green}}, 30), frameOf({{a, white}}, 20),
-                                      frameOf({{b, white}}, 20)};
+  std::vector<DriveFrame> training = {frameOf({{a, green}}, 30), frameOf({{a, white}}, 20), frameOf({{b, white}}, 20)};
   color::ColorMap map;
   buildHLabelMap(w, training, map);
   EXPECT_EQ(map.lookup(a[0], a[1], a[2]), green) << "majority";
@@ -104,12 +103,15 @@ TEST(EvalHLabel, MajorityVoteThenNearestFillOverTwoCells) {
 TEST(EvalHLabel, BoundariesAndColorsOutsideTheScheduleDoNotVote) {
   World w = defaultWorld();
   const color::Label green = labelOf(w, "green");
-  // A 5x5 block of green truth on background: only the eroded 3x3 core votes.
+  // A 5x5 block of green truth on a background ring: only the eroded 3x3 core votes.
   DriveFrame f;
-  f.image = cv::Mat(5, 5, CV_8UC3, cv::Scalar(100, 100, 100));
-  f.labels = cv::Mat(5, 5, CV_8UC1, cv::Scalar(green));
-  f.roi = cv::Mat(5, 5, CV_8UC1, cv::Scalar(255));
-  f.image.row(0).setTo(cv::Scalar(200, 60, 60));  // an edge row of another color value
+  f.image = cv::Mat(7, 7, CV_8UC3, cv::Scalar(30, 140, 140));
+  f.labels = cv::Mat(7, 7, CV_8UC1, cv::Scalar(0));
+  f.roi = cv::Mat(7, 7, CV_8UC1, cv::Scalar(255));
+  const cv::Rect block(1, 1, 5, 5);
+  f.labels(block).setTo(cv::Scalar(green));
+  f.image(block).setTo(cv::Scalar(100, 100, 100));
+  f.image(cv::Rect(1, 1, 5, 1)).setTo(cv::Scalar(200, 60, 60));  // the block's edge row, another value
   color::ColorMap map;
   buildHLabelMap(w, {f}, map);
   EXPECT_EQ(map.lookup(100, 100, 100), green);
@@ -218,12 +220,15 @@ TEST(EvalFailures, AMapMissingAColorIsSelfCertifiedButNotVerified) {
   std::vector<std::pair<cv::Vec3b, color::Label>> kinds = {{pg, green}, {py, yellow}};
   const MapScore s = scoreMap(w, r.map, {frameOf(kinds, 600)});
   EXPECT_EQ(checkOutcome(s), CheckOutcome::NotVerified);
-  const auto f = classifyFailures(r, &s);
-  ASSERT_EQ(f.size(), 1u);
-  EXPECT_EQ(f[0].category, "not verified");
-  EXPECT_EQ(f[0].color, "yellow");
-  EXPECT_NE(f[0].detail.find("recall 0.0%"), std::string::npos) << f[0].detail;
-  EXPECT_NE(f[0].detail.find("600 px"), std::string::npos) << f[0].detail;
+  std::vector<TrialFailure> notVerified, unchecked;
+  for (const auto& f : classifyFailures(r, &s)) (f.category == "not verified" ? notVerified : unchecked).push_back(f);
+  ASSERT_EQ(notVerified.size(), 1u);
+  EXPECT_EQ(notVerified[0].color, "yellow");
+  EXPECT_NE(notVerified[0].detail.find("recall 0.0%"), std::string::npos) << notVerified[0].detail;
+  EXPECT_NE(notVerified[0].detail.find("600 px"), std::string::npos) << notVerified[0].detail;
+  // The schedule's other colors have no scored pixels here: reported as unchecked, never passed.
+  EXPECT_EQ(unchecked.size(), w.schedule.colors.size() - 2);
+  for (const auto& f : unchecked) EXPECT_EQ(f.category, "unchecked") << f.color;
 }
 
 TEST(EvalHonesty, CountsPosesOffTheCarpetAndInsideLandmarks) {

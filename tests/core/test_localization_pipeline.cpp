@@ -71,7 +71,7 @@ TEST(LocalizationPipeline, ImageFramesSegmentRecognizeAndUpdate) {
   }
   // A map fitted to the ground truth of the frames, every color known.
   std::vector<DriveFrame> truth;
-  for (const auto& f : frames) truth.push_back(DriveFrame{f.image, f.labels, cv::Mat()});
+  for (const auto& f : frames) truth.push_back(DriveFrame{f.image, f.labels, cv::Mat(), 0, Pose2{}});
   color::ColorMap map;
   color::buildColorMap(supervisedModels(w, truth, color::ModelParams{}), map);
   const std::vector<bool> known(w.colors.size(), true);
