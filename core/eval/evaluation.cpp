@@ -230,20 +230,18 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
     tr.locSupervised = driveTestPoses(world, sup, gauss, run, driveSeed, nullptr, 16, &honesty);
   }
   const std::vector<DriveFrame>* s = opt.measureLocalization ? &scored : nullptr;
-  Verdict v = judge(world, res, s);
-  tr.selfCertified = v.selfCertified;
-  tr.success = v.success;
-  tr.check = v.check;
-  tr.segLearnt = std::move(v.score);
-  tr.failures = std::move(v.failures);
-  if (tr.ranNoRecovery) {
-    Verdict vn = judge(world, resNo, s);
-    tr.selfCertifiedNoRecovery = vn.selfCertified;
-    tr.successNoRecovery = vn.success;
-    tr.checkNoRecovery = vn.check;
-    tr.segNoRecovery = std::move(vn.score);
-    tr.failuresNoRecovery = std::move(vn.failures);
-  }
+  // Both runs are judged alike, on the same scored frames.
+  auto store = [&](const LearnRunResult& r, bool& self, bool& success, CheckOutcome& check, MapScore& score,
+                   std::vector<TrialFailure>& failures) {
+    Verdict v = judge(world, r, s);
+    self = v.selfCertified, success = v.success, check = v.check;
+    score = std::move(v.score);
+    failures = std::move(v.failures);
+  };
+  store(res, tr.selfCertified, tr.success, tr.check, tr.segLearnt, tr.failures);
+  if (tr.ranNoRecovery)
+    store(resNo, tr.selfCertifiedNoRecovery, tr.successNoRecovery, tr.checkNoRecovery, tr.segNoRecovery,
+          tr.failuresNoRecovery);
   tr.honesty = honesty.count();
   tr.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return tr;
