@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "chromaplan/perception/recognition.hpp"
 #include "chromaplan/util/math.hpp"
@@ -138,6 +139,10 @@ void ParticleFilter::reset(const Pose2& start, double sigmaXY, double sigmaTheta
   estimate_.reset();
   std::normal_distribution<double> n01(0.0, 1.0);
   wSlow_ = wFast_ = 0;
+  // The caller states the belief: whatever divergence was seen before no longer applies.
+  lost_ = suspect_ = false;
+  badImages_ = goodImages_ = 0;
+  lostReason_.clear();
   particles_.assign(static_cast<size_t>(opt_.numParticles), Particle{});
   const double w = 1.0 / opt_.numParticles;
   for (auto& p : particles_) {
@@ -151,6 +156,11 @@ void ParticleFilter::relocalize() {
   estimate_.reset();
   std::uniform_real_distribution<double> ux(-halfX_, halfX_), uy(-halfY_, halfY_), ut(-kPi, kPi);
   wSlow_ = wFast_ = 0;
+  // No belief at all: lost until the landmarks agree on one pose.
+  if (!lost_) ++lostEpisodes_;
+  lost_ = true;
+  goodImages_ = 0;
+  lostReason_ = "the particles were spread over the carpet";
   const double w = 1.0 / opt_.numParticles;
   for (auto& p : particles_) {
     p.pose = Pose2{ux(rng_), uy(rng_), ut(rng_)};
@@ -165,6 +175,7 @@ void ParticleFilter::predict(const OdometryDelta& odo) {
   const double trans = std::hypot(odo.dx, odo.dy), rot = std::abs(odo.dtheta);
   const bool moving = trans > 1e-9 || rot > 1e-9;
   if (!moving) return;  // standing still: the robot does not slip
+  memory_.move(odo);
   const double st = opt_.slipTranslation * trans + opt_.floorTranslation;
   const double sr = opt_.slipRotation * rot + opt_.slipRotPerMetre * trans + opt_.floorRotation;
   const double pKick = opt_.kickRatePerMetre * trans + opt_.kickRatePerRadian * rot;
@@ -188,25 +199,27 @@ void ParticleFilter::predictLandmark(const Eigen::Vector2d& lm, const Pose2& p, 
   *bearing = wrapAngle(std::atan2(dy, dx) - p.theta);
 }
 
-double ParticleFilter::landmarkLogLik(const LandmarkObservation& o, const Pose2& p) const {
+double ParticleFilter::landmarkLogLik(const LandmarkObservation& o, const Pose2& p, double* q) const {
   const double sb = std::max(1e-3, o.sigmaBearing), sd = std::max(1e-3, o.sigmaDistance);
   const double eps = opt_.landmarkOutlier;
-  double best = 0;
+  double bestQ = std::numeric_limits<double>::infinity();
   auto one = [&](int obj) {
     if (obj < 0 || obj >= static_cast<int>(landmarkPts_.size())) return;
     double b, d;
     predictLandmark(landmarkPts_[obj], p, &b, &d);
     const double eb = wrapAngle(o.bearing - b) / sb, ed = (o.distance - d) / sd;
-    best = std::max(best, std::exp(-0.5 * (eb * eb + ed * ed)));
+    bestQ = std::min(bestQ, eb * eb + ed * ed);
   };
   if (o.objectIndex >= 0)
     one(o.objectIndex);
   else
     for (int c : o.candidates) one(c);  // ambiguous: the best-predicted candidate
-  return std::log((1 - eps) * best + eps);
+  if (q) *q = bestQ;
+  return std::log((1 - eps) * std::exp(-0.5 * bestQ) + eps);
 }
 
 bool ParticleFilter::update(const Observations& obs) {
+  const Pose2 before = estimate();
   estimate_.reset();
   std::vector<const LandmarkObservation*> lms;
   for (const auto& o : obs.landmarks)
@@ -226,11 +239,19 @@ bool ParticleFilter::update(const Observations& obs) {
     edgeInvSigma2[k] = 1.0 / (s * s);
   }
   std::vector<double> lw(particles_.size()), lik(particles_.size());
+  std::vector<char> explainedBy(particles_.size(), 0);
+  const double gate2 = opt_.gateSigma * opt_.gateSigma;
   double maxLw = -1e300;
   for (size_t i = 0; i < particles_.size(); ++i) {
     const Pose2& p = particles_[i].pose;
     double ll = 0;
-    for (const auto* o : lms) ll += landmarkLogLik(*o, p);
+    bool explains = true;
+    for (const auto* o : lms) {
+      double q = 0;
+      ll += landmarkLogLik(*o, p, &q);
+      explains = explains && q <= gate2;
+    }
+    explainedBy[i] = explains;
     // Ground points in the robot frame, scored against a distance field at this pose.
     auto pointsLogLik = [&](const std::vector<Eigen::Vector2d>& q, const std::vector<double>& invSigma2,
                             const std::vector<float>& field) {
@@ -252,8 +273,11 @@ bool ParticleFilter::update(const Observations& obs) {
   }
   // Mean per-observation likelihood under the prior belief, in (outlier floor, 1].
   const double nTerms = std::max(1e-9, lms.size() + opt_.lineTemper * pts.size() + opt_.edgeTemper * edge.size());
-  double avg = 0;
-  for (size_t i = 0; i < particles_.size(); ++i) avg += particles_[i].weight * std::exp(lik[i] / nTerms);
+  double avg = 0, explained = 0;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    avg += particles_[i].weight * std::exp(lik[i] / nTerms);
+    explained += explainedBy[i] ? particles_[i].weight : 0.0;
+  }
   double sum = 0;
   for (size_t i = 0; i < particles_.size(); ++i) {
     particles_[i].weight = std::exp(lw[i] - maxLw);
@@ -264,12 +288,85 @@ bool ParticleFilter::update(const Observations& obs) {
   if (wSlow_ <= 0) wSlow_ = wFast_ = avg;
   wSlow_ += opt_.alphaSlow * (avg - wSlow_);
   wFast_ += opt_.alphaFast * (avg - wFast_);
+  memory_.add(obs);
+  checkDivergence(explained, effectiveSampleSize(), !lms.empty(), before);
+  if (lost_ && !lms.empty()) {
+    sensorReset();
+    return true;
+  }
   const double adaptive = std::min(opt_.maxInjectFraction, std::max(0.0, 1.0 - wFast_ / std::max(1e-12, wSlow_)));
   if (adaptive >= opt_.minAdaptiveInject)
     resample(&obs, adaptive);
   else if (effectiveSampleSize() < opt_.resampleThreshold * particles_.size())
     resample(&obs, opt_.injectFraction);
   return true;
+}
+
+void ParticleFilter::checkDivergence(double explained, double ess, bool landmarks, const Pose2& before) {
+  explained_ = landmarks ? explained : -1;
+  if (!landmarks) return;  // lines alone are ambiguous (the field is symmetric): no verdict
+  if (!lost_) {
+    const bool unexplained = explained <= opt_.lostExplained;
+    const bool collapsed = ess < opt_.lostEss * particles_.size() && explained < 2 * opt_.lostExplained;
+    // The resampling and injection that follow this image are what moves the estimate;
+    // the weights alone already show where it goes.
+    const Pose2 after = computeEstimate();
+    const bool jumped = std::hypot(after.x - before.x, after.y - before.y) > opt_.jumpXY ||
+                        std::abs(wrapAngle(after.theta - before.theta)) > opt_.jumpTheta;
+    badImages_ = unexplained || collapsed ? badImages_ + 1 : 0;
+    if (jumped || badImages_ >= (suspect_ ? 1 : std::max(1, opt_.lostImages))) {
+      lost_ = true;
+      ++lostEpisodes_;
+      lostReason_ = std::string(jumped        ? "the estimate jumped to another hypothesis"
+                                : unexplained ? "the landmarks are unexplained by the particles"
+                                              : "the effective sample size collapsed") +
+                    (suspect_ ? " (after a contact or failed searches)" : "");
+      goodImages_ = 0;
+    } else if (!unexplained && !collapsed && explained >= opt_.recoveredExplained) {
+      suspect_ = false;  // the landmarks confirm the estimate
+    }
+    return;
+  }
+  const Eigen::Matrix3d c = covariance();
+  const bool tight =
+      c(0, 0) + c(1, 1) < std::pow(opt_.recoveredSpreadXY, 2) && c(2, 2) < std::pow(opt_.recoveredSpreadTheta, 2);
+  goodImages_ = explained >= opt_.recoveredExplained && tight ? goodImages_ + 1 : 0;
+  if (goodImages_ >= std::max(1, opt_.recoveredImages)) {
+    lost_ = suspect_ = false;
+    badImages_ = 0;
+    lostReason_.clear();
+  }
+}
+
+void ParticleFilter::sensorReset() {
+  // Resample by the weights (the sighting-implied particles of earlier images that the
+  // landmarks confirm survive), then re-draw a fraction from the poses the sightings imply.
+  resample(nullptr, 0.0);
+  const size_t n = particles_.size();
+  const SensorResetBounds bounds{halfX_, halfY_, 0.1};
+  std::vector<Pose2> poses = drawSensorPoses(memory_.sightings(), landmarkPts_,
+                                             static_cast<int>(std::floor(opt_.lostResetFraction * n)), bounds, rng_,
+                                             /*pairsOnly=*/true);
+  if (poses.empty())
+    poses = drawSensorPoses(memory_.sightings(), landmarkPts_, static_cast<int>(std::floor(opt_.lostRingFraction * n)),
+                            bounds, rng_);
+  if (poses.empty()) return;
+  const size_t stride = std::max<size_t>(1, n / poses.size());
+  for (size_t k = 0; k < poses.size() && k * stride < n; ++k) particles_[k * stride].pose = poses[k];
+  for (auto& p : particles_) p.weight = 1.0 / n;
+  sensorResets_ += static_cast<int>(poses.size());
+  estimate_.reset();
+}
+
+void ParticleFilter::notifyBlocked() {
+  estimate_.reset();
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (auto& p : particles_) {
+    p.pose.x += opt_.blockedSpreadXY * n01(rng_);
+    p.pose.y += opt_.blockedSpreadXY * n01(rng_);
+    p.pose.theta = wrapAngle(p.pose.theta + opt_.blockedSpreadTheta * n01(rng_));
+  }
+  suspect_ = true;
 }
 
 double ParticleFilter::effectiveSampleSize() const {

@@ -1,7 +1,8 @@
 // Monte-Carlo localization (particle filter) over the world model: odometry
 // motion model with noise proportional to the motion, landmark (bearing +
 // distance) and line-point likelihoods, low-variance resampling and a small
-// fraction of injected particles for recovery. Parameters: docs/localization.md.
+// fraction of injected particles for recovery; it notices when it is lost
+// (divergence) and recovers by sensor resetting. Parameters: docs/localization.md.
 // Deterministic for a seed (own std::mt19937_64, single-threaded).
 #pragma once
 
@@ -9,9 +10,11 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "chromaplan/localization/sensor_reset.hpp"
 #include "chromaplan/perception/observation.hpp"
 #include "chromaplan/robot/robot.hpp"
 #include "chromaplan/world/world.hpp"
@@ -52,6 +55,31 @@ struct ParticleFilterOptions {
   // estimate(): plain weighted mean while the cloud's sd is below half of these, else the
   // mean of the heaviest mode (mean shift with this radius / angle).
   double modeRadius = 0.35, modeAngle = 0.6;  // rad: spread of the viewing angle around the estimate's
+  // Divergence ("lost"): a landmark sighting is explained by a particle when it lies within
+  // gateSigma of its prediction. The filter is lost when at most lostExplained of the
+  // weight explains the image's landmarks, or the image collapses the effective sample
+  // size below lostEss * N, on lostImages consecutive images with landmarks (one image
+  // once the filter is suspect: after a blocked contact or failed searches).
+  // An image that moves the estimate by more than jumpXY / jumpTheta (the filter switched
+  // to another hypothesis) also makes it lost until the new one is confirmed.
+  double gateSigma = 6.0;
+  double jumpXY = 0.3, jumpTheta = 0.35;
+  double lostExplained = 0.05;
+  double lostEss = 0.01;
+  int lostImages = 3;
+  // While lost, every image with landmarks re-draws this fraction of the particles from
+  // the poses the recent sightings imply (sensor resetting): lostResetFraction when a pair
+  // of landmarks fixes the pose, lostRingFraction when one landmark only gives a ring
+  // (most of the old cloud stays, so a false alarm costs little). Recovered once at least
+  // recoveredExplained of the weight explains the landmarks on recoveredImages consecutive
+  // images and the cloud's sd is below recoveredSpreadXY / recoveredSpreadTheta.
+  double lostResetFraction = 0.5, lostRingFraction = 0.1;
+  double recoveredExplained = 0.6;
+  int recoveredImages = 2;
+  double recoveredSpreadXY = 0.12, recoveredSpreadTheta = 0.12;
+  // A blocked body: the odometry since the contact overstates the motion. The particles
+  // spread by this much (1 sd) and the filter becomes suspect.
+  double blockedSpreadXY = 0.08, blockedSpreadTheta = 0.1;
 };
 
 struct Particle {
@@ -66,7 +94,7 @@ class ParticleFilter {
   // All particles drawn around `start` (Gaussian, sd sigmaXY per axis, sigmaTheta), equal weights.
   void reset(const Pose2& start, double sigmaXY, double sigmaTheta);
   // Spreads the particles uniformly over the carpet with uniform headings (lost robot).
-  void relocalize();
+  void relocalize();  // also marks the filter lost
   void predict(const OdometryDelta& odo);
   // Weights the particles by the observations; resamples when the ESS falls below the threshold.
   // Returns false (and changes nothing) if there was nothing usable to weight with.
@@ -81,6 +109,21 @@ class ParticleFilter {
   int injectedCount() const { return injected_; }  // particles re-drawn so far (recovery)
   double likelihoodFast() const { return wFast_; }
   double likelihoodSlow() const { return wSlow_; }
+
+  // Divergence and recovery (see ParticleFilterOptions). lost() holds from the image that
+  // detected the divergence until the sensor-reset cloud agrees with the landmarks again.
+  bool lost() const { return lost_; }
+  const std::string& lostReason() const { return lostReason_; }
+  int lostEpisodes() const { return lostEpisodes_; }
+  int sensorResets() const { return sensorResets_; }  // particles drawn from sightings while lost
+  // Weighted fraction of the particles that explained the last image's landmarks (-1: none seen).
+  double explainedFraction() const { return explained_; }
+  const SightingMemory& sightings() const { return memory_; }
+  // The body met something solid: spread the cloud and become suspect.
+  void notifyBlocked();
+  // The planner doubts the estimate (e.g. repeated failed searches): become suspect.
+  void notifySuspect() { suspect_ = true; }
+  bool suspect() const { return suspect_; }
   const ParticleFilterOptions& options() const { return opt_; }
 
   // Distance (m, capped at lineMaxDistance) from a world ground point to the nearest white line / wall base.
@@ -100,7 +143,10 @@ class ParticleFilter {
   Pose2 sensorPose(const LandmarkObservation& o, const Pose2& est);
   Pose2 weightedMean(const Pose2* centre, double radius, double angle) const;
   Pose2 computeEstimate() const;
-  double landmarkLogLik(const LandmarkObservation& o, const Pose2& p) const;
+  // `q` (optional): the squared Mahalanobis distance of the best-predicted candidate.
+  double landmarkLogLik(const LandmarkObservation& o, const Pose2& p, double* q = nullptr) const;
+  void checkDivergence(double explained, double ess, bool landmarks, const Pose2& before);
+  void sensorReset();
 
   ParticleFilterOptions opt_;
   std::mt19937_64 rng_;
@@ -118,6 +164,11 @@ class ParticleFilter {
   bool hasCarpet_ = false;
   int resamples_ = 0, injected_ = 0;
   double wSlow_ = 0, wFast_ = 0;
+  SightingMemory memory_;
+  bool lost_ = false, suspect_ = false;
+  std::string lostReason_;
+  int badImages_ = 0, goodImages_ = 0, lostEpisodes_ = 0, sensorResets_ = 0;
+  double explained_ = -1;
   // estimate() is asked for several times per frame; the particles change only in
   // reset/relocalize/predict/update, which clear this.
   mutable std::optional<Pose2> estimate_;

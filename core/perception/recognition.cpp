@@ -196,8 +196,11 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
       used[bestT] = used[bestB] = true;
 
       LandmarkObservation o;
-      o.objectIndex = m.object;
-      o.candidates = {m.object};
+      // Beacons with the same band order (generated worlds may have several) are
+      // indistinguishable: every one is a candidate and localization associates.
+      for (const BeaconModel& other : beacons)
+        if (other.top == m.top && other.bottom == m.bottom) o.candidates.push_back(other.object);
+      o.objectIndex = o.candidates.size() == 1 ? m.object : -1;
       o.kind = ObjectKind::Beacon;
       o.colorIndex = m.top;
       o.colorIndex2 = m.bottom;

@@ -1,0 +1,200 @@
+// The kidnapped robot: in the middle of a simulated walk (cp::RobotModel in the
+// solid world, rendered labels, every color known) the true pose jumps by 1 m and
+// 60 degrees without telling the filter. The filter must notice that it is lost and
+// re-localize by sensor resetting to within 10 cm and 5 degrees within 10 s of robot
+// time once two known landmarks have been seen. Worlds: the default one and
+// generated ones (seed 880017), never tuned on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "chromaplan/localization/localization.hpp"
+#include "chromaplan/perception/recognition.hpp"
+#include "chromaplan/robot/collision.hpp"
+#include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/world/world_generator.hpp"
+#include "chromaplan/world/world_io.hpp"
+
+namespace {
+
+using cp::kPi;
+constexpr double kDeg = kPi / 180;
+constexpr double kKidnapAt = 6.0, kMaxAfter = 30.0;
+
+// A slow circle with the head scanning wide: the robot stays near where it is.
+cp::WalkCommand command(double t) {
+  cp::WalkCommand c;
+  c.forward = 0.08;
+  c.turn = 0.25;
+  c.headTarget.pan = 1.3 * std::sin(2 * kPi * t / 5.0);
+  c.headTarget.tilt = -0.2;
+  return c;
+}
+
+// Whether the body can drive the whole circle of command() from `p` without touching anything
+// (a robot pinned against a wall while its odometry turns is the blocked case, not this one).
+bool circleFree(const cp::BodyCollider& body, const cp::Pose2& p) {
+  const double radius = 0.08 / 0.25;
+  const Eigen::Vector2d c(p.x - radius * std::sin(p.theta), p.y + radius * std::cos(p.theta));
+  for (int k = 0; k < 24; ++k) {
+    const double a = p.theta - kPi / 2 + k * kPi / 12;
+    if (body.collides(cp::Pose2{c.x() + radius * std::cos(a), c.y() + radius * std::sin(a), a + kPi / 2})) return false;
+  }
+  return true;
+}
+
+// The pose 1 m and 60 degrees away that the body can stand and walk at (first legal direction).
+std::optional<cp::Pose2> kidnapPose(const cp::World& w, const cp::BodyCollider& body, const cp::Pose2& from) {
+  const double hx = w.field.length / 2 + w.field.border - 0.3, hy = w.field.width / 2 + w.field.border - 0.3;
+  for (int k = 0; k < 16; ++k) {
+    const double a = from.theta + k * kPi / 8;
+    const cp::Pose2 p{from.x + std::cos(a), from.y + std::sin(a),
+                      cp::wrapAngle(from.theta + (k % 2 ? -1 : 1) * kPi / 3)};
+    if (std::abs(p.x) < hx && std::abs(p.y) < hy && circleFree(body, p)) return p;
+  }
+  return std::nullopt;
+}
+
+struct KidnapResult {
+  bool kidnapped = false;
+  bool lostBefore = false;          // a false alarm before the kidnap
+  bool noticed = false;             // lost() after the kidnap
+  double twoSeen = -1;              // first time after the kidnap that two known landmarks had been sighted
+  double recovered = -1;            // from then on the error stayed within 10 cm and 5 degrees for 2 s
+  double finalXY = 0, finalTh = 0;  // at the end of the walk, for the record
+};
+
+KidnapResult runKidnap(const cp::World& w, uint64_t seed) {
+  cp::RobotConfig rc;
+  cp::BodyCollider body(w, rc.body);
+  cp::RobotModel robot(rc, w.start);
+  robot.setCollider(&body);
+  std::mt19937_64 rng(seed);
+  cp::CameraSimulator sim(w, w.illuminations.front(), cp::SimulatorConfig{});
+  cp::ParticleFilter pf(w, {}, seed + 1000);
+  pf.reset(w.start, 0.02, 0.02);
+  const std::vector<bool> known(w.colors.size(), true);
+  const double dt = 1.0 / 30;
+  KidnapResult r;
+  std::set<int> seen;
+  std::vector<std::pair<double, bool>> track;  // after the kidnap: (time, within 10 cm and 5 degrees)
+  for (int k = 0;; ++k) {
+    const double t = k * dt;
+    // Walk on until 12 s after two known landmarks were seen (at most kMaxAfter after the kidnap).
+    if (t > kKidnapAt + kMaxAfter || (r.twoSeen >= 0 && t > r.twoSeen + 12.0)) break;
+    if (!r.kidnapped && t >= kKidnapAt) {
+      const auto p = kidnapPose(w, body, robot.truePose());
+      if (!p) return r;
+      robot.setTruePose(*p);  // the filter is not told
+      r.kidnapped = true;
+    }
+    const cp::HeadAngles prev = robot.head();
+    const bool wasBlocked = robot.blocked();
+    pf.predict(robot.step(command(t), dt, rng));
+    if (robot.blocked() && !wasBlocked) pf.notifyBlocked();  // as the planner is told of a contact
+    if (k % 3 != 0) continue;
+    const cp::Camera cam(rc.camera, cp::CameraPose::fromRobot(robot.truePose(), robot.head(), rc.head));
+    cp::CameraMotion m;
+    m.forward = robot.lastVelocity().forward;
+    m.turn = robot.lastVelocity().turn;
+    m.headPanRate = (robot.head().pan - prev.pan) / dt;
+    m.gaitPhase = robot.gaitPhase();
+    m.walking = robot.walking();
+    cv::Mat ycc, labels;
+    sim.render(cam, m, seed * 7919 + k, ycc, &labels);
+    const cp::Camera rel(rc.camera, cp::CameraPose::fromRobot(cp::Pose2{}, robot.head(), rc.head));
+    const cp::Observations obs = cp::recognizeObjects(w, known, labels, rel);
+    pf.update(obs);
+    if (std::getenv("CP_KIDNAP_TRACE") && std::strtoull(std::getenv("CP_KIDNAP_TRACE"), nullptr, 10) == seed) {
+      const cp::Pose2 e = pf.estimate(), g = robot.truePose();
+      std::printf(
+          "t %5.2f true %5.2f %5.2f %6.1f est %5.2f %5.2f %6.1f lm %zu expl %.2f ess %.0f lost %d sus %d sight %d\n", t,
+          g.x, g.y, g.theta / kDeg, e.x, e.y, e.theta / kDeg, obs.landmarks.size(), pf.explainedFraction(),
+          pf.effectiveSampleSize(), pf.lost(), pf.suspect(), pf.sightings().distinct());
+      for (const auto& o : obs.landmarks) {
+        double b = 0, d = 0;
+        if (o.objectIndex >= 0) cp::ParticleFilter::predictLandmark(cp::landmarkPoint(w, o.objectIndex), g, &b, &d);
+        std::printf("    obj %d (%zu cand) b %.1f (true %.1f, sd %.1f) d %.2f (true %.2f sd %.2f) clipped %d\n",
+                    o.objectIndex, o.candidates.size(), o.bearing / kDeg, b / kDeg, o.sigmaBearing / kDeg, o.distance,
+                    d, o.sigmaDistance, o.clipped);
+      }
+    }
+    if (!r.kidnapped) {
+      r.lostBefore = r.lostBefore || pf.lost();
+      continue;
+    }
+    r.noticed = r.noticed || pf.lost();
+    for (const auto& o : obs.landmarks)
+      if (o.objectIndex >= 0) seen.insert(o.objectIndex);
+    if (r.twoSeen < 0 && seen.size() >= 2) r.twoSeen = t;
+    const cp::Pose2 e = pf.estimate(), g = robot.truePose();
+    const double exy = std::hypot(e.x - g.x, e.y - g.y), eth = std::abs(cp::wrapAngle(e.theta - g.theta));
+    track.push_back({t, exy < 0.10 && eth < 5 * kDeg});
+    r.finalXY = exy;
+    r.finalTh = eth;
+  }
+  // Re-localized: the first image from which the error stays within 10 cm and 5 degrees
+  // for 2 s (a later slip event is a new disturbance, not a failed recovery).
+  for (size_t i = 0; i < track.size() && r.recovered < 0; ++i) {
+    bool holds = track[i].second;
+    size_t j = i;
+    for (; holds && j < track.size() && track[j].first < track[i].first + 2.0; ++j) holds = track[j].second;
+    if (holds && j < track.size()) r.recovered = track[i].first;
+  }
+  return r;
+}
+
+void expectRecovers(const cp::World& w, uint64_t seed) {
+  const KidnapResult r = runKidnap(w, seed);
+  ASSERT_TRUE(r.kidnapped) << w.name << ": no legal pose 1 m away";
+  std::printf(
+      "  %-16s seed %d: noticed %d, two landmarks seen at %.1f s, within 10 cm / 5 deg from %.1f s, "
+      "final %.1f cm / %.1f deg\n",
+      w.name.c_str(), static_cast<int>(seed), r.noticed, r.twoSeen, r.recovered, 100 * r.finalXY, r.finalTh / kDeg);
+  EXPECT_FALSE(r.lostBefore) << w.name << " seed " << seed << ": lost before the kidnap";
+  EXPECT_TRUE(r.noticed) << w.name << " seed " << seed;
+  ASSERT_GE(r.twoSeen, 0) << w.name << " seed " << seed << ": never saw two landmarks";
+  EXPECT_GE(r.recovered, 0) << w.name << " seed " << seed << ": never re-localized";
+  EXPECT_LE(r.recovered, r.twoSeen + 10.0) << w.name << " seed " << seed;
+}
+
+TEST(LocalizationKidnap, DefaultWorldRelocalizesWithinTenSeconds) {
+  const cp::World w = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+  for (uint64_t seed : {1u, 2u, 3u}) expectRecovers(w, seed);
+}
+
+TEST(LocalizationKidnap, GeneratedWorldsRelocalizeWithinTenSeconds) {
+  for (int i = 0; i < 4; ++i) expectRecovers(cp::generateWorld(880017, i).world, 10 + i);
+}
+
+TEST(LocalizationKidnap, NoFalseAlarmWithoutAKidnap) {
+  // The same walk untouched: the filter never calls itself lost.
+  const cp::World w = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+  cp::RobotConfig rc;
+  cp::RobotModel robot(rc, w.start);
+  std::mt19937_64 rng(5);
+  cp::CameraSimulator sim(w, w.illuminations.front(), cp::SimulatorConfig{});
+  cp::ParticleFilter pf(w, {}, 1005);
+  pf.reset(w.start, 0.02, 0.02);
+  const std::vector<bool> known(w.colors.size(), true);
+  for (int k = 0; k < 600; ++k) {
+    pf.predict(robot.step(command(k / 30.0), 1.0 / 30, rng));
+    if (k % 3) continue;
+    cv::Mat ycc, labels;
+    sim.render(cp::Camera(rc.camera, cp::CameraPose::fromRobot(robot.truePose(), robot.head(), rc.head)),
+               cp::CameraMotion{}, 5 * 7919 + k, ycc, &labels);
+    pf.update(cp::recognizeObjects(
+        w, known, labels, cp::Camera(rc.camera, cp::CameraPose::fromRobot(cp::Pose2{}, robot.head(), rc.head))));
+    EXPECT_FALSE(pf.lost()) << "at " << k / 30.0 << " s: " << pf.lostReason();
+  }
+  EXPECT_EQ(pf.lostEpisodes(), 0);
+}
+
+}  // namespace
