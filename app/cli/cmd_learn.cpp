@@ -167,6 +167,7 @@ int run(const std::vector<std::string>& argv) {
                             {"images", res.images},
                             {"slip_events", res.slipEvents},
                             {"recoveries", res.recoveries},
+                            {"relocalizations", res.relocalizations},
                             {"blocked_events", res.blockedEvents},
                             {"blocked_s", res.blockedSeconds}};
   for (const auto& c : res.colors)

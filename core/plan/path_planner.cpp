@@ -5,15 +5,9 @@
 #include <limits>
 #include <queue>
 
-namespace cp {
+#include "chromaplan/world/footprint.hpp"
 
-namespace {
-double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  Eigen::Vector2d ab = b - a;
-  double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-}  // namespace
+namespace cp {
 
 PathPlanner::PathPlanner(const World& world, const PathPlannerOptions& opt) : opt_(opt) {
   const double hx = world.field.length / 2 + world.field.border, hy = world.field.width / 2 + world.field.border;
@@ -21,42 +15,62 @@ PathPlanner::PathPlanner(const World& world, const PathPlannerOptions& opt) : op
   y0_ = -hy;
   nx_ = static_cast<int>(std::ceil(2 * hx / opt.cell));
   ny_ = static_cast<int>(std::ceil(2 * hy / opt.cell));
-  grid_.assign(static_cast<size_t>(nx_) * ny_, 0);
 
-  // Obstacle segments: ground footprints of upright landmark regions.
+  // Solid things, by the body collider's rule (core/robot/collision.cpp): every object but
+  // lines and the carpet; vertical regions by their base, cylinders (billboards) as discs.
+  // Raised flat regions (a table top) block their whole footprint too; flat regions on the
+  // floor (rugs, lines) are walked over.
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segs;
   std::vector<std::pair<Eigen::Vector2d, double>> discs;
   for (size_t oi = 0; oi < world.objects.size(); ++oi) {
-    if (!world.objects[oi].landmark()) continue;
+    const ObjectKind kind = world.objects[oi].kind;
+    if (kind == ObjectKind::Line || kind == ObjectKind::Carpet) continue;
     for (size_t r = 0; r < world.objects[oi].regions.size(); ++r) {
-      PlacedRegion p = world.place(static_cast<int>(oi), static_cast<int>(r));
-      if (std::abs(p.normal.z()) > 0.7 && p.center.z() > 0.05) {
-        // A raised flat region (a table top) blocks its whole footprint.
-        Eigen::Vector2d c = p.center.head<2>(), u = p.u.head<2>() * p.width / 2, v = p.v.head<2>() * p.height / 2;
+      const PlacedRegion p = world.place(static_cast<int>(oi), static_cast<int>(r));
+      const Eigen::Vector2d c = p.center.head<2>(), u = p.u.head<2>() * p.width / 2;
+      if (p.billboard) {
+        discs.push_back({c, p.width / 2});
+      } else if (std::abs(p.normal.z()) <= 0.7) {
+        segs.push_back({c - u, c + u});
+      } else if (p.center.z() > 0.05) {
+        const Eigen::Vector2d v = p.v.head<2>() * p.height / 2;
         segs.push_back({c - u - v, c + u - v});
         segs.push_back({c - u + v, c + u + v});
-        segs.push_back({c - u, c + u});
-        continue;
-      }
-      if (std::abs(p.normal.z()) > 0.7) continue;  // flat on the ground: walkable
-      if (p.billboard) {
-        discs.push_back({p.center.head<2>(), p.width / 2});
-      } else {
-        Eigen::Vector2d c = p.center.head<2>(), u = p.u.head<2>() * p.width / 2;
-        segs.push_back({c - u, c + u});
+        segs.push_back({c - u - v, c - u + v});
+        segs.push_back({c + u - v, c + u + v});
       }
     }
   }
+  dist_.assign(static_cast<size_t>(nx_) * ny_, 0.0f);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {
-      Eigen::Vector2d c = centre(i, j);
-      bool occ = std::abs(c.x()) > hx - opt.robotRadius || std::abs(c.y()) > hy - opt.robotRadius;
-      for (const auto& s : segs)
-        if (!occ && pointSegmentDistance(c, s.first, s.second) < opt.robotRadius) occ = true;
-      for (const auto& d : discs)
-        if (!occ && (c - d.first).norm() < opt.robotRadius + d.second) occ = true;
-      grid_[j * nx_ + i] = occ;
+      const Eigen::Vector2d q = centre(i, j);
+      double d = std::min(hx - std::abs(q.x()), hy - std::abs(q.y()));
+      for (const auto& sg : segs) d = std::min(d, pointSegmentDistance(q, sg.first, sg.second));
+      for (const auto& dc : discs) d = std::min(d, (q - dc.first).norm() - dc.second);
+      dist_[j * nx_ + i] = static_cast<float>(std::max(0.0, d));
     }
+  // Connected components of the free cells at the robot radius (8-connected, as A* moves).
+  comp_.assign(dist_.size(), -1);
+  int label = 0;
+  std::vector<int> stack;
+  for (int s0 = 0; s0 < nx_ * ny_; ++s0) {
+    if (comp_[s0] >= 0 || occupied(s0 % nx_, s0 / nx_, opt_.robotRadius)) continue;
+    comp_[s0] = label;
+    stack.push_back(s0);
+    while (!stack.empty()) {
+      const int cidx = stack.back();
+      stack.pop_back();
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int ni = cidx % nx_ + di, nj = cidx / nx_ + dj;
+          if (occupied(ni, nj, opt_.robotRadius) || comp_[nj * nx_ + ni] >= 0) continue;
+          comp_[nj * nx_ + ni] = label;
+          stack.push_back(nj * nx_ + ni);
+        }
+    }
+    ++label;
+  }
 }
 
 int PathPlanner::ix(double x) const {
@@ -69,17 +83,34 @@ Eigen::Vector2d PathPlanner::centre(int i, int j) const {
   return {x0_ + (i + 0.5) * opt_.cell, y0_ + (j + 0.5) * opt_.cell};
 }
 
-bool PathPlanner::free(const Eigen::Vector2d& p) const {
-  return !occupied(ix(p.x()), iy(p.y()));
+bool PathPlanner::free(const Eigen::Vector2d& p, double clearance) const {
+  return !occupied(ix(p.x()), iy(p.y()), c(clearance));
 }
 
-Eigen::Vector2d PathPlanner::nearestFree(const Eigen::Vector2d& p) const {
-  if (free(p)) return p;
+double PathPlanner::clearanceAt(const Eigen::Vector2d& p) const {
+  const int i = ix(p.x()), j = iy(p.y());
+  return i < 0 || j < 0 || i >= nx_ || j >= ny_ ? 0.0 : dist_[j * nx_ + i];
+}
+
+int PathPlanner::component(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d q = nearestFree(p);
+  const int i = ix(q.x()), j = iy(q.y());
+  return i < 0 || j < 0 || i >= nx_ || j >= ny_ ? -1 : comp_[j * nx_ + i];
+}
+
+bool PathPlanner::connected(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const int ca = component(a);
+  return ca >= 0 && ca == component(b);
+}
+
+Eigen::Vector2d PathPlanner::nearestFree(const Eigen::Vector2d& p, double clearance) const {
+  const double cl = c(clearance);
+  if (free(p, cl)) return p;
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector2d out = p;
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i)
-      if (!grid_[j * nx_ + i]) {
+      if (!occupied(i, j, cl)) {
         double d = (centre(i, j) - p).squaredNorm();
         if (d < best) {
           best = d;
@@ -89,11 +120,11 @@ Eigen::Vector2d PathPlanner::nearestFree(const Eigen::Vector2d& p) const {
   return out;
 }
 
-bool PathPlanner::segmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+bool PathPlanner::segmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) const {
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / (opt_.cell * 0.5))));
   for (int k = 0; k <= n; ++k)
-    if (!free(a + (b - a) * (static_cast<double>(k) / n))) return false;
+    if (!free(a + (b - a) * (static_cast<double>(k) / n), clearance)) return false;
   return true;
 }
 
@@ -103,11 +134,13 @@ double PathPlanner::pathLength(const std::vector<Eigen::Vector2d>& path) const {
   return L;
 }
 
-std::vector<Eigen::Vector2d> PathPlanner::plan(const Eigen::Vector2d& from, const Eigen::Vector2d& toIn) const {
-  const Eigen::Vector2d to = nearestFree(toIn);
+std::vector<Eigen::Vector2d> PathPlanner::plan(const Eigen::Vector2d& from, const Eigen::Vector2d& toIn,
+                                               double clearance) const {
+  const double cl = c(clearance);
+  const Eigen::Vector2d to = nearestFree(toIn, cl);
   // Leaving an obstacle (the robot slipped into an inflated zone): start from the nearest free cell.
-  const Eigen::Vector2d start = free(from) ? from : nearestFree(from);
-  if (segmentFree(start, to)) {
+  const Eigen::Vector2d start = free(from, cl) ? from : nearestFree(from, cl);
+  if (segmentFree(start, to, cl)) {
     std::vector<Eigen::Vector2d> p{from};
     if ((start - from).norm() > 1e-9) p.push_back(start);
     p.push_back(to);
@@ -133,7 +166,7 @@ std::vector<Eigen::Vector2d> PathPlanner::plan(const Eigen::Vector2d& from, cons
     if (f - h(ci, cj) > g[c] + 1e-9) continue;  // stale entry
     for (int k = 0; k < 8; ++k) {
       const int ni = ci + di[k], nj = cj + dj[k];
-      if (occupied(ni, nj)) continue;
+      if (occupied(ni, nj, cl)) continue;
       const int n = nj * nx_ + ni;
       const double ng = g[c] + (k < 4 ? 1.0 : std::sqrt(2.0));
       if (ng < g[n]) {
@@ -155,7 +188,7 @@ std::vector<Eigen::Vector2d> PathPlanner::plan(const Eigen::Vector2d& from, cons
   size_t a = 0;
   while (a + 1 < cells.size()) {
     size_t b = cells.size() - 1;
-    while (b > a + 1 && !segmentFree(cells[a], cells[b])) --b;
+    while (b > a + 1 && !segmentFree(cells[a], cells[b], cl)) --b;
     out.push_back(cells[b]);
     a = b;
   }

@@ -24,6 +24,9 @@ namespace {
 color::Rgb toRgb(const std::array<uint8_t, 3>& d) {
   return color::Rgb{d[0], d[1], d[2]};
 }
+
+// Failure reasons of a color no legal view of which exists start with this.
+constexpr const char* kNoView = "no view: ";
 }  // namespace
 
 const char* toString(PlannerPhase p) {
@@ -44,6 +47,8 @@ const char* toString(PlannerPhase p) {
       return "learn";
     case PlannerPhase::Validate:
       return "validate";
+    case PlannerPhase::Relocalize:
+      return "relocalize";
     case PlannerPhase::Done:
       return "done";
   }
@@ -90,6 +95,12 @@ Camera Planner::estimatedCamera(const HeadAngles& head) const {
 
 // ---------------------------------------------------------------- planning ---
 
+double Planner::clearance() const {
+  const Eigen::Matrix3d c = loc_.filter().covariance();
+  const double sd = std::sqrt(std::max(0.0, c(0, 0) + c(1, 1)));
+  return paths_.robotRadius() + std::min(opt_.maxUncertaintyClearance, opt_.clearanceSigmas * sd);
+}
+
 bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& known) const {
   return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
 }
@@ -104,6 +115,8 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
   const auto& rc = opt_.robot;
   const CameraIntrinsics& k = rc.camera;
   const double camHeight = rc.head.neckHeight;
+  const double clear = clearance();
+  const Eigen::Vector2d fromXY(from.x, from.y);
   int considered = 0;
 
   for (size_t ri = 0; ri < regions_.size(); ++ri) {
@@ -150,12 +163,31 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
       }
       for (const auto& dir : dirs)
         for (double scale : {1.0, 0.8, 1.25}) {
-          const double dd = std::clamp(d * scale, opt_.minTargetDistance, opt_.maxTargetDistance);
+          double dd = std::clamp(d * scale, opt_.minTargetDistance, opt_.maxTargetDistance);
           const Eigen::Vector2d c = r.center.head<2>();
           // The camera sits ahead of the body centre: stand back by the neck and lens offsets.
           const double lens = rc.head.neckForward + rc.head.cameraForward;
-          const Eigen::Vector2d pos = c + dir * (dd + lens);
-          if (!paths_.free(pos)) continue;
+          Eigen::Vector2d pos = c + dir * (dd + lens);
+          // Too close to a wall or object for the estimate's uncertainty (or outside the
+          // playing area): moved along the view direction, nearer first, to where it
+          // keeps the clearance; else replaced by the other candidates.
+          if (!paths_.free(pos, clear)) {
+            bool moved = false;
+            for (int k = 1; k <= 12 && !moved; ++k)
+              for (double sgn : {-1.0, 1.0}) {
+                const double dm = dd + sgn * 0.05 * k;
+                if (dm < opt_.minTargetDistance || dm > opt_.maxTargetDistance) continue;
+                if (paths_.free(c + dir * (dm + lens), clear)) {
+                  dd = dm;
+                  pos = c + dir * (dm + lens);
+                  moved = true;
+                  break;
+                }
+              }
+            if (!moved) continue;
+          }
+          // A view the robot cannot walk to is no view.
+          if (!paths_.connected(fromXY, pos)) continue;
           const double yaw = std::atan2(c.y() - pos.y(), c.x() - pos.x());
           const double tilt = std::atan2(r.center.z() - camHeight, dd);
           poses.push_back({Pose2{pos.x(), pos.y(), yaw}, HeadAngles{0, std::clamp(tilt, rc.tiltMin, rc.tiltMax)}});
@@ -254,8 +286,10 @@ void Planner::finishColor(bool success, const std::string& why, double now) {
   } else {
     cp.gaveUp = true;
     cp.failure = why;
-    // Recovery: re-plan the color order - give a failed color one more turn at the end.
-    if (opt_.recovery && std::find(requeued_.begin(), requeued_.end(), cp.colorIndex) == requeued_.end()) {
+    // Recovery: re-plan the color order - give a failed color one more turn at the end
+    // (not one that has no view at all: another turn cannot help it).
+    const bool noView = why.rfind(kNoView, 0) == 0;
+    if (opt_.recovery && !noView && std::find(requeued_.begin(), requeued_.end(), cp.colorIndex) == requeued_.end()) {
       requeued_.push_back(cp.colorIndex);
       state_.queue.push_back(cp.colorIndex);
       ++state_.recoveries;
@@ -359,6 +393,7 @@ bool Planner::wantsImage() const {
     case PlannerPhase::Settle:
       return state_.phaseFrames + 1 >= opt_.settleFrames;
     case PlannerPhase::Rotate:
+    case PlannerPhase::Relocalize:
       return state_.phaseFrames % 3 == 2;
     case PlannerPhase::SelectColor:  // a one-frame decision on the current estimate
     case PlannerPhase::PlanTarget:
@@ -381,7 +416,9 @@ WalkCommand Planner::step(const Frame& frame) {
                                state_.phase == PlannerPhase::Validate))
     color::segment(blockMap_, frame.image, lastBlock_);
   const Tick t{frame, frame.timestamp, loc_.estimate(), known, !frame.image.empty()};
+  if (!noViewChecked_) reportNoView(t.now);
   endOfTurnTest(t.now);
+  if (checkLost(t)) return relocalize(t);
 
   switch (state_.phase) {
     case PlannerPhase::SelectColor:
@@ -400,6 +437,8 @@ WalkCommand Planner::step(const Frame& frame) {
       return validate(t);
     case PlannerPhase::Rotate:
       return rotate(t);
+    case PlannerPhase::Relocalize:
+      return relocalize(t);
     case PlannerPhase::Done:
       break;
   }
@@ -416,6 +455,93 @@ WalkCommand Planner::Tick::look(const HeadAngles& head) const {
   WalkCommand cmd;
   cmd.headTarget = head;
   return cmd;
+}
+
+void Planner::noteBlocked() {
+  loc_.filter().notifyBlocked();
+  state_.blockedPending = true;
+}
+
+bool Planner::landmarksKnown(const std::vector<bool>& known) const {
+  // A goal of a known color or a beacon whose bands are known can be recognized.
+  for (const auto& o : world_.objects) {
+    if (o.kind != ObjectKind::Goal && o.kind != ObjectKind::Beacon) continue;
+    bool all = !o.regions.empty();
+    for (const auto& r : o.regions)
+      all =
+          all && (known[r.colorIndex] || (o.kind == ObjectKind::Beacon && world_.colors[r.colorIndex].name == "white"));
+    if (all) return true;
+  }
+  return false;
+}
+
+bool Planner::checkLost(const Tick& t) {
+  const bool blocked = state_.blockedPending;
+  state_.blockedPending = false;
+  if (!opt_.recovery || t.now < state_.relocalizeBlockedUntil) return false;
+  switch (state_.phase) {
+    case PlannerPhase::SelectColor:
+    case PlannerPhase::PlanTarget:
+    case PlannerPhase::Walk:
+    case PlannerPhase::Settle:
+    case PlannerPhase::Search:
+    case PlannerPhase::Rotate:
+      break;
+    default:
+      return false;  // learning stands still; Relocalize already runs
+  }
+  const ParticleFilter& pf = loc_.filter();
+  // Without a known landmark nothing can confirm or correct the pose: carry on.
+  const bool lost = pf.lost() && landmarksKnown(t.known);
+  const bool contact = blocked && landmarksKnown(t.known);
+  if (!lost && !contact) return false;
+  state_.relocalizeStart = t.now;
+  ++state_.relocalizations;
+  ++state_.recoveries;
+  state_.path.clear();
+  enter(PlannerPhase::Relocalize, std::string(lost ? "lost (" + pf.lostReason() + ")" : "blocked by something solid") +
+                                      ": re-localizing before re-planning");
+  return true;
+}
+
+WalkCommand Planner::relocalize(const Tick& t) {
+  // Stand and scan with the head for known landmarks; after a full scan without
+  // success also turn slowly, so landmarks behind come into view.
+  const double elapsed = t.now - state_.relocalizeStart;
+  const ParticleFilter& pf = loc_.filter();
+  const bool done = !pf.lost() && !pf.suspect() && state_.phaseFrames > 1;
+  if (done || elapsed >= opt_.relocalizeTimeout) {
+    if (!done) state_.relocalizeBlockedUntil = t.now + opt_.relocalizeCooldown;
+    if (state_.colorIndex >= 0) {
+      state_.colorStartTime += elapsed;  // the turn's clock stood still
+      enter(PlannerPhase::PlanTarget, std::string(done ? "re-localized" : "re-localization gave up") + " after " +
+                                          std::to_string(elapsed).substr(0, 4) + " s: re-planning");
+      state_.phaseFrames = 2;  // a fresh target choice from the new estimate
+    } else {
+      enter(PlannerPhase::SelectColor, done ? "re-localized" : "re-localization gave up");
+    }
+    return t.hold();
+  }
+  WalkCommand cmd = t.look(HeadAngles{1.4 * std::sin(1.6 * elapsed), -0.2});
+  if (elapsed > 4.0) cmd.turn = 0.5;
+  return cmd;
+}
+
+void Planner::reportNoView(double now) {
+  // A color with no legal view even once every other color is known can never be
+  // learnt: it fails now, not after its time limit, and is not re-queued.
+  noViewChecked_ = true;
+  const std::vector<bool> all(world_.colors.size(), true);
+  const std::vector<int> queue = state_.queue;
+  for (int c : queue) {
+    const TargetChoice tc = bestTargetPose(c, world_.start, all);
+    if (tc.ok) continue;
+    state_.colorIndex = c;
+    ColorProgress& p = current();
+    ++p.attempts;
+    if (p.startTime < 0) p.startTime = now;
+    finishColor(false, kNoView + tc.reason, now);
+  }
 }
 
 void Planner::endOfTurnTest(double now) {
@@ -479,7 +605,7 @@ WalkCommand Planner::planTarget(const Tick& t) {
     state_.targetPose = tp.pose;
     state_.targetHead = tp.head;
   }
-  state_.path = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+  state_.path = planPath(est);
   state_.waypoint = 0;
   if (state_.path.empty()) {
     finishColor(false, "no collision-free path to the target pose", t.now);
@@ -488,6 +614,14 @@ WalkCommand Planner::planTarget(const Tick& t) {
   enter(PlannerPhase::Walk, "walking " + std::to_string(paths_.pathLength(state_.path)).substr(0, 4) + " m to view " +
                                 world_.objects[regions_[state_.targetRegion].objectIndex].id);
   return walk(est);
+}
+
+std::vector<Eigen::Vector2d> Planner::planPath(const Pose2& est) const {
+  // Clear of solid things by the radius plus a few sigma of the estimate; the radius
+  // alone when that closes every way (a narrow gap, a view pose near a wall).
+  const Eigen::Vector2d a(est.x, est.y), b(state_.targetPose.x, state_.targetPose.y);
+  auto path = paths_.plan(a, b, clearance());
+  return path.empty() ? paths_.plan(a, b) : path;
 }
 
 WalkCommand Planner::walkToTarget(const Tick& t) {
@@ -500,7 +634,7 @@ WalkCommand Planner::walkToTarget(const Tick& t) {
   }
   // Monitored execution: re-plan every 3 s of walking so corrected estimates take effect.
   if (state_.phaseFrames % 90 == 0) {
-    auto np = paths_.plan(Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(state_.targetPose.x, state_.targetPose.y));
+    auto np = planPath(est);
     if (!np.empty()) {
       state_.path = np;
       state_.waypoint = 0;
@@ -545,6 +679,7 @@ WalkCommand Planner::search(const Tick& t) {
       // Recovery 1: re-localize - widen the particle cloud so the landmarks
       // already known can pull the estimate back after slippage.
       loc_.filter().reset(loc_.estimate(), 0.30, 0.40);
+      loc_.filter().notifySuspect();  // the next landmarks that disagree make it lost at once
       ++state_.recoveries;
     }
     state_.rotateTarget = state_.rotation + opt_.rotateStep;
@@ -678,6 +813,8 @@ std::string Planner::stateJson(double time) const {
   j["rotation"] = state_.rotation;
   j["search_failures"] = state_.searchFailures;
   j["recoveries"] = state_.recoveries;
+  j["relocalizations"] = state_.relocalizations;
+  j["lost"] = loc_.filter().lost();
   if (state_.candidate.area > 0) {
     const auto& b = state_.candidate.box;
     const auto& x = state_.candidate.expectedBox;

@@ -5,13 +5,17 @@
 //                                  ^                 |                         |
 //                                  +---- Rotate <----+ not found               +-> SelectColor
 //
+//   any of SelectColor .. Rotate --localization lost / body blocked--> Relocalize --found again--> PlanTarget
+//
 // BestColorToLearn is greedy (least motion among colors with a region that is
 // learnable with no other unknown color); BestTargetPose picks the pose from
 // which that region is seen centred, unoccluded and at a useful size;
 // RequiredMotion is an A* path around the landmarks; execution is monitored
 // with localization from the colors known so far. Time[color] and Ang_th end a
 // color's turn. Recovery (beyond the paper, optional) re-localizes, widens the
-// search, walks back to the target pose and re-queues colors that failed.
+// search, walks back to the target pose and re-queues colors that failed, and
+// stops to re-localize (standing, head scanning) when localization says it is lost
+// or the body met something solid; only then does it re-plan.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,7 +37,7 @@
 
 namespace cp {
 
-enum class PlannerPhase { SelectColor, PlanTarget, Walk, Settle, Search, Rotate, Learn, Validate, Done };
+enum class PlannerPhase { SelectColor, PlanTarget, Walk, Settle, Search, Rotate, Learn, Validate, Relocalize, Done };
 const char* toString(PlannerPhase p);
 
 struct PlannerOptions {
@@ -49,6 +53,14 @@ struct PlannerOptions {
   int maxValidationRetries = 1;  // re-learn attempts after a failed Valid()
   int walkVisionEvery = 10;      // frames between images while walking (30 Hz / 10 = 3 Hz)
   double minTargetDistance = 0.45, maxTargetDistance = 2.4;
+  // Re-localization (with recovery): at most this long per episode (robot seconds), then
+  // the turn goes on with the best estimate and no new episode starts for relocalizeCooldown.
+  // The color's clock stops meanwhile: being lost is not the color's fault.
+  double relocalizeTimeout = 20, relocalizeCooldown = 10;
+  // Clearance (m) kept from solid things by view poses and paths: the body's
+  // circumscribed radius plus a margin, plus clearanceSigmas x the estimate's position sd
+  // (capped at maxUncertaintyClearance).
+  double clearanceSigmas = 2.0, maxUncertaintyClearance = 0.15;
   // Metres of walking a full-image view of the target is worth: larger regions
   // give Gaussians that generalise to other views, so a goal beats a small
   // beacon band unless it is much farther away.
@@ -101,9 +113,13 @@ struct PlannerState {
   int validationRetries = 0;
   double lastMapUpdate = -1e9;
   int recoveries = 0;
-  CandidateRegion candidate;  // last TargetRegionFound result
-  std::vector<int> queue;     // palette indices still to learn, in greedy order of selection
-  std::string lastEvent;      // human-readable, for the log and the GUI
+  int relocalizations = 0;               // Relocalize episodes
+  double relocalizeStart = 0;            // robot time the current episode began
+  double relocalizeBlockedUntil = -1e9;  // no new episode before this (after a timeout)
+  bool blockedPending = false;           // a contact was reported since the last step
+  CandidateRegion candidate;             // last TargetRegionFound result
+  std::vector<int> queue;                // palette indices still to learn, in greedy order of selection
+  std::string lastEvent;                 // human-readable, for the log and the GUI
 };
 
 class Planner {
@@ -114,6 +130,9 @@ class Planner {
   // walk/head command for the next frame. `frame.image` may be empty on frames
   // without vision (see wantsImage()).
   WalkCommand step(const Frame& frame);
+  // The body met something solid during the step that produced the last frame (the
+  // run loop reports each new contact; replay takes them from the log's records).
+  void noteBlocked();
   // Whether the next frame should carry an image (saves rendering while walking).
   bool wantsImage() const;
   bool done() const { return state_.phase == PlannerPhase::Done; }
@@ -171,6 +190,13 @@ class Planner {
   WalkCommand learn(const Tick& t);
   WalkCommand validate(const Tick& t);
   WalkCommand rotate(const Tick& t);
+  WalkCommand relocalize(const Tick& t);
+  // Enters Relocalize when localization is lost or a contact was reported; true if it did.
+  bool checkLost(const Tick& t);
+  bool landmarksKnown(const std::vector<bool>& known) const;
+  double clearance() const;  // for paths and view poses, from the estimate's uncertainty
+  std::vector<Eigen::Vector2d> planPath(const Pose2& est) const;  // to the target pose
+  void reportNoView(double now);
   TargetSearchOptions searchOptions() const;
   cv::Mat blockingOthers() const;
 
@@ -196,6 +222,7 @@ class Planner {
   std::vector<int> requeued_;            // colors already re-queued once by recovery
   cv::Mat lastExpected_, lastBlock_;
   bool mapBuilt_ = false;  // rebuildMap() has run at least once
+  bool noViewChecked_ = false;
   color::ColorMap blockMap_;
   double lastTime_ = 0;
 };

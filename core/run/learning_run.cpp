@@ -41,6 +41,8 @@ void record(LearnRunResult& res, const Frame& f, const Planner& p, std::string& 
 }
 
 // {"event":"blocked","t":..,"truth":[x,y,theta]}: where the body met something solid.
+// (nlohmann::json orders keys, so every such record starts with kBlockedPrefix.)
+constexpr const char* kBlockedPrefix = "{\"event\":\"blocked\"";
 std::string blockedEventJson(const Frame& f) {
   nlohmann::json j = {{"event", "blocked"}, {"t", f.timestamp}};
   if (f.truePose) j["truth"] = {f.truePose->x, f.truePose->y, f.truePose->theta};
@@ -70,6 +72,7 @@ void finish(LearnRunResult& res, const Planner& p) {
   res.models = p.models();
   res.map = p.map();
   res.recoveries = p.state().recoveries;
+  res.relocalizations = p.state().relocalizations;
   res.finalEstimate = p.localization().estimate();
   res.success = !res.colors.empty();
   for (const auto& c : res.colors) res.success = res.success && c.learnt && c.valid;
@@ -128,8 +131,12 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
       if (f.truePose) e.targetPose = *f.truePose;
       res.plan.push_back(e);
     }
+    // The planner hears of the contact before the next frame; replay does the same from the log.
+    if (newContact) planner.noteBlocked();
     if (endOfStep(res, f, planner, opt.onFrame, opt.interrupt)) break;
     if (f.timestamp + dt > opt.maxRobotTime) break;
+    if (opt.kidnap)
+      if (const auto to = opt.kidnap(f)) src.kidnap(*to);
   }
   res.slipEvents = src.robot().slipEvents();
   res.blockedEvents = src.robot().blockedEvents();
@@ -185,6 +192,9 @@ LearnRunResult replayLearning(const World& world, const std::string& logPath, co
   bool more = true;
   while ((more = src.next(f))) {
     if (res.frames > 0) loggedEvent();  // the record that followed the previous frame
+    // A contact after the previous frame: the live planner heard of it before this one.
+    for (const std::string& e : src.eventsBeforeLastFrame())
+      if (e.rfind(kBlockedPrefix, 0) == 0) planner.noteBlocked();
     ++res.frames;
     res.images += !f.image.empty();
     planner.step(f);

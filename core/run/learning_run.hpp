@@ -25,6 +25,9 @@ struct LearnRunOptions {
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler to stop early
   // Called after every planner step (GUI, progress output).
   std::function<void(const Frame&, const Planner&)> onFrame;
+  // Tests: called after every frame; a pose returned moves the robot's body there before
+  // the next frame without telling the planner (a kidnapped robot).
+  std::function<std::optional<Pose2>(const Frame&)> kidnap;
 };
 
 struct TrajectoryPoint {
@@ -50,6 +53,7 @@ struct LearnRunResult {
   int blockedEvents = 0;      // contacts with the solid world (walls, goals, beacons)
   double blockedSeconds = 0;  // robot time spent pressed against something
   int recoveries = 0;
+  int relocalizations = 0;  // times the planner stopped to re-localize (lost or blocked)
   std::vector<ColorProgress> colors;
   std::vector<TrajectoryPoint> trajectory;
   std::vector<PlanEvent> plan;

@@ -88,7 +88,7 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
      << std::setprecision(0) << (r.wallSeconds > 0 ? r.robotTime / r.wallSeconds : 0) << "x real time)\n";
   md << "- frames: " << r.frames << " (" << r.images << " with images), slip events: " << r.slipEvents
      << ", blocked by walls or objects: " << r.blockedEvents << " times (" << std::setprecision(1) << r.blockedSeconds
-     << " s), recoveries: " << r.recoveries << "\n";
+     << " s), recoveries: " << r.recoveries << " (re-localizations: " << r.relocalizations << ")\n";
   md << std::setprecision(3) << "- final pose: true (" << r.finalTruth.x << ", " << r.finalTruth.y << ", "
      << r.finalTruth.theta << "), estimated (" << r.finalEstimate.x << ", " << r.finalEstimate.y << ", "
      << r.finalEstimate.theta << ")\n\n";
@@ -102,7 +102,7 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
   md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
   for (const auto& e : r.plan)
     if (e.phase == "plan-target" || e.phase == "learn" || e.phase == "select-color" || e.phase == "done" ||
-        e.phase == "rotate")
+        e.phase == "rotate" || e.phase == "relocalize")
       md << "| " << std::setprecision(1) << e.t << " | " << e.phase << " | " << e.color << " | " << e.target << " | "
          << e.event << " |\n";
   return md.str();

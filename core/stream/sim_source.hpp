@@ -57,6 +57,8 @@ class SimSource : public FrameSource {
   // head angles and true pose but an empty image. The noise of a rendered frame
   // depends only on (seed, frame index), so skipping frames changes nothing else.
   void setRenderImage(bool on) { renderImage_ = on; }
+  // Tests: moves the body to `p` without telling anyone (a kidnapped robot); odometry goes on.
+  void kidnap(const Pose2& p) { robot_.setTruePose(p); }
 
  private:
   World world_;
