@@ -206,7 +206,8 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
       const double motion = dist + 0.25 * turn;
       if (motion - opt_.viewBonus >= best.cost) continue;
       Camera cam(k, CameraPose::fromRobot(pose, head, rc.head));
-      ModelProjection mp = projectModel(world_, cam);
+      // Clutter is in the world model too: a view through a panel is no view.
+      ModelProjection mp = projectModel(world_, cam, /*includeClutter=*/true);
       const int visible = mp.visibleArea(static_cast<int>(ri));
       auto poly = projectRegionPolygon(r, cam);
       if (poly.size() < 3 || visible < opt_.search.minArea) continue;
@@ -416,7 +417,8 @@ WalkCommand Planner::step(const Frame& frame) {
                                state_.phase == PlannerPhase::Validate))
     color::segment(blockMap_, frame.image, lastBlock_);
   const Tick t{frame, frame.timestamp, loc_.estimate(), known, !frame.image.empty()};
-  if (!noViewChecked_) reportNoView(t.now);
+  // The no-view verdict has the first frame to itself, so its event reaches the plan.
+  if (!noViewChecked_ && reportNoView(t.now)) return t.hold();
   endOfTurnTest(t.now);
   if (checkLost(t)) return relocalize(t);
 
@@ -527,12 +529,13 @@ WalkCommand Planner::relocalize(const Tick& t) {
   return cmd;
 }
 
-void Planner::reportNoView(double now) {
+bool Planner::reportNoView(double now) {
   // A color with no legal view even once every other color is known can never be
   // learnt: it fails now, not after its time limit, and is not re-queued.
   noViewChecked_ = true;
   const std::vector<bool> all(world_.colors.size(), true);
   const std::vector<int> queue = state_.queue;
+  std::string event;
   for (int c : queue) {
     const TargetChoice tc = bestTargetPose(c, world_.start, all);
     if (tc.ok) continue;
@@ -541,7 +544,10 @@ void Planner::reportNoView(double now) {
     ++p.attempts;
     if (p.startTime < 0) p.startTime = now;
     finishColor(false, kNoView + tc.reason, now);
+    event += (event.empty() ? "" : "; ") + state_.lastEvent;
   }
+  if (!event.empty()) state_.lastEvent = event;
+  return !event.empty();
 }
 
 void Planner::endOfTurnTest(double now) {

@@ -196,7 +196,7 @@ class Planner {
   bool landmarksKnown(const std::vector<bool>& known) const;
   double clearance() const;  // for paths and view poses, from the estimate's uncertainty
   std::vector<Eigen::Vector2d> planPath(const Pose2& est) const;  // to the target pose
-  void reportNoView(double now);
+  bool reportNoView(double now);                                  // true if some color has no view
   TargetSearchOptions searchOptions() const;
   cv::Mat blockingOthers() const;
 
