@@ -495,7 +495,8 @@ bool Planner::checkLost(const Tick& t) {
   const ParticleFilter& pf = loc_.filter();
   // Without a known landmark nothing can confirm or correct the pose: carry on.
   const bool lost = pf.lost() && landmarksKnown(t.known);
-  const bool contact = blocked && landmarksKnown(t.known);
+  // A contact soon after an episode (pinned at an object while turning away) starts no new one.
+  const bool contact = blocked && landmarksKnown(t.known) && t.now >= state_.relocalizeEnd + opt_.relocalizeCooldown;
   if (!lost && !contact) return false;
   state_.relocalizeStart = t.now;
   ++state_.relocalizations;
@@ -514,6 +515,7 @@ WalkCommand Planner::relocalize(const Tick& t) {
   const bool done = !pf.lost() && !pf.suspect() && state_.phaseFrames > 1;
   if (done || elapsed >= opt_.relocalizeTimeout) {
     if (!done) state_.relocalizeBlockedUntil = t.now + opt_.relocalizeCooldown;
+    state_.relocalizeEnd = t.now;
     if (state_.colorIndex >= 0) {
       state_.colorStartTime += elapsed;  // the turn's clock stood still
       enter(PlannerPhase::PlanTarget, std::string(done ? "re-localized" : "re-localization gave up") + " after " +

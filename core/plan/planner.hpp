@@ -54,7 +54,8 @@ struct PlannerOptions {
   int walkVisionEvery = 10;      // frames between images while walking (30 Hz / 10 = 3 Hz)
   double minTargetDistance = 0.45, maxTargetDistance = 2.4;
   // Re-localization (with recovery): at most this long per episode (robot seconds), then
-  // the turn goes on with the best estimate and no new episode starts for relocalizeCooldown.
+  // the turn goes on with the best estimate and no new episode starts for relocalizeCooldown;
+  // a contact starts none within relocalizeCooldown of the last episode's end either.
   // The color's clock stops meanwhile: being lost is not the color's fault.
   double relocalizeTimeout = 20, relocalizeCooldown = 10;
   // Clearance (m) kept from solid things by view poses and paths: the body's
@@ -116,6 +117,7 @@ struct PlannerState {
   int relocalizations = 0;               // Relocalize episodes
   double relocalizeStart = 0;            // robot time the current episode began
   double relocalizeBlockedUntil = -1e9;  // no new episode before this (after a timeout)
+  double relocalizeEnd = -1e9;           // when the last episode ended
   bool blockedPending = false;           // a contact was reported since the last step
   CandidateRegion candidate;             // last TargetRegionFound result
   std::vector<int> queue;                // palette indices still to learn, in greedy order of selection
