@@ -11,6 +11,7 @@
 #include "chromaplan/perception/recognition.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
 #include "chromaplan/world/world_io.hpp"
+#include "sim_observe_support.hpp"
 
 namespace {
 
@@ -77,17 +78,7 @@ RunResult run(const cp::World& w, uint64_t seed, bool observe, double seconds = 
     const cp::OdometryDelta odo = robot.step(command(t), dt, rng);
     pf.predict(odo);
     if (!observe || k % renderEvery != 0) continue;
-    const cp::Camera cam(rc.camera, cp::CameraPose::fromRobot(robot.truePose(), robot.head(), rc.head));
-    cp::CameraMotion m;
-    m.forward = robot.lastVelocity().forward;
-    m.turn = robot.lastVelocity().turn;
-    m.headPanRate = (robot.head().pan - prevHead.pan) / dt;
-    m.gaitPhase = robot.gaitPhase();
-    m.walking = robot.walking();
-    cv::Mat ycc, labels;
-    sim.render(cam, m, seed * 100003 + k, ycc, &labels);
-    const cp::Camera rel(rc.camera, cp::CameraPose::fromRobot(cp::Pose2{0, 0, 0}, robot.head(), rc.head));
-    cp::Observations obs = cp::recognizeObjects(w, known, labels, rel);
+    cp::Observations obs = cp::test::observeAfterStep(w, sim, robot, prevHead, dt, seed * 100003 + k, known);
     if (std::getenv("CP_LOC_NOLINES")) obs.lines.points.clear();
     if (std::getenv("CP_LOC_NOLM")) obs.landmarks.clear();
     ++r.frames;

@@ -21,6 +21,7 @@
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/world_generator.hpp"
 #include "chromaplan/world/world_io.hpp"
+#include "sim_observe_support.hpp"
 
 namespace {
 
@@ -100,17 +101,7 @@ KidnapResult runKidnap(const cp::World& w, uint64_t seed) {
     pf.predict(robot.step(command(t), dt, rng));
     if (robot.blocked() && !wasBlocked) pf.notifyBlocked();  // as the planner is told of a contact
     if (k % 3 != 0) continue;
-    const cp::Camera cam(rc.camera, cp::CameraPose::fromRobot(robot.truePose(), robot.head(), rc.head));
-    cp::CameraMotion m;
-    m.forward = robot.lastVelocity().forward;
-    m.turn = robot.lastVelocity().turn;
-    m.headPanRate = (robot.head().pan - prev.pan) / dt;
-    m.gaitPhase = robot.gaitPhase();
-    m.walking = robot.walking();
-    cv::Mat ycc, labels;
-    sim.render(cam, m, seed * 7919 + k, ycc, &labels);
-    const cp::Camera rel(rc.camera, cp::CameraPose::fromRobot(cp::Pose2{}, robot.head(), rc.head));
-    const cp::Observations obs = cp::recognizeObjects(w, known, labels, rel);
+    const cp::Observations obs = cp::test::observeAfterStep(w, sim, robot, prev, dt, seed * 7919 + k, known);
     pf.update(obs);
     if (std::getenv("CP_KIDNAP_TRACE") && std::strtoull(std::getenv("CP_KIDNAP_TRACE"), nullptr, 10) == seed) {
       const cp::Pose2 e = pf.estimate(), g = robot.truePose();

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "../core/sim_observe_support.hpp"
 #include "chromaplan/localization/localization.hpp"
 #include "chromaplan/perception/recognition.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
@@ -66,17 +67,7 @@ Stats run(const cp::World& w, uint64_t seed, const cp::Pose2& filterStart, doubl
     const cp::HeadAngles prev = robot.head();
     pf.predict(robot.step(command(t), dt, rng));
     if (k % 3 != 0) continue;
-    const cp::Camera cam(rc.camera, cp::CameraPose::fromRobot(robot.truePose(), robot.head(), rc.head));
-    cp::CameraMotion m;
-    m.forward = robot.lastVelocity().forward;
-    m.turn = robot.lastVelocity().turn;
-    m.headPanRate = (robot.head().pan - prev.pan) / dt;
-    m.gaitPhase = robot.gaitPhase();
-    m.walking = robot.walking();
-    cv::Mat ycc, labels;
-    sim.render(cam, m, seed * 7919 + k, ycc, &labels);
-    const cp::Camera rel(rc.camera, cp::CameraPose::fromRobot(cp::Pose2{}, robot.head(), rc.head));
-    pf.update(cp::recognizeObjects(w, known, labels, rel));
+    pf.update(cp::test::observeAfterStep(w, sim, robot, prev, dt, seed * 7919 + k, known));
     const cp::Pose2 e = pf.estimate(), g = robot.truePose();
     const double exy = std::hypot(e.x - g.x, e.y - g.y);
     if (std::getenv("CP_LOC_TRACE") && std::strtoull(std::getenv("CP_LOC_TRACE"), nullptr, 10) == seed)
