@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "chromaplan/robot/collision.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/util/hash.hpp"
 #include "chromaplan/util/math.hpp"
 

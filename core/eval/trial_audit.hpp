@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "chromaplan/eval/map_score.hpp"
-#include "chromaplan/robot/collision.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/run/learning_run.hpp"
 
 namespace cp {

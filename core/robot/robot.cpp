@@ -7,12 +7,6 @@
 
 namespace cp {
 
-double wrapAngle(double a) {
-  a = std::fmod(a + kPi, 2 * kPi);
-  if (a < 0) a += 2 * kPi;
-  return a - kPi;
-}
-
 Pose2 compose(const Pose2& p, const OdometryDelta& d) {
   const double c = std::cos(p.theta), s = std::sin(p.theta);
   return Pose2{p.x + c * d.dx - s * d.dy, p.y + s * d.dx + c * d.dy, wrapAngle(p.theta + d.dtheta)};

@@ -7,7 +7,8 @@
 #include <random>
 
 #include "chromaplan/robot/camera.hpp"
-#include "chromaplan/robot/collision.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/world/world.hpp"
 
 namespace cp {
@@ -86,7 +87,6 @@ class RobotModel {
   int blockedEvents_ = 0, blockedSteps_ = 0;
 };
 
-double wrapAngle(double a);
 // Composes a robot-frame increment onto a pose.
 Pose2 compose(const Pose2& p, const OdometryDelta& d);
 

@@ -250,6 +250,21 @@ std::vector<ConstraintViolation> check(const World& w, const ConstraintOptions& 
       out.push_back(v);
     }
   }
+  // Any solid object (walls, goal panels, clutter too), against the body's real outline.
+  if ((out.empty() || out.back().rule != ConstraintViolation::Rule::Placement) &&
+      BodyCollider(w, opt.startBody).collides(w.start)) {
+    const Pose2& start = w.start;
+    for (size_t i = 0; i < w.objects.size(); ++i) {  // which object: only on this failure path
+      World only = w;
+      only.objects = {w.objects[i]};
+      if (!BodyCollider(only, opt.startBody).collides(start)) continue;
+      ConstraintViolation v{ConstraintViolation::Rule::Placement, static_cast<int>(i), -1, 0, 0, ""};
+      v.message = "the robot's body (" + fmt(opt.startBody.length * 100) + " x " + fmt(opt.startBody.width * 100) +
+                  " cm) at the start pose overlaps object '" + w.objects[i].id + "'";
+      out.push_back(v);
+      break;
+    }
+  }
   return out;
 }
 

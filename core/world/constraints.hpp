@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/world/world.hpp"
 
 namespace cp {
@@ -26,6 +27,10 @@ struct ConstraintOptions {
   double minSeparationAngle = 3.14159265358979323846 / 2;  // radians
   double sameDimensionTolerance = 0.02;                    // metres: sizes equal within this
   double viewDistance = 0.0;                               // 0 = use the canonical viewing distance (see .cpp)
+  // Placement: the robot's body at the start pose must touch nothing solid (the ERS-7's
+  // footprint by default, RobotConfig::body's default). A body that starts inside a goal
+  // panel walks through it: the collider lets an overlapping body get clear.
+  BodyShape startBody;
 };
 
 // Near-linear: rule 1 pairs come from a uniform grid of footprint boxes, rule 2 pairs from

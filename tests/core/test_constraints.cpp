@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "chromaplan/sim/sim_worlds.hpp"
+#include "chromaplan/util/math.hpp"
 #include "chromaplan/world/constraints.hpp"
 #include "chromaplan/world/world_io.hpp"
 
@@ -141,4 +142,19 @@ TEST(Constraints, GridGivesThePairwiseResultOnTheBundledAndEditedWorlds) {
     for (auto& o : w.objects) o.pose.x *= 0.3, o.pose.y *= 0.3;
     expectSameViolations(cp::checkConstraints(w), cp::checkConstraintsPairwise(w), e.path().string() + " crowded");
   }
+}
+
+// A start whose body overlaps a wall is refused, though its centre is 12 cm from the wall
+// (walls are not landmarks, and the landmark rule looks at the centre only); 25 cm is legal.
+TEST(Constraints, StartBodyMustNotOverlapAnythingSolid) {
+  cp::World w = defaultWorld();
+  w.start = {0.0, -1.8 + 0.12, -cp::kPi / 2};  // facing wall_south: the body reaches 16 cm ahead
+  auto v = cp::checkConstraints(w);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].rule, cp::ConstraintViolation::Rule::Placement);
+  EXPECT_NE(v[0].message.find("overlaps object 'wall_south'"), std::string::npos) << v[0].message;
+  w.start.y = -1.8 + 0.25;
+  EXPECT_TRUE(cp::checkConstraints(w).empty());
+  w.start = {0.0, -1.8 + 0.12, 0.0};  // side-on: 9 cm half-width, clear of the wall
+  EXPECT_TRUE(cp::checkConstraints(w).empty());
 }

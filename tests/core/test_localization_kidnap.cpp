@@ -16,7 +16,7 @@
 
 #include "chromaplan/localization/localization.hpp"
 #include "chromaplan/perception/recognition.hpp"
-#include "chromaplan/robot/collision.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/world_generator.hpp"

@@ -1,10 +1,10 @@
-#include "chromaplan/robot/collision.hpp"
+#include "chromaplan/world/collision.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "chromaplan/robot/robot.hpp"
+#include "chromaplan/util/math.hpp"
 #include "chromaplan/world/footprint.hpp"
 
 namespace cp {
