@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "chromaplan/world/collision.hpp"
 #include "chromaplan/util/hash.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/world/collision.hpp"
 
 namespace cp {
 

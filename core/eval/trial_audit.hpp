@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "chromaplan/eval/map_score.hpp"
-#include "chromaplan/world/collision.hpp"
 #include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/world/collision.hpp"
 
 namespace cp {
 

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "chromaplan/world/collision.hpp"
 #include "chromaplan/stream/sim_source.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/world/world_io.hpp"
 
 namespace {

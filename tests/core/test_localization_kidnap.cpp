@@ -16,9 +16,9 @@
 
 #include "chromaplan/localization/localization.hpp"
 #include "chromaplan/perception/recognition.hpp"
-#include "chromaplan/world/collision.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/world/world_generator.hpp"
 #include "chromaplan/world/world_io.hpp"
 #include "sim_observe_support.hpp"

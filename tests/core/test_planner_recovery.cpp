@@ -12,9 +12,9 @@
 #include <string>
 
 #include "chromaplan/plan/path_planner.hpp"
-#include "chromaplan/world/collision.hpp"
 #include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/world/collision.hpp"
 #include "chromaplan/world/world_generator.hpp"
 #include "chromaplan/world/world_io.hpp"
 
