@@ -32,13 +32,14 @@ if(CHROMAPLAN_FUZZ)
     message(FATAL_ERROR "CHROMAPLAN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
   endif()
   # Coverage instrumentation and halting sanitizers everywhere; the targets add -fsanitize=fuzzer at link.
-  # ASan+UBSan by default. "undefined" alone is for the long campaigns of the 2 MiB-table targets:
-  # ASan's allocator maps every 2 MiB table afresh, and those page faults are most of an execution
-  # (docs/fuzzing.md, "Speed").
+  # ASan+UBSan by default; "undefined" alone gives a build without ASan. The bulk loops over whole
+  # color tables are left out of all instrumentation (tests/fuzz/bulk_loops.ignorelist, and
+  # docs/fuzzing.md, "Speed").
   set(CHROMAPLAN_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build (address,undefined or undefined)")
   add_compile_options(-fsanitize=fuzzer-no-link,${CHROMAPLAN_FUZZ_SANITIZERS} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g
-                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/bulk_loops.ignorelist)
+                      -fno-omit-frame-pointer -gline-tables-only
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/bulk_loops.ignorelist
+                      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/bulk_loops.ignorelist)
   add_link_options(-fsanitize=${CHROMAPLAN_FUZZ_SANITIZERS})
 endif()
 

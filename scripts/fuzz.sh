@@ -45,13 +45,16 @@ done
 
 if ((build_it)); then
   command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  # -O2 without -g: the build adds line tables (-gline-tables-only), which are all a sanitizer
+  # report or a crash stack needs, and compile faster than full debug information.
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_C_COMPILER=clang -DCHROMAPLAN_FUZZ=ON -DCHROMAPLAN_FUZZ_SANITIZERS="$sanitizers" -DCHROMAPLAN_BUILD_GUI=OFF -DCHROMAPLAN_BUILD_BENCH=OFF >/dev/null
   cmake --build "$build" -j"${FUZZ_BUILD_JOBS:-2}" --target chromaplan_fuzzers
 fi
 
 if ((ci)); then
-  exec ctest --test-dir "$build" -L fuzz --output-on-failure
+  exec ctest --test-dir "$build" -L fuzz --output-on-failure -j"$(nproc)"
 fi
 
 work="$build/tests/fuzz/work"

@@ -17,7 +17,11 @@ function(chromaplan_add_gtest_dir dir label)
 endfunction()
 
 chromaplan_add_gtest_dir(core core)
-chromaplan_add_gtest_dir(slow slow)
+# The sanitizer preset runs only the core label, so it need not build the slow sweeps.
+option(CHROMAPLAN_BUILD_SLOW_TESTS "Build the tests labelled slow (tests/slow)" ON)
+if(CHROMAPLAN_BUILD_SLOW_TESTS)
+  chromaplan_add_gtest_dir(slow slow)
+endif()
 add_subdirectory(layering)
 add_subdirectory(unit)  # tests on views/document and app/common (no display)
 chromaplan_add_gtest_dir(views core chromaplan_views_run)

@@ -31,6 +31,12 @@ int utColNumber(const std::string& name) {
 }
 
 std::vector<uint8_t> encodeCol(const MapBundle& b, ColUnmapped policy, std::vector<std::string>* notes) {
+  std::vector<uint8_t> out;
+  encodeCol(b, policy, notes, out);
+  return out;
+}
+
+void encodeCol(const MapBundle& b, ColUnmapped policy, std::vector<std::string>* notes, std::vector<uint8_t>& out) {
   const std::vector<size_t> cells = labelCellCounts(b.map);
   LabelLut lut{};     // our label -> UT number; 0 stays 0
   std::string names;  // the --names that import needs to give back our labels
@@ -51,9 +57,8 @@ std::vector<uint8_t> encodeCol(const MapBundle& b, ColUnmapped policy, std::vect
     if (notes) notes->push_back("'" + name + "' has no UT Austin Villa number and is written as UNDEFINED (0)");
   }
   if (notes && !names.empty()) notes->push_back("import with --names " + names + " to keep these labels");
-  std::vector<uint8_t> out(ColorMap::kCells);
+  out.resize(ColorMap::kCells);
   translateLabels(b.map.data(), out.data(), ColorMap::kCells, lut, LabelLut{});
-  return out;
 }
 
 namespace {
@@ -79,11 +84,18 @@ std::pair<std::string, int> parseNameSpec(const std::string& spec, const std::st
 
 MapBundle decodeCol(const std::vector<uint8_t>& bytes, const std::string& source,
                     const std::vector<std::string>& names) {
+  MapBundle b;
+  decodeCol(bytes, source, names, b);
+  return b;
+}
+
+void decodeCol(const std::vector<uint8_t>& bytes, const std::string& source, const std::vector<std::string>& names,
+               MapBundle& b) {
   if (bytes.size() != ColorMap::kCells)
     throw InputError(source + ": a .col table has exactly 2097152 bytes, this file has " +
                      std::to_string(bytes.size()));
   LabelLut lut{};  // table value -> our label; 0 = not named
-  MapBundle b;
+  b.set = ColorModelSet{};
   std::set<int> seen;
   for (const std::string& spec : names.empty() ? utColNames() : names) {
     const auto [name, value] = parseNameSpec(spec, source);
@@ -102,7 +114,6 @@ MapBundle decodeCol(const std::vector<uint8_t>& bytes, const std::string& source
     throw InputError(source + ": byte " + std::to_string(i) + " has label " + std::to_string(bytes[i]) +
                      " but no color is named for it (pass --names)");
   }
-  return b;
 }
 
 ColorFormat colFormat() {

@@ -37,4 +37,11 @@ std::vector<uint8_t> encodeCol(const MapBundle& bundle, ColUnmapped policy = Col
 MapBundle decodeCol(const std::vector<uint8_t>& bytes, const std::string& source,
                     const std::vector<std::string>& names = {});
 
+// The same two, writing into `out` and reusing its storage, so a loop over many
+// tables (the fuzz target) allocates no 2 MiB block per table. If decoding
+// throws, `out` holds no usable map.
+void encodeCol(const MapBundle& bundle, ColUnmapped policy, std::vector<std::string>* notes, std::vector<uint8_t>& out);
+void decodeCol(const std::vector<uint8_t>& bytes, const std::string& source, const std::vector<std::string>& names,
+               MapBundle& out);
+
 }  // namespace cp::color

@@ -24,12 +24,18 @@ std::string hex2(uint8_t v) {
   return {d[v >> 4], d[v & 15]};
 }
 
-MapBundle decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source);
+void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source, MapBundle& b);
 
 }  // namespace
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
-  LeWriter w;
+  std::vector<uint8_t> out;
+  encodeCpmap(b, out);
+  return out;
+}
+
+void encodeCpmap(const MapBundle& b, std::vector<uint8_t>& out) {
+  LeWriter w;  // header and color records; the table is appended to `out` directly
   w.bytes(kMagic, 8);
   w.u16(kCpmapVersion);
   w.u8(static_cast<uint8_t>(b.set.convention));
@@ -57,12 +63,19 @@ std::vector<uint8_t> encodeCpmap(const MapBundle& b) {
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.variance(ch));
   }
   w.patchU32(offsetPos, static_cast<uint32_t>(w.size()));
-  w.bytes(b.map.data(), ColorMap::kCells);
-  w.u32(crc32(w.data(), w.size()));
-  return std::vector<uint8_t>(w.data(), w.data() + w.size());
+  out.assign(w.data(), w.data() + w.size());
+  out.insert(out.end(), b.map.data(), b.map.data() + ColorMap::kCells);
+  const uint32_t crc = crc32(out.data(), out.size());
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(crc >> (8 * i)));
 }
 
 MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source) {
+  MapBundle b;
+  decodeCpmap(in, source, b);
+  return b;
+}
+
+void decodeCpmap(const std::vector<uint8_t>& in, const std::string& source, MapBundle& out) {
   if (in.size() < kFixedHeader + 4)
     throw InputError(source + ": file too small for a .cpmap (" + std::to_string(in.size()) + " bytes)");
   if (std::memcmp(in.data(), kMagic, 8) != 0) throw InputError(source + ": bad magic, not a .cpmap file");
@@ -78,7 +91,7 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
     throw InputError(source + ": checksum mismatch (file is corrupt or truncated)");
 
   try {
-    return decodeFields(in, body, source);
+    decodeFields(in, body, source, out);
   } catch (const std::length_error& e) {
     throw InputError(source + ": truncated header: " + e.what());
   }
@@ -86,12 +99,12 @@ MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source)
 
 namespace {
 
-MapBundle decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source) {
+void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source, MapBundle& b) {
   LeReader r(in.data(), body, 8);
   const uint16_t version = r.u16("version");
   if (version != 1 && version != kCpmapVersion)
     throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 and 2)");
-  MapBundle b;
+  b.set = ColorModelSet{};
   const uint8_t space = r.u8("color space");
   if (space > 1) throw InputError(source + ": unknown color space " + std::to_string(space));
   b.set.convention = static_cast<YcbcrConvention>(space);
@@ -153,7 +166,6 @@ MapBundle decodeFields(const std::vector<uint8_t>& in, size_t body, const std::s
                      std::to_string(size_t{tableOffset} + tableSize + 4) + ")");
   std::memcpy(b.map.data(), in.data() + tableOffset, tableSize);
   checkTableLabels(b, source);
-  return b;
 }
 
 }  // namespace

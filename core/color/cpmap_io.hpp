@@ -16,6 +16,11 @@ constexpr uint16_t kCpmapVersion = 2;  // 2 adds the luma variance floor; 1 is s
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& bundle);
 MapBundle decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source);
+// The same two, writing into `out` and reusing its storage, so a loop over many
+// maps (the fuzz target) allocates no 2 MiB block per map. If decoding throws,
+// `out` holds no usable map.
+void encodeCpmap(const MapBundle& bundle, std::vector<uint8_t>& out);
+void decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source, MapBundle& out);
 
 void saveCpmap(const std::string& path, const MapBundle& bundle);  // atomic
 MapBundle loadCpmap(const std::string& path);

@@ -3,8 +3,9 @@
 // Every load, save, import and export runs at least one of these, so each is a
 // branch-free loop (the compiler vectorises or pipelines it) and the slow search
 // for the offending cell only happens when there is one to report. The fuzz build
-// leaves this file out of coverage instrumentation (tests/fuzz/bulk_loops.ignorelist):
-// the loops have no input-dependent control flow for the fuzzer to learn from.
+// leaves the .cpp out of all instrumentation (tests/fuzz/bulk_loops.ignorelist): the
+// loops have no input-dependent control flow for the fuzzer to learn from, and the
+// `asan` preset checks them instead (tests/core/test_table_pass.cpp).
 #pragma once
 
 #include <array>

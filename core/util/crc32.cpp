@@ -1,6 +1,5 @@
 #include "chromaplan/util/crc32.hpp"
 
-#include <array>
 #include <cstring>
 
 namespace cp {
@@ -9,10 +8,16 @@ namespace {
 // Slicing-by-8 (Kounavis & Berry): table k holds the CRC of a byte followed by k zero
 // bytes, so eight bytes are folded per step instead of one. A .cpmap is 2 MiB and is
 // checked on every load and save, and the fuzz targets check one per input.
-using Tables = std::array<std::array<uint32_t, 256>, 8>;
+// A plain array, not std::array: the fuzz build leaves this file
+// out of the sanitizers (tests/fuzz/bulk_loops.ignorelist), and LLVM does not inline an instrumented
+// operator[] into an uninstrumented loop.
+struct Tables {
+  uint32_t t[8][256];
+};
 
 Tables makeTables() {
-  Tables t{};
+  Tables tables{};
+  auto& t = tables.t;
   for (uint32_t i = 0; i < 256; ++i) {
     uint32_t c = i;
     for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
@@ -20,13 +25,14 @@ Tables makeTables() {
   }
   for (uint32_t i = 0; i < 256; ++i)
     for (size_t k = 1; k < 8; ++k) t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xFFu];
-  return t;
+  return tables;
 }
 
 }  // namespace
 
 uint32_t crc32(const void* data, size_t size, uint32_t crc) {
-  static const Tables t = makeTables();
+  static const Tables tables = makeTables();
+  const auto& t = tables.t;
   const auto* p = static_cast<const uint8_t*>(data);
   crc = ~crc;
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__

@@ -133,6 +133,44 @@ TEST(Col, RoundTripKeepsLabelsByName) {
   EXPECT_EQ(encodeCol(b), col);  // exact bytes after a second trip
 }
 
+// The reusing overloads (for loops such as the fuzz targets) must forget the bundle
+// or bytes they were given: same result as a fresh decode or encode.
+TEST(Cpmap, DecodeAndEncodeIntoUsedStorageForgetTheOldContents) {
+  const MapBundle first = sampleBundle();
+  ColorModelSet other = soccerModelSet();
+  other.add("red_bag", Rgb{200, 0, 0});
+  other.params.unknownBound = 2.5;
+  const MapBundle second = bundleFromSet(other);
+  std::vector<uint8_t> bytes = encodeCpmap(first);
+  encodeCpmap(second, bytes);
+  EXPECT_EQ(bytes, encodeCpmap(second));
+  MapBundle reused;
+  decodeCpmap(encodeCpmap(first), "first.cpmap", reused);
+  decodeCpmap(bytes, "second.cpmap", reused);
+  const MapBundle fresh = decodeCpmap(bytes, "second.cpmap");
+  EXPECT_TRUE(reused.map == fresh.map);
+  ASSERT_EQ(reused.set.size(), fresh.set.size());
+  EXPECT_EQ(reused.set.params.unknownBound, 2.5);
+  EXPECT_EQ(reused.set.convention, fresh.set.convention);
+  EXPECT_EQ(encodeCpmap(reused), bytes);
+}
+
+TEST(Col, DecodeAndEncodeIntoUsedStorageForgetTheOldContents) {
+  const MapBundle soccer = bundleFromSet(soccerModelSet());
+  std::vector<uint8_t> col(ColorMap::kCells, 0);
+  col[12345] = 6;  // one yellow cell
+  std::vector<uint8_t> out = encodeCol(soccer);
+  MapBundle reused;
+  decodeCol(encodeCol(soccer), "soccer.col", {}, reused);
+  decodeCol(col, "one.col", {"green", "yellow"}, reused);
+  const MapBundle fresh = decodeCol(col, "one.col", {"green", "yellow"});
+  EXPECT_TRUE(reused.map == fresh.map);
+  ASSERT_EQ(reused.set.size(), 2u);
+  EXPECT_EQ(reused.set.at(2).name, "yellow");
+  encodeCol(reused, ColUnmapped::kError, nullptr, out);
+  EXPECT_EQ(out, col);
+}
+
 TEST(Col, UnmappableNamesAndBadFiles) {
   ColorModelSet s = soccerModelSet();
   s.add("teal", {0, 128, 128});

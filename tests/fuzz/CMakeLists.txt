@@ -46,7 +46,9 @@ function(chromaplan_add_fuzzer name)
   # -runs=0 executes every input of the given directories once and stops.
   add_test(NAME fuzz.${name}.regression COMMAND ${name} ${opts} -runs=0 ${inputs})
   add_test(NAME fuzz.${name}.run COMMAND ${name} ${opts} -max_total_time=${CHROMAPLAN_FUZZ_SECONDS} ${work}/corpus ${seeds})
-  set_tests_properties(fuzz.${name}.regression fuzz.${name}.run PROPERTIES LABELS fuzz RUN_SERIAL ON)
+  # One target's two tests share its work directory, so they take turns; different targets
+  # run side by side (scripts/fuzz.sh --ci runs ctest with one job per core).
+  set_tests_properties(fuzz.${name}.regression fuzz.${name}.run PROPERTIES LABELS fuzz RESOURCE_LOCK ${name})
   set_tests_properties(fuzz.${name}.run PROPERTIES TIMEOUT 600)
 endfunction()
 

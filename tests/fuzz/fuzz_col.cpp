@@ -29,13 +29,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   static std::vector<uint8_t> table;
   cp::fuzz::expandTable(data + pos, size - pos, table, ColorMap::kCells);
-  MapBundle b;
+  // Reused across inputs: ASan maps every block over 128 KiB afresh, and three fresh
+  // 2 MiB blocks per input cost more than the parse (docs/fuzzing.md, "Speed").
+  static MapBundle b;
+  static std::vector<uint8_t> encoded;
   try {
-    b = decodeCol(table, "fuzz.col", names);
+    decodeCol(table, "fuzz.col", names, b);
   } catch (const cp::InputError&) {
     return 0;
   }
-  if (names.empty() && encodeCol(b, ColUnmapped::kError) != table)
-    cp::fuzz::oracleFailed("decodeCol -> encodeCol changed the table");
+  if (names.empty()) {
+    encodeCol(b, ColUnmapped::kError, nullptr, encoded);
+    if (encoded != table) cp::fuzz::oracleFailed("decodeCol -> encodeCol changed the table");
+  }
   return 0;
 }

@@ -17,16 +17,20 @@
 
 namespace {
 
+// The 2 MiB blocks are reused across inputs: ASan maps every block over 128 KiB
+// afresh, and fresh blocks cost more than the parse (docs/fuzzing.md, "Speed").
 void decodeAndCheck(const std::vector<uint8_t>& bytes) {
   using namespace cp::color;
-  MapBundle b;
+  static MapBundle b, again;
+  static std::vector<uint8_t> encoded;
   try {
-    b = decodeCpmap(bytes, "fuzz.cpmap");
+    decodeCpmap(bytes, "fuzz.cpmap", b);
   } catch (const cp::InputError&) {
     return;
   }
   try {
-    decodeCpmap(encodeCpmap(b), "re-encoded");
+    encodeCpmap(b, encoded);
+    decodeCpmap(encoded, "re-encoded", again);
   } catch (const cp::InputError& e) {
     cp::fuzz::oracleFailed("a decoded .cpmap does not survive encode -> decode", e);
   }
@@ -48,7 +52,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const size_t head = tableOffset < size ? tableOffset : size;
   static std::vector<uint8_t> table;
   cp::fuzz::expandTable(data + head, size - head, table, ColorMap::kCells);
-  std::vector<uint8_t> file(data, data + head);
+  static std::vector<uint8_t> file;
+  file.assign(data, data + head);
   file.insert(file.end(), table.begin(), table.end());
   const uint32_t crc = cp::crc32(file.data(), file.size());
   for (int i = 0; i < 4; ++i) file.push_back(static_cast<uint8_t>(crc >> (8 * i)));
