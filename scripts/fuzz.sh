@@ -9,9 +9,8 @@
 #   --time S     seconds per target (default 600)
 #   --runs N     stop a target after N executions instead (e.g. --runs 1000000)
 #   --no-build   skip configure + build
-#   --ubsan-only build without ASan (UBSan and coverage only) in build/fuzz-ubsan: for the
-#                long campaigns of fuzz_col and fuzz_cpmap, whose 2 MiB tables ASan's
-#                allocator maps afresh on every input (docs/fuzzing.md, "Speed")
+#   --ubsan-only build without ASan (UBSan and coverage only) in build/fuzz-ubsan: about
+#                twice as fast for the 2 MiB-table targets (docs/fuzzing.md, "Speed")
 #   --list       print the target names and exit
 # Further libFuzzer flags go after `--`, e.g. `scripts/fuzz.sh fuzz_cpmap -- -max_len=65536`.
 # New corpus entries go to build/fuzz/tests/fuzz/work/TARGET/corpus, crashes to
@@ -31,7 +30,7 @@ while (($#)); do
     --no-build) build_it=0 ;;
     --ubsan-only) build=build/fuzz-ubsan sanitizers=undefined ;;
     --list) printf '%s\n' "${targets_all[@]}"; exit 0 ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     fuzz_*) targets+=("$1") ;;
     *) echo "fuzz.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;

@@ -5,7 +5,7 @@
 #   build     Release build with -Werror (build/test)
 #   suite     the whole ctest suite on that build
 #   tidy      scripts/tidy.sh: clang-tidy over core/ with build/test's compile commands
-#   asan      ASan+UBSan build, halting on the first report (preset asan, build/asan, no GUI)
+#   asan      clang ASan+UBSan build, halting on the first report (preset asan, build/asan, no GUI)
 #   asan-core the `core` label under it (LSan suppressions: scripts/lsan.supp)
 #   fuzz      run_fuzz_stage below
 # Every stage runs even when an earlier one fails; the exit code is 1 if any failed.

@@ -11,8 +11,9 @@ add_test(NAME layering.LowerModuleSeesItsOwnHeaders
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_allowed)
 add_test(NAME layering.LowerModuleCannotIncludeAHigherOne
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_violation)
-# Passes only if the compiler stopped at the forbidden include (not for any other reason).
+# Passes only if the compiler stopped at the forbidden include (not for any other reason):
+# GCC says "chromaplan/plan/planner.hpp: No such file", clang "'chromaplan/plan/planner.hpp' file not found".
 set_tests_properties(layering.LowerModuleCannotIncludeAHigherOne PROPERTIES
-  PASS_REGULAR_EXPRESSION "chromaplan/plan/planner.hpp: No such file")
+  PASS_REGULAR_EXPRESSION "chromaplan/plan/planner.hpp(: No such file|' file not found)")
 set_tests_properties(layering.LowerModuleSeesItsOwnHeaders layering.LowerModuleCannotIncludeAHigherOne PROPERTIES
   LABELS core RESOURCE_LOCK chromaplan_build_tree)
