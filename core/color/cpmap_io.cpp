@@ -65,8 +65,7 @@ void encodeCpmap(const MapBundle& b, std::vector<uint8_t>& out) {
   w.patchU32(offsetPos, static_cast<uint32_t>(w.size()));
   out.assign(w.data(), w.data() + w.size());
   out.insert(out.end(), b.map.data(), b.map.data() + ColorMap::kCells);
-  const uint32_t crc = crc32(out.data(), out.size());
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(crc >> (8 * i)));
+  appendU32(out, crc32(out.data(), out.size()));
 }
 
 MapBundle decodeCpmap(const std::vector<uint8_t>& in, const std::string& source) {

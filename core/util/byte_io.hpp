@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cp {
 
@@ -83,6 +84,10 @@ inline uint32_t loadU32(const uint8_t* p) {
 }
 inline uint64_t loadU64(const uint8_t* p) {
   return LeReader(p, 8).u64("u64");
+}
+// One value appended to a byte vector (a trailing checksum after a bulk copy).
+inline void appendU32(std::vector<uint8_t>& out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
 }
 
 }  // namespace cp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/util/byte_io.hpp"
 #include "chromaplan/util/crc32.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "fuzz_common.hpp"
@@ -55,8 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static std::vector<uint8_t> file;
   file.assign(data, data + head);
   file.insert(file.end(), table.begin(), table.end());
-  const uint32_t crc = cp::crc32(file.data(), file.size());
-  for (int i = 0; i < 4; ++i) file.push_back(static_cast<uint8_t>(crc >> (8 * i)));
+  cp::appendU32(file, cp::crc32(file.data(), file.size()));
   decodeAndCheck(file);
   return 0;
 }
