@@ -6,6 +6,7 @@
 #include <set>
 #include <vector>
 
+#include "chromaplan/color/color_model.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 
@@ -55,9 +56,12 @@ cv::Mat readLabelMask(const std::string& path, cv::Size expected) {
   return m;
 }
 
+bool isUnknownClassName(const std::string& name) {
+  return name == "unknown" || name == "background";
+}
+
 std::map<int, std::string> parseClassList(const std::string& spec, const std::string& what) {
   std::map<int, std::string> out;
-  std::set<std::string> names;
   size_t start = 0;
   while (start <= spec.size()) {
     size_t end = spec.find(',', start);
@@ -74,11 +78,12 @@ std::map<int, std::string> parseClassList(const std::string& spec, const std::st
     } catch (const std::exception&) {
       v = -1;
     }
-    if (v < 0 || v > 255) throw InputError(what + ": value in '" + item + "' must be an integer 0..255");
+    if (v < 0 || v > 255) throw InputError(what + ": value in '" + item + "' must be an integer 1..255");
+    if (v == 0) throw InputError(what + ": '" + item + "': mask value 0 means 'not labelled' and cannot name a class");
     const std::string name = item.substr(eq + 1);
     if (out.count(v)) throw InputError(what + ": value " + std::to_string(v) + " listed twice");
-    if (!names.insert(name).second) throw InputError(what + ": class '" + name + "' listed twice");
-    out[v] = name;
+    if (!isUnknownClassName(name)) checkColorName(name);
+    out[v] = isUnknownClassName(name) ? std::string(kUnknownClass) : name;
     start = end + 1;
   }
   return out;

@@ -17,7 +17,16 @@ cv::Mat readImageBgr(const std::string& path);
 // accepted only if all channels are equal).
 cv::Mat readLabelMask(const std::string& path, cv::Size expected);
 
-// "1=white,2=green" -> {1:"white", 2:"green"}; values 1..255, names unique.
+// The class name that means label 0: pixels that should stay unlabelled (score)
+// or negative samples (learn-regions). "background" is read as a synonym.
+constexpr const char* kUnknownClass = "unknown";
+bool isUnknownClassName(const std::string& name);
+
+// "1=white,2=green,4=white" -> {1:"white", 2:"green", 4:"white"}. Values 1..255
+// (0 is the masks' "not labelled" and is refused), each value once; several
+// values may name one color (field lines and goal posts are both white).
+// "unknown"/"background" come back as kUnknownClass; other names must pass
+// checkColorName.
 std::map<int, std::string> parseClassList(const std::string& spec, const std::string& what);
 
 // Refuses to overwrite an existing file unless force, and anything but a
