@@ -3,7 +3,6 @@
 // classifiers in the same run (core/eval/photo_benchmark.hpp).
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "chromaplan/color/file_io.hpp"
 #include "chromaplan/eval/photo_benchmark.hpp"
@@ -24,6 +23,8 @@ const char* kHelp =
     "  --classes LIST   mask value -> color (default 1=green,2=white,4=white);\n"
     "                   several values may share a color\n"
     "  --others V       mask value that should stay unlabelled (default 6; -1 none)\n"
+    "  --train-frames N learn from the first N frames of train.txt only\n"
+    "  --all-variants   also every forced --model kind and the map without bound\n"
     "  --report F.md    also write the table as Markdown\n"
     "  --json F.json    also write per-frame figures as JSON\n"
     "  --force          overwrite existing output files\n";
@@ -53,7 +54,7 @@ nlohmann::json toJson(const cp::PhotoBenchmarkResult& r) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  cp::cli::Args args(argv, {"classes", "others", "report", "json"}, {"force"});
+  cp::cli::Args args(argv, {"classes", "others", "report", "json", "train-frames"}, {"force", "all-variants"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -66,27 +67,14 @@ int run(const std::vector<std::string>& argv) {
 
   cp::PhotoBenchmarkOptions opt;
   if (const auto classes = args.get("classes")) {
-    opt.classes.clear();
-    // Values may share a color here (lines and goal posts are both white).
-    std::string item;
-    std::istringstream in(*classes);
-    while (std::getline(in, item, ',')) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
-        throw cp::cli::UsageError("--classes: expected VALUE=COLOR, got '" + item + "'");
-      size_t used = 0;
-      int value = -1;
-      try {
-        value = std::stoi(item.substr(0, eq), &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != eq || value < 1 || value > 255)
-        throw cp::cli::UsageError("--classes: mask value '" + item.substr(0, eq) + "' is not in 1..255");
-      if (!opt.classes.emplace(value, item.substr(eq + 1)).second)
-        throw cp::cli::UsageError("--classes: mask value " + std::to_string(value) + " listed twice");
-    }
+    opt.classes = cp::color::parseClassList(*classes, "--classes");
+    for (const auto& [value, name] : opt.classes)
+      if (name == cp::color::kUnknownClass)
+        throw cp::cli::UsageError("--classes: pixels that should stay unlabelled are given by --others, not '" +
+                                  std::to_string(value) + "=" + name + "'");
   }
+  opt.trainFrames = static_cast<size_t>(args.getInt("train-frames", 0));
+  opt.allVariants = args.has("all-variants");
   opt.othersValue = static_cast<int>(args.getInt("others", opt.othersValue));
   if (opt.othersValue < -1 || opt.othersValue > 255) throw cp::cli::UsageError("--others must be in -1..255");
   if (opt.othersValue > 0 && opt.classes.count(opt.othersValue))

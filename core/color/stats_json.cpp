@@ -159,6 +159,12 @@ ColorFormat jsonStatsFormat() {
       }
     }
     if (!left.empty()) e.notes.insert(e.notes.begin(), "never learnt, left out: " + left);
+    // Maps from learn-regions' other models (full covariance, mixtures,
+    // histograms, priors) are not the Gaussians' rebuild: say what is lost.
+    if (bundleFromSet(b.set).map != b.map)
+      e.notes.push_back(
+          "the map's table is not the rebuild of these Gaussians (other color models or priors); "
+          "the JSON keeps only the statistics, so import rebuilds a different table (.cpmap keeps it)");
     const std::string text = statsToJson(b.set, all).dump(2) + "\n";
     e.bytes.assign(text.begin(), text.end());
     return e;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "chromaplan/color/file_io.hpp"
+#include "chromaplan/color/labelled_learning.hpp"
 #include "chromaplan/color/learn.hpp"
 #include "chromaplan/color/ycbcr.hpp"
 #include "chromaplan/eval/photo_peers.hpp"
@@ -89,6 +90,44 @@ void buildChromaplanMap(const std::vector<Photo>& train, const ClassTable& t, co
   color::buildColorMap(set, map);
 }
 
+// learn-regions' labelled-pixel learner (core/color/labelled_learning): every
+// labelled pixel, a model per color chosen by held-out likelihood unless
+// forced, priors from the pixel counts; `othersValue` >= 0 adds those pixels
+// as the negative class (what `--classes 6=unknown` does).
+void buildLabelledMap(const std::vector<Photo>& train, const ClassTable& t, int othersValue,
+                      const color::LabelledLearnOptions& opt, ColorMap& map, std::string& chosen) {
+  color::LabelledInput in;
+  in.colors = t.colors;
+  for (const auto& name : t.colors) in.display.push_back(color::defaultDisplayColor(name));
+  in.samples.resize(t.colors.size() + 1);
+  for (size_t f = 0; f < train.size(); ++f) {
+    const Photo& p = train[f];
+    for (size_t k = 0; k <= t.colors.size(); ++k) {
+      cv::Mat mask(p.mask.size(), CV_8UC1);
+      for (int i = 0; i < static_cast<int>(p.mask.total()); ++i) {
+        const uint8_t v = p.mask.data[i];
+        mask.data[i] = (k ? t.labelOf[v] == k : othersValue >= 0 && v == othersValue) ? 255 : 0;
+      }
+      color::addMaskedSplit(p.ycbcr, mask, static_cast<int>(f), static_cast<int>(train.size()), in.samples[k]);
+    }
+  }
+  color::LabelledLearnResult r = color::learnFromLabelledPixels(in, opt);
+  map = r.map;
+  chosen.clear();
+  for (const auto& c : r.colors) {
+    if (!chosen.empty()) chosen += ", ";
+    chosen += c.name + " " + color::modelKindName(c.kind) +
+              (c.kind == color::ModelKind::kMixture ? "(" + std::to_string(c.components) + ")" : "");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " prior %.3f widen %.2f", c.prior, c.boundWidening);
+    chosen += buf;
+    if (getenv("CP_DEBUG_MODELS"))
+      for (const auto& cs : c.candidates)
+        fprintf(stderr, "%s %s(%d) %.4f\n", c.name.c_str(), color::modelKindName(cs.kind).c_str(), cs.components,
+                cs.heldOutLogLikelihood);
+  }
+}
+
 PhotoFrameScore scoreFrame(const ColorMap& map, const Photo& p, const ClassTable& t, int othersValue,
                            PhotoMethodScore& m) {
   PhotoFrameScore f;
@@ -166,7 +205,9 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
   r.dataset = data.dir;
   r.colors = t.colors;
   std::vector<Photo> train, test;
-  for (const auto& n : data.train) train.push_back(readPhoto(data, n));
+  const size_t trainFrames =
+      opt.trainFrames > 0 ? std::min<size_t>(opt.trainFrames, data.train.size()) : data.train.size();
+  for (size_t i = 0; i < trainFrames; ++i) train.push_back(readPhoto(data, data.train[i]));
   for (const auto& n : data.test) test.push_back(readPhoto(data, n));
 
   LabelledSamples samples;
@@ -182,23 +223,58 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
 
   color::LearnOptions paperLearn;  // the paper's rule: reject pixels within 3.5 sigma of earlier colors
   color::ModelParams paperParams;  // unknown bound 3.5
-  color::LearnOptions allPixels;
-  allPixels.otherColorDistance = 0;
-  color::ModelParams noBound;
-  noBound.unknownBound = 0;
 
   struct Method {
     const char* name;
     const char* description;
     std::function<void(ColorMap&)> build;
   };
-  const std::vector<Method> methods = {
+  color::LabelledLearnOptions autoModels;  // learn-regions' defaults
+  auto forced = [](color::ModelKind k) {
+    color::LabelledLearnOptions o;
+    o.forceAll = k;
+    return o;
+  };
+  std::string chosen;  // the models the last labelled-pixel run chose
+  std::vector<Method> methods = {
       {"chromaplan",
-       "learn-regions today: independent-channel Gaussians, equal priors, 3.5 sigma rejection of "
-       "earlier colors' pixels, 3.5 sigma unknown bound",
+       "learn-regions: every labelled pixel, a model per color by held-out likelihood, priors from the "
+       "pixel counts, 3.5 sigma-equivalent unknown bound",
+       [&](ColorMap& m) { buildLabelledMap(train, t, -1, autoModels, m, chosen); }},
+  };
+  if (opt.othersValue >= 0)
+    methods.push_back({"chromaplan, others as unknown",
+                       "the same, with the 'others' pixels as negative samples (--classes 6=unknown)",
+                       [&](ColorMap& m) { buildLabelledMap(train, t, opt.othersValue, autoModels, m, chosen); }});
+  if (opt.allVariants) {
+    for (color::ModelKind k : {color::ModelKind::kIndependent, color::ModelKind::kFull, color::ModelKind::kMixture,
+                               color::ModelKind::kHistogram}) {
+      static const std::map<color::ModelKind, std::string> names = {
+          {color::ModelKind::kIndependent, "chromaplan, --model independent"},
+          {color::ModelKind::kFull, "chromaplan, --model full"},
+          {color::ModelKind::kMixture, "chromaplan, --model mixture"},
+          {color::ModelKind::kHistogram, "chromaplan, --model histogram"}};
+      methods.push_back({names.at(k).c_str(), "learn-regions with every color forced to this kind",
+                         [&, k](ColorMap& m) { buildLabelledMap(train, t, -1, forced(k), m, chosen); }});
+    }
+    for (double bound : {0.0, 4.5, 6.0})
+      for (int others : {-1, opt.othersValue}) {
+        if (others < 0 && bound == 0 && opt.othersValue < 0) continue;
+        static std::vector<std::string> keep;
+        keep.push_back("chromaplan" + std::string(others >= 0 ? ", others as unknown" : "") + ", --unknown-bound " +
+                       (bound == 0 ? std::string("0") : std::to_string(bound).substr(0, 3)));
+        methods.push_back({keep.back().c_str(), "learn-regions with this unknown bound", [&, bound, others](ColorMap& m) {
+                             color::LabelledLearnOptions o;
+                             o.unknownBound = bound;
+                             buildLabelledMap(train, t, others, o, m, chosen);
+                           }});
+      }
+  }
+  const std::vector<Method> peers = {
+      {"paper's rule (learn-regions before)",
+       "independent-channel Gaussians, equal priors, 3.5 sigma rejection of earlier colors' pixels, 3.5 sigma "
+       "unknown bound",
        [&](ColorMap& m) { buildChromaplanMap(train, t, paperLearn, paperParams, m); }},
-      {"chromaplan, all pixels, no bound", "the same Gaussians from every labelled pixel, no unknown bound",
-       [&](ColorMap& m) { buildChromaplanMap(train, t, allPixels, noBound, m); }},
       {"Gaussian naive Bayes", "independent channels, class priors from the pixel counts",
        [&](ColorMap& m) { buildNaiveBayesMap(samples, m); }},
       {"QDA", "full-covariance Gaussians with class priors", [&](ColorMap& m) { buildQdaMap(samples, m); }},
@@ -207,13 +283,17 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
       {"3D histogram", "64^3 bins, 3x3x3 neighbourhood vote, empty neighbourhood unknown",
        [&](ColorMap& m) { buildHistogramMap(samples, m); }},
   };
+  methods.insert(methods.end(), peers.begin(), peers.end());
   for (const Method& method : methods) {
     PhotoMethodScore s;
     s.method = method.name;
     s.description = method.description;
     ColorMap map;
     const auto t0 = std::chrono::steady_clock::now();
+    chosen.clear();
     method.build(map);
+    s.models = chosen;
+    if (getenv("CP_DEBUG_MODELS")) fprintf(stderr, "%s: %s\n", method.name, chosen.c_str());
     s.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const Photo& p : test) s.frames.push_back(scoreFrame(map, p, t, opt.othersValue, s));
     r.methods.push_back(std::move(s));

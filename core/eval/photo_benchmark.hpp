@@ -28,6 +28,8 @@ struct PhotoBenchmarkOptions {
   std::map<int, std::string> classes = {{1, "green"}, {2, "white"}, {4, "white"}};
   // Mask value of pixels that should stay unlabelled (audience, boards); -1: none.
   int othersValue = 6;
+  size_t trainFrames = 0;    // > 0: learn from only the first N frames of train.txt (learning curve)
+  bool allVariants = false;  // also every forced model kind and the unbounded map
 };
 
 struct PhotoFrameScore {
@@ -40,6 +42,7 @@ struct PhotoFrameScore {
 struct PhotoMethodScore {
   std::string method;
   std::string description;
+  std::string models;  // chromaplan rows: the model and prior each class got
   double buildMs = 0;  // fitting + map construction (wall, one run)
   std::vector<PhotoFrameScore> frames;
   std::map<std::string, int64_t> classPixels, classCorrect;  // per color name

@@ -151,7 +151,9 @@ TEST_F(CliColor, BadInputExitsTwoAndWritesNothing) {
 }
 
 TEST_F(CliColor, ExportImportEveryFormat) {
-  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
+  // The paper's model (independent Gaussians, equal priors), whose table is the
+  // Gaussians' rebuild, so that the JSON round trip is exact too.
+  ASSERT_EQ(run(learnArgs() + " --model independent --priors equal --out " + p("map.cpmap")), 0);
   const MapBundle orig = loadCpmap(p("map.cpmap"));
   int formats = 0;
   for (const ColorFormat& fmt : colorFormats()) {
