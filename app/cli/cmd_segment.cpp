@@ -21,7 +21,8 @@ const char* kHelp =
     "convention, labels every pixel through MAP (.cpmap) and writes SEG.png with\n"
     "each label in its display color and unknown (0) black.\n"
     "  --blend A          alpha-blend colors over the photo (0 < A <= 1); unknown\n"
-    "                     pixels then show the photo\n"
+    "                     pixels then show the photo darkened under a dark grey\n"
+    "                     diagonal hatch, so unlabelled field never looks green\n"
     "  --labels-out FILE  also write the raw label image (pixel value = label)\n"
     "  --ycbcr CONV       override the map's convention (bt601-full|bt601-limited)\n"
     "  --force            overwrite existing output files\n";
@@ -54,14 +55,15 @@ int run(const std::vector<std::string>& argv) {
   const cv::Mat bgr = readImageBgr(pos[1]);
   const YcbcrConvention conv = args.has("ycbcr") ? parseConvention(*args.get("ycbcr")) : b.set.convention;
   const cv::Mat labels = segment(b.map, toYcbcr(bgr, ChannelOrder::kBgr, conv));
-  writeImageFile(*out, renderLabels(b.set, labels, args.has("blend") ? bgr : cv::Mat(), alpha));
+  writeImageFile(*out, renderLabels(b.set, labels, args.has("blend") ? bgr : cv::Mat(), alpha, UnknownStyle::kHatch));
   if (labelsOut) writeImageFile(*labelsOut, labels);
 
   std::vector<int64_t> counts(b.set.size() + 1, 0);
   for (int y = 0; y < labels.rows; ++y)
     for (int x = 0; x < labels.cols; ++x) ++counts[labels.at<uint8_t>(y, x)];
   const double total = static_cast<double>(labels.total());
-  std::cout << "unknown: " << 100.0 * counts[0] / total << "%\n";
+  std::cout << "unknown: " << 100.0 * counts[0] / total << "%" << (args.has("blend") ? " (hatched)" : " (black)")
+            << "\n";
   for (size_t k = 1; k <= b.set.size(); ++k)
     std::cout << b.set.at(static_cast<Label>(k)).name << ": " << 100.0 * counts[k] / total << "%\n";
   return cp::cli::kOk;

@@ -40,7 +40,17 @@ cv::Mat segment(const ColorMap& map, const cv::Mat& ycbcr) {
   return labels;
 }
 
-cv::Mat renderLabels(const ColorModelSet& set, const cv::Mat& labels, const cv::Mat& under, double alpha) {
+namespace {
+cv::Vec3b hatchPixel(int x, int y, const cv::Vec3b& photo) {
+  if ((x + y) % kHatchPeriod < kHatchWidth) return cv::Vec3b(kHatchGrey, kHatchGrey, kHatchGrey);
+  cv::Vec3b out;
+  for (int c = 0; c < 3; ++c) out[c] = cv::saturate_cast<uint8_t>(kHatchDim * photo[c]);
+  return out;
+}
+}  // namespace
+
+cv::Mat renderLabels(const ColorModelSet& set, const cv::Mat& labels, const cv::Mat& under, double alpha,
+                     UnknownStyle unknown) {
   if (labels.type() != CV_8UC1) throw std::invalid_argument("renderLabels: expected CV_8UC1 labels");
   const bool blend = !under.empty();
   if (blend && (under.type() != CV_8UC3 || under.size() != labels.size()))
@@ -60,7 +70,7 @@ cv::Mat renderLabels(const ColorModelSet& set, const cv::Mat& labels, const cv::
       if (!blend) {
         o[x] = lut[l[x]];
       } else if (l[x] == 0) {
-        o[x] = u[x];
+        o[x] = unknown == UnknownStyle::kHatch ? hatchPixel(x, y, u[x]) : u[x];
       } else {
         for (int c = 0; c < 3; ++c) o[x][c] = cv::saturate_cast<uint8_t>(alpha * lut[l[x]][c] + (1 - alpha) * u[x][c]);
       }

@@ -13,6 +13,7 @@
 
 #include "chromaplan/color/color_formats.hpp"
 #include "chromaplan/color/cpmap_io.hpp"
+#include "chromaplan/color/segment.hpp"
 #include "chromaplan/color/synthetic.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/crc32.hpp"
@@ -104,6 +105,28 @@ TEST_F(CliColor, LearnSegmentScore) {
   ASSERT_EQ(run("score " + p("map.cpmap") + " " + p("img.png") + " --labels " + p("mask.png") + " --classes 2=white"),
             0);
   EXPECT_NE(out().find("800 pixels"), std::string::npos) << out();
+}
+
+// Issue 10: `segment --blend` drew unknown pixels as the photo itself, so an
+// unlabelled field looked like a green-tinted one; now they are hatched.
+TEST_F(CliColor, BlendHatchesUnknownPixels) {
+  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0) << err();
+  const cv::Vec3b magenta(255, 0, 255);  // BGR, far from green, white and orange
+  cv::imwrite(p("magenta.png"), cv::Mat(8, 8, CV_8UC3, cv::Scalar(magenta[0], magenta[1], magenta[2])));
+  ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("magenta.png") + " --blend 0.5 --out " + p("seg.png") +
+                " --labels-out " + p("lab.png")),
+            0)
+      << err();
+  EXPECT_NE(out().find("unknown: 100% (hatched)"), std::string::npos) << out();
+  const cv::Mat seg = cv::imread(p("seg.png")), lab = cv::imread(p("lab.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(cv::countNonZero(lab), 0) << "every pixel must be unknown for this test";
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) EXPECT_NE(seg.at<cv::Vec3b>(y, x), magenta) << x << "," << y;
+  EXPECT_EQ(seg.at<cv::Vec3b>(0, 0), cv::Vec3b(kHatchGrey, kHatchGrey, kHatchGrey));  // on a stripe
+  EXPECT_EQ(seg.at<cv::Vec3b>(5, 5), cv::Vec3b(102, 0, 102));                         // the photo dimmed to 40%
+  // Without --blend unknown stays black.
+  ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("magenta.png") + " --out " + p("black.png")), 0) << err();
+  EXPECT_EQ(cv::countNonZero(cv::imread(p("black.png"), cv::IMREAD_GRAYSCALE)), 0);
 }
 
 TEST_F(CliColor, LearnFromMaskAndRegionsJson) {

@@ -94,3 +94,36 @@ TEST(Ycbcr, ConventionNames) {
   EXPECT_EQ(parseConvention(conventionName(YcbcrConvention::kBt601Limited)), YcbcrConvention::kBt601Limited);
   EXPECT_THROW(parseConvention("bt709"), cp::InputError);
 }
+
+// Issue 10: with a photo underneath, unknown pixels were the photo itself, so an
+// unlabelled field looked like a green-tinted one. kHatch draws them darkened under
+// a grey diagonal hatch; kPhoto (the GUI's overlays) keeps the photo.
+TEST(RenderLabels, HatchMakesUnknownDistinctFromThePhoto) {
+  ColorModelSet set;
+  set.add("green", {0, 200, 0});
+  cv::Mat labels(16, 16, CV_8UC1, cv::Scalar(0));
+  labels(cv::Rect(0, 0, 16, 4)).setTo(1);
+  const cv::Mat photo(16, 16, CV_8UC3, cv::Scalar(60, 150, 70));  // a field-like BGR
+  const cv::Vec3b p = photo.at<cv::Vec3b>(0, 0);
+
+  const cv::Mat plain = renderLabels(set, labels, photo, 0.5);
+  const cv::Mat hatched = renderLabels(set, labels, photo, 0.5, UnknownStyle::kHatch);
+  EXPECT_EQ(plain.at<cv::Vec3b>(10, 10), p);
+  EXPECT_EQ(hatched.at<cv::Vec3b>(0, 3), plain.at<cv::Vec3b>(0, 3)) << "labelled pixels blend as before";
+  int stripes = 0;
+  for (int y = 4; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const cv::Vec3b o = hatched.at<cv::Vec3b>(y, x);
+      ASSERT_NE(o, p) << x << "," << y;
+      ASSERT_NE(o, plain.at<cv::Vec3b>(0, 3)) << "unknown must not look like blended green";
+      if ((x + y) % kHatchPeriod < kHatchWidth) {
+        EXPECT_EQ(o, cv::Vec3b(kHatchGrey, kHatchGrey, kHatchGrey));
+        ++stripes;
+      } else {
+        for (int c = 0; c < 3; ++c) EXPECT_LT(o[c], p[c]) << "darkened";
+      }
+    }
+  EXPECT_EQ(stripes, 12 * 16 * kHatchWidth / kHatchPeriod);
+  // Without a photo, unknown stays black in both styles.
+  EXPECT_EQ(renderLabels(set, labels, cv::Mat(), 0.5, UnknownStyle::kHatch).at<cv::Vec3b>(10, 10), cv::Vec3b(0, 0, 0));
+}
