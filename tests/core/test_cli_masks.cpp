@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "cli_test_support.hpp"
 
@@ -106,4 +108,39 @@ TEST(CliMasks, BadInputExitsTwoNamingThePath) {
   const auto none = run("masks");
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("MASK"), std::string::npos) << none.err;
+}
+
+// Issue 10: README.md said `1=white,2=green`, docs/color-maps.md `1=green,2=white`.
+// Every --classes example now follows the HULKs masks (1 field green, 2 line and
+// 4 goal white, 6 others unknown), and the suggestion docs/cli.md quotes for
+// them is what `masks` prints on the bundled frames.
+TEST(CliMasks, DocsUseTheHulksConvention) {
+  const fs::path src(CHROMAPLAN_SOURCE_DIR);
+  const std::map<std::string, std::string> hulks = {{"1", "green"}, {"2", "white"}, {"4", "white"}, {"6", "unknown"}};
+  int examples = 0;
+  for (const char* doc : {"README.md", "docs/color-maps.md", "docs/cli.md"}) {
+    const std::string text = cp::test::slurp(src / doc);
+    for (size_t at = text.find("--classes "); at != std::string::npos; at = text.find("--classes ", at + 1)) {
+      const size_t begin = at + 10, end = text.find_first_of(" `\n]", begin);
+      std::stringstream list(text.substr(begin, end - begin));
+      for (std::string item; std::getline(list, item, ',');) {
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos || item.find("COLOR") != std::string::npos) continue;
+        const auto it = hulks.find(item.substr(0, eq));
+        if (it == hulks.end()) continue;  // V=NAME, other values
+        EXPECT_EQ(item.substr(eq + 1), it->second) << doc << ": " << text.substr(at, end - at);
+        ++examples;
+      }
+    }
+  }
+  EXPECT_GE(examples, 12);
+
+  std::string masks;
+  for (const auto& e : fs::directory_iterator(src / "assets/samples/hulks-spl/masks"))
+    masks += " " + cp::test::quote(e.path());
+  const auto r = run("masks" + masks + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string suggested = nlohmann::json::parse(r.out)["suggested_classes"];
+  EXPECT_EQ(suggested, "1=COLOR1,2=COLOR2,3=COLOR3,4=COLOR4,5=COLOR5,6=COLOR6");
+  EXPECT_NE(cp::test::slurp(src / "docs/cli.md").find("--classes " + suggested), std::string::npos);
 }
