@@ -62,7 +62,7 @@ class CliColor : public ::testing::Test {
 }  // namespace
 
 TEST_F(CliColor, HelpForEveryCommand) {
-  for (const char* c : {"learn-regions", "segment", "score", "export", "import"}) {
+  for (const char* c : {"masks", "learn-regions", "segment", "score", "export", "import"}) {
     EXPECT_EQ(run(std::string(c) + " --help"), 0) << c;
     EXPECT_NE(out().find("usage: chromaplan"), std::string::npos) << c;
   }
