@@ -319,7 +319,7 @@ int run(const std::vector<std::string>& argv) {
         mask = maskCache[key] == j.maskValue;
         maskHits[j.maskValue] += cv::countNonZero(mask);
       }
-      addMaskedSplit(ycbcr[k], mask, k, static_cast<int>(images.size()), in.samples[labelOf(j.color)]);
+      addMaskedFolds(ycbcr[k], mask, k, static_cast<int>(images.size()), in.samples[labelOf(j.color)]);
     }
   }
   // A class that no mask holds is a wrong --classes or a wrong mask, not a color to skip.
@@ -329,11 +329,9 @@ int run(const std::vector<std::string>& argv) {
         throw cp::InputError("--classes " + std::to_string(value) + "=" + name + ": no pixel of any --mask has value " +
                              std::to_string(value));
 
-  const bool negatives = in.samples[0].train.size() + in.samples[0].heldOut.size() > 0;
+  const bool negatives = in.samples[0].size() > 0;
   const std::string bound = args.getOr("unknown-bound", "auto");
-  if (bound == "auto") {
-    learn.unknownBound = negatives ? 0 : 3.5;
-  } else {
+  if (bound != "auto") {
     const auto d = cp::cli::parseDouble(bound);
     if (!d || *d < 0) throw cp::cli::UsageError("--unknown-bound: expected a number >= 0 or auto, got '" + bound + "'");
     learn.unknownBound = *d;
@@ -364,7 +362,7 @@ int run(const std::vector<std::string>& argv) {
                 << " are needed) and stays out of the map\n";
     }
   }
-  std::cout << "unknown bound " << learn.unknownBound << (negatives ? " (unknown pixels given)" : "") << "; fit "
+  std::cout << "unknown bound " << r.unknownBound << (negatives ? " (unknown pixels given)" : "") << "; fit "
             << static_cast<int>(r.fitMs) << " ms, map " << static_cast<int>(r.mapMs) << " ms\n";
   if (learnt == 0)
     throw cp::InputError("no color could be learnt (each needs at least " +

@@ -20,6 +20,12 @@ struct WeightedSamples {
 // The union of two samples (counts of equal values add).
 WeightedSamples mergeSamples(const WeightedSamples& a, const WeightedSamples& b);
 
+// Every value moved to the lower value of its 128^3 map cell (2i), counts of
+// equal results added: the map cannot tell them apart, and a field's 190,000
+// distinct values become about a fifth as many, which is what makes
+// cross-validating mixtures affordable.
+WeightedSamples quantizeToCells(const WeightedSamples& s);
+
 // Accumulates pixels, then compacts them into WeightedSamples.
 class SampleCollector {
  public:
@@ -33,18 +39,20 @@ class SampleCollector {
   std::vector<uint32_t> packed_;
 };
 
-// A fixed train/held-out split, so that the held-out pixels say how a model
-// does on pixels it was not fitted to. New pixels come from new frames (other
-// light, other camera settings), so with several images whole images are held
-// out: every fifth (indices 4, 9, ...) from 5 images on, else the last one.
-// A single image is split by 16x16 tiles instead (1 in 5 by a hash of the tile),
-// so that held-out pixels are not the next-door neighbours of training ones.
-// No random state: the same inputs give the same split.
-bool isHeldOut(int imageIndex, int imageCount, int x, int y);
+// Cross-validation folds, so that held-out pixels say how a model does on
+// pixels it was not fitted to. New pixels come from new frames (other light,
+// other exposure), so with several images each image is one fold's
+// (image i -> fold i mod kFolds). A single image is split by 16x16 tiles
+// instead (a hash of the tile picks the fold), so that held-out pixels are not
+// the next-door neighbours of fitted ones. No random state: the same inputs
+// give the same folds.
+constexpr int kFolds = 5;
+int foldOf(int imageIndex, int imageCount, int x, int y);
 
-struct SplitSamples {
-  SampleCollector train, heldOut;
+struct FoldedSamples {
+  std::array<SampleCollector, kFolds> fold;
+  uint64_t size() const;
 };
-void addMaskedSplit(const cv::Mat& ycbcr, const cv::Mat& mask, int imageIndex, int imageCount, SplitSamples& out);
+void addMaskedFolds(const cv::Mat& ycbcr, const cv::Mat& mask, int imageIndex, int imageCount, FoldedSamples& out);
 
 }  // namespace cp::color

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "chromaplan/util/errors.hpp"
@@ -15,9 +16,16 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Prepared {
-  WeightedSamples train, heldOut, all;
+  std::array<WeightedSamples, kFolds> fold;
+  WeightedSamples all;
   uint64_t rejected = 0;
+  // Cross-validation runs on cell-quantized values (quantizeToCells): the
+  // folds with enough pixels to score a model on, each one's pixels and its complement.
+  std::vector<int> usable;
+  std::array<WeightedSamples, kFolds> cvFold, allBut;
 };
+
+constexpr uint64_t kMinFoldPixels = 30;
 
 // The paper's rejection against an earlier color's independent Gaussian.
 struct Rejector {
@@ -94,6 +102,62 @@ DensityModel fitKind(const Candidate& c, const WeightedSamples& s, FitOptions fi
   return DensityModel::fit(c.kind, s, fit);
 }
 
+// The kind fitted to every usable fold's complement (none where it has too few pixels).
+// Folds are fitted side by side; each fit depends only on its own pixels, so
+// the result is the same for any number of threads.
+std::vector<std::optional<DensityModel>> foldModels(const Candidate& c, const Prepared& p, const FitOptions& fit) {
+  std::vector<std::optional<DensityModel>> out(kFolds);
+  std::vector<std::future<DensityModel>> jobs(kFolds);
+  for (int f : p.usable)
+    if (static_cast<int64_t>(p.allBut[f].total) >= minSamples(c.kind, c.components))
+      jobs[f] = std::async(std::launch::async, [&c, &p, &fit, f] { return fitKind(c, p.allBut[f], fit); });
+  for (int f = 0; f < kFolds; ++f)
+    if (jobs[f].valid()) out[f] = jobs[f].get();
+  return out;
+}
+
+// Mean log-likelihood of every usable fold's pixels under the model fitted
+// without them; NaN unless every usable fold could be scored (so that all
+// candidates are compared on the same pixels).
+double crossValidatedLogLikelihood(const std::vector<std::optional<DensityModel>>& fm, const Prepared& p) {
+  double sum = 0;
+  uint64_t n = 0;
+  for (int f : p.usable) {
+    if (!fm[f]) return std::numeric_limits<double>::quiet_NaN();
+    sum += fm[f]->meanLogLikelihood(p.cvFold[f]) * static_cast<double>(p.cvFold[f].total);
+    n += p.cvFold[f].total;
+  }
+  return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Pixels of new frames lie further out than the fitted ones (other light,
+// other exposure). Cross-validation measures how much: each held-out pixel's
+// log-density under the model fitted without it, minus that model's bound
+// level. The bound is lowered by the amount that keeps the same share of
+// held-out pixels inside as of a Gaussian's own pixels (0 if they need none).
+double heldOutWidening(const std::vector<std::optional<DensityModel>>& fm, const Prepared& p, double bound,
+                       double outsideShare) {
+  std::vector<std::pair<double, uint32_t>> margin;
+  uint64_t n = 0;
+  for (int f : p.usable) {
+    if (!fm[f]) continue;
+    const double lvl = boundLevel(*fm[f], p.allBut[f], bound, outsideShare);
+    const WeightedSamples& h = p.cvFold[f];
+    for (size_t i = 0; i < h.value.size(); ++i)
+      margin.emplace_back(fm[f]->logDensity(h.value[i][0], h.value[i][1], h.value[i][2]) - lvl, h.count[i]);
+    n += h.total;
+  }
+  if (margin.empty()) return 0;
+  std::sort(margin.begin(), margin.end());
+  const double want = outsideShare * static_cast<double>(n);
+  double cum = 0;
+  for (const auto& [m, cnt] : margin) {
+    cum += cnt;
+    if (cum > want) return std::max(0.0, -m);
+  }
+  return 0;
+}
+
 }  // namespace
 
 double chi2Cdf3(double x) {
@@ -106,7 +170,10 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
     throw std::invalid_argument("learnFromLabelledPixels: samples must hold the negative class and every color");
   const auto t0 = std::chrono::steady_clock::now();
   LabelledLearnResult r;
-  r.set.params.unknownBound = opt.unknownBound;
+  const bool negatives = in.samples[0].size() > 0;
+  const double bound = opt.unknownBound ? *opt.unknownBound : negatives ? 0.0 : kDefaultLabelledBound;
+  r.unknownBound = bound;
+  r.set.params.unknownBound = bound;
   r.set.params.varianceFloor = opt.fit.varianceFloor;
   const size_t n = in.colors.size();
 
@@ -117,13 +184,19 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
   const double t2 = opt.rejectDistance * opt.rejectDistance;
   for (size_t k = 0; k <= n; ++k) {
     Prepared& p = prep[k];
-    p.train = in.samples[k].train.samples();
-    p.heldOut = in.samples[k].heldOut.samples();
-    if (k > 0 && opt.rejectDistance > 0) {
-      p.train = withoutNear(p.train, earlier, t2, p.rejected);
-      p.heldOut = withoutNear(p.heldOut, earlier, t2, p.rejected);
+    for (int f = 0; f < kFolds; ++f) {
+      p.fold[f] = in.samples[k].fold[f].samples();
+      if (k > 0 && opt.rejectDistance > 0) p.fold[f] = withoutNear(p.fold[f], earlier, t2, p.rejected);
+      p.all = mergeSamples(p.all, p.fold[f]);
     }
-    p.all = mergeSamples(p.train, p.heldOut);
+    for (int f = 0; f < kFolds; ++f) p.cvFold[f] = quantizeToCells(p.fold[f]);
+    for (int f = 0; f < kFolds; ++f) {
+      if (p.fold[f].total < kMinFoldPixels) continue;
+      p.usable.push_back(f);
+      for (int g = 0; g < kFolds; ++g)
+        if (g != f) p.allBut[f] = mergeSamples(p.allBut[f], p.cvFold[g]);
+    }
+    if (p.usable.size() < 2) p.usable.clear();  // one fold cannot be held out against the others
     if (k > 0 && p.all.total >= static_cast<uint64_t>(minSamples(ModelKind::kIndependent))) {
       const DensityModel g = DensityModel::fit(ModelKind::kIndependent, p.all, opt.fit);
       Rejector rj{g.mean(), g.variance()};
@@ -164,8 +237,8 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
   // One model per class, chosen by held-out likelihood unless forced.
   std::vector<std::optional<DensityModel>> model(n + 1);
   std::vector<double> level(n + 1, -kInf);  // log-density bound (-inf: none)
-  const bool bounded = opt.unknownBound > 0 && std::isfinite(opt.unknownBound);
-  const double outsideShare = bounded ? 1 - chi2Cdf3(opt.unknownBound * opt.unknownBound) : 0;
+  const bool bounded = bound > 0 && std::isfinite(bound);
+  const double outsideShare = bounded ? 1 - chi2Cdf3(bound * bound) : 0;
   for (size_t k = 0; k <= n; ++k) {
     LabelledColorReport rep;
     rep.name = nameOf(k);
@@ -178,6 +251,7 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
     if (used[k]) {
       const Prepared& p = prep[k];
       Candidate best{ModelKind::kIndependent, 1};
+      std::vector<std::optional<DensityModel>> bestFolds;  // the chosen kind fitted without each fold
       if (forced) {
         best = candidatesFor(forced, opt.fit.mixtureComponents).front();
         if (static_cast<int64_t>(p.all.total) < minSamples(best.kind, best.components))
@@ -185,16 +259,15 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
                            modelKindName(best.kind) + " model needs at least " +
                            std::to_string(minSamples(best.kind, best.components)));
         rep.choice = "forced";
-      } else if (p.heldOut.total < static_cast<uint64_t>(minSamples(ModelKind::kIndependent))) {
+        bestFolds = foldModels(best, p, opt.fit);
+      } else if (p.usable.empty()) {
         rep.choice = "too few held-out pixels to compare kinds";
       } else {
         double bestLl = -kInf;
         for (const Candidate& c : candidatesFor(std::nullopt, 0)) {
-          CandidateScore cs{c.kind, c.components, std::numeric_limits<double>::quiet_NaN()};
-          if (static_cast<int64_t>(p.train.total) >= minSamples(c.kind, c.components)) {
-            cs.heldOutLogLikelihood = fitKind(c, p.train, opt.fit).meanLogLikelihood(p.heldOut);
-            if (cs.heldOutLogLikelihood > bestLl) bestLl = cs.heldOutLogLikelihood, best = c;
-          }
+          std::vector<std::optional<DensityModel>> fm = foldModels(c, p, opt.fit);
+          CandidateScore cs{c.kind, c.components, crossValidatedLogLikelihood(fm, p)};
+          if (cs.heldOutLogLikelihood > bestLl) bestLl = cs.heldOutLogLikelihood, best = c, bestFolds = std::move(fm);
           rep.candidates.push_back(cs);
         }
         rep.choice = "held-out likelihood";
@@ -203,19 +276,9 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
       rep.kind = best.kind;
       rep.components = model[k]->components();
       if (k > 0 && bounded) {
-        level[k] = boundLevel(*model[k], p.all, opt.unknownBound, outsideShare);
-        // Pixels of new frames lie further out than the fitted ones (other light,
-        // other exposure). The held-out pixels measure how much: the bound is
-        // widened until it loses no more of them, under a model fitted without
-        // them, than it loses of the fitted pixels.
-        if (p.heldOut.total >= static_cast<uint64_t>(minSamples(ModelKind::kIndependent)) &&
-            static_cast<int64_t>(p.train.total) >= minSamples(best.kind, best.components)) {
-          const DensityModel m = fitKind(best, p.train, opt.fit);
-          const double gap = boundLevel(m, p.train, opt.unknownBound, outsideShare) -
-                             ownLogDensityQuantile(m, p.heldOut, outsideShare);
-          rep.boundWidening = std::max(0.0, gap);
-          level[k] -= rep.boundWidening;
-        }
+        level[k] = boundLevel(*model[k], p.all, bound, outsideShare);
+        rep.boundWidening = heldOutWidening(bestFolds, p, bound, outsideShare);
+        level[k] -= rep.boundWidening;
       }
     } else {
       rep.choice = "too few pixels (needs " + std::to_string(minSamples(ModelKind::kIndependent)) + ")";

@@ -31,13 +31,17 @@
 
 namespace cp::color {
 
+constexpr double kDefaultLabelledBound = 3.5;  // the planner's bound (ModelParams::unknownBound)
+
 struct LabelledLearnOptions {
   // Kind per color name; colors not listed choose by held-out likelihood.
   std::map<std::string, ModelKind> forcedKind;
   std::optional<ModelKind> forceAll;  // every color (forcedKind still wins)
   enum class Priors { kCounts, kEqual, kGiven } priors = Priors::kCounts;
   std::map<std::string, double> givenPriors;  // kGiven: every class (and "unknown" if used), > 0; normalised
-  double unknownBound = 3.5;                  // D; <= 0 or inf: no bound
+  // D (<= 0 or inf: no bound). Unset: kDefaultLabelledBound, or none when
+  // negative samples are given (they then decide what stays unlabelled).
+  std::optional<double> unknownBound;
   // > 0: the paper's rule, for when the regions are guesses: a color's pixels
   // within this many sigma of an earlier color's independent Gaussian are dropped.
   double rejectDistance = 0;
@@ -68,13 +72,14 @@ struct LabelledLearnResult {
   ColorMap map;                                     // authoritative: what the models label
   std::vector<LabelledColorReport> colors;          // label order, then the negative class if any
   std::vector<std::optional<DensityModel>> models;  // index k - 1: label k (none: too few pixels)
+  double unknownBound = 0;                          // the bound in effect (0: none)
   double fitMs = 0, mapMs = 0;
 };
 
 struct LabelledInput {
-  std::vector<std::string> colors;    // label order
-  std::vector<Rgb> display;           // same size as colors
-  std::vector<SplitSamples> samples;  // index 0: negative ("unknown") pixels, k: label k
+  std::vector<std::string> colors;     // label order
+  std::vector<Rgb> display;            // same size as colors
+  std::vector<FoldedSamples> samples;  // index 0: negative ("unknown") pixels, k: label k
 };
 
 // Throws InputError naming the color when a forced kind cannot be fitted or a

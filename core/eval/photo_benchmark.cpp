@@ -108,7 +108,7 @@ void buildLabelledMap(const std::vector<Photo>& train, const ClassTable& t, int 
         const uint8_t v = p.mask.data[i];
         mask.data[i] = (k ? t.labelOf[v] == k : othersValue >= 0 && v == othersValue) ? 255 : 0;
       }
-      color::addMaskedSplit(p.ycbcr, mask, static_cast<int>(f), static_cast<int>(train.size()), in.samples[k]);
+      color::addMaskedFolds(p.ycbcr, mask, static_cast<int>(f), static_cast<int>(train.size()), in.samples[k]);
     }
   }
   color::LabelledLearnResult r = color::learnFromLabelledPixels(in, opt);
@@ -119,12 +119,8 @@ void buildLabelledMap(const std::vector<Photo>& train, const ClassTable& t, int 
     chosen += c.name + " " + color::modelKindName(c.kind) +
               (c.kind == color::ModelKind::kMixture ? "(" + std::to_string(c.components) + ")" : "");
     char buf[64];
-    std::snprintf(buf, sizeof buf, " prior %.3f widen %.2f", c.prior, c.boundWidening);
+    std::snprintf(buf, sizeof buf, " (prior %.3f)", c.prior);
     chosen += buf;
-    if (getenv("CP_DEBUG_MODELS"))
-      for (const auto& cs : c.candidates)
-        fprintf(stderr, "%s %s(%d) %.4f\n", c.name.c_str(), color::modelKindName(cs.kind).c_str(), cs.components,
-                cs.heldOutLogLikelihood);
   }
 }
 
@@ -225,8 +221,8 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
   color::ModelParams paperParams;  // unknown bound 3.5
 
   struct Method {
-    const char* name;
-    const char* description;
+    std::string name;
+    std::string description;
     std::function<void(ColorMap&)> build;
   };
   color::LabelledLearnOptions autoModels;  // learn-regions' defaults
@@ -254,20 +250,21 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
           {color::ModelKind::kFull, "chromaplan, --model full"},
           {color::ModelKind::kMixture, "chromaplan, --model mixture"},
           {color::ModelKind::kHistogram, "chromaplan, --model histogram"}};
-      methods.push_back({names.at(k).c_str(), "learn-regions with every color forced to this kind",
+      methods.push_back({names.at(k), "learn-regions with every color forced to this kind",
                          [&, k](ColorMap& m) { buildLabelledMap(train, t, -1, forced(k), m, chosen); }});
     }
-    for (double bound : {0.0, 4.5, 6.0})
+    for (double bound : {0.0, 4.5})
       for (int others : {-1, opt.othersValue}) {
         if (others < 0 && bound == 0 && opt.othersValue < 0) continue;
         static std::vector<std::string> keep;
         keep.push_back("chromaplan" + std::string(others >= 0 ? ", others as unknown" : "") + ", --unknown-bound " +
                        (bound == 0 ? std::string("0") : std::to_string(bound).substr(0, 3)));
-        methods.push_back({keep.back().c_str(), "learn-regions with this unknown bound", [&, bound, others](ColorMap& m) {
-                             color::LabelledLearnOptions o;
-                             o.unknownBound = bound;
-                             buildLabelledMap(train, t, others, o, m, chosen);
-                           }});
+        methods.push_back(
+            {keep.back().c_str(), "learn-regions with this unknown bound", [&, bound, others](ColorMap& m) {
+               color::LabelledLearnOptions o;
+               o.unknownBound = bound;
+               buildLabelledMap(train, t, others, o, m, chosen);
+             }});
       }
   }
   const std::vector<Method> peers = {
@@ -293,7 +290,6 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
     chosen.clear();
     method.build(map);
     s.models = chosen;
-    if (getenv("CP_DEBUG_MODELS")) fprintf(stderr, "%s: %s\n", method.name, chosen.c_str());
     s.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const Photo& p : test) s.frames.push_back(scoreFrame(map, p, t, opt.othersValue, s));
     r.methods.push_back(std::move(s));
@@ -321,6 +317,9 @@ std::string photoBenchmarkMarkdown(const PhotoBenchmarkResult& r) {
       << 100 * m.othersUnlabelled(true) << "% | " << std::setprecision(0) << m.buildMs << std::setprecision(1)
       << " |\n";
   }
+  o << "\nModels chosen (kind per class, prior):\n";
+  for (const auto& m : r.methods)
+    if (!m.models.empty()) o << "- " << m.method << ": " << m.models << "\n";
   return o.str();
 }
 

@@ -23,10 +23,9 @@ void addGaussian(SampleCollector& c, std::mt19937& rng, std::array<double, 3> me
   }
 }
 
-// A color's pixels split 4:1 into train and held-out, as addMaskedSplit would.
-void addSplit(SplitSamples& s, std::mt19937& rng, std::array<double, 3> mean, std::array<double, 3> sd, int n) {
-  addGaussian(s.train, rng, mean, sd, n * 4 / 5);
-  addGaussian(s.heldOut, rng, mean, sd, n / 5);
+// A color's pixels spread evenly over the folds, as five images would be.
+void addSplit(FoldedSamples& s, std::mt19937& rng, std::array<double, 3> mean, std::array<double, 3> sd, int n) {
+  for (int f = 0; f < kFolds; ++f) addGaussian(s.fold[f], rng, mean, sd, n / kFolds);
 }
 
 LabelledInput twoColors() {
@@ -240,16 +239,18 @@ TEST(LabelledLearning, SameInputSameMap) {
   EXPECT_TRUE(learn() == learn());
 }
 
-TEST(ColorSamples, SeveralImagesHoldOutWholeImagesAndOneImageHoldsOutTiles) {
-  EXPECT_TRUE(isHeldOut(4, 10, 0, 0));
-  EXPECT_FALSE(isHeldOut(3, 10, 0, 0));
-  EXPECT_TRUE(isHeldOut(2, 3, 5, 5));  // the last of 2..4 images
-  int held = 0;
+TEST(ColorSamples, EachImageIsOneFoldAndASingleImageIsFoldedByTiles) {
+  EXPECT_EQ(foldOf(7, 10, 0, 0), 2);
+  EXPECT_EQ(foldOf(7, 10, 100, 50), 2);  // a whole image in one fold
+  EXPECT_EQ(foldOf(1, 2, 0, 0), 1);
+  std::array<int, kFolds> perFold{};
   for (int ty = 0; ty < 20; ++ty)
-    for (int tx = 0; tx < 20; ++tx) held += isHeldOut(0, 1, tx * 16, ty * 16);
-  EXPECT_GT(held, 50);  // about 1 in 5 of 400 tiles
-  EXPECT_LT(held, 110);
-  EXPECT_EQ(isHeldOut(0, 1, 3, 3), isHeldOut(0, 1, 15, 15));  // a tile is held out whole
+    for (int tx = 0; tx < 20; ++tx) ++perFold[foldOf(0, 1, tx * 16, ty * 16)];
+  for (int n : perFold) {
+    EXPECT_GT(n, 50);  // about 80 of 400 tiles each
+    EXPECT_LT(n, 110);
+  }
+  EXPECT_EQ(foldOf(0, 1, 3, 3), foldOf(0, 1, 15, 15));  // a tile stays in one fold
 }
 
 }  // namespace
