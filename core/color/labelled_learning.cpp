@@ -160,6 +160,25 @@ double heldOutWidening(const std::vector<std::optional<DensityModel>>& fm, const
 
 }  // namespace
 
+void buildDensityMap(const std::vector<DensityMapClass>& classes, ColorMap& map) {
+  map.clear();
+  uint8_t* out = map.data();
+  for (int iy = 0; iy < ColorMap::kSide; ++iy)
+    for (int icb = 0; icb < ColorMap::kSide; ++icb)
+      for (int icr = 0; icr < ColorMap::kSide; ++icr) {
+        const double y = ColorMap::cellCentre(iy), cb = ColorMap::cellCentre(icb), cr = ColorMap::cellCentre(icr);
+        double best = -kInf;
+        Label label = 0;
+        for (const DensityMapClass& c : classes) {
+          const double ld = c.model->logDensity(y, cb, cr);
+          if (c.label != 0 && ld < c.level) continue;
+          const double score = c.logPrior + ld;
+          if (score > best) best = score, label = c.label;
+        }
+        out[ColorMap::cellIndex(iy, icb, icr)] = label;
+      }
+}
+
 double chi2Cdf3(double x) {
   if (!(x > 0)) return 0;
   return std::erf(std::sqrt(x / 2)) - std::sqrt(2 * x / kPi) * std::exp(-x / 2);
@@ -315,28 +334,10 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
     return r;
   }
 
-  // The map: every cell centre through every model.
-  std::vector<size_t> active;
-  for (size_t k = 1; k <= n; ++k)
-    if (model[k]) active.push_back(k);
-  std::vector<double> logPrior(n + 1);
-  for (size_t k = 0; k <= n; ++k) logPrior[k] = prior[k] > 0 ? std::log(prior[k]) : -kInf;
-  r.map.clear();
-  uint8_t* out = r.map.data();
-  for (int iy = 0; iy < ColorMap::kSide; ++iy)
-    for (int icb = 0; icb < ColorMap::kSide; ++icb)
-      for (int icr = 0; icr < ColorMap::kSide; ++icr) {
-        const double y = ColorMap::cellCentre(iy), cb = ColorMap::cellCentre(icb), cr = ColorMap::cellCentre(icr);
-        double best = model[0] ? logPrior[0] + model[0]->logDensity(y, cb, cr) : -kInf;
-        Label label = 0;
-        for (size_t k : active) {
-          const double ld = model[k]->logDensity(y, cb, cr);
-          if (ld < level[k]) continue;
-          const double score = logPrior[k] + ld;
-          if (score > best) best = score, label = static_cast<Label>(k);
-        }
-        out[ColorMap::cellIndex(iy, icb, icr)] = label;
-      }
+  std::vector<DensityMapClass> classes;
+  for (size_t k = 0; k <= n; ++k)
+    if (model[k]) classes.push_back({&*model[k], std::log(prior[k]), level[k], static_cast<Label>(k)});
+  buildDensityMap(classes, r.map);
   r.models.assign(model.begin() + 1, model.end());
   r.fitMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
   r.mapMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();

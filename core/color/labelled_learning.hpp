@@ -87,6 +87,19 @@ struct LabelledInput {
 // minSamples(kIndependent) pixels stays out of the map (report.pixels says so).
 LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const LabelledLearnOptions& opt);
 
+// One class of a density map: label 0 is the negative class (no bound).
+struct DensityMapClass {
+  const DensityModel* model;
+  double logPrior;
+  double level;  // log-density bound (-inf: none)
+  Label label;
+};
+// Every cell centre to the class with the highest log prior + log density among
+// the negative class and the colors whose density there is >= their level;
+// 0 where the negative class wins or no color qualifies. Exact ties keep the
+// class listed first.
+void buildDensityMap(const std::vector<DensityMapClass>& classes, ColorMap& map);
+
 // Chi-square with 3 degrees of freedom: P(d^2 <= x) for a Gaussian's own pixels.
 double chi2Cdf3(double x);
 
