@@ -51,9 +51,10 @@ const char* kHelp =
     "  --components K           mixture components, 2..4 (default 3; auto tries 2, 3, 4)\n"
     "  --priors counts|equal|NAME=P,...   class priors (default counts: from the\n"
     "                           labelled pixels; given ones are normalised)\n"
-    "  --unknown-bound D|auto   bound for label 0, in Gaussian sigma (0 disables);\n"
-    "                           auto (default): 3.5, or 0 when `unknown` pixels are given\n"
-    "                           (they decide what stays unlabelled)\n"
+    "  --unknown-bound D        label 0 also where a color's model is further than D\n"
+    "                           Gaussian sigma (or the same share of its pixels) away,\n"
+    "                           widened by what held-out frames need (default 0: none;\n"
+    "                           mark `unknown` pixels instead, see docs/color-maps.md)\n"
     "  --reject-distance T      the paper's rule for guessed regions: drop pixels within\n"
     "                           T sigma of an earlier color (default 0: off)\n"
     "Options:\n"
@@ -330,12 +331,8 @@ int run(const std::vector<std::string>& argv) {
                              std::to_string(value));
 
   const bool negatives = in.samples[0].size() > 0;
-  const std::string bound = args.getOr("unknown-bound", "auto");
-  if (bound != "auto") {
-    const auto d = cp::cli::parseDouble(bound);
-    if (!d || *d < 0) throw cp::cli::UsageError("--unknown-bound: expected a number >= 0 or auto, got '" + bound + "'");
-    learn.unknownBound = *d;
-  }
+  learn.unknownBound = args.getDouble("unknown-bound", 0);
+  if (learn.unknownBound < 0) throw cp::cli::UsageError("--unknown-bound must be >= 0");
 
   LabelledLearnResult r = learnFromLabelledPixels(in, learn);
   r.set.convention = convention;
@@ -362,7 +359,7 @@ int run(const std::vector<std::string>& argv) {
                 << " are needed) and stays out of the map\n";
     }
   }
-  std::cout << "unknown bound " << r.unknownBound << (negatives ? " (unknown pixels given)" : "") << "; fit "
+  std::cout << "unknown bound " << learn.unknownBound << (negatives ? " (unknown pixels given)" : "") << "; fit "
             << static_cast<int>(r.fitMs) << " ms, map " << static_cast<int>(r.mapMs) << " ms\n";
   if (learnt == 0)
     throw cp::InputError("no color could be learnt (each needs at least " +

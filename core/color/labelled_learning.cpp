@@ -189,9 +189,7 @@ LabelledLearnResult learnFromLabelledPixels(const LabelledInput& in, const Label
     throw std::invalid_argument("learnFromLabelledPixels: samples must hold the negative class and every color");
   const auto t0 = std::chrono::steady_clock::now();
   LabelledLearnResult r;
-  const bool negatives = in.samples[0].size() > 0;
-  const double bound = opt.unknownBound ? *opt.unknownBound : negatives ? 0.0 : kDefaultLabelledBound;
-  r.unknownBound = bound;
+  const double bound = opt.unknownBound;
   r.set.params.unknownBound = bound;
   r.set.params.varianceFloor = opt.fit.varianceFloor;
   const size_t n = in.colors.size();

@@ -31,17 +31,18 @@
 
 namespace cp::color {
 
-constexpr double kDefaultLabelledBound = 3.5;  // the planner's bound (ModelParams::unknownBound)
-
 struct LabelledLearnOptions {
   // Kind per color name; colors not listed choose by held-out likelihood.
   std::map<std::string, ModelKind> forcedKind;
   std::optional<ModelKind> forceAll;  // every color (forcedKind still wins)
   enum class Priors { kCounts, kEqual, kGiven } priors = Priors::kCounts;
   std::map<std::string, double> givenPriors;  // kGiven: every class (and "unknown" if used), > 0; normalised
-  // D (<= 0 or inf: no bound). Unset: kDefaultLabelledBound, or none when
-  // negative samples are given (they then decide what stays unlabelled).
-  std::optional<double> unknownBound;
+  // D (<= 0 or inf: no bound). None by default, as in the paper's map: on real
+  // photos a bound fitted to a few frames cuts off much of the next frame's
+  // field (docs/results/real-photos.md); negative samples keep what must stay
+  // unlabelled at 0 instead. A bound remains the way to label 0 what is far
+  // from every model when no negative samples exist.
+  double unknownBound = 0;
   // > 0: the paper's rule, for when the regions are guesses: a color's pixels
   // within this many sigma of an earlier color's independent Gaussian are dropped.
   double rejectDistance = 0;
@@ -72,7 +73,6 @@ struct LabelledLearnResult {
   ColorMap map;                                     // authoritative: what the models label
   std::vector<LabelledColorReport> colors;          // label order, then the negative class if any
   std::vector<std::optional<DensityModel>> models;  // index k - 1: label k (none: too few pixels)
-  double unknownBound = 0;                          // the bound in effect (0: none)
   double fitMs = 0, mapMs = 0;
 };
 

@@ -235,7 +235,7 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
   std::vector<Method> methods = {
       {"chromaplan",
        "learn-regions: every labelled pixel, a model per color by held-out likelihood, priors from the "
-       "pixel counts, 3.5 sigma-equivalent unknown bound",
+       "pixel counts, no unknown bound",
        [&](ColorMap& m) { buildLabelledMap(train, t, -1, autoModels, m, chosen); }},
   };
   if (opt.othersValue >= 0)
@@ -253,18 +253,16 @@ PhotoBenchmarkResult runPhotoBenchmark(const PhotoDataset& data, const PhotoBenc
       methods.push_back({names.at(k), "learn-regions with every color forced to this kind",
                          [&, k](ColorMap& m) { buildLabelledMap(train, t, -1, forced(k), m, chosen); }});
     }
-    for (double bound : {0.0, 4.5})
+    for (double bound : {3.5, 4.5})
       for (int others : {-1, opt.othersValue}) {
-        if (others < 0 && bound == 0 && opt.othersValue < 0) continue;
-        static std::vector<std::string> keep;
-        keep.push_back("chromaplan" + std::string(others >= 0 ? ", others as unknown" : "") + ", --unknown-bound " +
-                       (bound == 0 ? std::string("0") : std::to_string(bound).substr(0, 3)));
-        methods.push_back(
-            {keep.back().c_str(), "learn-regions with this unknown bound", [&, bound, others](ColorMap& m) {
-               color::LabelledLearnOptions o;
-               o.unknownBound = bound;
-               buildLabelledMap(train, t, others, o, m, chosen);
-             }});
+        if (others < 0 && others != -1) continue;  // no 'others' value in this dataset
+        const std::string name = "chromaplan" + std::string(others >= 0 ? ", others as unknown" : "") +
+                                 ", --unknown-bound " + std::to_string(bound).substr(0, 3);
+        methods.push_back({name, "learn-regions with this unknown bound", [&, bound, others](ColorMap& m) {
+                             color::LabelledLearnOptions o;
+                             o.unknownBound = bound;
+                             buildLabelledMap(train, t, others, o, m, chosen);
+                           }});
       }
   }
   const std::vector<Method> peers = {

@@ -110,7 +110,8 @@ TEST_F(CliColor, LearnSegmentScore) {
 // Issue 10: `segment --blend` drew unknown pixels as the photo itself, so an
 // unlabelled field looked like a green-tinted one; now they are hatched.
 TEST_F(CliColor, BlendHatchesUnknownPixels) {
-  ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0) << err();
+  // With a bound, so that magenta (far from every color) is unknown.
+  ASSERT_EQ(run(learnArgs() + " --unknown-bound 3.5 --out " + p("map.cpmap")), 0) << err();
   const cv::Vec3b magenta(255, 0, 255);  // BGR, far from green, white and orange
   cv::imwrite(p("magenta.png"), cv::Mat(8, 8, CV_8UC3, cv::Scalar(magenta[0], magenta[1], magenta[2])));
   ASSERT_EQ(run("segment " + p("map.cpmap") + " " + p("magenta.png") + " --blend 0.5 --out " + p("seg.png") +

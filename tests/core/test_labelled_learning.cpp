@@ -89,7 +89,9 @@ TEST(LabelledLearning, HeldOutLikelihoodPicksAFlexibleKindForABimodalColor) {
   addSplit(in.samples[1], rng, {80, 100, 100}, {4, 3, 3}, 6000);
   addSplit(in.samples[1], rng, {160, 100, 100}, {4, 3, 3}, 6000);
   addSplit(in.samples[2], rng, {230, 128, 128}, {3, 2, 2}, 3000);
-  const LabelledLearnResult r = learnFromLabelledPixels(in, {});
+  LabelledLearnOptions opt;
+  opt.unknownBound = 3.5;
+  const LabelledLearnResult r = learnFromLabelledPixels(in, opt);
   const LabelledColorReport& green = r.colors[0];
   EXPECT_EQ(green.choice, "held-out likelihood");
   EXPECT_TRUE(green.kind == ModelKind::kMixture || green.kind == ModelKind::kHistogram) << modelKindName(green.kind);
@@ -141,7 +143,8 @@ TEST(LabelledLearning, NegativeSamplesKeepTheirColorsUnlabelled) {
   EXPECT_EQ(with.colors[2].name, "unknown");
   in.samples[0] = {};
   const LabelledLearnResult without = learnFromLabelledPixels(in, opt);
-  EXPECT_NE(without.map.lookup(180, 128, 128), 0);  // no bound, no negatives: everything is labelled
+  EXPECT_NE(without.map.lookup(180, 128, 128), 0);    // no bound, no negatives: everything is labelled
+  EXPECT_EQ(LabelledLearnOptions().unknownBound, 0);  // and that is the default
   EXPECT_EQ(without.colors.size(), 2u);
 }
 
@@ -151,6 +154,7 @@ TEST(LabelledLearning, TheBoundIsInSigmaForGaussiansAndAShareOfOwnPixelsForOther
   addSplit(in.samples[1], rng, {120, 100, 100}, {10, 10, 10}, 20000);
   LabelledLearnOptions opt;
   opt.forceAll = ModelKind::kFull;
+  opt.unknownBound = 3.5;
   const LabelledLearnResult full = learnFromLabelledPixels(in, opt);
   EXPECT_EQ(full.map.lookup(150, 100, 100), 1);  // 3 sigma
   EXPECT_EQ(full.map.lookup(166, 100, 100), 0);  // 4.6 sigma
