@@ -2,11 +2,13 @@
 // simulator, or static-camera learning from a real camera with a known pose.
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "chromaplan/perception/pose_refinement.hpp"
 #include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/run/run_outputs.hpp"
 #include "chromaplan/run/static_learning.hpp"
@@ -26,8 +28,16 @@ Planned autonomous color learning (Sridharan & Stone, Algorithm 1) on the
 camera simulator: the robot plans its motion from the world model, finds each
 color's region, learns it as a YCbCr Gaussian and localizes with what it knows.
 
-With --camera, a fixed camera with a known pose (metres, degrees; yaw about z,
-pitch positive up) learns the colors of the regions it sees, with no planning.
+With --camera, a fixed camera learns the colors of the regions it sees, with no
+planning. --camera-pose gives its lens position x,y,z in the field frame
+(metres, z up) and yaw, pitch, roll in degrees: yaw about z from +x
+(counter-clockwise seen from above), pitch positive up, roll about the optical
+axis, positive with the camera's right side down (docs/cli.md has a picture).
+The pose is first refined from the frames: within 30 cm and 10 degrees, the
+pose whose projected world-model edges (carpet border, lines, walls, landmark
+outlines) lie best on the image's edges. The refined pose and its residual are
+printed; if nothing matches, nothing is learnt (exit 2). --no-refine uses the
+given pose as it is.
 
 Writes into DIR the color map in every format (`chromaplan export --help`:
 colormap.cpmap, colormap.col, colors.txt, robocup-ssl-cam-0-lut-yuv.xml,
@@ -43,6 +53,7 @@ Options:
   --max-time SEC       robot-time budget (default 420)
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
+  --no-refine          camera mode: do not refine --camera-pose from the frames
   --debug-dir DIR      write an annotated image of every target search into DIR
   --force              replace an earlier run's DIR (only if it holds nothing but
                        the files above)
@@ -82,16 +93,45 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
   cp::VideoSourceConfig vc;
   vc.input = *args.get("camera");
   vc.fixedCameraPose = cp::CameraPose::fromEuler(Eigen::Vector3d(pose[0], pose[1], pose[2]), pose[3] * d2r,
-                                                 pose[4] * d2r, pose[5] * d2r);
+                                                 pose[4] * d2r, pose[5] * d2r);  // the frames' pose as given
   cp::VideoSource src(vc);  // InputError on a bad path: before anything is written
+  const std::vector<cp::Frame> frames = cp::readStaticFrames(src, static_cast<int>(args.getInt("frames", 60)));
+  if (frames.empty()) throw cp::InputError(vc.input + ": the camera delivered no frames");
+  cp::StaticCameraPose given;
+  given.position = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+  given.yaw = pose[3] * d2r, given.pitch = pose[4] * d2r, given.roll = pose[5] * d2r;
+  cp::StaticCameraPose used = given;
+  nlohmann::json refinement = {{"refined", false}};
+  if (!args.has("no-refine")) {
+    std::vector<cv::Mat> images;
+    for (const auto& f : frames) images.push_back(f.image);
+    const cp::PoseRefinement r = cp::refineStaticPose(world, src.intrinsics(), given, images);
+    if (!r.matched)
+      throw cp::InputError("--camera-pose " + *args.get("camera-pose") + ": " + r.reason +
+                           " (check the pose convention in `chromaplan learn --help`, or pass --no-refine)");
+    used = r.pose;
+    std::printf("camera pose refined: %.3f,%.3f,%.3f,%.2f,%.2f,%.2f (residual %.2f px -> %.2f px, %d poses tried)\n",
+                used.position.x(), used.position.y(), used.position.z(), used.yaw / d2r, used.pitch / d2r,
+                used.roll / d2r, r.initialResidual, r.residual, r.evaluations);
+    refinement = {
+        {"refined", true},
+        {"pose",
+         {used.position.x(), used.position.y(), used.position.z(), used.yaw / d2r, used.pitch / d2r, used.roll / d2r}},
+        {"residual_px_given", r.initialResidual},
+        {"residual_px", r.residual}};
+  }
   cp::StagedDirectory staged(out, args.has("force"), cp::runOutputFiles());
   cp::PlannerOptions po;
-  auto res = cp::learnStatic(world, src, *vc.fixedCameraPose, po, static_cast<int>(args.getInt("frames", 60)));
+  auto res = cp::learnStaticFrames(world, frames, src.intrinsics(), used.cameraPose(), po);
   cp::color::MapBundle b{res.models, res.map};
   std::vector<std::string> notes;
   cp::writeColorMapExports(staged.path(), b, &notes);
-  nlohmann::json summary = {
-      {"mode", "static-camera"}, {"world", world.name}, {"camera", vc.input}, {"frames_read", res.framesRead}};
+  nlohmann::json summary = {{"mode", "static-camera"},
+                            {"world", world.name},
+                            {"camera", vc.input},
+                            {"frames_read", res.framesRead},
+                            {"camera_pose_given", {pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]}},
+                            {"pose_refinement", refinement}};
   bool all = true;
   for (const auto& c : res.colors) {
     summary["colors"][c.name] = {
@@ -107,7 +147,7 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
 
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv, {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir"},
-                     {"no-recovery", "force", "quiet", "no-log"});
+                     {"no-recovery", "force", "quiet", "no-log", "no-refine"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;

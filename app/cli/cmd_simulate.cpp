@@ -3,6 +3,7 @@
 // summary. Everything is validated before anything is created.
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "chromaplan/color/file_io.hpp"
@@ -46,6 +48,9 @@ const char* kHelp =
     "  --seed S              random seed, a non-negative integer (default 1)\n"
     "  --illumination NAME   illumination preset of the world (default: its first)\n"
     "  --walk F,T            forward speed m/s and turn rate deg/s (default 0.10,20)\n"
+    "  --static x,y,z,yaw,pitch,roll   a camera that never moves, at this pose (metres,\n"
+    "                        degrees; the convention of `learn --camera-pose`): frames\n"
+    "                        to try static-camera learning on; --walk does not apply\n"
     "  --force               write into a non-empty DIR (replaces earlier outputs)\n"
     "  --help                this text\n"
     "\n"
@@ -56,7 +61,7 @@ nlohmann::json poseJson(const Pose2& p) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  Args args(argv, {"out", "frames", "seed", "illumination", "walk"}, {"force"});
+  Args args(argv, {"out", "frames", "seed", "illumination", "walk", "static"}, {"force"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return kOk;
@@ -100,8 +105,30 @@ int run(const std::vector<std::string>& argv) {
     if (!ok) throw UsageError("--walk expects FORWARD_M_S,TURN_DEG_S, e.g. 0.1,20; got '" + *w + "'");
   }
 
+  std::optional<std::array<double, 6>> staticPose;
+  if (auto st = args.get("static")) {
+    if (args.has("walk")) throw UsageError("--static and --walk exclude each other (a static camera does not walk)");
+    std::array<double, 6> v{};
+    std::stringstream ss(*st);
+    std::string item;
+    size_t n = 0;
+    while (std::getline(ss, item, ',')) {
+      const auto d = parseDouble(item);
+      if (!d || n >= 6) throw UsageError("--static expects x,y,z,yaw,pitch,roll (six numbers), got '" + *st + "'");
+      v[n++] = *d;
+    }
+    if (n != 6) throw UsageError("--static expects x,y,z,yaw,pitch,roll (six numbers), got '" + *st + "'");
+    staticPose = v;
+    walkForward = walkTurnDeg = 0;
+  }
+
   const World world = loadWorld(worldPath);  // InputError -> exit 2, nothing created yet
   SimSourceConfig cfg;
+  if (staticPose) {
+    const auto& v = *staticPose;
+    cfg.fixedCamera =
+        CameraPose::fromEuler(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * kDegToRad, v[4] * kDegToRad, v[5] * kDegToRad);
+  }
   cfg.seed = seed;
   cfg.illumination = args.getOr("illumination", "");
   if (!cfg.illumination.empty()) (void)world.illumination(cfg.illumination);  // throws InputError if unknown
@@ -136,8 +163,13 @@ int run(const std::vector<std::string>& argv) {
   meta.source = sim.describe();
   meta.intrinsics = sim.intrinsics();
   meta.world = world.name;
-  meta.extra = {{"tool", "chromaplan simulate"},          {"world_file", worldPath}, {"seed", std::to_string(seed)},
-                {"illumination", sim.illuminationName()}, {"frames", frames},        {"walk_forward_m_s", walkForward},
+  meta.extra = {{"tool", "chromaplan simulate"},
+                {"world_file", worldPath},
+                {"seed", std::to_string(seed)},
+                {"illumination", sim.illuminationName()},
+                {"frames", frames},
+                {"walk_forward_m_s", walkForward},
+                {"static_camera", staticPose ? nlohmann::json(*staticPose) : nlohmann::json()},
                 {"walk_turn_deg_s", walkTurnDeg}};
   RunLogWriter log(logPath, meta);
 
@@ -162,8 +194,10 @@ int run(const std::vector<std::string>& argv) {
     WalkCommand cmd;
     cmd.forward = walkForward;
     cmd.turn = walkTurnDeg * kPi / 180;
-    cmd.headTarget.pan = 0.7 * std::sin(2 * kPi * t / 3.0);
-    cmd.headTarget.tilt = -0.25 + 0.1 * std::sin(2 * kPi * t / 5.0);
+    if (!staticPose) {  // a static camera's frames log no head motion
+      cmd.headTarget.pan = 0.7 * std::sin(2 * kPi * t / 3.0);
+      cmd.headTarget.tilt = -0.25 + 0.1 * std::sin(2 * kPi * t / 5.0);
+    }
     sim.command(cmd);
     log.writeEvent(nlohmann::json({{"frame", i},
                                    {"command",

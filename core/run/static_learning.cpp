@@ -8,16 +8,26 @@
 
 namespace cp {
 
-StaticLearnResult learnStatic(const World& world, FrameSource& src, const CameraPose& pose, const PlannerOptions& opt,
-                              int maxFrames) {
-  StaticLearnResult res;
-  for (const auto& c : world.colors) res.models.add(c.name, color::Rgb{c.display[0], c.display[1], c.display[2]});
+std::vector<Frame> readStaticFrames(FrameSource& src, int maxFrames) {
   std::vector<Frame> frames;
   Frame f;
   while (static_cast<int>(frames.size()) < maxFrames && src.next(f)) {
     if (!f.image.empty()) frames.push_back(f);
     f = Frame{};
   }
+  return frames;
+}
+
+StaticLearnResult learnStatic(const World& world, FrameSource& src, const CameraPose& pose, const PlannerOptions& opt,
+                              int maxFrames) {
+  return learnStaticFrames(world, readStaticFrames(src, maxFrames), src.intrinsics(), pose, opt);
+}
+
+StaticLearnResult learnStaticFrames(const World& world, const std::vector<Frame>& frames,
+                                    const CameraIntrinsics& intrinsics, const CameraPose& pose,
+                                    const PlannerOptions& opt) {
+  StaticLearnResult res;
+  for (const auto& c : world.colors) res.models.add(c.name, color::Rgb{c.display[0], c.display[1], c.display[2]});
   res.framesRead = static_cast<int>(frames.size());
   for (const auto& n : world.schedule.colors) {
     ColorProgress p;
@@ -29,7 +39,7 @@ StaticLearnResult learnStatic(const World& world, FrameSource& src, const Camera
     for (auto& p : res.colors) p.failure = "the camera delivered no frames";
     return res;
   }
-  const Camera cam(src.intrinsics(), pose);
+  const Camera cam(intrinsics, pose);
   const std::vector<PlacedRegion> regions = world.placedRegions();
   const ModelProjection mp = projectModel(world, cam);
   std::vector<bool> known(world.colors.size(), false);

@@ -22,4 +22,12 @@ struct StaticLearnResult {
 StaticLearnResult learnStatic(const World& world, FrameSource& src, const CameraPose& pose, const PlannerOptions& opt,
                               int maxFrames = 60);
 
+// Up to maxFrames non-empty frames of `src`.
+std::vector<Frame> readStaticFrames(FrameSource& src, int maxFrames);
+
+// The same from frames already read (e.g. after refining the pose on them).
+StaticLearnResult learnStaticFrames(const World& world, const std::vector<Frame>& frames,
+                                    const CameraIntrinsics& intrinsics, const CameraPose& pose,
+                                    const PlannerOptions& opt);
+
 }  // namespace cp

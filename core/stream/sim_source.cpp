@@ -34,10 +34,10 @@ bool SimSource::next(Frame& out) {
   const double dt = 1.0 / fps;
   const double panBefore = robot_.head().pan;
   OdometryDelta odo;
-  if (index_ > 0) odo = robot_.step(cmd_, dt, rng_);
+  if (index_ > 0 && !cfg_.fixedCamera) odo = robot_.step(cmd_, dt, rng_);
 
   CameraMotion motion;
-  if (index_ > 0) {
+  if (index_ > 0 && !cfg_.fixedCamera) {
     motion.forward = robot_.lastVelocity().forward;
     motion.turn = robot_.lastVelocity().turn;
     motion.headPanRate = (robot_.head().pan - panBefore) / dt;
@@ -45,7 +45,8 @@ bool SimSource::next(Frame& out) {
   }
   motion.gaitPhase = robot_.gaitPhase();
 
-  const CameraPose pose = CameraPose::fromRobot(robot_.truePose(), robot_.head(), cfg_.robot.head);
+  const CameraPose pose =
+      cfg_.fixedCamera ? *cfg_.fixedCamera : CameraPose::fromRobot(robot_.truePose(), robot_.head(), cfg_.robot.head);
   const Camera camera(cfg_.robot.camera, pose);
 
   // Reuse the previous frame's pixel buffers when nobody else holds them (a fresh

@@ -9,6 +9,8 @@
 // so frame i has timestamp i/fps.
 #pragma once
 
+#include <optional>
+
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -30,6 +32,10 @@ struct SimSourceConfig {
   // Walls, goals, beacons and other standing objects stop the robot's body
   // (core/robot/collision.hpp). Off only to compare with the old, ghostly robot.
   bool solidWorld = true;
+  // A camera that never moves (simulate --static): every frame is rendered from
+  // this pose without motion blur or gait jitter, the robot stays where it
+  // started and walking commands are ignored. Each frame still has its own noise.
+  std::optional<CameraPose> fixedCamera;
 };
 
 // Per-frame render seed: a 64-bit mix of (seed, frame index).
