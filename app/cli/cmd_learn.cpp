@@ -11,6 +11,7 @@
 #include "chromaplan/perception/pose_refinement.hpp"
 #include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/run/run_outputs.hpp"
+#include "chromaplan/run/run_pictures.hpp"
 #include "chromaplan/run/static_learning.hpp"
 #include "chromaplan/stream/video_source.hpp"
 #include "chromaplan/util/atomic_file.hpp"
@@ -172,14 +173,16 @@ int run(const std::vector<std::string>& argv) {
   if (!(opt.maxRobotTime > 0)) throw cp::cli::UsageError("--max-time must be positive");
   // Every output goes into a staging directory beside DIR that replaces DIR in
   // one rename at the end: a kill at any moment leaves the old set or the new.
-  cp::StagedDirectory staged(*out, args.has("force"), cp::runOutputFiles());
+  cp::StagedDirectory staged(*out, args.has("force"), cp::runOutputFiles(world));
   const std::string dir = staged.path();
   if (!args.has("no-log")) opt.logPath = dir + "/run.cplog";
   opt.interrupt = &gInterrupted;
   std::signal(SIGINT, onSigint);
   const bool quiet = args.has("quiet");
   double nextReport = 0;
+  cp::LearntFrameRecorder shots;
   opt.onFrame = [&](const cp::Frame& f, const cp::Planner& p) {
+    shots.onFrame(f, p);
     if (quiet || f.timestamp < nextReport) return;
     nextReport = f.timestamp + 10;
     const auto& s = p.state();
@@ -194,7 +197,8 @@ int run(const std::vector<std::string>& argv) {
   cp::writeColorMapExports(dir, b, &notes);
   cp::writeTrajectoryCsv(dir + "/trajectory.csv", res.trajectory);
   cp::writePlanJson(dir + "/plan.json", res.plan);
-  cp::writeFileAtomic(dir + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed));
+  const std::vector<std::string> pictures = cp::writeRunPictures(dir, world, res, shots);
+  cp::writeFileAtomic(dir + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed, pictures));
   nlohmann::json summary = {{"world", world.name},
                             {"illumination", illumination},
                             {"seed", opt.sim.seed},

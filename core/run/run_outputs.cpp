@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "chromaplan/color/color_formats.hpp"
+#include "chromaplan/run/run_pictures.hpp"
 
 #include "chromaplan/util/atomic_file.hpp"
 
@@ -19,7 +20,14 @@ std::vector<std::string> colorMapExportFiles() {
 
 std::vector<std::string> runOutputFiles() {
   std::vector<std::string> names = colorMapExportFiles();
-  for (const char* f : {"run.cplog", "plan.json", "trajectory.csv", "report.md", "summary.json"}) names.push_back(f);
+  for (const char* f : {"run.cplog", "plan.json", "trajectory.csv", "trajectory.png", "report.md", "summary.json"})
+    names.push_back(f);
+  return names;
+}
+
+std::vector<std::string> runOutputFiles(const World& world) {
+  std::vector<std::string> names = runOutputFiles();
+  for (const auto& c : world.colors) names.push_back(learntFrameFileName(c.name));
   return names;
 }
 
@@ -76,7 +84,8 @@ std::string colorTable(const std::vector<ColorProgress>& colors) {
   return ss.str();
 }
 
-std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed) {
+std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed,
+                        const std::vector<std::string>& pictures) {
   std::ostringstream md;
   md << "# chromaplan learning run\n\n";
   md << "- world: `" << world.name << "`" << (world.description.empty() ? "" : " — " + world.description) << "\n";
@@ -99,6 +108,15 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
     md << "| " << c.name << " | " << (c.learnt ? "yes" : "no") << " | " << (c.valid ? "yes" : "no") << " | "
        << std::setprecision(1) << (c.learnt ? c.timeToLearn : 0.0) << " | " << c.framesUsed << " | " << c.pixelsAccepted
        << " | " << c.pixelsCandidate << " | " << c.failure << " |\n";
+  if (!pictures.empty()) {
+    md << "\n## Pictures\n\n";
+    for (const std::string& p : pictures)
+      md << "!["
+         << (p == "trajectory.png" ? std::string("trajectory: true, estimated and odometry paths, view poses, "
+                                                 "where each color was learnt")
+                                   : p.substr(0, p.size() - 4))
+         << "](" << p << ")\n\n";
+  }
   md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
   for (const auto& e : r.plan)
     if (e.phase == "plan-target" || e.phase == "learn" || e.phase == "select-color" || e.phase == "done" ||

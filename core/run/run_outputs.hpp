@@ -16,8 +16,10 @@ namespace cp {
 // (color_formats.hpp), in table order.
 std::vector<std::string> colorMapExportFiles();
 // Every file a learning run may write into its directory: the color maps,
-// run.cplog, plan.json, trajectory.csv, report.md and summary.json.
+// run.cplog, plan.json, trajectory.csv, trajectory.png, report.md and summary.json.
 std::vector<std::string> runOutputFiles();
+// The same plus learnt_<color>.png for each of the world's colors (run_pictures.hpp).
+std::vector<std::string> runOutputFiles(const World& world);
 
 // Writes every colorMapExportFiles() entry with its format's run options (for
 // example .col writes colors without a UT Austin Villa number as UNDEFINED)
@@ -28,7 +30,9 @@ std::vector<std::string> writeColorMapExports(const std::string& dir, const colo
 
 void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryPoint>& t);
 void writePlanJson(const std::string& path, const std::vector<PlanEvent>& plan);
-std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed);
+// `pictures`: image files beside the report to embed (writeRunPictures' result).
+std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed,
+                        const std::vector<std::string>& pictures = {});
 // One line per color: time to learn, frames used, pixels accepted, validity.
 std::string colorTable(const std::vector<ColorProgress>& colors);
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 #include "chromaplan/run/run_outputs.hpp"
@@ -72,6 +74,17 @@ TEST(CliLearn, DefaultWorldWritesEveryPromisedFileAndPrintsPerColorLines) {
   for (std::string l; std::getline(traj, l);) ++rows;
   EXPECT_GT(rows, 10);
   EXPECT_NE(slurp(out / "report.md").find("default"), std::string::npos);
+  // Pictures: the trajectory and one frame per learnt color, not blank, embedded in the report.
+  const std::string report = slurp(out / "report.md");
+  for (const std::string f : {"trajectory.png", "learnt_white.png", "learnt_green.png", "learnt_yellow.png",
+                              "learnt_blue.png", "learnt_pink.png"}) {
+    const cv::Mat img = cv::imread((out / f).string());
+    ASSERT_FALSE(img.empty()) << f;
+    cv::Scalar mean, sd;
+    cv::meanStdDev(img, mean, sd);
+    EXPECT_GT(sd[0] + sd[1] + sd[2], 30) << f << " looks blank";
+    EXPECT_NE(report.find("](" + f + ")"), std::string::npos) << f << " is not embedded in report.md";
+  }
   // The log replays to the same map: `chromaplan replay` is not ours to test, but the
   // log must at least be a chromaplan run log.
   EXPECT_GT(fs::file_size(out / "run.cplog"), 1000u);
