@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "chromaplan/color/file_io.hpp"
+#include "chromaplan/eval/eval_plots.hpp"
 #include "chromaplan/eval/eval_shard.hpp"
 #include "chromaplan/eval/evaluation.hpp"
 #include "chromaplan/util/atomic_file.hpp"
@@ -41,7 +42,10 @@ overlapping something solid).
 (w * trials + t) mod N == i, for job arrays; its OUT.json is a partial result.
 `eval merge` combines the N partial results of one sweep (in any order) into
 the results and report one unsharded run writes (wall times aside).
-The report is printed to stdout and, with --report, written to OUT.md.
+The report is printed to stdout and, with --report, written to OUT.md with three
+plots beside it, embedded in it: OUT_success.png (success per world),
+OUT_localization.png (position error at the test poses, learnt map against
+HLabel) and OUT_segmentation_gap.png (HLabel minus learnt accuracy per trial).
 Output paths are checked before the first trial. Progress lines on stderr give
 an ETA (--quiet: none).
 
@@ -112,7 +116,8 @@ int writeResults(const nlohmann::json& json, const std::vector<cp::TrialResult>&
                  const cp::cli::Args& args) {
   const std::string report = cp::evaluationReport(trials, opt);
   cp::writeFileAtomic(*args.get("json"), json.dump(1) + "\n");
-  if (auto md = args.get("report")) cp::writeFileAtomic(*md, report);
+  // The plots go next to the Markdown and are embedded in it (not in stdout's copy).
+  if (auto md = args.get("report")) cp::writeFileAtomic(*md, report + cp::writeEvalPlots(trials, *md));
   std::cout << report;
   return cp::cli::kOk;
 }
@@ -142,7 +147,10 @@ int run(const std::vector<std::string>& argv) {
   }
   if (!args.get("json")) throw cp::cli::UsageError("--json OUT.json is required");
   checkWritable(*args.get("json"), args.has("force"));
-  if (auto md = args.get("report")) checkWritable(*md, args.has("force"));
+  if (auto md = args.get("report")) {
+    checkWritable(*md, args.has("force"));
+    for (const std::string& plot : cp::evalPlotPaths(*md)) checkWritable(plot, args.has("force"));
+  }
   auto pos = args.positional();
   if (!pos.empty() && pos[0] == "merge") return merge({pos.begin() + 1, pos.end()}, args);
   if (pos.empty()) throw cp::cli::UsageError("expected at least one WORLD file or directory");

@@ -1,6 +1,9 @@
 // `chromaplan eval --shard` / `eval merge` and eval's output checks, run as the real binary.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -59,7 +62,20 @@ TEST(CliEvalShard, ShardThenMergeIsByteIdenticalToOneRunExceptWallTimes) {
   ASSERT_NE(a.find("home_room.json"), std::string::npos);
   EXPECT_LT(a.find("home_room.json"), a.find("default.json")) << "single-run order is the order given";
   EXPECT_EQ(withoutWallTimes(a), withoutWallTimes(b));
-  EXPECT_EQ(withoutReportWallTimes(slurp(allMd)), withoutReportWallTimes(slurp(mMd)));
+  // The plots beside each report are embedded under its own name, and drawn alike.
+  const std::regex plotName("\\]\\((all|m)_");
+  EXPECT_EQ(std::regex_replace(withoutReportWallTimes(slurp(allMd)), plotName, "](R_"),
+            std::regex_replace(withoutReportWallTimes(slurp(mMd)), plotName, "](R_"));
+  for (const char* plot : {"_success.png", "_localization.png", "_segmentation_gap.png"}) {
+    const fs::path a1 = base() / ("all" + std::string(plot)), m1 = base() / ("m" + std::string(plot));
+    ASSERT_TRUE(fs::exists(a1)) << a1;
+    EXPECT_EQ(slurp(a1), slurp(m1)) << plot;
+    EXPECT_NE(slurp(allMd).find("](all" + std::string(plot) + ")"), std::string::npos) << plot;
+    const cv::Mat img = cv::imread(a1.string());
+    cv::Scalar mean, sd;
+    cv::meanStdDev(img, mean, sd);
+    EXPECT_GT(sd[0], 10) << plot << " looks blank";
+  }
   EXPECT_NE(slurp(allMd).find("Base seed 5"), std::string::npos) << "the base seed is in the report";
   EXPECT_NE(a.find("\"wall_s\""), std::string::npos);
 }
