@@ -66,5 +66,28 @@ TEST(EditHistory, DropsTheOldestBeyondTheLimit) {
   EXPECT_FALSE(h.canRedo());
 }
 
+TEST(EditHistory, RevisionsNameTheStates) {
+  EditHistory h;
+  World cur = named("a");
+  const uint64_t a = h.revision();
+  h.push(cur, "to b");
+  cur = named("b");
+  const uint64_t b = h.revision();
+  EXPECT_NE(a, b);
+  ASSERT_TRUE(h.undo(cur));
+  EXPECT_EQ(h.revision(), a);
+  ASSERT_TRUE(h.redo(cur));
+  EXPECT_EQ(h.revision(), b);
+  ASSERT_TRUE(h.undo(cur));
+  h.push(cur, "to c");  // a new branch: a state never seen before
+  EXPECT_NE(h.revision(), a);
+  EXPECT_NE(h.revision(), b);
+  const uint64_t c = h.revision();
+  h.clear();
+  EXPECT_NE(h.revision(), a);
+  EXPECT_NE(h.revision(), b);
+  EXPECT_NE(h.revision(), c);
+}
+
 }  // namespace
 }  // namespace cp::views

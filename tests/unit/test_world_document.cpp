@@ -70,7 +70,7 @@ TEST(WorldDocument, MoveIntoViolationThenUndoRedo) {
   ASSERT_TRUE(doc.undo());
   EXPECT_TRUE(doc.violations().empty());
   EXPECT_DOUBLE_EQ(doc.world().objects[moved].pose.y, original.objects[moved].pose.y);
-  EXPECT_TRUE(doc.dirty());  // undo is a change since the last save, as before the split
+  EXPECT_FALSE(doc.dirty());  // back at the loaded state (the mark follows the undo history)
   ASSERT_TRUE(doc.redo());
   EXPECT_FALSE(doc.violations().empty());
   EXPECT_DOUBLE_EQ(doc.world().objects[moved].pose.y, original.objects[moved].pose.y + 2.9);
@@ -153,6 +153,91 @@ TEST(WorldDocument, BadFilesLeaveTheDocumentUnchanged) {
   EXPECT_ANY_THROW(doc.save((dir / "no_dir" / "x.json").string()));
   EXPECT_EQ(doc.path(), kDefault);
   EXPECT_TRUE(doc.dirty());
+}
+
+TEST(WorldDocument, DirtyFollowsTheUndoHistory) {
+  const fs::path dir = scratch("dirty");
+  WorldDocument doc;
+  doc.load(kDefault);
+  ASSERT_TRUE(doc.moveObject("beacon_pink_yellow", 0.25, 0));
+  ASSERT_TRUE(doc.moveObject("beacon_pink_yellow", 0.25, 0));
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.dirty());  // one move from the loaded state
+  ASSERT_TRUE(doc.undo());
+  EXPECT_FALSE(doc.dirty());
+  ASSERT_TRUE(doc.redo());
+  EXPECT_TRUE(doc.dirty());
+  // Saved after the first move: that state is clean, the loaded one dirty now.
+  doc.save((dir / "one_move.json").string());
+  EXPECT_FALSE(doc.dirty());
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.dirty());
+  ASSERT_TRUE(doc.redo());
+  EXPECT_FALSE(doc.dirty());
+  // A new edit after undo drops the redo branch: the saved state cannot come back.
+  ASSERT_TRUE(doc.undo());
+  ASSERT_TRUE(doc.moveObject("beacon_pink_yellow", 0, 0.1));
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.dirty());
+}
+
+TEST(WorldDocument, GestureIsDirtyUntilUndone) {
+  WorldDocument doc;
+  doc.load(kDefault);
+  doc.beginContinuousEdit();
+  doc.mutableWorld().objects[0].pose.y += 0.01;
+  doc.worldChanged();
+  EXPECT_TRUE(doc.dirty());  // mid-drag, before any undo step exists
+  doc.endContinuousEdit("drag", true);
+  EXPECT_TRUE(doc.dirty());
+  ASSERT_TRUE(doc.undo());
+  EXPECT_FALSE(doc.dirty());
+}
+
+TEST(WorldDocument, ChangedSinceARevision) {
+  WorldDocument doc;
+  doc.load(kDefault);
+  const uint64_t ran = doc.revision();  // e.g. the state a run was started from
+  EXPECT_FALSE(doc.changedSince(ran));
+  ASSERT_TRUE(doc.moveObject("beacon_pink_yellow", 0.25, 0));
+  EXPECT_TRUE(doc.changedSince(ran));
+  ASSERT_TRUE(doc.undo());
+  EXPECT_FALSE(doc.changedSince(ran));
+  doc.mutableWorld().objects[0].pose.x += 0.01;
+  doc.worldChanged();
+  EXPECT_TRUE(doc.changedSince(ran));
+  doc.load(kDefault);  // the same file again is a new world: no old revision matches it
+  EXPECT_TRUE(doc.changedSince(ran));
+}
+
+TEST(WorldDocument, MissingFileIsFileNotFoundAndKeepsTheWorld) {
+  const fs::path dir = scratch("missing");
+  WorldDocument doc;
+  doc.load(kDefault);
+  const std::string name = doc.world().name;
+  const std::string missing = (dir / "no_such_world.json").string();
+  try {
+    doc.load(missing);
+    FAIL() << "loading a missing file did not throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "file not found: " + missing);
+  }
+  // A dangling link is a missing file too.
+  const fs::path link = dir / "dangling.json";
+  fs::create_symlink(dir / "gone.json", link);
+  EXPECT_THROW(doc.load(link.string()), InputError);
+  EXPECT_EQ(doc.path(), kDefault);
+  EXPECT_EQ(doc.world().name, name);
+  EXPECT_FALSE(doc.dirty());
+  // A directory exists: its error is loadWorld's, naming the path.
+  try {
+    doc.load(dir.string());
+    FAIL() << "loading a directory did not throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("file not found"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(doc.path(), kDefault);
 }
 
 }  // namespace

@@ -6,7 +6,8 @@ const std::string kEmpty;
 }
 
 void EditHistory::push(const World& before, const std::string& what) {
-  undo_.push_back({before, what});
+  undo_.push_back({before, what, revision_});
+  revision_ = ++lastRevision_;
   while (undo_.size() > limit_) undo_.pop_front();
   redo_.clear();
 }
@@ -20,16 +21,18 @@ const std::string& EditHistory::redoLabel() const {
 
 bool EditHistory::undo(World& current) {
   if (undo_.empty()) return false;
-  redo_.push_back({current, undo_.back().what});
+  redo_.push_back({current, undo_.back().what, revision_});
   current = std::move(undo_.back().world);
+  revision_ = undo_.back().revision;
   undo_.pop_back();
   return true;
 }
 
 bool EditHistory::redo(World& current) {
   if (redo_.empty()) return false;
-  undo_.push_back({current, redo_.back().what});
+  undo_.push_back({current, redo_.back().what, revision_});
   current = std::move(redo_.back().world);
+  revision_ = redo_.back().revision;
   redo_.pop_back();
   return true;
 }

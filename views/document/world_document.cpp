@@ -1,6 +1,9 @@
 #include "chromaplan/views/document/world_document.hpp"
 
 #include <algorithm>
+#include <filesystem>
+
+#include "chromaplan/util/errors.hpp"
 
 #include "chromaplan/world/world_io.hpp"
 
@@ -17,18 +20,24 @@ void WorldDocument::set(const World& w, const std::string& path) {
   pendingBefore_.reset();
   selected_ = -1;
   selectedColor_ = -1;
-  worldChanged();
-  dirty_ = false;
+  uncommitted_ = false;
+  savedRevision_ = history_.revision();
+  recheck();
 }
 
 void WorldDocument::load(const std::string& path) {
+  // exists() is false without an error code for a missing file or a dangling link; any
+  // other failure (no permission on a directory) is left to loadWorld's OS error.
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && !ec) throw InputError("file not found: " + path);
   set(loadWorld(path), path);
 }
 
 void WorldDocument::save(const std::string& path) {
   saveWorld(world_, path);
   path_ = path;
-  dirty_ = false;
+  // Saved mid-gesture (uncommitted_), the document stays dirty: the gesture's end is a new revision.
+  savedRevision_ = history_.revision();
 }
 
 std::vector<int> WorldDocument::violatingObjects() const {
@@ -61,7 +70,11 @@ void WorldDocument::selectColor(int colorIndex) {
 }
 
 void WorldDocument::worldChanged() {
-  dirty_ = true;
+  uncommitted_ = true;
+  recheck();
+}
+
+void WorldDocument::recheck() {
   checkError_.clear();
   try {
     violations_ = checkConstraints(world_);
@@ -76,11 +89,15 @@ void WorldDocument::worldChanged() {
 void WorldDocument::edit(const std::string& what, const std::function<void(World&)>& f) {
   history_.push(world_, what);
   f(world_);
-  worldChanged();
+  uncommitted_ = false;
+  recheck();
 }
 
 void WorldDocument::endContinuousEdit(const std::string& what, bool edited) {
-  if (edited && pendingBefore_) history_.push(*pendingBefore_, what);
+  if (edited && pendingBefore_) {
+    history_.push(*pendingBefore_, what);
+    uncommitted_ = false;
+  }
   pendingBefore_.reset();
 }
 
@@ -97,13 +114,15 @@ bool WorldDocument::moveObject(const std::string& id, double dx, double dy) {
 
 bool WorldDocument::undo() {
   if (!history_.undo(world_)) return false;
-  worldChanged();
+  uncommitted_ = false;
+  recheck();
   return true;
 }
 
 bool WorldDocument::redo() {
   if (!history_.redo(world_)) return false;
-  worldChanged();
+  uncommitted_ = false;
+  recheck();
   return true;
 }
 

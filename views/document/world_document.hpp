@@ -29,12 +29,20 @@ class WorldDocument {
   // Replaces the world: clean, no history, nothing selected.
   void set(const World& w, const std::string& path);
   // loadWorld / saveWorld (atomic). Throw InputError; on error the document is unchanged.
+  // A path that does not exist is "file not found: PATH"; other failures keep the OS error.
   void load(const std::string& path);
   void save(const std::string& path);
 
   const World& world() const { return world_; }
   const std::string& path() const { return path_; }
-  bool dirty() const { return dirty_; }
+  // Changed since the last load or save. Follows the undo history: undo back to the
+  // saved state is clean again, redo away from it dirty.
+  bool dirty() const { return changedSince(savedRevision_); }
+  // The world's state as an undo-history revision, and whether the world differs from the
+  // state of revision `r` (a drag in progress counts as a change). The Workbench marks a
+  // run stale with these.
+  uint64_t revision() const { return history_.revision(); }
+  bool changedSince(uint64_t r) const { return uncommitted_ || history_.revision() != r; }
   const std::vector<ConstraintViolation>& violations() const { return violations_; }
   // Why the last constraint check threw (empty if it did not); violations() is then empty.
   const std::string& checkError() const { return checkError_; }
@@ -67,10 +75,12 @@ class WorldDocument {
 
  private:
   void notify(DocumentChange c) const;
+  void recheck();  // constraints, selection, listener
 
   World world_;
   std::string path_;
-  bool dirty_ = false;
+  uint64_t savedRevision_ = 0;
+  bool uncommitted_ = false;  // worldChanged() since the last undo step (a gesture in progress)
   std::vector<ConstraintViolation> violations_;
   std::string checkError_;
   EditHistory history_;
