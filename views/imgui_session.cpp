@@ -3,28 +3,78 @@
 #include <GL/gl.h>
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 namespace cp::views {
 
-ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float fontScale) : ctx_(ctx), ini_(iniPath) {
+namespace {
+float clampScale(float s) {
+  return std::clamp(s, ImGuiSession::kMinUiScale, ImGuiSession::kMaxUiScale);
+}
+}  // namespace
+
+ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float uiScale) : ctx_(ctx), ini_(iniPath) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = ini_.empty() ? nullptr : ini_.c_str();
-  if (!ctx.headless()) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;  // no key map off-screen
+  // No ImGuiConfigFlags_NavEnableKeyboard: with keyboard navigation on, Space and the
+  // arrows both drive the workbench's global shortcuts and activate whatever menu item
+  // or widget navigation last highlighted. Mouse and shortcuts are the workbench's input.
+  ImGuiSettingsHandler h;
+  h.TypeName = "Chromaplan";
+  h.TypeHash = ImHashStr("Chromaplan");
+  h.UserData = this;
+  h.ReadOpenFn = [](ImGuiContext*, ImGuiSettingsHandler*, const char* name) -> void* {
+    return std::strcmp(name, "Settings") == 0 ? reinterpret_cast<void*>(1) : nullptr;
+  };
+  h.ReadLineFn = [](ImGuiContext*, ImGuiSettingsHandler* self, void*, const char* line) {
+    float s = 0;
+    if (std::sscanf(line, "UiScale=%f", &s) == 1 && std::isfinite(s))
+      static_cast<ImGuiSession*>(self->UserData)->iniScale_ = clampScale(s);
+  };
+  h.WriteAllFn = [](ImGuiContext*, ImGuiSettingsHandler* self, ImGuiTextBuffer* buf) {
+    const auto* me = static_cast<const ImGuiSession*>(self->UserData);
+    if (!me->chosen_) return;  // the monitor's scale is not a setting
+    buf->appendf("[%s][Settings]\nUiScale=%.3f\n\n", self->TypeName, me->scale_);
+  };
+  ImGui::GetCurrentContext()->SettingsHandlers.push_back(h);
+  // Read now rather than in the first NewFrame, so the saved scale builds the first font atlas.
+  if (!ini_.empty()) ImGui::LoadIniSettingsFromDisk(ini_.c_str());
   ImGui::StyleColorsDark();
-  if (fontScale > 1.01f) {
-    // HiDPI: rasterize the default font at the scaled size (crisper than FontGlobalScale).
-    ImFontConfig cfg;
-    cfg.SizePixels = 13.0f * fontScale;
-    io.Fonts->AddFontDefault(&cfg);
-    ImGui::GetStyle().ScaleAllSizes(fontScale);
+  scale_ = clampScale(uiScale);
+  if (iniScale_) {
+    scale_ = *iniScale_;
+    chosen_ = true;
   }
+  // At 1 the atlas and style stay ImGui's defaults (the snapshot baselines are drawn so).
+  if (std::fabs(scale_ - 1.0f) > 0.01f) applyScale(scale_);
   ctx_.initImGuiPlatform();
   ImGui_ImplOpenGL2_Init();
+}
+
+void ImGuiSession::applyScale(float s) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  // Rasterize the default font at the scaled size (crisper than FontGlobalScale).
+  ImFontConfig cfg;
+  cfg.SizePixels = std::round(13.0f * s);
+  io.Fonts->AddFontDefault(&cfg);
+  ImGuiStyle style;
+  ImGui::StyleColorsDark(&style);
+  style.ScaleAllSizes(s);
+  ImGui::GetStyle() = style;
+}
+
+void ImGuiSession::setUiScale(float s) {
+  pending_ = clampScale(s);
 }
 
 ImGuiSession::~ImGuiSession() {
@@ -34,6 +84,14 @@ ImGuiSession::~ImGuiSession() {
 }
 
 void ImGuiSession::beginFrame() {
+  if (pending_) {
+    scale_ = *pending_;
+    pending_.reset();
+    chosen_ = true;
+    applyScale(scale_);
+    ImGui_ImplOpenGL2_DestroyFontsTexture();  // NewFrame uploads the new atlas
+    ImGui::MarkIniSettingsDirty();
+  }
   ImGui_ImplOpenGL2_NewFrame();
   ctx_.newImGuiFrame();
   ImGui::NewFrame();

@@ -52,10 +52,11 @@ void Workbench::setWorld(const World& w, const std::string& path) {
 void Workbench::worldReplaced() {
   field_->resetCamera();
   player_.reset();
+  runRevision_.reset();
 }
 
 bool Workbench::loadWorldFile(const std::string& path, std::string* error) {
-  return reportFailure(
+  const bool ok = reportFailure(
       [&] {
         doc_.load(path);
         worldReplaced();
@@ -63,6 +64,16 @@ bool Workbench::loadWorldFile(const std::string& path, std::string* error) {
         if (autoRun_) startLearningRun(player_.request());
       },
       error);
+  // The document is unchanged on failure: the previous world stays open, the error in a modal.
+  if (!ok) showError(lastError_);
+  return ok;
+}
+
+void Workbench::showError(const std::string& message) {
+  lastError_ = message;
+  statusMessage = message;
+  errorText_ = message;
+  errorPrompt_ = true;
 }
 
 bool Workbench::saveWorldFile(const std::string& path, std::string* error) {
@@ -90,14 +101,24 @@ bool Workbench::reportFailure(const std::function<void()>& action, std::string* 
 
 bool Workbench::startLearningRun(const LiveRunRequest& req) {
   const bool ok = player_.startLive(doc_.world(), req);
-  if (ok) statusMessage = "learning run started (seed " + std::to_string(req.seed) + ")";
+  if (ok) {
+    statusMessage = "learning run started (seed " + std::to_string(req.seed) + ")";
+    startRevision_ = doc_.revision();
+  }
   return ok;
 }
 
 bool Workbench::startReplay(const std::string& logPath) {
   const bool ok = player_.startReplay(doc_.world(), logPath);
-  if (ok) statusMessage = "replaying " + logPath;
+  if (ok) {
+    statusMessage = "replaying " + logPath;
+    startRevision_ = doc_.revision();
+  }
   return ok;
+}
+
+bool Workbench::runStale() const {
+  return player_.timeline() && runRevision_ && doc_.changedSince(*runRevision_);
 }
 
 bool Workbench::pollJob() {
@@ -110,6 +131,7 @@ bool Workbench::pollJob() {
       lastError_ = statusMessage;
       return false;
     case RunPlayer::JobOutcome::Run:
+      runRevision_ = startRevision_;
       break;
   }
   statusMessage = player_.timeline()->describe();

@@ -101,6 +101,19 @@ class Workbench {
   void requestQuit();  // prompts if dirty
   bool quitConfirmed() const { return quitConfirmed_; }
   void requestOpen(const std::string& path);  // prompts if dirty
+  // Title of the modal dialog drawn in the last frame ("" if none), and a button to press
+  // in it on the next frame as if clicked (the --script test answers prompts with these).
+  const std::string& shownModal() const { return shownModal_; }
+  void pressModalButton(const std::string& label) { modalAnswer_ = label; }
+  // An error shown in a modal ("Error") until dismissed; also the status line.
+  void showError(const std::string& message);
+  // A run is shown and the world was edited after it was started (or a run arrived that
+  // was started from an earlier state). Only runs started here count; a timeline set
+  // directly on the player is never stale.
+  bool runStale() const;
+  // View > UI scale: the scale shown as current, and the one the user picked (taken once).
+  void setUiScale(float s) { uiScale_ = s; }
+  std::optional<float> takeUiScaleRequest();
 
   // ---- views and panel state (panels/*.cpp use these)
   Field3DView& field() { return *field_; }
@@ -133,12 +146,16 @@ class Workbench {
   void drawModals();
   void drawRunDialog();
   void locateScreenshotPanel();
+  bool modalButton(const char* label);  // ImGui::Button, or pressed by pressModalButton
+  void resolvePending(bool proceed);    // the unsaved-changes prompt's answer
 
   WorkbenchOptions opt_;
   WorldDocument doc_;
   RunPlayer player_;
   bool autoRun_ = false;
   std::string lastError_;
+  uint64_t startRevision_ = 0;           // document revision the running job started from
+  std::optional<uint64_t> runRevision_;  // ... and the shown run's
 
   std::unique_ptr<CameraStream> stream_;
   std::shared_ptr<const color::MapBundle> loadedMap_;
@@ -169,6 +186,11 @@ class Workbench {
   bool quitConfirmed_ = false;
   char pathBuf_[512] = {0};
   bool openDialog_ = false, saveAsDialog_ = false;
+  std::string shownModal_, modalAnswer_;
+  std::string errorText_;
+  bool errorPrompt_ = false;
+  float uiScale_ = 1.0f;
+  std::optional<float> uiScaleRequest_;
 };
 
 }  // namespace cp::views

@@ -33,9 +33,15 @@ void Workbench::requestOpen(const std::string& path) {
 
 void Workbench::handleShortcuts() {
   ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
-  // Key indices: named ImGuiKey_ entries where ImGui 1.86 has them; 'S', 'T' and ' '
+  // The keyboard belongs to whatever has it: a text field, an active widget (a drag in
+  // progress), a modal dialog or an open menu. ImGui's keyboard navigation is off
+  // (imgui_session.cpp), so io.WantCaptureKeyboard means exactly the first three here.
+  if (io.WantTextInput || io.WantCaptureKeyboard || ImGui::IsAnyItemActive() ||
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel))
+    return;
+  // Key indices: named ImGuiKey_ entries where ImGui 1.86 has them; 'S', 'T', 'Q' and ' '
   // are GLFW key codes (ASCII), which is what the GLFW backend stores in KeysDown.
+  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) requestQuit();
   if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
     if (!doc_.path().empty()) saveWorldFile(doc_.path());
   }
@@ -82,6 +88,14 @@ void Workbench::drawMenuBar() {
     bool td = field_->topDown();
     if (ImGui::MenuItem("Top-down field", "T", &td)) field_->setTopDown(td);
     if (ImGui::MenuItem("Reset 3D camera")) field_->resetCamera();
+    if (ImGui::BeginMenu("UI scale")) {
+      for (const float s : {0.75f, 1.0f, 1.25f, 1.5f, 2.0f, 2.5f, 3.0f}) {
+        char label[16];
+        std::snprintf(label, sizeof label, "%.0f%%", s * 100);
+        if (ImGui::MenuItem(label, nullptr, std::fabs(uiScale_ - s) < 0.01f)) uiScaleRequest_ = s;
+      }
+      ImGui::EndMenu();
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Run")) {
@@ -98,7 +112,8 @@ void Workbench::drawMenuBar() {
     ImGui::EndMenu();
   }
   ImGui::SameLine(ImGui::GetWindowWidth() * 0.45f);
-  ImGui::TextDisabled("%s%s", doc_.world().name.c_str(), doc_.dirty() ? " (unsaved)" : "");
+  ImGui::TextDisabled("%s%s%s", doc_.world().name.c_str(), doc_.dirty() ? " (unsaved)" : "",
+                      runStale() ? " (run stale)" : "");
   ImGui::EndMainMenuBar();
 }
 
@@ -108,6 +123,7 @@ void Workbench::drawRunDialog() {
     runDialog_ = false;
   }
   if (!ImGui::BeginPopupModal("Run learning", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  shownModal_ = "Run learning";
   LiveRunRequest& req = player_.request();
   int seed = static_cast<int>(req.seed);
   ImGui::SetNextItemWidth(160);
@@ -125,32 +141,58 @@ void Workbench::drawRunDialog() {
   ImGui::InputText("run log (optional)", runLogBuf_, sizeof runLogBuf_);
   if (!doc_.violations().empty())
     ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "the world violates %zu constraint(s)", doc_.violations().size());
-  if (ImGui::Button("Start")) {
+  if (modalButton("Start")) {
     LiveRunRequest r = req;
     r.logPath = runLogBuf_;
     startLearningRun(r);
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  if (modalButton("Cancel")) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
 
+bool Workbench::modalButton(const char* label) {
+  const bool clicked = ImGui::Button(label);
+  if (modalAnswer_ != label) return clicked;
+  modalAnswer_.clear();
+  return true;
+}
+
+void Workbench::resolvePending(bool proceed) {
+  if (proceed && pending_ == Pending::Quit) quitConfirmed_ = true;
+  if (proceed && pending_ == Pending::Open) loadWorldFile(pendingPath_);
+  pending_ = Pending::None;
+}
+
+std::optional<float> Workbench::takeUiScaleRequest() {
+  auto r = uiScaleRequest_;
+  uiScaleRequest_.reset();
+  return r;
+}
+
 void Workbench::drawModals() {
+  shownModal_.clear();
+  // Each BeginPopupModal that is open notes its title for shownModal().
+  auto begin = [&](const char* title) {
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return false;
+    shownModal_ = title;
+    return true;
+  };
   drawRunDialog();
   if (overwritePrompt_) {
     ImGui::OpenPopup("Overwrite?");
     overwritePrompt_ = false;
   }
-  if (ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (begin("Overwrite?")) {
     ImGui::TextUnformatted(overwriteWhat_.c_str());
-    if (ImGui::Button("Overwrite")) {
+    if (modalButton("Overwrite")) {
       if (overwriteAction_) overwriteAction_();
       overwriteAction_ = nullptr;
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
+    if (modalButton("Cancel")) {
       overwriteAction_ = nullptr;
       ImGui::CloseCurrentPopup();
     }
@@ -160,22 +202,28 @@ void Workbench::drawModals() {
     ImGui::OpenPopup("Unsaved changes");
     openPrompt_ = false;
   }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (begin("Unsaved changes")) {
     ImGui::Text("The world \"%s\" has unsaved changes.", doc_.world().name.c_str());
-    auto proceed = [&]() {
-      if (pending_ == Pending::Quit) quitConfirmed_ = true;
-      if (pending_ == Pending::Open) loadWorldFile(pendingPath_);
-      pending_ = Pending::None;
+    auto answer = [&](bool proceed) {
       ImGui::CloseCurrentPopup();
+      resolvePending(proceed);
     };
-    if (ImGui::Button("Save") && !doc_.path().empty() && saveWorldFile(doc_.path())) proceed();
+    if (modalButton("Save") && !doc_.path().empty() && saveWorldFile(doc_.path())) answer(true);
     ImGui::SameLine();
-    if (ImGui::Button("Discard")) proceed();
+    if (modalButton("Discard")) answer(true);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
-      pending_ = Pending::None;
-      ImGui::CloseCurrentPopup();
-    }
+    if (modalButton("Cancel")) answer(false);
+    ImGui::EndPopup();
+  }
+  if (errorPrompt_) {
+    ImGui::OpenPopup("Error");
+    errorPrompt_ = false;
+  }
+  if (begin("Error")) {
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
+    ImGui::TextUnformatted(errorText_.c_str());
+    ImGui::PopTextWrapPos();
+    if (modalButton("OK")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   for (int dlg = 0; dlg < 2; ++dlg) {
@@ -185,10 +233,10 @@ void Workbench::drawModals() {
       ImGui::OpenPopup(title);
       flag = false;
     }
-    if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (begin(title)) {
       ImGui::SetNextItemWidth(480);
       ImGui::InputText("path", pathBuf_, sizeof pathBuf_);
-      if (ImGui::Button("OK")) {
+      if (modalButton("OK")) {
         if (dlg == 0)
           requestOpen(pathBuf_);
         else
@@ -196,7 +244,7 @@ void Workbench::drawModals() {
         ImGui::CloseCurrentPopup();
       }
       ImGui::SameLine();
-      if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+      if (modalButton("Cancel")) ImGui::CloseCurrentPopup();
       ImGui::EndPopup();
     }
   }

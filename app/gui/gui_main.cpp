@@ -2,13 +2,16 @@
 //
 //   chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]
 //                  [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]
-//                  [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]
+//                  [--size WxH] [--ui-scale S] [--script FILE] [--benchmark-frames N]
+//                  [--no-ini | --ini FILE]
 //
 // A WORLD starts a learning run (seed 1 unless --seed) on a worker thread; a LOG is
 // replayed through the planner (its world found via the log's metadata or --world).
 // --camera shows a live/video/image-folder stream, segmented with --map if given.
 // --script runs the test hook in script.hpp; --benchmark-frames plays N frames of a
 // real run with all panels open (vsync off) and prints the median and p90 frame time.
+// --ui-scale sets the font and widget scale (saved in the ini file, as View > UI scale).
+// A WORLD that cannot be loaded leaves the app open with the error in a modal.
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -32,7 +35,9 @@ namespace {
 struct Options {
   std::string world, script, worldOpt, camera, map;
   cp::cli::Size2 size{1600, 900};
+  std::string ini;
   long benchmark = 0;
+  double uiScale = 0;  // 0: the ini file's, else the monitor's
   uint64_t seed = 1;
   bool noIni = false, noRun = false, help = false;
 };
@@ -40,7 +45,8 @@ struct Options {
 const char kUsage[] =
     "usage: chromaplan-gui [WORLD | LOG.cplog] [--world WORLD] [--seed N] [--no-run]\n"
     "                      [--camera DEVICE|VIDEO|IMAGES] [--map FILE.cpmap]\n"
-    "                      [--size WxH] [--script FILE] [--benchmark-frames N] [--no-ini]\n";
+    "                      [--size WxH] [--ui-scale S] [--script FILE] [--benchmark-frames N]\n"
+    "                      [--no-ini | --ini FILE]\n";
 
 cp::views::RgbaImage crop(const cp::views::RgbaImage& img, const cp::views::ScreenshotRequest& r) {
   if (r.w <= 0 || r.h <= 0) return img;
@@ -59,7 +65,7 @@ cp::views::RgbaImage crop(const cp::views::RgbaImage& img, const cp::views::Scre
 // Throws cp::cli::UsageError (exit 2) naming the bad option.
 Options parse(int argc, char** argv) {
   const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
-                           {"script", "benchmark-frames", "size", "world", "camera", "map", "seed"},
+                           {"script", "benchmark-frames", "size", "world", "camera", "map", "seed", "ui-scale", "ini"},
                            {"no-ini", "no-run"});
   Options o;
   o.help = args.wantsHelp();
@@ -79,6 +85,14 @@ Options parse(int argc, char** argv) {
     throw cp::cli::UsageError("option --benchmark-frames expects a positive integer, got '" +
                               *args.get("benchmark-frames") + "'");
   o.noIni = args.has("no-ini");
+  o.ini = args.getOr("ini", "");
+  if (o.noIni && !o.ini.empty()) throw cp::cli::UsageError("options --no-ini and --ini exclude each other");
+  if (args.has("ui-scale")) {
+    o.uiScale = args.getDouble("ui-scale", 1.0);
+    if (!(o.uiScale >= cp::views::ImGuiSession::kMinUiScale && o.uiScale <= cp::views::ImGuiSession::kMaxUiScale))
+      throw cp::cli::UsageError("option --ui-scale expects a number from 0.5 to 4, got '" + *args.get("ui-scale") +
+                                "'");
+  }
   o.noRun = args.has("no-run");
   return o;
 }
@@ -102,8 +116,10 @@ int main(int argc, char** argv) {
     co.vsync = a.benchmark == 0 && a.script.empty();
     auto ctx = cp::views::createGlfwContext(co);
     const bool scripted = !a.script.empty() || a.benchmark > 0;
-    cp::views::ImGuiSession session(*ctx, a.noIni || scripted ? "" : cp::views::defaultImGuiIniPath(),
-                                    ctx->contentScale());
+    // Scripted runs use no ini file unless given one (--ini), so their layout is the default.
+    const std::string ini = !a.ini.empty() ? a.ini : a.noIni || scripted ? "" : cp::views::defaultImGuiIniPath();
+    cp::views::ImGuiSession session(*ctx, ini, ctx->contentScale());
+    if (a.uiScale > 0) session.setUiScale(static_cast<float>(a.uiScale));
     int rc = 0;
     {
       cp::views::Workbench wb;
@@ -111,15 +127,20 @@ int main(int argc, char** argv) {
       const bool log = cp::gui::isRunLog(a.world);
       std::string world = a.world.empty() ? defaultWorld() : a.world;
       if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()});
-      if (!wb.loadWorldFile(world, &err)) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
+      // On failure the Workbench shows the error in a modal; there is no world to run.
+      const bool loaded = wb.loadWorldFile(world, &err);
+      if (!loaded) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
       if (!a.map.empty()) wb.setMapBundle(std::make_shared<cp::color::MapBundle>(cp::color::loadCpmap(a.map)));
       if (!a.camera.empty()) wb.setCameraStream(std::make_unique<cp::views::CameraStream>(a.camera, wb.mapBundle()));
       wb.player().request().seed = a.seed;
       std::unique_ptr<cp::gui::Script> script;
-      if (!a.script.empty()) script = std::make_unique<cp::gui::Script>(a.script);
-      if (log) {
+      if (!a.script.empty()) {
+        script = std::make_unique<cp::gui::Script>(a.script);
+        script->attach(*ctx, session);
+      }
+      if (loaded && log) {
         wb.startReplay(a.world);
-      } else if (a.camera.empty() && !a.noRun && (!script || a.benchmark > 0)) {
+      } else if (loaded && a.camera.empty() && !a.noRun && (!script || a.benchmark > 0)) {
         wb.startLearningRun(wb.player().request());  // on the worker thread; the GUI stays responsive
       }
       // Worlds opened later (File > Open) start their own run, except in scripted/camera modes.
@@ -159,7 +180,9 @@ int main(int argc, char** argv) {
           wb.player().setFrame(0);
           wb.player().setPlaying(true);
         }
+        if (auto s = wb.takeUiScaleRequest()) session.setUiScale(*s);
         session.beginFrame();
+        wb.setUiScale(session.uiScale());
         wb.drawFrame();
         session.endFrame();
         if (!shot.empty()) {

@@ -1,10 +1,16 @@
 #include "script.hpp"
 
+#include <GLFW/glfw3.h>
+
+#include <cctype>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "chromaplan/views/backend/render_context.hpp"
+#include "chromaplan/views/imgui_session.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
@@ -29,6 +35,34 @@ double number(const std::string& t) {
 }
 uint64_t seed(const std::string& t) {
   return valueOf(cli::parseU64(t), t);
+}
+
+// "ctrl+shift+z" -> GLFW key codes, modifiers first; empty if a name is unknown.
+std::vector<int> keyChord(const std::string& spec) {
+  static const std::pair<const char*, int> kNamed[] = {
+      {"ctrl", GLFW_KEY_LEFT_CONTROL}, {"shift", GLFW_KEY_LEFT_SHIFT}, {"alt", GLFW_KEY_LEFT_ALT},
+      {"space", GLFW_KEY_SPACE},       {"left", GLFW_KEY_LEFT},        {"right", GLFW_KEY_RIGHT},
+      {"home", GLFW_KEY_HOME},         {"end", GLFW_KEY_END},          {"escape", GLFW_KEY_ESCAPE},
+      {"enter", GLFW_KEY_ENTER},       {"tab", GLFW_KEY_TAB}};
+  std::vector<int> keys;
+  std::istringstream ss(spec);
+  for (std::string part; std::getline(ss, part, '+');) {
+    int code = -1;
+    for (const auto& [name, k] : kNamed)
+      if (part == name) code = k;
+    if (part.size() == 1 && std::isalnum(static_cast<unsigned char>(part[0])))
+      code = std::toupper(static_cast<unsigned char>(part[0]));  // GLFW letters and digits are ASCII
+    if (code < 0) return {};
+    keys.push_back(code);
+  }
+  return keys;
+}
+
+// The words from `first` on, joined by single spaces (titles and messages).
+std::string rest(const std::vector<std::string>& w, size_t first) {
+  std::string out;
+  for (size_t i = first; i < w.size(); ++i) out += (i > first ? " " : "") + w[i];
+  return out;
 }
 }  // namespace
 
@@ -62,6 +96,8 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
     --wait_;
     return true;
   }
+  for (auto k = held_.rbegin(); k != held_.rend(); ++k) ctx_->injectKey(*k, false);
+  held_.clear();
   while (pc_ < lines_.size()) {
     const Line& l = lines_[pc_++];
     const auto& w = l.words;
@@ -123,6 +159,8 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         const auto* t = wb.timeline();
         if (!t || t->frameCount() <= 0) return fail("no run loaded");
         if (need(2) && t->frameAfterColor(w[1]) < 0) return fail("color '" + w[1] + "' never finished in the run");
+      } else if (c == "expect-no-run" && need(1)) {
+        if (wb.timeline() || wb.player().job().running()) return fail("a run is loaded or running");
       } else if (c == "frame" && need(2)) {
         wb.player().setFrame(w[1] == "end" && wb.timeline() ? wb.timeline()->frameCount() - 1
                                                             : static_cast<int>(integer(w[1])));
@@ -137,6 +175,47 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       } else if (c == "export" && need(2)) {
         std::string msg;
         if (!wb.exportColorMaps(w[1], &msg)) return fail(msg);
+      } else if (c == "open" && need(2)) {
+        wb.requestOpen(w[1]);  // File > Open world...: prompts if dirty, an error in a modal
+        return true;
+      } else if (c == "expect-world" && need(2)) {
+        if (doc.world().name != w[1]) return fail("the world is '" + doc.world().name + "', expected '" + w[1] + "'");
+      } else if (c == "key" && need(2)) {
+        if (!ctx_) return fail("no window to send keys to");
+        held_ = keyChord(w[1]);
+        if (held_.empty()) return fail("unknown key '" + w[1] + "'");
+        for (const int k : held_) ctx_->injectKey(k, true);
+        return true;  // one frame sees the keys down
+      } else if (c == "press" && w.size() >= 2) {
+        if (wb.shownModal().empty()) return fail("no modal open to press '" + rest(w, 1) + "' in");
+        wb.pressModalButton(rest(w, 1));
+        return true;
+      } else if (c == "expect-modal" && w.size() >= 2) {
+        if (wb.shownModal() != rest(w, 1))
+          return fail("expected the modal '" + rest(w, 1) + "', shown: '" + wb.shownModal() + "'");
+      } else if (c == "expect-no-modal" && need(1)) {
+        if (!wb.shownModal().empty()) return fail("unexpected modal '" + wb.shownModal() + "'");
+      } else if (c == "expect-status" && w.size() >= 2) {
+        if (wb.statusMessage.find(rest(w, 1)) == std::string::npos)
+          return fail("status is '" + wb.statusMessage + "', expected it to contain '" + rest(w, 1) + "'");
+      } else if ((c == "expect-playing" || c == "expect-dirty" || c == "expect-stale") && need(2)) {
+        if (w[1] != "on" && w[1] != "off") return fail(c + " takes on or off");
+        const bool is = c == "expect-playing" ? wb.player().playing()
+                        : c == "expect-dirty" ? doc.dirty()
+                                              : wb.runStale();
+        if (is != (w[1] == "on")) return fail(c + " " + w[1] + ": it is " + (is ? "on" : "off"));
+      } else if (c == "expect-window-within" && need(3)) {
+        if (!ctx_) return fail("no window");
+        const int fw = ctx_->framebufferWidth(), fh = ctx_->framebufferHeight();
+        if (fw > integer(w[1]) || fh > integer(w[2]))
+          return fail("window is " + std::to_string(fw) + "x" + std::to_string(fh) + ", larger than " + w[1] + "x" +
+                      w[2]);
+      } else if (c == "expect-ui-scale" && need(2)) {
+        if (!session_) return fail("no ImGui session");
+        if (std::fabs(session_->uiScale() - number(w[1])) > 1e-3)
+          return fail("UI scale is " + std::to_string(session_->uiScale()) + ", expected " + w[1]);
+      } else if (c == "fail" && w.size() >= 2) {
+        return fail(rest(w, 1));
       } else if (c == "quit" && need(1)) {
         quit_ = true;
         return false;

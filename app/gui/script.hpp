@@ -2,7 +2,14 @@
 //   load PATH | move OBJECT_ID DX DY | expect-violation [OBJECT_ID] | expect-no-violation
 //   save PATH | screenshot PATH | frames N | play | pause | undo | redo | top-down on|off | quit
 //   run-learning [SEED] | replay LOG   (start on the worker thread; frames pass until it ends)
-//   expect-run [COLOR] | frame N|end | next-phase | next-color | export DIR
+//   expect-run [COLOR] | expect-no-run | frame N|end | next-phase | next-color | export DIR
+//   open PATH (File > Open world...) | expect-world NAME
+//   key [ctrl+][shift+][alt+]KEY   (a letter, digit, space, left, right, home, end, escape,
+//                                   enter or tab: pressed for one frame, then released)
+//   press BUTTON        (a button of the open modal, on the next frame, as if clicked)
+//   expect-modal TITLE... | expect-no-modal | expect-status TEXT... (a part of the status line)
+//   expect-playing on|off | expect-dirty on|off | expect-stale on|off
+//   expect-window-within W H (framebuffer pixels) | expect-ui-scale S | fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once
 
@@ -10,8 +17,10 @@
 #include <vector>
 
 namespace cp::views {
+class ImGuiSession;
+class RenderContext;
 class Workbench;
-}
+}  // namespace cp::views
 
 namespace cp::gui {
 
@@ -19,6 +28,11 @@ class Script {
  public:
   // Throws std::runtime_error if the file cannot be read.
   explicit Script(const std::string& path);
+  // The window and the ImGui session (keys, sizes, UI scale); without them those commands fail.
+  void attach(views::RenderContext& ctx, const views::ImGuiSession& session) {
+    ctx_ = &ctx;
+    session_ = &session;
+  }
   // Runs commands until one needs frames to pass. Returns false when finished.
   // `screenshotPath` is set when the caller must capture the frame just rendered.
   bool step(views::Workbench& wb, std::string& screenshotPath);
@@ -31,6 +45,9 @@ class Script {
     int number;
     std::vector<std::string> words;
   };
+  views::RenderContext* ctx_ = nullptr;
+  const views::ImGuiSession* session_ = nullptr;
+  std::vector<int> held_;  // keys pressed by `key`, released before the next command
   std::vector<Line> lines_;
   std::string path_;
   size_t pc_ = 0;

@@ -133,6 +133,9 @@ chromaplan_add_usage_test(gui_size               chromaplan-gui 2 "option --size
 chromaplan_add_usage_test(gui_unknown            chromaplan-gui 2 "unknown option -x" ${w} -x)
 chromaplan_add_usage_test(gui_two_worlds         chromaplan-gui 2 "expected at most one WORLD or LOG" ${w} ${w})
 chromaplan_add_usage_test(gui_help               chromaplan-gui 0 "usage: chromaplan-gui" --help)
+chromaplan_add_usage_test(gui_ui_scale_abc       chromaplan-gui 2 "option --ui-scale expects a number, got 'abc'" --ui-scale abc)
+chromaplan_add_usage_test(gui_ui_scale_range     chromaplan-gui 2 "option --ui-scale expects a number from 0.5 to 4, got '9'" --ui-scale 9)
+chromaplan_add_usage_test(gui_ini_and_no_ini     chromaplan-gui 2 "--no-ini and --ini" --no-ini --ini x.ini)
 
 # ---- The Workbench's GL-free parts (run player, panel table, texture pixels): label "views"
 # The panel table pulls in the draw functions and so the Workbench's GL calls: link a GL
@@ -145,13 +148,16 @@ gtest_discover_tests(test_workbench_parts PROPERTIES LABELS views DISCOVERY_TIME
 # ---- GUI under a real (virtual) display: label "views"
 find_program(CHROMAPLAN_XVFB_RUN xvfb-run)
 if(CHROMAPLAN_XVFB_RUN)
+  #   chromaplan_add_gui_test(NAME CHECK [SIZE WxH] [ARGS more chromaplan-gui arguments...])
   function(chromaplan_add_gui_test name check)
+    cmake_parse_arguments(G "" "SIZE" "ARGS" ${ARGN})
+    string(REPLACE ";" "|" extra "${G_ARGS}")  # decoded in run_gui_test.cmake
     add_test(NAME views.${name}
       COMMAND ${CMAKE_COMMAND}
         -DGUI=$<TARGET_FILE:chromaplan-gui>
         -DSCRIPT_IN=${CMAKE_CURRENT_SOURCE_DIR}/${name}.script.in
         -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-        -DNAME=${name} -DCHECK=${check}
+        -DNAME=${name} -DCHECK=${check} "-DARGS=${extra}" -DSIZE=${G_SIZE}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.cmake)
     set_tests_properties(views.${name} PROPERTIES LABELS views TIMEOUT 180)
   endfunction()
@@ -160,4 +166,13 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_run run)
   chromaplan_add_gui_test(gui_benchmark benchmark)
   chromaplan_add_gui_test(gui_bad_number script-error)
+  # Issue 11 fixes: Ctrl+Q, shortcuts vs. dialogs, a missing world, stale runs, window size
+  # and UI scale. Arguments with @OUTDIR@ are substituted by run_gui_test.cmake.
+  chromaplan_add_gui_test(gui_quit_shortcut none)
+  chromaplan_add_gui_test(gui_quit_prompt none)
+  chromaplan_add_gui_test(gui_shortcut_focus none)
+  chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
+  chromaplan_add_gui_test(gui_stale_run none)
+  chromaplan_add_gui_test(gui_window_ui_scale ui-scale-ini SIZE 2400x1400
+                          ARGS --ui-scale 1.5 --ini @OUTDIR@/gui_window_ui_scale.ini)
 endif()

@@ -1,15 +1,23 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
-#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error).
+#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini),
+#            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
 file(REMOVE_RECURSE "${OUTDIR}/${NAME}_export")
+file(REMOVE "${OUTDIR}/${NAME}.ini")
+if(NOT SIZE)
+  set(SIZE 1600x900)
+endif()
+string(REPLACE "|" ";" extra "${ARGS}")
+string(CONFIGURE "${extra}" extra @ONLY)
 set(ENV{XDG_CONFIG_HOME} "${OUTDIR}/xdg")
 if(CHECK STREQUAL "benchmark")
   set(args --benchmark-frames 120)
 else()
   set(args --script "${script}")
 endif()
+list(APPEND args ${extra})
 # xvfb-run's own exit code is not the GUI's: its clean-up can fail (exit 5, "problem while
 # cleaning up temporary directory") after the GUI has exited cleanly, which made CI fail on a
 # test whose GUI did exactly what was expected. So the GUI's status is written to a file by a
@@ -18,7 +26,7 @@ set(rc_file "${OUTDIR}/${NAME}.exit-code")
 file(REMOVE "${rc_file}")
 execute_process(
   COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
-          sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 1600x900 ${args}
+          sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size ${SIZE} ${args}
   RESULT_VARIABLE xvfb_rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT EXISTS "${rc_file}")
@@ -75,6 +83,23 @@ elseif(CHECK STREQUAL "screenshot")
   file(SIZE "${png}" sz)
   if(sz LESS 20000)  # a blank 1600x900 PNG is ~7 kB
     message(FATAL_ERROR "screenshot ${png} looks blank (${sz} bytes)")
+  endif()
+elseif(CHECK STREQUAL "ui-scale-ini")
+  # The scale chosen by --ui-scale is saved, and the next start without the option uses it.
+  file(READ "${OUTDIR}/${NAME}.ini" ini)
+  if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\nUiScale=1\\.500")
+    message(FATAL_ERROR "${NAME}.ini has no UiScale=1.500:\n${ini}")
+  endif()
+  file(WRITE "${OUTDIR}/${NAME}.again.script" "frames 3\nexpect-ui-scale 1.5\nquit\n")
+  execute_process(
+    COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
+            sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 800x600
+            --script "${OUTDIR}/${NAME}.again.script" --ini "${OUTDIR}/${NAME}.ini"
+    OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the second start (scale from the ini file) exited with ${rc}")
   endif()
 elseif(CHECK STREQUAL "benchmark")
   if(NOT out MATCHES "benchmark: .* median")

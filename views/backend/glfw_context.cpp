@@ -4,7 +4,9 @@
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <set>
 #include <stdexcept>
 
 #include "chromaplan/views/backend/render_context.hpp"
@@ -25,7 +27,7 @@ class GlfwContext final : public RenderContext {
     // profile on Mesa, where ImGui's fixed-function OpenGL2 renderer fails with
     // GL_INVALID_OPERATION. The default request gets the driver's highest
     // compatibility profile (4.5 on llvmpipe), which VTK (needs 3.2) is happy with.
-    glfwWindowHint(GLFW_VISIBLE, opt.visible ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);  // shown once clamped to the screen
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_STENCIL_BITS, 8);
@@ -34,6 +36,8 @@ class GlfwContext final : public RenderContext {
       glfwTerminate();
       throw std::runtime_error("glfwCreateWindow failed");
     }
+    clampToWorkArea();
+    if (opt.visible) glfwShowWindow(win_);
     glfwMakeContextCurrent(win_);
     glfwSwapInterval(opt.vsync ? 1 : 0);
   }
@@ -67,8 +71,40 @@ class GlfwContext final : public RenderContext {
     return sx > 0 ? sx : 1.0f;
   }
   void* nativeWindow() const override { return win_; }
+  void injectKey(int key, bool down) override {
+    if (down)
+      held_.insert(key);
+    else
+      held_.erase(key);
+    int mods = 0;
+    for (const int k : held_) {
+      if (k == GLFW_KEY_LEFT_CONTROL || k == GLFW_KEY_RIGHT_CONTROL) mods |= GLFW_MOD_CONTROL;
+      if (k == GLFW_KEY_LEFT_SHIFT || k == GLFW_KEY_RIGHT_SHIFT) mods |= GLFW_MOD_SHIFT;
+      if (k == GLFW_KEY_LEFT_ALT || k == GLFW_KEY_RIGHT_ALT) mods |= GLFW_MOD_ALT;
+    }
+    ImGui_ImplGlfw_KeyCallback(win_, key, 0, down ? GLFW_PRESS : GLFW_RELEASE, mods);
+  }
 
  private:
+  // GLFW_SCALE_TO_MONITOR multiplies the requested size by the content scale: 1600x900 at
+  // 2x asks for 3200x1800 screen pixels, more than a 1600x900 screen. Fit the window,
+  // decorations included, into the primary monitor's work area (without panels and docks).
+  void clampToWorkArea() {
+    GLFWmonitor* m = glfwGetPrimaryMonitor();
+    if (!m) return;
+    int wx = 0, wy = 0, ww = 0, wh = 0;
+    glfwGetMonitorWorkarea(m, &wx, &wy, &ww, &wh);
+    if (ww <= 0 || wh <= 0) return;
+    int left = 0, top = 0, right = 0, bottom = 0, w = 0, h = 0;
+    glfwGetWindowFrameSize(win_, &left, &top, &right, &bottom);
+    glfwGetWindowSize(win_, &w, &h);
+    const int maxW = std::max(64, ww - left - right), maxH = std::max(64, wh - top - bottom);
+    if (w <= maxW && h <= maxH) return;
+    glfwSetWindowSize(win_, std::min(w, maxW), std::min(h, maxH));
+    glfwSetWindowPos(win_, wx + left, wy + top);
+  }
+
+  std::set<int> held_;
   GLFWwindow* win_ = nullptr;
 };
 

@@ -50,6 +50,10 @@ class RenderContext {
   virtual float contentScale() const = 0;
   // Native window handle (GLFWwindow*) or nullptr.
   virtual void* nativeWindow() const { return nullptr; }
+  // A key press or release (GLFW key code) delivered to ImGui as the window's key callback
+  // would deliver it, modifiers from the modifier keys held; the --script test's keyboard.
+  // Off-screen there is no keyboard: ignored.
+  virtual void injectKey(int /*key*/, bool /*down*/) {}
 
   // Reads the default framebuffer's back buffer (glReadPixels), flipped to top-down.
   RgbaImage readPixels() const;

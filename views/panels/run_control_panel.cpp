@@ -89,6 +89,11 @@ void drawRunControlPanel(Workbench& wb) {
     ImGui::TextDisabled("  truth x %.2f y %.2f (error %.2f m)", s.field.robotTruth->x, s.field.robotTruth->y, ex);
   }
   ImGui::TextWrapped("event: %s", s.event.empty() ? "-" : s.event.c_str());
+  if (wb.runStale()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.6f, 0.2f, 1));
+    ImGui::TextWrapped("stale: the world was edited after this run (Ctrl+R runs it again)");
+    ImGui::PopStyleColor();
+  }
   ImGui::TextDisabled("%s", t->describe().c_str());
   ImGui::End();
 }
