@@ -248,6 +248,7 @@ void Workbench::drawModals() {
       ImGui::EndPopup();
     }
   }
+  modalAnswer_.clear();  // a label no button of the open modal has is dropped, not kept for a later one
 }
 
 void Workbench::placePanels() {
