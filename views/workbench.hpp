@@ -111,8 +111,10 @@ class Workbench {
   // was started from an earlier state). Only runs started here count; a timeline set
   // directly on the player is never stale.
   bool runStale() const;
-  // View > UI scale: the scale shown as current, and the one the user picked (taken once).
+  // View > UI scale: the scale shown as current, and the one the user picked (taken once
+  // by the executable, which owns the ImGui session).
   void setUiScale(float s) { uiScale_ = s; }
+  void requestUiScale(float s) { uiScaleRequest_ = s; }
   std::optional<float> takeUiScaleRequest();
 
   // ---- views and panel state (panels/*.cpp use these)

@@ -92,7 +92,7 @@ void Workbench::drawMenuBar() {
       for (const float s : {0.75f, 1.0f, 1.25f, 1.5f, 2.0f, 2.5f, 3.0f}) {
         char label[16];
         std::snprintf(label, sizeof label, "%.0f%%", s * 100);
-        if (ImGui::MenuItem(label, nullptr, std::fabs(uiScale_ - s) < 0.01f)) uiScaleRequest_ = s;
+        if (ImGui::MenuItem(label, nullptr, std::fabs(uiScale_ - s) < 0.01f)) requestUiScale(s);
       }
       ImGui::EndMenu();
     }

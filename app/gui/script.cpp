@@ -210,6 +210,9 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (fw > integer(w[1]) || fh > integer(w[2]))
           return fail("window is " + std::to_string(fw) + "x" + std::to_string(fh) + ", larger than " + w[1] + "x" +
                       w[2]);
+      } else if (c == "ui-scale" && need(2)) {
+        wb.requestUiScale(static_cast<float>(number(w[1])));  // as View > UI scale
+        return true;
       } else if (c == "expect-ui-scale" && need(2)) {
         if (!session_) return fail("no ImGui session");
         if (std::fabs(session_->uiScale() - number(w[1])) > 1e-3)

@@ -9,7 +9,8 @@
 //   press BUTTON        (a button of the open modal, on the next frame, as if clicked)
 //   expect-modal TITLE... | expect-no-modal | expect-status TEXT... (a part of the status line)
 //   expect-playing on|off | expect-dirty on|off | expect-stale on|off
-//   expect-window-within W H (framebuffer pixels) | expect-ui-scale S | fail TEXT...
+//   expect-window-within W H (framebuffer pixels) | ui-scale S (View > UI scale) | expect-ui-scale S
+//   fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once
 

@@ -85,12 +85,13 @@ elseif(CHECK STREQUAL "screenshot")
     message(FATAL_ERROR "screenshot ${png} looks blank (${sz} bytes)")
   endif()
 elseif(CHECK STREQUAL "ui-scale-ini")
-  # The scale chosen by --ui-scale is saved, and the next start without the option uses it.
+  # The scale chosen last (--ui-scale 1.5, then View > UI scale 2) is saved, and the next
+  # start without the option uses it.
   file(READ "${OUTDIR}/${NAME}.ini" ini)
-  if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\nUiScale=1\\.500")
-    message(FATAL_ERROR "${NAME}.ini has no UiScale=1.500:\n${ini}")
+  if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\nUiScale=2\\.000")
+    message(FATAL_ERROR "${NAME}.ini has no UiScale=2.000:\n${ini}")
   endif()
-  file(WRITE "${OUTDIR}/${NAME}.again.script" "frames 3\nexpect-ui-scale 1.5\nquit\n")
+  file(WRITE "${OUTDIR}/${NAME}.again.script" "frames 3\nexpect-ui-scale 2\nquit\n")
   execute_process(
     COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
             sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 800x600
