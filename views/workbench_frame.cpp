@@ -33,6 +33,8 @@ void Workbench::requestOpen(const std::string& path) {
 
 void Workbench::handleShortcuts() {
   ImGuiIO& io = ImGui::GetIO();
+  // Escape closes an open menu or popup (keyboard navigation did that; modals stay, as before).
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::ClosePopupsExceptModals();
   // The keyboard belongs to whatever has it: a text field, an active widget (a drag in
   // progress), a modal dialog or an open menu. ImGui's keyboard navigation is off
   // (imgui_session.cpp), so io.WantCaptureKeyboard means exactly the first three here.

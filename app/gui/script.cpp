@@ -1,6 +1,8 @@
 #include "script.hpp"
 
 #include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_internal.h>
 
 #include <cctype>
 #include <cmath>
@@ -186,6 +188,15 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (held_.empty()) return fail("unknown key '" + w[1] + "'");
         for (const int k : held_) ctx_->injectKey(k, true);
         return true;  // one frame sees the keys down
+      } else if (c == "click" && need(3)) {
+        if (!ctx_) return fail("no window to click in");
+        ctx_->injectClick(number(w[1]), number(w[2]));
+        return true;  // the button is down for one frame
+      } else if (c == "expect-popup" && need(2)) {
+        // Any menu, popup or modal open (ImGui's popup stack, kept between frames).
+        const bool open = ImGui::GetCurrentContext()->OpenPopupStack.Size > 0;
+        if (open != (w[1] == "on"))
+          return fail(std::string("expect-popup ") + w[1] + ": it is " + (open ? "on" : "off"));
       } else if (c == "press" && w.size() >= 2) {
         if (wb.shownModal().empty()) return fail("no modal open to press '" + rest(w, 1) + "' in");
         wb.pressModalButton(rest(w, 1));

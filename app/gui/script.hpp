@@ -6,6 +6,7 @@
 //   open PATH (File > Open world...) | expect-world NAME
 //   key [ctrl+][shift+][alt+]KEY   (a letter, digit, space, left, right, home, end, escape,
 //                                   enter or tab: pressed for one frame, then released)
+//   click X Y (left button, window coordinates) | expect-popup on|off (a menu, popup or modal open)
 //   press BUTTON        (a button of the open modal, on the next frame, as if clicked)
 //   expect-modal TITLE... | expect-no-modal | expect-status TEXT... (a part of the status line)
 //   expect-playing on|off | expect-dirty on|off | expect-stale on|off

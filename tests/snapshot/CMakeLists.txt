@@ -171,6 +171,7 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_quit_shortcut none)
   chromaplan_add_gui_test(gui_quit_prompt none)
   chromaplan_add_gui_test(gui_shortcut_focus none)
+  chromaplan_add_gui_test(gui_menu_focus none)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
   chromaplan_add_gui_test(gui_window_ui_scale ui-scale-ini SIZE 2400x1400

@@ -84,6 +84,11 @@ class GlfwContext final : public RenderContext {
     }
     ImGui_ImplGlfw_KeyCallback(win_, key, 0, down ? GLFW_PRESS : GLFW_RELEASE, mods);
   }
+  void injectClick(double x, double y) override {
+    ImGui_ImplGlfw_CursorEnterCallback(win_, GLFW_TRUE);  // the backend reads the pointer of an entered window
+    glfwSetCursorPos(win_, x, y);
+    ImGui_ImplGlfw_MouseButtonCallback(win_, GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+  }
 
  private:
   // GLFW_SCALE_TO_MONITOR multiplies the requested size by the content scale: 1600x900 at

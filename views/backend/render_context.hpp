@@ -54,6 +54,9 @@ class RenderContext {
   // would deliver it, modifiers from the modifier keys held; the --script test's keyboard.
   // Off-screen there is no keyboard: ignored.
   virtual void injectKey(int /*key*/, bool /*down*/) {}
+  // A left click at (x, y) in window coordinates: the pointer moves there and the button
+  // goes down for the next frame, up after it (the backend reads the real button state).
+  virtual void injectClick(double /*x*/, double /*y*/) {}
 
   // Reads the default framebuffer's back buffer (glReadPixels), flipped to top-down.
   RgbaImage readPixels() const;
