@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "chromaplan/color/learn.hpp"
 #include "chromaplan/util/hash.hpp"
 
 namespace cp::color {
 
-namespace {
-void checkInputs(const cv::Mat& ycbcr, const cv::Mat& mask) {
-  if (ycbcr.type() != CV_8UC3) throw std::invalid_argument("expected CV_8UC3 YCbCr image");
-  if (mask.type() != CV_8UC1 || mask.size() != ycbcr.size())
-    throw std::invalid_argument("expected CV_8UC1 mask of the image's size");
-}
-}  // namespace
-
 void SampleCollector::addMasked(const cv::Mat& ycbcr, const cv::Mat& mask) {
-  checkInputs(ycbcr, mask);
+  checkImageAndMask(ycbcr, mask);
   for (int y = 0; y < ycbcr.rows; ++y) {
     const uint8_t* p = ycbcr.ptr<uint8_t>(y);
     const uint8_t* m = mask.ptr<uint8_t>(y);
@@ -93,7 +86,7 @@ uint64_t FoldedSamples::size() const {
 }
 
 void addMaskedFolds(const cv::Mat& ycbcr, const cv::Mat& mask, int imageIndex, int imageCount, FoldedSamples& out) {
-  checkInputs(ycbcr, mask);
+  checkImageAndMask(ycbcr, mask);
   for (int y = 0; y < ycbcr.rows; ++y) {
     const uint8_t* p = ycbcr.ptr<uint8_t>(y);
     const uint8_t* m = mask.ptr<uint8_t>(y);

@@ -5,17 +5,15 @@
 
 namespace cp::color {
 
-namespace {
-void checkInputs(const cv::Mat& ycbcr, const cv::Mat& mask) {
+void checkImageAndMask(const cv::Mat& ycbcr, const cv::Mat& mask) {
   if (ycbcr.type() != CV_8UC3) throw std::invalid_argument("expected CV_8UC3 YCbCr image");
   if (mask.type() != CV_8UC1 || mask.size() != ycbcr.size())
     throw std::invalid_argument("expected CV_8UC1 mask of the image's size");
 }
-}  // namespace
 
 LearnResult learnGaussParams(ColorModelSet& set, Label label, const cv::Mat& ycbcr, const cv::Mat& mask,
                              const LearnOptions& opts) {
-  checkInputs(ycbcr, mask);
+  checkImageAndMask(ycbcr, mask);
   set.at(label);  // range check
   std::vector<Label> others;
   for (size_t k = 1; k <= set.size(); ++k)
@@ -51,7 +49,7 @@ LearnResult learnGaussParams(ColorModelSet& set, Label label, const cv::Mat& ycb
 }
 
 double labelledFraction(const ColorMap& map, const cv::Mat& ycbcr, const cv::Mat& mask, Label label) {
-  checkInputs(ycbcr, mask);
+  checkImageAndMask(ycbcr, mask);
   int64_t total = 0, hit = 0;
   for (int y = 0; y < ycbcr.rows; ++y) {
     const uint8_t* p = ycbcr.ptr<uint8_t>(y);

@@ -25,6 +25,9 @@ struct LearnResult {
   int64_t accepted = 0;   // pixels added to the color's statistics
 };
 
+// Throws std::invalid_argument unless ycbcr is CV_8UC3 and mask CV_8UC1 of its size.
+void checkImageAndMask(const cv::Mat& ycbcr, const cv::Mat& mask);
+
 // ycbcr: CV_8UC3; mask: CV_8UC1 of the same size, nonzero = candidate region.
 // "Other known colors" are those with pixels that are enabled, excluding `label`.
 LearnResult learnGaussParams(ColorModelSet& set, Label label, const cv::Mat& ycbcr, const cv::Mat& mask,

@@ -8,6 +8,7 @@
 
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/util/math.hpp"
+#include "chromaplan/world/collision.hpp"
 
 namespace cp {
 
@@ -32,26 +33,12 @@ cv::Mat staticEdges(const std::vector<cv::Mat>& ycbcrFrames) {
 
 namespace {
 
-// Liang-Barsky: the part of segment a-b inside [0,w] x [0,h]; false if none.
+// The part of segment a-b inside [0,w] x [0,h]; false if none.
 bool clipSegment(cv::Point2d& a, cv::Point2d& b, double w, double h) {
-  const cv::Point2d d = b - a;
-  double t0 = 0, t1 = 1;
-  const double p[4] = {-d.x, d.x, -d.y, d.y}, q[4] = {a.x, w - a.x, a.y, h - a.y};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return false;
-  }
-  const cv::Point2d a0 = a;
-  a = a0 + t0 * d;
-  b = a0 + t1 * d;
+  Eigen::Vector2d ea(a.x - w / 2, a.y - h / 2), eb(b.x - w / 2, b.y - h / 2);
+  if (!clipSegmentToBox(ea, eb, w / 2, h / 2)) return false;
+  a = {ea.x() + w / 2, ea.y() + h / 2};
+  b = {eb.x() + w / 2, eb.y() + h / 2};
   return true;
 }
 

@@ -9,14 +9,7 @@
 
 namespace cp {
 
-namespace {
-
-bool solidKind(ObjectKind k) {
-  return k != ObjectKind::Line && k != ObjectKind::Carpet;
-}
-
-// Does the segment a-b (body frame) touch the box |x| <= hx, |y| <= hy? Liang-Barsky clipping.
-bool segmentHitsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double hx, double hy) {
+bool clipSegmentToBox(Eigen::Vector2d& a, Eigen::Vector2d& b, double hx, double hy) {
   double t0 = 0, t1 = 1;
   const Eigen::Vector2d d = b - a;
   const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
@@ -33,7 +26,21 @@ bool segmentHitsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double h
       t1 = std::min(t1, t);
     if (t0 > t1) return false;
   }
+  const Eigen::Vector2d a0 = a;
+  a = a0 + t0 * d;
+  b = a0 + t1 * d;
   return true;
+}
+
+namespace {
+
+bool solidKind(ObjectKind k) {
+  return k != ObjectKind::Line && k != ObjectKind::Carpet;
+}
+
+// Does the segment a-b (body frame) touch the box |x| <= hx, |y| <= hy?
+bool segmentHitsBox(Eigen::Vector2d a, Eigen::Vector2d b, double hx, double hy) {
+  return clipSegmentToBox(a, b, hx, hy);
 }
 
 // World point -> body frame at `pose`.

@@ -12,6 +12,10 @@
 
 namespace cp {
 
+// Liang-Barsky: clips the segment a-b to the box |x| <= hx, |y| <= hy in place;
+// false (a, b unchanged) if no part of it is inside.
+bool clipSegmentToBox(Eigen::Vector2d& a, Eigen::Vector2d& b, double hx, double hy);
+
 struct BodyShape {
   double length = 0.32, width = 0.18;  // metres; the ERS-7's footprint, centred on the pose
   // Fraction of the along-surface motion lost while sliding on a contact (0: frictionless, 1: stops dead).

@@ -138,10 +138,7 @@ int main(int argc, char** argv) {
       ->ReportAggregatesOnly(true);
   cp::bench::MedianReporter rep;
   const int rc = cp::bench::runWithRatios(argc, argv, rep);
-  const double fast = rep.median("map/fast");
-  if (fast > 0)
-    std::printf("fast 5-color rebuild median = %.3f ms (target <= 1 ms) %s\n", fast / 1000,
-                fast <= 1000 ? "OK" : "MISSED");
+  rep.printMsTarget("fast 5-color rebuild", "map/fast", 1);
   rep.printRatio("naive/fast", "map/naive_exp", "map/fast", 100);
   rep.printRatio("normal_bayes/fast", "map/normal_bayes", "map/fast", 1000);
   rep.printRatio("naive/fast_no_bound", "map/naive_exp", "map/fast_no_bound", 1);

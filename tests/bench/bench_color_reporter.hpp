@@ -27,6 +27,13 @@ class MedianReporter : public benchmark::ConsoleReporter {
     auto it = medians_.find(name);
     return it == medians_.end() ? -1.0 : it->second;
   }
+  // Prints "<label> median = 0.322 ms (target <= 1 ms) OK".
+  void printMsTarget(const char* label, const std::string& bench, double targetMs) const {
+    const double t = median(bench);
+    if (t <= 0) return;
+    std::printf("%s median = %.3f ms (target <= %g ms) %s\n", label, t / 1000, targetMs,
+                t <= targetMs * 1000 ? "OK" : "MISSED");
+  }
   // Prints "ratio slow/fast = 312.4x (target >= 100x) OK".
   void printRatio(const char* label, const std::string& slow, const std::string& fast, double target) const {
     const double s = median(slow), f = median(fast);

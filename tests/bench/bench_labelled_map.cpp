@@ -75,9 +75,7 @@ int main(int argc, char** argv) {
   cp::bench::MedianReporter rep;
   const int rc = cp::bench::runWithRatios(argc, argv, rep);
   const double fast = rep.median("labelled/fast_gaussian");
-  if (fast > 0)
-    std::printf("fast Gaussian rebuild median = %.3f ms (target <= 1 ms) %s\n", fast / 1000,
-                fast <= 1000 ? "OK" : "MISSED");
+  rep.printMsTarget("fast Gaussian rebuild", "labelled/fast_gaussian", 1);
   for (ModelKind k : {ModelKind::kIndependent, ModelKind::kFull, ModelKind::kMixture, ModelKind::kHistogram}) {
     const double t = rep.median("labelled/" + modelKindName(k));
     if (t > 0 && fast > 0)
