@@ -163,8 +163,7 @@ std::vector<std::string> writeRunPictures(const std::string& dir, const World& w
     const auto it = shots.shots().find(c.colorIndex);
     if (it == shots.shots().end()) continue;
     char caption[120];
-    std::snprintf(caption, sizeof caption, "%s at t = %.1f s: accepted pixels outlined",
-                  c.name.c_str(), it->second.t);
+    std::snprintf(caption, sizeof caption, "%s at t = %.1f s: accepted pixels outlined", c.name.c_str(), it->second.t);
     const std::string name = learntFrameFileName(c.name);
     color::writeImageFile(dir + "/" + name, drawLearntFrame(it->second.ycbcr, it->second.mask,
                                                             world.colors[c.colorIndex].display, caption));
