@@ -119,8 +119,8 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
   }
   md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
   for (const auto& e : r.plan)
-    if (e.phase == "plan-target" || e.phase == "learn" || e.phase == "select-color" || e.phase == "done" ||
-        e.phase == "rotate" || e.phase == "relocalize")
+    if (e.phase == "plan-target" || e.phase == "walk" || e.phase == "learn" || e.phase == "select-color" ||
+        e.phase == "done" || e.phase == "rotate" || e.phase == "relocalize")
       md << "| " << std::setprecision(1) << e.t << " | " << e.phase << " | " << e.color << " | " << e.target << " | "
          << e.event << " |\n";
   return md.str();
