@@ -82,7 +82,8 @@ int run(const std::vector<std::string>& argv) {
   int rowOf[256];
   std::fill(std::begin(rowOf), std::end(rowOf), -1);
   std::vector<TruthClass> truth;
-  for (const auto& [value, name] : classes) {
+  for (const auto& [value, className] : classes) {
+    const std::string& name = className;  // a lambda may not capture a structured binding in C++17
     auto it = std::find_if(truth.begin(), truth.end(), [&](const TruthClass& t) { return t.name == name; });
     if (it == truth.end()) {
       const int label = name == kUnknownClass ? 0 : b.set.find(name);
