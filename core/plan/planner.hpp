@@ -72,6 +72,11 @@ struct PlannerOptions {
   double unknownBound = 3.5;
   // Bound of the stricter map whose labels block the target search (see rebuildMap).
   double searchBlockBound = 3.0;
+  // Beyond the paper: once every color had its turn, keep watching known regions for
+  // this long (robot seconds) before Done, so a change of light can be detected and
+  // the colors relearnt. 0: Done at once, as in the paper.
+  double watchTime = 0;
+  bool detectLightChange = true;  // watch known regions for a change of light (also while learning)
   TargetSearchOptions search;
   color::LearnOptions learn;
   ParticleFilterOptions localization;

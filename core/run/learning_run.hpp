@@ -43,6 +43,16 @@ struct PlanEvent {
   Pose2 targetPose;
 };
 
+// Beyond the paper: a change of light detected after colors were learnt, and the
+// relearning it started (issue 10, item 4). The old map stays in use until each
+// color's new model validates.
+struct RelearnEpisode {
+  double detectedAt = -1;                     // robot seconds
+  std::string trigger;                        // what diverged, in words
+  double relearntAt = -1;                     // when the last color was relearnt and valid; -1: not within the run
+  std::vector<std::string> relearnt, failed;  // color names
+};
+
 struct LearnRunResult {
   bool success = false;  // every color learnt and valid
   bool interrupted = false;
@@ -57,6 +67,8 @@ struct LearnRunResult {
   std::vector<ColorProgress> colors;
   std::vector<TrajectoryPoint> trajectory;
   std::vector<PlanEvent> plan;
+  std::vector<RelearnEpisode> relearns;  // light changes the planner detected
+  std::vector<double> lightChanges;      // truth: robot times the simulator's light began to change
   color::ColorModelSet models;
   color::ColorMap map;
   Pose2 finalTruth, finalEstimate;
