@@ -21,7 +21,8 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 10] [--jobs N] [--seed S]
                        [--illumination NAME] [--shard i/N] [--no-localization]
-                       [--no-baseline] [--quiet] --json OUT.json [--report OUT.md] [--force]
+                       [--no-baseline] [--no-color-refinement] [--quiet]
+                       --json OUT.json [--report OUT.md] [--force]
        chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
 Runs planned learning on each world (a directory means every *.json directly in it)
@@ -37,6 +38,8 @@ scored, so no trial counts as a checked success). The report also gives the
 failure categories and the honesty checks (true pose off the carpet, body
 overlapping something solid).
 
+--no-color-refinement runs every trial with the paper's learning only: learnt
+colors are not refined from known regions seen later.
 --jobs runs trials in parallel; results do not depend on the job count.
 --shard i/N runs only trial t of world w (in the order given) when
 (w * trials + t) mod N == i, for job arrays; its OUT.json is a partial result.
@@ -140,7 +143,7 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
 
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report"},
-                     {"no-localization", "no-baseline", "force", "quiet"});
+                     {"no-localization", "no-baseline", "force", "quiet", "no-color-refinement"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -161,6 +164,7 @@ int run(const std::vector<std::string>& argv) {
   opt.illumination = args.getOr("illumination", "");
   opt.measureLocalization = !args.has("no-localization");
   opt.withoutRecovery = !args.has("no-baseline");
+  opt.run.planner.refine = !args.has("no-color-refinement");
   if (opt.trials < 1 || opt.jobs < 1) throw cp::cli::UsageError("--trials and --jobs must be at least 1");
   if (auto s = args.get("shard")) {
     const cp::ShardSpec shard = cp::parseShard(*s);

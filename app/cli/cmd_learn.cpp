@@ -51,6 +51,8 @@ Options:
   --illumination NAME  illumination preset of the world (default: its first)
   --seed S             random seed (default 1)
   --no-recovery        the paper's behaviour: no recovery when a region is not found
+  --no-color-refinement  the paper's behaviour: learnt colors are not refined
+                       from known regions seen later (geometry-gated refinement)
   --max-time SEC       robot-time budget (default 420)
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
@@ -148,7 +150,7 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
 
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv, {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir"},
-                     {"no-recovery", "force", "quiet", "no-log", "no-refine"});
+                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "no-color-refinement"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -167,6 +169,7 @@ int run(const std::vector<std::string>& argv) {
   opt.sim.illumination = args.getOr("illumination", "");
   const std::string illumination = world.illumination(opt.sim.illumination).name;  // InputError if unknown
   opt.planner.recovery = !args.has("no-recovery");
+  opt.planner.refine = !args.has("no-color-refinement");
   opt.maxRobotTime = args.getDouble("max-time", 420);
   opt.planner.debugDir = args.getOr("debug-dir", "");
   if (!opt.planner.debugDir.empty()) cp::ensureDirectory(opt.planner.debugDir);

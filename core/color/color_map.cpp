@@ -177,4 +177,15 @@ void buildColorMapReference(const ColorModelSet& set, ColorMap& map) {
       for (int icr = 0; icr < ColorMap::kSide; ++icr) map.cell(iy, icb, icr) = ref.label(iy, icb, icr);
 }
 
+void overlayMap(const ColorMap& top, const ColorMap& under, const std::vector<bool>& hidden, ColorMap& out) {
+  const uint8_t* t = top.data();
+  const uint8_t* u = under.data();
+  uint8_t* o = out.data();
+  for (size_t i = 0; i < ColorMap::kCells; ++i) {
+    const Label k = u[i];
+    const bool keep = k != 0 && (static_cast<size_t>(k) > hidden.size() || !hidden[k - 1]);
+    o[i] = t[i] ? t[i] : (keep ? k : 0);
+  }
+}
+
 }  // namespace cp::color

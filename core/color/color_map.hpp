@@ -75,6 +75,12 @@ class ReferenceEvaluator {
 
 void buildColorMapReference(const ColorModelSet& set, ColorMap& map);
 
+// Relearning after a change of light: `top`'s label where it has one, else
+// `under`'s - unless that label is hidden (hidden[label - 1]: a color already
+// relearnt, whose old cells must not keep its name). The old map stays in use
+// for the colors not relearnt yet.
+void overlayMap(const ColorMap& top, const ColorMap& under, const std::vector<bool>& hidden, ColorMap& out);
+
 // Bound on d^2 implied by params (infinity if the bound is disabled).
 double unknownBound2(const ModelParams& params);
 

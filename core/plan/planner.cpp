@@ -49,6 +49,8 @@ const char* toString(PlannerPhase p) {
       return "validate";
     case PlannerPhase::Relocalize:
       return "relocalize";
+    case PlannerPhase::Watch:
+      return "watch";
     case PlannerPhase::Done:
       return "done";
   }
@@ -60,12 +62,17 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
       opt_(opt),
       regions_(world.placedRegions()),
       paths_(world),
-      loc_(world, opt.localization, opt.robot, seed) {
+      loc_(world, opt.localization, opt.robot, seed),
+      monitor_(opt.lightMonitor) {
   // Model labels equal ground-truth labels: every palette color, in palette order.
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
   models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
   models_.params.unknownBound = opt_.unknownBound;
   loc_.filter().reset(world_.start, 0.02, 0.02);
+  pending_.resize(world_.colors.size());
+  lastRefine_.assign(world_.colors.size(), -1e9);
+  regionEvidence_.assign(regions_.size(), 0);
+  relearnt_.assign(world_.colors.size(), false);
   for (size_t i = 0; i < world_.schedule.colors.size(); ++i) {
     ColorProgress p;
     p.name = world_.schedule.colors[i];
@@ -105,7 +112,8 @@ bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& k
   return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
 }
 
-Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from, const std::vector<bool>& known) const {
+Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from, const std::vector<bool>& known,
+                                              int onlyRegion) const {
   TargetChoice best;
   best.cost = std::numeric_limits<double>::infinity();
   bool any = false;
@@ -120,6 +128,7 @@ Planner::TargetChoice Planner::bestTargetPose(int colorIndex, const Pose2& from,
   int considered = 0;
 
   for (size_t ri = 0; ri < regions_.size(); ++ri) {
+    if (onlyRegion >= 0 && static_cast<int>(ri) != onlyRegion) continue;
     if (!regionLearnable(static_cast<int>(ri), colorIndex, known)) continue;
     const PlacedRegion& r = regions_[ri];
     const WorldObject& obj = world_.objects[r.objectIndex];
@@ -280,10 +289,12 @@ void Planner::finishColor(bool success, const std::string& why, double now) {
   ColorProgress& cp = current();
   cp.endTime = now;
   if (success) {
+    // Relearning keeps the first learning's time; the episode reports its own.
+    if (!state_.relearning) cp.timeToLearn = now - cp.startTime;
     cp.learnt = cp.valid = true;
     cp.gaveUp = false;
     cp.failure.clear();
-    cp.timeToLearn = now - cp.startTime;
+    if (state_.relearning) colorRelearnt(cp.colorIndex, true, now);
   } else {
     cp.gaveUp = true;
     cp.failure = why;
@@ -304,6 +315,20 @@ void Planner::finishColor(bool success, const std::string& why, double now) {
 }
 
 void Planner::rebuildMap(double now) {
+  if (state_.relearning) {
+    // The new light's colors where they claim a cell; the old map elsewhere, for the
+    // colors not relearnt yet (localization still needs them).
+    color::buildColorMap(work_, workMap_);
+    color::overlayMap(workMap_, oldMap_, relearnt_, map_);
+    color::ColorModelSet strict = work_;
+    strict.params.unknownBound = std::min(opt_.searchBlockBound, work_.params.unknownBound);
+    color::ColorMap strictMap;
+    color::buildColorMap(strict, strictMap);
+    color::overlayMap(strictMap, oldBlockMap_, relearnt_, blockMap_);
+    state_.lastMapUpdate = now;
+    mapBuilt_ = true;
+    return;
+  }
   color::buildColorMap(models_, map_);
   // A stricter map marks the pixels the target search must not enter: the
   // learnt map's wider bound would otherwise let known colors claim the edges of
@@ -396,6 +421,9 @@ bool Planner::wantsImage() const {
     case PlannerPhase::Rotate:
     case PlannerPhase::Relocalize:
       return state_.phaseFrames % 3 == 2;
+    case PlannerPhase::Watch:
+      return state_.watchLooking || state_.watchRegion < 0 ||
+             state_.phaseFrames % opt_.walkVisionEvery == opt_.walkVisionEvery - 1;
     case PlannerPhase::SelectColor:  // a one-frame decision on the current estimate
     case PlannerPhase::PlanTarget:
     case PlannerPhase::Done:
@@ -416,9 +444,11 @@ WalkCommand Planner::step(const Frame& frame) {
   if (!frame.image.empty() && (state_.phase == PlannerPhase::Search || state_.phase == PlannerPhase::Learn ||
                                state_.phase == PlannerPhase::Validate))
     color::segment(blockMap_, frame.image, lastBlock_);
-  const Tick t{frame, frame.timestamp, loc_.estimate(), known, !frame.image.empty()};
+  const std::vector<bool> turnKnown = learningKnown();
+  const Tick t{frame, frame.timestamp, loc_.estimate(), turnKnown, !frame.image.empty()};
   // The no-view verdict has the first frame to itself, so its event reaches the plan.
   if (!noViewChecked_ && reportNoView(t.now)) return t.hold();
+  observeKnownRegions(t);
   endOfTurnTest(t.now);
   if (checkLost(t)) return relocalize(t);
 
@@ -441,6 +471,8 @@ WalkCommand Planner::step(const Frame& frame) {
       return rotate(t);
     case PlannerPhase::Relocalize:
       return relocalize(t);
+    case PlannerPhase::Watch:
+      return watch(t);
     case PlannerPhase::Done:
       break;
   }
@@ -488,6 +520,7 @@ bool Planner::checkLost(const Tick& t) {
     case PlannerPhase::Settle:
     case PlannerPhase::Search:
     case PlannerPhase::Rotate:
+    case PlannerPhase::Watch:
       break;
     default:
       return false;  // learning stands still; Relocalize already runs
@@ -566,8 +599,7 @@ void Planner::endOfTurnTest(double now) {
 bool Planner::selectColor(const Tick& t) {
   const double now = t.now;
   if (state_.queue.empty()) {
-    if (!mapBuilt_) rebuildMap(now);  // the final map exists even if nothing was learnt
-    enter(PlannerPhase::Done, "all colors had their turn");
+    endOfQueue(now);
     return false;
   }
   TargetChoice choice;
@@ -722,15 +754,17 @@ WalkCommand Planner::validate(const Tick& t) {
   cv::erode(again.found ? again.mask : lastExpected_, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
   const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
+  color::ColorModelSet& set = learnSet();
   const bool ok =
-      models_.at(label).stats.count() > 0 && color::isValid(map_, t.frame.image, core, label, opt_.validFraction);
+      set.at(label).stats.count() > 0 && color::isValid(learnMap(), t.frame.image, core, label, opt_.validFraction);
   if (ok) {
-    models_.at(label).valid = true;
+    set.at(label).valid = true;
     finishColor(true, "", t.now);
   } else {
     // RemoveFromMap: disable the color, forget its statistics, rebuild both maps.
-    color::removeFromMap(models_, label, map_);
-    models_.at(label).stats = color::GaussStats();
+    set.at(label).enabled = false;
+    set.at(label).valid = false;
+    set.at(label).stats = color::GaussStats();
     rebuildMap(t.now);
     if (state_.validationRetries < opt_.maxValidationRetries) {
       ++state_.validationRetries;
@@ -771,7 +805,7 @@ WalkCommand Planner::rotate(const Tick& t) {
 void Planner::learnFrame(const Frame& frame, double now) {
   ColorProgress& p = current();
   if (state_.candidate.found) {
-    color::LearnResult lr = color::learnGaussParams(models_, static_cast<color::Label>(state_.colorIndex + 1),
+    color::LearnResult lr = color::learnGaussParams(learnSet(), static_cast<color::Label>(state_.colorIndex + 1),
                                                     frame.image, state_.candidate.mask, opt_.learn);
     p.pixelsAccepted += lr.accepted;
     p.pixelsCandidate += lr.candidate;
@@ -780,7 +814,7 @@ void Planner::learnFrame(const Frame& frame, double now) {
   ++state_.learnCount;
   if (now - state_.lastMapUpdate >= opt_.mapUpdateInterval) rebuildMap(now);
   if (state_.learnCount >= opt_.learnFrames) {
-    models_.at(static_cast<color::Label>(state_.colorIndex + 1)).enabled = true;
+    learnSet().at(static_cast<color::Label>(state_.colorIndex + 1)).enabled = true;
     rebuildMap(now);
     enter(PlannerPhase::Validate, "learnt Gaussian from " + std::to_string(p.pixelsAccepted) + " pixels");
   }
@@ -823,6 +857,16 @@ std::string Planner::stateJson(double time) const {
   j["recoveries"] = state_.recoveries;
   j["relocalizations"] = state_.relocalizations;
   j["lost"] = loc_.filter().lost();
+  // Beyond the paper: refinement and relearning, so a replay can be checked against them.
+  j["refine_updates"] = state_.refineUpdates;
+  j["refine_refused"] = state_.refineRefused;
+  if (!refineLog_.empty() && refineLog_.back().t == time) {
+    const RefineUpdate& u = refineLog_.back();
+    j["refine"] = {{"color", u.color}, {"pixels", u.pixels}, {"accepted", u.accepted},
+                   {"why", u.why},     {"mean", u.mean},     {"var", u.var}};
+  }
+  if (state_.relearning) j["relearning"] = true;
+  j["light_alarms"] = relearns_.size();
   if (state_.candidate.area > 0) {
     const auto& b = state_.candidate.box;
     const auto& x = state_.candidate.expectedBox;

@@ -26,18 +26,33 @@
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/color_model.hpp"
 #include "chromaplan/color/learn.hpp"
+#include "chromaplan/color/online_update.hpp"
 #include "chromaplan/localization/localization.hpp"
 #include "chromaplan/localization/localization_pipeline.hpp"
+#include "chromaplan/perception/known_regions.hpp"
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/perception/observation.hpp"
 #include "chromaplan/perception/target_search.hpp"
+#include "chromaplan/plan/light_monitor.hpp"
 #include "chromaplan/plan/path_planner.hpp"
 #include "chromaplan/stream/frame.hpp"
 #include "chromaplan/world/world.hpp"
 
 namespace cp {
 
-enum class PlannerPhase { SelectColor, PlanTarget, Walk, Settle, Search, Rotate, Learn, Validate, Relocalize, Done };
+enum class PlannerPhase {
+  SelectColor,
+  PlanTarget,
+  Walk,
+  Settle,
+  Search,
+  Rotate,
+  Learn,
+  Validate,
+  Relocalize,
+  Watch,
+  Done
+};
 const char* toString(PlannerPhase p);
 
 struct PlannerOptions {
@@ -77,6 +92,16 @@ struct PlannerOptions {
   // the colors relearnt. 0: Done at once, as in the paper.
   double watchTime = 0;
   bool detectLightChange = true;  // watch known regions for a change of light (also while learning)
+  // Beyond the paper: geometry-gated refinement. While the estimate's spread is below
+  // localizedSd / localizedHeadingSd, pixels well inside known colors' projected regions
+  // update those colors' Gaussians (gated, with forgetting); one color at most every
+  // refineInterval robot seconds, and only if the updated map still validates.
+  bool refine = true;
+  double refineInterval = 2.0;
+  double localizedSd = 0.08, localizedHeadingSd = 0.06;
+  color::OnlineUpdateOptions refineUpdate;
+  KnownRegionOptions knownRegions;
+  LightMonitorOptions lightMonitor;
   TargetSearchOptions search;
   color::LearnOptions learn;
   ParticleFilterOptions localization;
@@ -98,6 +123,26 @@ struct ColorProgress {
   int64_t pixelsAccepted = 0;
   int64_t pixelsCandidate = 0;
   std::string failure;  // why it was not learnt
+};
+
+// Beyond the paper: a change of light detected after colors were learnt, and the
+// relearning it started (issue 10, item 4). The old map stays in use until each
+// color's new model validates.
+struct RelearnEpisode {
+  double detectedAt = -1;                     // robot seconds
+  std::string trigger;                        // what diverged, in words
+  double relearntAt = -1;                     // when the last color was relearnt and valid; -1: not within the run
+  std::vector<std::string> relearnt, failed;  // color names
+};
+
+// One accepted or refused online update of a color (the run log records each).
+struct RefineUpdate {
+  double t = 0;
+  std::string color;
+  int64_t pixels = 0;  // gated pixels folded in
+  bool accepted = false;
+  std::string why;                      // refused: which check failed
+  std::array<double, 3> mean{}, var{};  // the color's statistics after the update (accepted only)
 };
 
 struct PlannerState {
@@ -127,6 +172,12 @@ struct PlannerState {
   CandidateRegion candidate;             // last TargetRegionFound result
   std::vector<int> queue;                // palette indices still to learn, in greedy order of selection
   std::string lastEvent;                 // human-readable, for the log and the GUI
+  // Beyond the paper (planner_watch.cpp).
+  bool relearning = false;    // a change of light was detected: colors are being relearnt
+  double watchUntil = -1;     // Watch ends then (set when every color first had its turn)
+  int watchRegion = -1;       // region the Watch phase is viewing
+  bool watchLooking = false;  // at the view pose (else walking to it)
+  int refineUpdates = 0, refineRefused = 0;
 };
 
 class Planner {
@@ -155,6 +206,8 @@ class Planner {
   const World& world() const { return world_; }
   const PlannerOptions& options() const { return opt_; }
   std::vector<bool> knownColors() const;
+  const std::vector<RefineUpdate>& refineLog() const { return refineLog_; }
+  const std::vector<RelearnEpisode>& relearns() const { return relearns_; }
   // The whole state as one JSON object (for the run log's event records).
   std::string stateJson(double time) const;
   // Camera at the estimated pose with the given head angles.
@@ -171,7 +224,9 @@ class Planner {
   };
   // Whether a region of `colorIndex` can be learnt when only `known` colors are known.
   bool regionLearnable(int regionIndex, int colorIndex, const std::vector<bool>& known) const;
-  TargetChoice bestTargetPose(int colorIndex, const Pose2& from, const std::vector<bool>& known) const;
+  // onlyRegion >= 0 restricts the choice to that region (the Watch phase's views).
+  TargetChoice bestTargetPose(int colorIndex, const Pose2& from, const std::vector<bool>& known,
+                              int onlyRegion = -1) const;
   // Greedy BestColorToLearn over `candidates`: returns the palette index or -1.
   int bestColorToLearn(const std::vector<int>& candidates, const Pose2& from, const std::vector<bool>& known,
                        TargetChoice* choice = nullptr) const;
@@ -217,6 +272,21 @@ class Planner {
   cv::Point knownPartShift(const ModelProjection& mp) const;
   ColorProgress& current();
 
+  // --- Beyond the paper: refinement, the light monitor, relearning (planner_watch.cpp) ---
+  // The estimate's spread is within `slack` x localizedSd / localizedHeadingSd.
+  bool localizedWell(double slack) const;
+  // Samples known regions at the estimate; feeds refinement and the light monitor.
+  void observeKnownRegions(const Tick& t);
+  void refine(const Tick& t, const std::vector<KnownRegionSample>& samples);
+  void startRelearn(double now, const std::string& trigger);
+  // The queue is empty: closes a relearning episode, then Watch or Done.
+  void endOfQueue(double now);
+  WalkCommand watch(const Tick& t);
+  std::vector<bool> learningKnown() const;  // colors the turn logic treats as known
+  color::ColorModelSet& learnSet() { return state_.relearning ? work_ : models_; }
+  const color::ColorMap& learnMap() const { return state_.relearning ? workMap_ : map_; }
+  void colorRelearnt(int colorIndex, bool success, double now);
+
   World world_;
   PlannerOptions opt_;
   std::vector<PlacedRegion> regions_;
@@ -232,6 +302,17 @@ class Planner {
   bool noViewChecked_ = false;
   color::ColorMap blockMap_;
   double lastTime_ = 0;
+  // Refinement and relearning state (planner_watch.cpp).
+  LightMonitor monitor_;
+  std::vector<color::GaussStats> pending_;  // gated evidence per palette color since its last update
+  std::vector<double> lastRefine_;          // robot time of each color's last update
+  std::vector<int> regionEvidence_;         // frames each placed region was sampled in
+  std::vector<RefineUpdate> refineLog_;
+  std::vector<RelearnEpisode> relearns_;
+  color::ColorModelSet work_;             // relearning: models learnt under the new light
+  color::ColorMap workMap_;               // map of work_ alone (Valid() of relearnt colors)
+  color::ColorMap oldMap_, oldBlockMap_;  // the maps in use when the change was detected
+  std::vector<bool> relearnt_;            // by palette index, in the current episode
 };
 
 }  // namespace cp

@@ -69,6 +69,7 @@ void finish(LearnRunResult& res, const Planner& p) {
     if (!c.learnt && c.failure.empty())
       c.failure = c.attempts == 0 ? "the run ended before this color's turn (robot-time budget or interruption)"
                                   : "the run ended during this color's turn (robot-time budget or interruption)";
+  res.relearns = p.relearns();
   res.models = p.models();
   res.map = p.map();
   res.recoveries = p.state().recoveries;

@@ -43,16 +43,6 @@ struct PlanEvent {
   Pose2 targetPose;
 };
 
-// Beyond the paper: a change of light detected after colors were learnt, and the
-// relearning it started (issue 10, item 4). The old map stays in use until each
-// color's new model validates.
-struct RelearnEpisode {
-  double detectedAt = -1;                     // robot seconds
-  std::string trigger;                        // what diverged, in words
-  double relearntAt = -1;                     // when the last color was relearnt and valid; -1: not within the run
-  std::vector<std::string> relearnt, failed;  // color names
-};
-
 struct LearnRunResult {
   bool success = false;  // every color learnt and valid
   bool interrupted = false;

@@ -1,0 +1,67 @@
+#include "chromaplan/plan/light_monitor.hpp"
+
+#include <cstdio>
+
+namespace cp {
+
+bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence) {
+  // A frame diverges when every armed color with enough pixels is mostly outside:
+  // a change of light moves all colors at once, a pose error or a shadow only some.
+  int64_t pixels = 0, outside = 0;
+  int armed = 0, diverging = 0;
+  std::vector<const ColorEvidence*> counted;
+  for (const auto& e : evidence) {
+    if (e.pixels < opt_.minPixels / 3 || e.pixels == 0) continue;
+    size_t k = 0;
+    while (k < names_.size() && names_[k] != e.color) ++k;
+    if (k == names_.size()) {
+      names_.push_back(e.color);
+      lastCalm_.push_back(-1e9);
+    }
+    const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
+    const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
+    if (share < opt_.calmFraction) lastCalm_[k] = t;
+    if (!wasArmed) continue;
+    ++armed;
+    diverging += share >= opt_.alarmFraction;
+    pixels += e.pixels;
+    outside += e.outside;
+    counted.push_back(&e);
+  }
+  if (armed == 0 || pixels < opt_.minPixels) return false;  // no evidence: the run neither grows nor ends
+  lastFraction_ = static_cast<double>(outside) / static_cast<double>(pixels);
+  if (diverging < armed) {
+    runStart_ = -1;
+    runFrames_ = 0;
+    raised_ = false;
+    return false;
+  }
+  if (runStart_ < 0) runStart_ = t;
+  ++runFrames_;
+  if (raised_ || runFrames_ < opt_.minFrames || t - runStart_ < opt_.sustain) return false;
+  raised_ = true;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.0f%% of known regions' pixels outside their colors for %.1f s (",
+                100 * lastFraction_, t - runStart_);
+  trigger_ = buf;
+  bool first = true;
+  for (const ColorEvidence* e : counted) {
+    std::snprintf(buf, sizeof buf, "%s%s %.0f%%", first ? "" : ", ", e->color.c_str(),
+                  100.0 * static_cast<double>(e->outside) / static_cast<double>(e->pixels));
+    trigger_ += buf;
+    first = false;
+  }
+  trigger_ += ")";
+  return true;
+}
+
+void LightMonitor::reset() {
+  names_.clear();
+  lastCalm_.clear();
+  runStart_ = -1;
+  runFrames_ = 0;
+  raised_ = false;
+  lastFraction_ = 0;
+}
+
+}  // namespace cp

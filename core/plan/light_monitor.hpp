@@ -1,0 +1,51 @@
+// Detects a change of light from known regions (beyond the paper). Each image
+// at a well-localized pose yields, per known color, how many of the pixels its
+// regions must show lie outside that color's Gaussian. Under the light the
+// colors were learnt in, most are inside; when the light changes, most fall
+// outside at once, for every color. A sustained run of such frames - not one
+// blurred or badly localized frame - raises the alarm.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cp {
+
+struct LightMonitorOptions {
+  double outsideBound = 3.5;    // Mahalanobis distance beyond which a pixel is "outside" its color
+  double alarmFraction = 0.45;  // a frame diverges when this share of its sampled pixels is outside
+  double sustain = 1.0;         // robot seconds of diverging frames, with no calm frame between
+  int minFrames = 3;            // and at least this many of them
+  int minPixels = 150;          // a frame with fewer sampled pixels is no evidence either way
+  double calmFraction = 0.3;    // a color whose share outside is below this matched its regions
+  double calmWindow = 10.0;     // robot seconds a calm frame keeps its color armed
+};
+
+struct ColorEvidence {
+  std::string color;
+  int64_t pixels = 0, outside = 0;
+};
+
+class LightMonitor {
+ public:
+  explicit LightMonitor(const LightMonitorOptions& opt = {}) : opt_(opt) {}
+  // One frame's evidence; returns true when the alarm is raised (once per run of frames).
+  bool observe(double t, const std::vector<ColorEvidence>& evidence);
+  void reset();  // forget the current run (after relearning, the models are new)
+  const std::string& trigger() const { return trigger_; }  // why the last alarm was raised
+  double lastFraction() const { return lastFraction_; }    // outside share of the last counted frame
+  const LightMonitorOptions& options() const { return opt_; }
+
+ private:
+  LightMonitorOptions opt_;
+  std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
+  std::vector<double> lastCalm_;    // robot time each color last matched its regions
+  double runStart_ = -1;            // first diverging frame of the current run; -1: none
+  int runFrames_ = 0;
+  bool raised_ = false;  // the current run already raised its alarm
+  double lastFraction_ = 0;
+  std::string trigger_;
+};
+
+}  // namespace cp
