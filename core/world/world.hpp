@@ -102,6 +102,15 @@ struct Illumination {
   Eigen::Vector2d gradient{0, 0};  // fractional change of intensity per metre along x, y
 };
 
+// A change of light during a run (issue 10, item 4): at robot time `t` the light
+// starts to blend from the one before into the preset `preset`, reaching it after
+// `ramp` seconds (0: a step). docs/world-format.md, "illumination_schedule".
+struct IlluminationChange {
+  double t = 0;        // robot seconds
+  std::string preset;  // the name of one of World::illuminations
+  double ramp = 0;     // seconds
+};
+
 struct World {
   std::string name;
   std::string description;  // what this configuration is for / what makes it hard
@@ -111,6 +120,8 @@ struct World {
   Pose2 start;
   LearnSchedule schedule;
   std::vector<Illumination> illuminations;  // first is the default
+  // Changes of light during a run, in time order (empty: the light never changes).
+  std::vector<IlluminationChange> illuminationSchedule;
 
   int colorIndex(const std::string& name) const;                    // -1 if absent
   const Illumination& illumination(const std::string& name) const;  // throws InputError if unknown

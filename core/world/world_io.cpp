@@ -9,6 +9,7 @@
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/util/read_file.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 
 namespace cp {
 
@@ -191,7 +192,8 @@ World parseWorld(const std::string& text, const std::string& source) {
 
   rd.allowOnly(
       j, "$",
-      {"format", "version", "name", "description", "field", "colors", "learn", "start", "illumination", "objects"});
+      {"format", "version", "name", "description", "field", "colors", "learn", "start", "illumination",
+       "illumination_schedule", "objects"});
   World w;
   w.name = rd.hasMember(j, "name") ? rd.string(j["name"], "$.name") : source;
   if (rd.hasMember(j, "description")) w.description = rd.string(j["description"], "$.description");
@@ -320,6 +322,23 @@ World parseWorld(const std::string& text, const std::string& source) {
     w.illuminations.push_back(il);
   }
 
+  // Changes of light during a run, checked against the presets above.
+  if (rd.hasMember(j, "illumination_schedule")) {
+    const json& sch = rd.array(j["illumination_schedule"], "$.illumination_schedule");
+    rd.maxCount(sch, "$.illumination_schedule", WorldLimits::maxIlluminations, "illumination changes");
+    for (size_t i = 0; i < sch.size(); ++i) {
+      const std::string p = "$.illumination_schedule[" + std::to_string(i) + "]";
+      rd.allowOnly(sch[i], p, {"t", "preset", "ramp"});
+      IlluminationChange c;
+      c.t = rd.number(rd.member(sch[i], p, "t"), p + ".t");
+      c.preset = rd.string(rd.member(sch[i], p, "preset"), p + ".preset");
+      c.ramp = rd.numberOr(sch[i], p, "ramp", 0);
+      w.illuminationSchedule.push_back(c);
+    }
+    if (const auto bad = checkIlluminationSchedule(w, w.illuminationSchedule))
+      rd.fail("$.illumination_schedule[" + std::to_string(bad->index) + "]." + bad->field, bad->message);
+  }
+
   // Objects.
   const json& objs = rd.array(rd.member(j, "$", "objects"), "$.objects");
   rd.maxCount(objs, "$.objects", WorldLimits::maxObjects, "objects");
@@ -422,6 +441,7 @@ std::string worldToJson(const World& w) {
                    {"lights", lj}});
   }
   j["illumination"] = ils;
+  if (!w.illuminationSchedule.empty()) j["illumination_schedule"] = scheduleToJson(w.illuminationSchedule);
   json objs = json::array();
   for (const auto& o : w.objects) {
     json regs = json::array();
