@@ -68,15 +68,20 @@ class CameraSimulator {
   // Horizontal motion-blur length in pixels for a motion.
   double blurPixels(const Camera& camera, const CameraMotion& motion) const;
 
+  // Changes the light between frames without rebuilding the scene: the blend
+  // (1 - weight) x `from` + weight x `to` (weight in [0, 1]; light adds up, so this is
+  // exactly both rigs at those strengths). Costs one pass over the irradiance grids.
+  // Copies of this simulator keep their light.
+  void setLighting(const Illumination& from, const Illumination& to, double weight);
+
   const World& world() const { return world_; }
   const SimulatorConfig& config() const { return cfg_; }
 
  private:
   World world_;
-  Illumination light_;
   SimulatorConfig cfg_;
   struct Impl;
-  std::shared_ptr<const Impl> impl_;
+  std::shared_ptr<Impl> impl_;  // shared by copies until one of them is relit
 };
 
 // Colour-temperature -> linear-RGB multipliers (luminance 1), relative to `whitePoint`

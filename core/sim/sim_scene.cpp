@@ -41,12 +41,6 @@ Scratch& scratch() {
 Scene buildScene(const World& world, const Illumination& light, const SimulatorConfig& cfg) {
   Scene m;
   m.serial = ++g_simulatorSerial;
-  m.ambient = light.ambient;
-  m.intensity = light.intensity;
-  m.ambientRgb = kelvinToRgb(light.ambientTemperature, cfg.whitePoint);
-  for (const auto& l : light.lights)
-    m.lights.push_back({l.position, kelvinToRgb(l.colorTemperature, cfg.whitePoint) * l.intensity});
-  m.gradient = light.gradient;
   m.cell = std::max(0.02, cfg.lightCellSize);
 
   auto setRefl = [](Prim& p, const Eigen::Vector3d& r) {
@@ -122,14 +116,36 @@ Scene buildScene(const World& world, const Illumination& light, const SimulatorC
     p.gnu = m.gridCount(p.su);
     p.gnv = m.gridCount(p.sv);
     p.gridOffset = m.grids.size();
-    const size_t nodes = static_cast<size_t>(p.gnu * p.gnv);
-    m.grids.resize(m.grids.size() + 6 * nodes);
-    m.fillGrid(p.origin, p.u, p.w, p.su, p.sv, p.gnu, p.gnv, p.normal, m.grids.data() + p.gridOffset);
-    m.fillGrid(p.origin, p.u, p.w, p.su, p.sv, p.gnu, p.gnv, -p.normal, m.grids.data() + p.gridOffset + 3 * nodes);
+    m.grids.resize(m.grids.size() + 6 * static_cast<size_t>(p.gnu * p.gnv));
   }
   // One float of padding: evalE reads each node's three values as a 4-float vector.
   m.grids.push_back(0.0f);
+  relight(m, light, light, 1.0, cfg);
   return m;
+}
+
+void relight(Scene& m, const Illumination& from, const Illumination& to, double weight, const SimulatorConfig& cfg) {
+  auto term = [&](const Illumination& light, double w) {
+    Scene::Term t;
+    t.weight = w;
+    t.ambient = light.ambient;
+    t.intensity = light.intensity;
+    t.ambientRgb = kelvinToRgb(light.ambientTemperature, cfg.whitePoint);
+    for (const auto& l : light.lights)
+      t.lights.push_back({l.position, kelvinToRgb(l.colorTemperature, cfg.whitePoint) * l.intensity});
+    t.gradient = light.gradient;
+    return t;
+  };
+  weight = std::clamp(weight, 0.0, 1.0);
+  m.terms.clear();
+  if (weight < 1) m.terms.push_back(term(from, 1 - weight));
+  if (weight > 0) m.terms.push_back(term(to, weight));
+  for (const Prim& p : m.prims) {
+    if (p.billboard) continue;  // lit per frame in setupFrame
+    const size_t nodes = static_cast<size_t>(p.gnu * p.gnv);
+    m.fillGrid(p.origin, p.u, p.w, p.su, p.sv, p.gnu, p.gnv, p.normal, m.grids.data() + p.gridOffset);
+    m.fillGrid(p.origin, p.u, p.w, p.su, p.sv, p.gnu, p.gnv, -p.normal, m.grids.data() + p.gridOffset + 3 * nodes);
+  }
 }
 
 void setupFrame(const Scene& m, const Camera& cam, Scratch& s) {

@@ -84,26 +84,42 @@ struct Scene {
   std::vector<float> grids;
   std::vector<int> billboardGridOffset;  // per prim, offset into scratch bbGrids (-1 if static)
   size_t bbGridFloats = 0;
-  // Lighting
-  double ambient = 0.5, intensity = 1;
-  Eigen::Vector3d ambientRgb{1, 1, 1};
+  // Lighting: the sum of weighted terms, one per illumination. One term of weight 1
+  // normally; two during a change of light (weights 1 - a and a): light adds up, so
+  // blending two lighting rigs is exact.
   struct L {
     Eigen::Vector3d pos, rgb;
   };
-  std::vector<L> lights;
-  Eigen::Vector2d gradient{0, 0};
+  struct Term {
+    double weight = 1;
+    double ambient = 0.5, intensity = 1;
+    Eigen::Vector3d ambientRgb{1, 1, 1};
+    std::vector<L> lights;
+    Eigen::Vector2d gradient{0, 0};
+  };
+  std::vector<Term> terms;
   double cell = 0.25;
 
   Eigen::Vector3d irradiance(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
-    Eigen::Vector3d e = ambient * ambientRgb;
-    for (const auto& l : lights) {
-      const Eigen::Vector3d d = l.pos - p;
-      const double d2 = d.squaredNorm();
-      const double cosT = n.dot(d) / std::sqrt(std::max(d2, 1e-12));
-      if (cosT > 0) e += l.rgb * (cosT / (1.0 + d2));
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (size_t k = 0; k < terms.size(); ++k) {
+      const Term& t = terms[k];
+      Eigen::Vector3d e = t.ambient * t.ambientRgb;
+      for (const auto& l : t.lights) {
+        const Eigen::Vector3d d = l.pos - p;
+        const double d2 = d.squaredNorm();
+        const double cosT = n.dot(d) / std::sqrt(std::max(d2, 1e-12));
+        if (cosT > 0) e += l.rgb * (cosT / (1.0 + d2));
+      }
+      const double g = std::max(0.0, 1.0 + t.gradient.x() * p.x() + t.gradient.y() * p.y());
+      const Eigen::Vector3d term = e * (t.intensity * g);
+      // A lone term is used as it is, so a scene without a change renders as it always did.
+      if (k == 0 && t.weight == 1)
+        sum = term;
+      else
+        sum += t.weight * term;
     }
-    const double g = std::max(0.0, 1.0 + gradient.x() * p.x() + gradient.y() * p.y());
-    return e * (intensity * g);
+    return sum;
   }
 
   void fillGrid(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& w, double su, double sv,
@@ -144,6 +160,8 @@ struct Scene {
 
 // The scene of `world` under `light` (clutter and the room as `cfg` says).
 Scene buildScene(const World& world, const Illumination& light, const SimulatorConfig& cfg);
+// Relights `m`: (1 - weight) x `from` + weight x `to`, and refills the static irradiance grids.
+void relight(Scene& m, const Illumination& from, const Illumination& to, double weight, const SimulatorConfig& cfg);
 
 struct Scratch {
   std::vector<float> zbuf;

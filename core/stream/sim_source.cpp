@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/hash.hpp"
 
 namespace cp {
@@ -20,12 +21,20 @@ SimSource::SimSource(const World& world, const SimSourceConfig& cfg)
   const Illumination& il =
       cfg_.illumination.empty() ? world_.illuminations.at(0) : world_.illumination(cfg_.illumination);
   illumination_ = il.name;
+  schedule_ = cfg_.illuminationSchedule.value_or(world_.illuminationSchedule);
+  if (const auto bad = checkIlluminationSchedule(world_, schedule_))
+    throw InputError("illumination schedule, change " + std::to_string(bad->index) + " (" +
+                     formatIlluminationChange(schedule_[bad->index]) + "): " + bad->field + ": " + bad->message);
+  base_ = &il;
+  blend_ = LightBlend{&il, &il, 1.0};
   sim_ = std::make_unique<CameraSimulator>(world_, il, cfg_.simulator);
 }
 
 std::string SimSource::describe() const {
   std::ostringstream ss;
-  ss << "simulator world=" << world_.name << " illumination=" << illumination_ << " seed=" << cfg_.seed;
+  ss << "simulator world=" << world_.name << " illumination=" << illumination_;
+  if (!schedule_.empty()) ss << " schedule=" << formatIlluminationSchedule(schedule_);
+  ss << " seed=" << cfg_.seed;
   return ss.str();
 }
 
@@ -69,6 +78,12 @@ bool SimSource::next(Frame& out) {
   // Frames without an image still carry odometry and ground truth: the planner
   // asks for vision only when it needs it, which keeps runs far faster than real time.
   if (renderImage_) {
+    // The light of this frame's timestamp; relit only when it differs from the last rendered one.
+    const LightBlend light = lightAt(world_, *base_, schedule_, out.timestamp);
+    if (light != blend_) {
+      sim_->setLighting(*light.from, *light.to, light.weight);
+      blend_ = light;
+    }
     sim_->render(camera, motion, simFrameSeed(cfg_.seed, index_), spareImage_,
                  cfg_.renderLabels ? &spareLabels_ : nullptr);
     out.image = std::move(spareImage_);

@@ -19,6 +19,7 @@
 #include "chromaplan/robot/robot.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
 #include "chromaplan/stream/frame.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 #include "chromaplan/world/world.hpp"
 
 namespace cp {
@@ -27,6 +28,9 @@ struct SimSourceConfig {
   RobotConfig robot;  // robot.camera gives the intrinsics (fps = frame rate)
   SimulatorConfig simulator;
   std::string illumination;  // preset name; empty = the world's first (default)
+  // Changes of light by frame timestamp (world-format.md, "illumination_schedule"), from
+  // `illumination` on. nullopt: the world's schedule; an empty list: the light never changes.
+  std::optional<std::vector<IlluminationChange>> illuminationSchedule;
   uint64_t seed = 1;
   bool renderLabels = true;  // fill Frame::labels
   // Walls, goals, beacons and other standing objects stop the robot's body
@@ -43,7 +47,8 @@ uint64_t simFrameSeed(uint64_t seed, uint64_t frameIndex);
 
 class SimSource : public FrameSource {
  public:
-  // Throws InputError if the illumination name is unknown.
+  // Throws InputError if the illumination name is unknown or the schedule is not valid
+  // for the world (checkIlluminationSchedule).
   SimSource(const World& world, const SimSourceConfig& cfg = {});
 
   bool next(Frame& out) override;  // never ends
@@ -56,7 +61,12 @@ class SimSource : public FrameSource {
   const World& world() const { return world_; }
   const CameraSimulator& simulator() const { return *sim_; }
   const SimSourceConfig& config() const { return cfg_; }
+  // The light before the first change (the `illumination` preset).
   const std::string& illuminationName() const { return illumination_; }
+  // The schedule in effect (the config's override or the world's).
+  const std::vector<IlluminationChange>& illuminationSchedule() const { return schedule_; }
+  // The light of the last rendered frame, e.g. "lab" or "lab -> dim 40%".
+  std::string currentLight() const { return describeLight(blend_); }
   const WalkCommand& currentCommand() const { return cmd_; }
   uint64_t framesProduced() const { return index_; }
   // Whether next() renders the image (and labels). Off: the frame has odometry,
@@ -70,6 +80,10 @@ class SimSource : public FrameSource {
   World world_;
   SimSourceConfig cfg_;
   std::string illumination_;
+  std::vector<IlluminationChange> schedule_;
+  // Into world_.illuminations (a vector's buffer survives moving the source).
+  const Illumination* base_ = nullptr;
+  LightBlend blend_;  // what sim_ renders with
   std::unique_ptr<BodyCollider> collider_;  // before robot_ uses it; heap so moves keep the address
   RobotModel robot_;
   std::unique_ptr<CameraSimulator> sim_;
