@@ -14,13 +14,16 @@
 #include "chromaplan/eval/evaluation.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli/command.hpp"
+#include "cli/light_options.hpp"
 #include "common/args.hpp"
 
 namespace {
 
 constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 10] [--jobs N] [--seed S]
-                       [--illumination NAME] [--shard i/N] [--no-localization]
+                       [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
+                       [--watch SECONDS] [--shard i/N] [--no-localization]
                        [--no-baseline] [--quiet] --json OUT.json [--report OUT.md] [--force]
        chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
@@ -36,6 +39,17 @@ recall and precision over at least 500 scored pixels (--no-localization: not
 scored, so no trial counts as a checked success). The report also gives the
 failure categories and the honesty checks (true pose off the carpet, body
 overlapping something solid).
+
+--illumination-change T:NAME[:RAMP] (repeatable, in time order) changes the light
+of every trial at robot time T to the world's preset NAME, over RAMP seconds
+(default 0: a step), in place of each world's "illumination_schedule". The maps
+are then scored under the final light (HLabel included: its views are rendered
+under it), and the report's "Changes of light" section gives per configuration
+the share of trials whose change was detected, the median detection delay and
+relearning time, the share with every color relearnt and valid and the gap to
+HLabel. The planner watches after learning for --watch seconds (default: with a
+change, until 30 s after the last one ends; without, 0); with --watch and no
+change the section counts false alarms (trials that relearnt anyway).
 
 --jobs runs trials in parallel; results do not depend on the job count.
 --shard i/N runs only trial t of world w (in the order given) when
@@ -139,7 +153,9 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  cp::cli::Args args(argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report"},
+  cp::cli::Args args(argv,
+                     {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change",
+                      "watch"},
                      {"no-localization", "no-baseline", "force", "quiet"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
@@ -168,6 +184,15 @@ int run(const std::vector<std::string>& argv) {
     opt.shardCount = shard.count;
   }
   const auto worlds = expandWorlds(pos);
+  opt.watchTime = cp::cli::watchSeconds(args);
+  if (args.has("illumination-change")) {
+    // Checked against every world before the first trial (runEvaluation loads them again).
+    std::vector<cp::World> loaded;
+    for (const auto& w : worlds) loaded.push_back(cp::loadWorld(w));
+    std::vector<const cp::World*> ptrs;
+    for (const auto& w : loaded) ptrs.push_back(&w);
+    opt.illuminationChanges = cp::cli::illuminationChanges(args, ptrs);
+  }
   const Progress progress;
   auto trials = cp::runEvaluation(worlds, opt, [&](int done, int total) {
     if (!args.has("quiet")) progress(done, total);

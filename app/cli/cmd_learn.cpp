@@ -17,12 +17,15 @@
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/world/world_io.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 #include "cli/command.hpp"
+#include "cli/light_options.hpp"
 #include "common/args.hpp"
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: chromaplan learn WORLD [--illumination NAME] [--seed S] --out DIR [options]
+constexpr const char* kHelp = R"(usage: chromaplan learn WORLD [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
+                        [--seed S] --out DIR [options]
        chromaplan learn WORLD --camera DEVICE|VIDEO|IMAGES --camera-pose x,y,z,yaw,pitch,roll --out DIR
 
 Planned autonomous color learning (Sridharan & Stone, Algorithm 1) on the
@@ -49,6 +52,16 @@ interrupted or killed run leaves DIR as it was.
 
 Options:
   --illumination NAME  illumination preset of the world (default: its first)
+  --illumination-change T:NAME[:RAMP]
+                       at robot time T seconds the light starts to change to the
+                       preset NAME, over RAMP seconds (default 0: a step).
+                       Repeatable, in time order; replaces the world's
+                       "illumination_schedule". The report and summary.json give
+                       when each change was detected and how long relearning took
+  --watch SECONDS      after every color had its turn, keep watching known
+                       regions this long for a change of light (default: 0, or
+                       with a schedule the last change's end + 30 s, so the run
+                       outlasts it; --max-time then defaults to 420 + this)
   --seed S             random seed (default 1)
   --no-recovery        the paper's behaviour: no recovery when a region is not found
   --max-time SEC       robot-time budget (default 420)
@@ -147,7 +160,9 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
 }
 
 int run(const std::vector<std::string>& argv) {
-  cp::cli::Args args(argv, {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir"},
+  cp::cli::Args args(argv,
+                     {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
+                      "illumination-change", "watch"},
                      {"no-recovery", "force", "quiet", "no-log", "no-refine"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
@@ -166,8 +181,13 @@ int run(const std::vector<std::string>& argv) {
   opt.sim.seed = args.getU64("seed", 1);
   opt.sim.illumination = args.getOr("illumination", "");
   const std::string illumination = world.illumination(opt.sim.illumination).name;  // InputError if unknown
+  opt.sim.illuminationSchedule = cp::cli::illuminationChanges(args, {&world});
+  const std::vector<cp::IlluminationChange> schedule = opt.sim.illuminationSchedule.value_or(world.illuminationSchedule);
+  // With a change of light the run must last past it: watch after learning (the planner
+  // detects the change and relearns), and a budget that leaves room for the watch.
+  opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
-  opt.maxRobotTime = args.getDouble("max-time", 420);
+  opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);
   opt.planner.debugDir = args.getOr("debug-dir", "");
   if (!opt.planner.debugDir.empty()) cp::ensureDirectory(opt.planner.debugDir);
   if (!(opt.maxRobotTime > 0)) throw cp::cli::UsageError("--max-time must be positive");
@@ -198,7 +218,7 @@ int run(const std::vector<std::string>& argv) {
   cp::writeTrajectoryCsv(dir + "/trajectory.csv", res.trajectory);
   cp::writePlanJson(dir + "/plan.json", res.plan);
   const std::vector<std::string> pictures = cp::writeRunPictures(dir, world, res, shots);
-  cp::writeFileAtomic(dir + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed, pictures));
+  cp::writeFileAtomic(dir + "/report.md", cp::learnReport(world, res, illumination, opt.sim.seed, pictures, schedule));
   nlohmann::json summary = {{"world", world.name},
                             {"illumination", illumination},
                             {"seed", opt.sim.seed},
@@ -213,7 +233,9 @@ int run(const std::vector<std::string>& argv) {
                             {"recoveries", res.recoveries},
                             {"relocalizations", res.relocalizations},
                             {"blocked_events", res.blockedEvents},
-                            {"blocked_s", res.blockedSeconds}};
+                            {"blocked_s", res.blockedSeconds},
+                            {"watch_s", opt.planner.watchTime}};
+  summary.update(cp::lightChangeJson(schedule, res));
   for (const auto& c : res.colors)
     summary["colors"][c.name] = {{"learnt", c.learnt},
                                  {"valid", c.valid},

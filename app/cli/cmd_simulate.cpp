@@ -24,6 +24,7 @@
 #include "chromaplan/world/world_io.hpp"
 #include "cli/command.hpp"
 #include "cli/frame_files.hpp"
+#include "cli/light_options.hpp"
 #include "common/args.hpp"
 
 namespace cp::cli {
@@ -47,6 +48,9 @@ const char* kHelp =
     "  --frames N            number of frames (default 90 = 3 s at 30 Hz)\n"
     "  --seed S              random seed, a non-negative integer (default 1)\n"
     "  --illumination NAME   illumination preset of the world (default: its first)\n"
+    "  --illumination-change T:NAME[:RAMP]  at T seconds the light starts to change to\n"
+    "                        the preset NAME over RAMP seconds (default 0: a step);\n"
+    "                        repeatable, in time order; replaces the world's schedule\n"
     "  --walk F,T            forward speed m/s and turn rate deg/s (default 0.10,20)\n"
     "  --static x,y,z,yaw,pitch,roll   a camera that never moves, at this pose (metres,\n"
     "                        degrees; the convention of `learn --camera-pose`): frames\n"
@@ -61,7 +65,7 @@ nlohmann::json poseJson(const Pose2& p) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  Args args(argv, {"out", "frames", "seed", "illumination", "walk", "static"}, {"force"});
+  Args args(argv, {"out", "frames", "seed", "illumination", "walk", "static", "illumination-change"}, {"force"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return kOk;
@@ -132,6 +136,7 @@ int run(const std::vector<std::string>& argv) {
   cfg.seed = seed;
   cfg.illumination = args.getOr("illumination", "");
   if (!cfg.illumination.empty()) (void)world.illumination(cfg.illumination);  // throws InputError if unknown
+  cfg.illuminationSchedule = illuminationChanges(args, {&world});
 
   std::error_code ec;
   if (fs::exists(out, ec)) {
@@ -167,6 +172,7 @@ int run(const std::vector<std::string>& argv) {
                 {"world_file", worldPath},
                 {"seed", std::to_string(seed)},
                 {"illumination", sim.illuminationName()},
+                {"illumination_schedule", formatIlluminationSchedule(sim.illuminationSchedule())},
                 {"frames", frames},
                 {"walk_forward_m_s", walkForward},
                 {"static_camera", staticPose ? nlohmann::json(*staticPose) : nlohmann::json()},
@@ -251,6 +257,8 @@ int run(const std::vector<std::string>& argv) {
   nlohmann::json summary = {{"world", world.name},
                             {"world_file", worldPath},
                             {"illumination", sim.illuminationName()},
+                            {"illumination_schedule", formatIlluminationSchedule(sim.illuminationSchedule())},
+                            {"final_light", sim.currentLight()},
                             {"seed", std::to_string(seed)},
                             {"frames", frames},
                             {"fps", fps},

@@ -96,6 +96,9 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
     meta.intrinsics = src.intrinsics();
     meta.extra["seed"] = std::to_string(opt.sim.seed);
     meta.extra["illumination"] = src.illuminationName();
+    // T:NAME[:RAMP],...: a replay knows the light its frames were rendered under.
+    if (!src.illuminationSchedule().empty())
+      meta.extra["illumination_schedule"] = formatIlluminationSchedule(src.illuminationSchedule());
     meta.extra["recovery"] = po.recovery ? "on" : "off";
     meta.extra["kind"] = "learning-run";
     log = std::make_unique<RunLogWriter>(opt.logPath, meta);
@@ -141,6 +144,8 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
   res.slipEvents = src.robot().slipEvents();
   res.blockedEvents = src.robot().blockedEvents();
   res.blockedSeconds = src.robot().blockedSteps() * dt;
+  for (const IlluminationChange& c : src.illuminationSchedule())
+    if (c.t <= res.robotTime) res.lightChanges.push_back(c.t);
   finish(res, planner);
   if (log) log->close();
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "chromaplan/color/color_formats.hpp"
+#include "chromaplan/run/light_change.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 #include "chromaplan/run/run_pictures.hpp"
 
 #include "chromaplan/util/atomic_file.hpp"
@@ -84,12 +86,100 @@ std::string colorTable(const std::vector<ColorProgress>& colors) {
   return ss.str();
 }
 
+nlohmann::json lightChangeJson(const std::vector<IlluminationChange>& schedule, const LearnRunResult& r) {
+  nlohmann::json changes = nlohmann::json::array();
+  const std::vector<LightChangeOutcome> outcomes = matchLightChanges(r.lightChanges, r.relearns);
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    const LightChangeOutcome& o = outcomes[i];
+    nlohmann::json j = {{"t", o.changeAt},
+                        {"detected", o.episode >= 0},
+                        {"relearnt", o.relearnt},
+                        {"detected_at_s", nullptr},
+                        {"detection_delay_s", nullptr},
+                        {"relearning_time_s", nullptr}};
+    // lightChanges lists the schedule's first changes, in order.
+    if (i < schedule.size()) j["preset"] = schedule[i].preset, j["ramp"] = schedule[i].ramp;
+    if (o.episode >= 0) {
+      j["detected_at_s"] = r.relearns[o.episode].detectedAt;
+      j["detection_delay_s"] = o.detectionDelay;
+    }
+    if (o.relearnTime >= 0) j["relearning_time_s"] = o.relearnTime;
+    changes.push_back(j);
+  }
+  nlohmann::json episodes = nlohmann::json::array();
+  for (const auto& e : r.relearns)
+    episodes.push_back({{"detected_at_s", e.detectedAt},
+                        {"trigger", e.trigger},
+                        {"relearnt_at_s", e.relearntAt >= 0 ? nlohmann::json(e.relearntAt) : nlohmann::json()},
+                        {"relearnt", e.relearnt},
+                        {"failed", e.failed}});
+  return {{"illumination_schedule", scheduleToJson(schedule)},
+          {"light_changes", changes},
+          {"relearns", episodes},
+          {"false_alarms", falseAlarms(r.lightChanges, r.relearns)}};
+}
+
+namespace {
+
+std::string lightChangeSection(const std::vector<IlluminationChange>& schedule, const LearnRunResult& r) {
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(1);
+  md << "\n## Light changes\n\n";
+  if (schedule.empty()) {
+    md << "No change of light was scheduled.\n";
+  } else {
+    md << "| change at (s) | to | ramp (s) | began within the run | detected at (s) | detection delay (s) | "
+          "relearning time (s) | every color relearnt and valid |\n|---|---|---|---|---|---|---|---|\n";
+    const std::vector<LightChangeOutcome> outcomes = matchLightChanges(r.lightChanges, r.relearns);
+    for (size_t i = 0; i < schedule.size(); ++i) {
+      const IlluminationChange& c = schedule[i];
+      md << "| " << c.t << " | " << c.preset << " | " << c.ramp << " | ";
+      if (i >= outcomes.size()) {
+        md << "no (the run ended at " << r.robotTime << " s) | | | | |\n";
+        continue;
+      }
+      const LightChangeOutcome& o = outcomes[i];
+      md << "yes | ";
+      if (o.episode < 0) {
+        md << "not detected | | | no |\n";
+        continue;
+      }
+      md << r.relearns[o.episode].detectedAt << " | " << o.detectionDelay << " | ";
+      if (o.relearnTime >= 0)
+        md << o.relearnTime;
+      else
+        md << "not within the run";
+      md << " | " << (o.relearnt ? "yes" : "no") << " |\n";
+    }
+  }
+  if (!r.relearns.empty()) {
+    md << "\nRelearn episodes (the old map stayed in use until each color's new model validated):\n\n"
+          "| detected at (s) | trigger | relearnt at (s) | relearnt | failed |\n|---|---|---|---|---|\n";
+    for (const auto& e : r.relearns) {
+      std::string ok, failed;
+      for (const auto& n : e.relearnt) ok += (ok.empty() ? "" : ", ") + n;
+      for (const auto& n : e.failed) failed += (failed.empty() ? "" : ", ") + n;
+      md << "| " << e.detectedAt << " | " << e.trigger << " | ";
+      if (e.relearntAt >= 0)
+        md << e.relearntAt;
+      else
+        md << "not within the run";
+      md << " | " << ok << " | " << failed << " |\n";
+    }
+  }
+  md << "\nFalse alarms (episodes that answer no change): " << falseAlarms(r.lightChanges, r.relearns) << "\n";
+  return md.str();
+}
+
+}  // namespace
+
 std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed,
-                        const std::vector<std::string>& pictures) {
+                        const std::vector<std::string>& pictures, const std::vector<IlluminationChange>& schedule) {
   std::ostringstream md;
   md << "# chromaplan learning run\n\n";
   md << "- world: `" << world.name << "`" << (world.description.empty() ? "" : " — " + world.description) << "\n";
-  md << "- illumination: `" << illumination << "`, seed " << seed << "\n";
+  md << "- illumination: `" << illumination << "`"
+     << (schedule.empty() ? "" : ", then changes " + formatIlluminationSchedule(schedule)) << ", seed " << seed << "\n";
   md << "- result: **" << (r.success ? "success: every color learnt and valid" : "incomplete") << "**"
      << (r.interrupted ? " (interrupted)" : "") << "\n";
   md << "- robot time: " << std::fixed << std::setprecision(1) << r.robotTime
@@ -117,6 +207,7 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
                                    : p.substr(0, p.size() - 4))
          << "](" << p << ")\n\n";
   }
+  if (!schedule.empty() || !r.relearns.empty()) md << lightChangeSection(schedule, r);
   md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
   for (const auto& e : r.plan)
     if (e.phase == "plan-target" || e.phase == "walk" || e.phase == "learn" || e.phase == "select-color" ||

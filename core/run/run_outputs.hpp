@@ -4,6 +4,7 @@
 // committed as one.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,17 @@ std::vector<std::string> writeColorMapExports(const std::string& dir, const colo
 void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryPoint>& t);
 void writePlanJson(const std::string& path, const std::vector<PlanEvent>& plan);
 // `pictures`: image files beside the report to embed (writeRunPictures' result).
+// `schedule`: the changes of light the run was given; with any, or with relearn
+// episodes, the report has a "Light changes" section.
 std::string learnReport(const World& world, const LearnRunResult& r, const std::string& illumination, uint64_t seed,
-                        const std::vector<std::string>& pictures = {});
+                        const std::vector<std::string>& pictures = {},
+                        const std::vector<IlluminationChange>& schedule = {});
+// summary.json's light-change fields: "illumination_schedule" (the changes given),
+// "light_changes" (one per change that began within the run: t, preset, ramp,
+// detected, detected_at_s, detection_delay_s, relearning_time_s, relearnt),
+// "relearns" (every episode: detected_at_s, trigger, relearnt_at_s, relearnt, failed)
+// and "false_alarms" (episodes that answer no change).
+nlohmann::json lightChangeJson(const std::vector<IlluminationChange>& schedule, const LearnRunResult& r);
 // One line per color: time to learn, frames used, pixels accepted, validity.
 std::string colorTable(const std::vector<ColorProgress>& colors);
 
