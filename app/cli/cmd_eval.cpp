@@ -153,10 +153,9 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  cp::cli::Args args(argv,
-                     {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change",
-                      "watch"},
-                     {"no-localization", "no-baseline", "force", "quiet"});
+  cp::cli::Args args(
+      argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change", "watch"},
+      {"no-localization", "no-baseline", "force", "quiet"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;

@@ -16,15 +16,16 @@
 #include "chromaplan/stream/video_source.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
-#include "chromaplan/world/world_io.hpp"
 #include "chromaplan/world/illumination_schedule.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli/command.hpp"
 #include "cli/light_options.hpp"
 #include "common/args.hpp"
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: chromaplan learn WORLD [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
+constexpr const char* kHelp =
+    R"(usage: chromaplan learn WORLD [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
                         [--seed S] --out DIR [options]
        chromaplan learn WORLD --camera DEVICE|VIDEO|IMAGES --camera-pose x,y,z,yaw,pitch,roll --out DIR
 
@@ -182,7 +183,8 @@ int run(const std::vector<std::string>& argv) {
   opt.sim.illumination = args.getOr("illumination", "");
   const std::string illumination = world.illumination(opt.sim.illumination).name;  // InputError if unknown
   opt.sim.illuminationSchedule = cp::cli::illuminationChanges(args, {&world});
-  const std::vector<cp::IlluminationChange> schedule = opt.sim.illuminationSchedule.value_or(world.illuminationSchedule);
+  const std::vector<cp::IlluminationChange> schedule =
+      opt.sim.illuminationSchedule.value_or(world.illuminationSchedule);
   // With a change of light the run must last past it: watch after learning (the planner
   // detects the change and relearns), and a budget that leaves room for the watch.
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));

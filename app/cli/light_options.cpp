@@ -30,8 +30,7 @@ std::optional<double> watchSeconds(const Args& args) {
   const auto text = args.get("watch");
   if (!text) return std::nullopt;
   const auto v = parseDouble(*text);
-  if (!v || *v < 0)
-    throw UsageError("--watch '" + *text + "': expected a non-negative number of seconds");
+  if (!v || *v < 0) throw UsageError("--watch '" + *text + "': expected a non-negative number of seconds");
   return *v;
 }
 

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "chromaplan/eval/evaluation.hpp"
+#include "chromaplan/run/light_change.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 
 namespace cp {
 
@@ -70,8 +72,33 @@ struct Tally {
   std::map<std::string, int> categories, categoriesNo;  // trials per failure category
   HonestyCount honesty;
   int offCarpetTrials = 0, overlapTrials = 0;
+  // Changes of light: trials in which a change began, in which every such change was
+  // detected, and in which each was relearnt with every color valid at the end; trials
+  // with an episode that answers no change; delays pooled over changes.
+  int changed = 0, detected = 0, relearnt = 0, falseAlarmTrials = 0, watched = 0;
+  int quick = 0;  // every change detected within 5 s and relearnt, every color valid at the end
+  std::vector<double> detectionDelay, relearnTime;
+
+  void addLight(const TrialResult& t) {
+    watched += t.watchTime > 0 || !t.illuminationSchedule.empty();
+    falseAlarmTrials += falseAlarms(t.lightChanges, t.relearns) > 0;
+    if (t.lightChanges.empty()) return;
+    ++changed;
+    bool all = true, allRelearnt = true, allQuick = true;
+    for (const LightChangeOutcome& o : matchLightChanges(t.lightChanges, t.relearns)) {
+      all = all && o.episode >= 0;
+      allQuick = allQuick && o.episode >= 0 && o.detectionDelay <= 5;
+      allRelearnt = allRelearnt && o.relearnt;
+      if (o.episode >= 0) detectionDelay.push_back(o.detectionDelay);
+      if (o.relearnTime >= 0) relearnTime.push_back(o.relearnTime);
+    }
+    detected += all;
+    relearnt += allRelearnt && t.selfCertified;
+    quick += allQuick && allRelearnt && t.selfCertified;
+  }
 
   void add(const TrialResult& t) {
+    addLight(t);
     ++trials;
     ok += t.success;
     self += t.selfCertified;
@@ -109,6 +136,47 @@ const char* met(bool ok) {
   return ok ? "met" : "**not met**";
 }
 
+std::string median(std::vector<double> v, const char* unit) {
+  if (v.empty()) return "n/a";
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return fmt(n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), 1) + unit;
+}
+
+// "world / lab", "world / lab, then 60:dim".
+std::string configKey(const TrialResult& t) {
+  std::string key = t.world + (t.illumination.empty() ? "" : " / " + t.illumination);
+  if (!t.illuminationSchedule.empty()) key += ", then " + formatIlluminationSchedule(t.illuminationSchedule);
+  return key;
+}
+
+// The section on changes of light (issue 10, item 4): only when some trial had a
+// schedule, watched after learning, or relearnt.
+void lightChangeSection(std::ostringstream& md, const std::vector<std::string>& order,
+                        const std::map<std::string, Tally>& byConfig, const Tally& all) {
+  md << "\n## Changes of light\n\n";
+  md << "Per configuration: trials in which a change began within the run; *detected*: every such change was "
+        "answered by a relearn episode detected after it and before the next; *delay*: detection time − change "
+        "time (median over changes); *relearning*: last color relearnt and valid − detection (median); "
+        "*relearnt and valid*: every change relearnt with no color failing, and every color valid at the end. "
+        "The maps are scored under the light the schedule ends in (drives, landmark views and the references' "
+        "views alike), so *seg HLabel* is HLabel under the new light. *False alarms*: trials with a relearn "
+        "episode that answers no change (before the first change, or a second one after it).\n\n";
+  md << "| configuration | trials | change began | change detected | detection delay (median) | relearning time "
+        "(median) | every color relearnt and valid | seg learnt | seg HLabel (final light) | gap (HLabel − learnt) | "
+        "false alarms |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto row = [&](const std::string& name, const Tally& c) {
+    const std::string gap =
+        c.segL.scored() && c.segH.scored() ? fmt(100 * (c.segH.accuracy() - c.segL.accuracy()), 1) + " points" : "n/a";
+    md << "| " << name << " | " << c.trials << " | " << c.changed << " | " << pctOf(c.detected, c.changed) << " | "
+       << median(c.detectionDelay, " s") << " | " << median(c.relearnTime, " s") << " | "
+       << pctOf(c.relearnt, c.changed) << " | " << segCell(c.segL) << " | " << segCell(c.segH) << " | " << gap << " | "
+       << c.falseAlarmTrials << " of " << c.trials << " |\n";
+  };
+  for (const auto& key : order) row(key, byConfig.at(key));
+  if (order.size() > 1) row("**all**", all);
+}
+
 }  // namespace
 
 std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalOptions& opt) {
@@ -116,7 +184,7 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
   std::vector<std::string> order;
   Tally all;
   for (const auto& t : trials) {
-    const std::string key = t.world + (t.illumination.empty() ? "" : " / " + t.illumination);
+    const std::string key = configKey(t);
     if (!byConfig.count(key)) order.push_back(key);
     byConfig[key].add(t);
     all.add(t);
@@ -234,6 +302,14 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
     md << "| localization within 2 cm / 2° of HLabel | learnt − HLabel: X " << fmt(100 * dx, 1) << " cm, Y "
        << fmt(100 * dy, 1) << " cm, θ " << fmt(dt, 1) << "° | " << met(dx <= 0.02 && dy <= 0.02 && dt <= 2) << " |\n";
   }
+  if (all.changed > 0)
+    md << "| change of light detected in <= 5 s, every color relearnt and valid, in >= 95% of trials | "
+       << pctOf(all.quick, all.changed) << " of " << all.changed
+       << " trials with a change (detected at all: " << pctOf(all.detected, all.changed) << ", detection delay median "
+       << median(all.detectionDelay, " s") << ") | " << met(all.quick >= 0.95 * all.changed) << " |\n";
+  if (all.watched > 0)
+    md << "| no false alarm (relearning without a change) | " << all.falseAlarmTrials << " of " << all.trials
+       << " trials | " << met(all.falseAlarmTrials == 0) << " |\n";
   md << "| true pose never leaves the carpet | " << all.honesty.offCarpet << " of " << all.honesty.poses
      << " true poses off the carpet, in " << all.offCarpetTrials << " trial(s) | " << met(all.honesty.offCarpet == 0)
      << " |\n";
@@ -258,6 +334,8 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
          << (g ? pct(g->recall()) : "n/a") << " | " << (g ? pct(g->precision()) : "n/a") << " |\n";
     }
   }
+
+  if (all.watched > 0 || all.changed > 0 || all.falseAlarmTrials > 0) lightChangeSection(md, order, byConfig, all);
 
   md << "\n## Failure categories\n\n";
   md << "Trials per category (a trial with several causes counts under each). lost: true pose error above 30 cm "

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 
 namespace cp {
 
@@ -17,10 +18,13 @@ bool parseCount(const std::string& s, int& out) {
 }
 
 nlohmann::json sweepJson(const EvalOptions& opt, const std::vector<std::string>& worldPaths) {
-  return {{"worlds", worldPaths},
-          {"illumination", opt.illumination},
-          {"baseline", opt.withoutRecovery},
-          {"localization", opt.measureLocalization}};
+  return {
+      {"worlds", worldPaths},
+      {"illumination", opt.illumination},
+      {"illumination_changes", opt.illuminationChanges ? scheduleToJson(*opt.illuminationChanges) : nlohmann::json()},
+      {"watch_s", opt.watchTime ? nlohmann::json(*opt.watchTime) : nlohmann::json()},
+      {"baseline", opt.withoutRecovery},
+      {"localization", opt.measureLocalization}};
 }
 
 // What a results file says about the sweep it belongs to.
@@ -100,6 +104,9 @@ MergedResults mergeShards(const std::vector<ShardFile>& files) {
   try {
     worlds = sweep.at("worlds").get<std::vector<std::string>>();
     m.options.illumination = sweep.value("illumination", "");
+    if (sweep.contains("illumination_changes") && !sweep["illumination_changes"].is_null())
+      m.options.illuminationChanges = scheduleFromJson(sweep["illumination_changes"]);
+    if (sweep.contains("watch_s") && !sweep["watch_s"].is_null()) m.options.watchTime = sweep["watch_s"].get<double>();
     m.options.withoutRecovery = sweep.value("baseline", true);
     m.options.measureLocalization = sweep.value("localization", true);
   } catch (const nlohmann::json::exception& e) {

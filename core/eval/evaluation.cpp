@@ -21,6 +21,7 @@
 #include "chromaplan/plan/path_follower.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/hash.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 #include "chromaplan/world/world_io.hpp"
 
 namespace cp {
@@ -52,6 +53,15 @@ std::vector<Pose2> testPoses(const World& world) {
     Eigen::Vector2d q = pp.nearestFree(Eigen::Vector2d(p.x, p.y));
     out.push_back(Pose2{q.x(), q.y(), p.theta});
   }
+  return out;
+}
+
+LearnRunOptions scoringRunOptions(const World& world, const LearnRunOptions& run,
+                                  const std::vector<IlluminationChange>& schedule) {
+  LearnRunOptions out = run;
+  if (!schedule.empty()) out.sim.illumination = schedule.back().preset;
+  out.sim.illumination = world.illumination(out.sim.illumination).name;
+  out.sim.illuminationSchedule = std::vector<IlluminationChange>{};
   return out;
 }
 
@@ -188,6 +198,14 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
   run.sim.illumination = opt.illumination;
   run.logPath.clear();
   tr.illumination = opt.illumination.empty() ? world.illuminations.front().name : opt.illumination;
+  tr.illuminationSchedule = opt.illuminationChanges.value_or(world.illuminationSchedule);
+  run.sim.illuminationSchedule = tr.illuminationSchedule;
+  tr.watchTime = opt.watchTime.value_or(watchTimeFor(tr.illuminationSchedule));
+  run.planner.watchTime = tr.watchTime;
+  run.maxRobotTime += tr.watchTime;
+  // After a change of light the maps are judged under the new light.
+  const LearnRunOptions scoring = scoringRunOptions(world, run, tr.illuminationSchedule);
+  tr.finalIllumination = scoring.sim.illumination;
   const RobotConfig& rc = run.sim.robot;
   HonestyChecker honesty(world, rc.body);
   run.onFrame = [&honesty](const Frame& f, const Planner&) {
@@ -199,6 +217,8 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
   tr.timeToLearn = res.robotTime;
   tr.recoveries = res.recoveries;
   tr.blockedEvents = res.blockedEvents;
+  tr.lightChanges = res.lightChanges;
+  tr.relearns = res.relearns;
   for (const auto& c : res.colors)
     if (!c.learnt) tr.failedColors.push_back(c.name);
 
@@ -214,8 +234,8 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
   if (opt.measureLocalization) {
     // The drives share one seed: the same slippage and noise sequence.
     const uint64_t driveSeed = splitmix(seed ^ 0xd41e);
-    tr.locLearnt = driveTestPoses(world, res.models, res.map, run, driveSeed, &scored, 16, &honesty);
-    const CameraSimulator sim(world, world.illumination(tr.illumination), run.sim.simulator);
+    tr.locLearnt = driveTestPoses(world, res.models, res.map, scoring, driveSeed, &scored, 16, &honesty);
+    const CameraSimulator sim(world, world.illumination(tr.finalIllumination), run.sim.simulator);
     for (auto& f : landmarkViews(world, sim, rc, seed)) scored.push_back(std::move(f));
     // The references never see a scored frame: other poses, other noise seeds.
     const std::vector<DriveFrame> training = referenceTrainingViews(world, sim, rc, seed);
@@ -226,8 +246,8 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
     tr.segHLabel = scoreMap(world, hlabel, scored);
     tr.segSupervised = scoreMap(world, gauss, scored);
     // The HLabel drive localizes with every schedule color known, as the Gaussian one does.
-    tr.locHLabel = driveTestPoses(world, sup, hlabel, run, driveSeed, nullptr, 16, &honesty);
-    tr.locSupervised = driveTestPoses(world, sup, gauss, run, driveSeed, nullptr, 16, &honesty);
+    tr.locHLabel = driveTestPoses(world, sup, hlabel, scoring, driveSeed, nullptr, 16, &honesty);
+    tr.locSupervised = driveTestPoses(world, sup, gauss, scoring, driveSeed, nullptr, 16, &honesty);
   }
   const std::vector<DriveFrame>* s = opt.measureLocalization ? &scored : nullptr;
   // Both runs are judged alike, on the same scored frames.
@@ -321,6 +341,30 @@ nlohmann::json failuresJson(const std::vector<TrialFailure>& v) {
   for (const auto& f : v) a.push_back({{"category", f.category}, {"color", f.color}, {"detail", f.detail}});
   return a;
 }
+nlohmann::json relearnsJson(const std::vector<RelearnEpisode>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& e : v)
+    a.push_back({{"detected_at_s", e.detectedAt},
+                 {"trigger", e.trigger},
+                 {"relearnt_at_s", e.relearntAt},
+                 {"relearnt", e.relearnt},
+                 {"failed", e.failed}});
+  return a;
+}
+std::vector<RelearnEpisode> relearnsFromJson(const nlohmann::json& a) {
+  std::vector<RelearnEpisode> v;
+  for (const auto& e : a) {
+    RelearnEpisode r;
+    r.detectedAt = e.at("detected_at_s").get<double>();
+    r.trigger = e.at("trigger").get<std::string>();
+    r.relearntAt = e.at("relearnt_at_s").get<double>();
+    r.relearnt = e.at("relearnt").get<std::vector<std::string>>();
+    r.failed = e.at("failed").get<std::vector<std::string>>();
+    v.push_back(r);
+  }
+  return v;
+}
+
 std::vector<TrialFailure> failuresFromJson(const nlohmann::json& a) {
   std::vector<TrialFailure> v;
   for (const auto& f : a)
@@ -362,7 +406,12 @@ nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOp
          {"seg_learnt", scoreJson(t.segLearnt)},
          {"seg_hlabel", scoreJson(t.segHLabel)},
          {"seg_supervised", scoreJson(t.segSupervised)},
-         {"seg_no_recovery", scoreJson(t.segNoRecovery)}});
+         {"seg_no_recovery", scoreJson(t.segNoRecovery)},
+         {"illumination_schedule", scheduleToJson(t.illuminationSchedule)},
+         {"final_illumination", t.finalIllumination},
+         {"watch_s", t.watchTime},
+         {"light_changes", t.lightChanges},
+         {"relearns", relearnsJson(t.relearns)}});
   }
   return {{"format", "chromaplan-eval"},
           {"version", kFormatVersion},
@@ -423,6 +472,12 @@ std::vector<TrialResult> trialsFromJson(const nlohmann::json& j, const std::stri
       t.segHLabel = scoreFromJson(r.at("seg_hlabel"));
       t.segSupervised = scoreFromJson(r.at("seg_supervised"));
       t.segNoRecovery = scoreFromJson(r.at("seg_no_recovery"));
+      // Written since issue 10 item 4; files from before it had no change of light.
+      if (r.contains("illumination_schedule")) t.illuminationSchedule = scheduleFromJson(r["illumination_schedule"]);
+      t.finalIllumination = r.value("final_illumination", t.illumination);
+      t.watchTime = r.value("watch_s", 0.0);
+      if (r.contains("light_changes")) t.lightChanges = r["light_changes"].get<std::vector<double>>();
+      if (r.contains("relearns")) t.relearns = relearnsFromJson(r["relearns"]);
       out.push_back(t);
     }
   } catch (const nlohmann::json::exception& e) {

@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,14 @@ struct EvalOptions {
   int trials = 10;
   int jobs = 1;
   uint64_t seed = 1;
-  std::string illumination;         // empty = each world's default
+  std::string illumination;  // empty = each world's default
+  // Changes of light in every trial (eval --illumination-change); nullopt: each world's
+  // own "illumination_schedule". With a change, the maps are scored under the last
+  // change's light (the drives, the landmark views and the references' views all).
+  std::optional<std::vector<IlluminationChange>> illuminationChanges;
+  // PlannerOptions::watchTime of every run (eval --watch); nullopt: watchTimeFor(the
+  // schedule in effect), 0 without one. The robot-time budget grows by the watch.
+  std::optional<double> watchTime;
   bool withoutRecovery = true;      // also run every trial with recovery off
   bool measureLocalization = true;  // drive to test poses after learning
   int shardIndex = 0, shardCount = 1;
@@ -60,6 +68,12 @@ struct TrialResult {
   HonestyCount honesty;                                    // every run and drive of the trial
   PoseErrorStats locLearnt, locHLabel, locSupervised;
   MapScore segLearnt, segHLabel, segSupervised, segNoRecovery;  // unscored (pixels 0) if not measured
+  // Changes of light (issue 10, item 4), of the run with recovery.
+  std::vector<IlluminationChange> illuminationSchedule;  // the schedule in effect
+  std::string finalIllumination;                         // the light the maps were scored under
+  double watchTime = 0;                                  // the planner's watch after learning
+  std::vector<double> lightChanges;                      // truth: changes that began within the run
+  std::vector<RelearnEpisode> relearns;                  // what the planner detected and relearnt
 };
 
 // Runs one trial (deterministic for its seed).
@@ -88,6 +102,11 @@ PoseErrorStats driveTestPoses(const World& world, const color::ColorModelSet& mo
                               const LearnRunOptions& run, uint64_t seed, std::vector<DriveFrame>* frames = nullptr,
                               int keepEvery = 16, HonestyChecker* honesty = nullptr);
 std::vector<Pose2> testPoses(const World& world);
+
+// The settings of a trial's test drives and scoring views: `run` under the light the
+// schedule ends in (`run.sim.illumination` without one), with no further change.
+LearnRunOptions scoringRunOptions(const World& world, const LearnRunOptions& run,
+                                  const std::vector<IlluminationChange>& schedule);
 
 // The supervised reference map: Gaussians fitted to the ground-truth labels of
 // `frames` (boundary pixels excluded, as a careful labeller would).

@@ -6,8 +6,8 @@
 
 #include "chromaplan/color/color_formats.hpp"
 #include "chromaplan/run/light_change.hpp"
-#include "chromaplan/world/illumination_schedule.hpp"
 #include "chromaplan/run/run_pictures.hpp"
+#include "chromaplan/world/illumination_schedule.hpp"
 
 #include "chromaplan/util/atomic_file.hpp"
 
@@ -91,12 +91,8 @@ nlohmann::json lightChangeJson(const std::vector<IlluminationChange>& schedule, 
   const std::vector<LightChangeOutcome> outcomes = matchLightChanges(r.lightChanges, r.relearns);
   for (size_t i = 0; i < outcomes.size(); ++i) {
     const LightChangeOutcome& o = outcomes[i];
-    nlohmann::json j = {{"t", o.changeAt},
-                        {"detected", o.episode >= 0},
-                        {"relearnt", o.relearnt},
-                        {"detected_at_s", nullptr},
-                        {"detection_delay_s", nullptr},
-                        {"relearning_time_s", nullptr}};
+    nlohmann::json j = {{"t", o.changeAt},          {"detected", o.episode >= 0},   {"relearnt", o.relearnt},
+                        {"detected_at_s", nullptr}, {"detection_delay_s", nullptr}, {"relearning_time_s", nullptr}};
     // lightChanges lists the schedule's first changes, in order.
     if (i < schedule.size()) j["preset"] = schedule[i].preset, j["ramp"] = schedule[i].ramp;
     if (o.episode >= 0) {

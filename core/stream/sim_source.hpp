@@ -83,7 +83,7 @@ class SimSource : public FrameSource {
   std::vector<IlluminationChange> schedule_;
   // Into world_.illuminations (a vector's buffer survives moving the source).
   const Illumination* base_ = nullptr;
-  LightBlend blend_;  // what sim_ renders with
+  LightBlend blend_;                        // what sim_ renders with
   std::unique_ptr<BodyCollider> collider_;  // before robot_ uses it; heap so moves keep the address
   RobotModel robot_;
   std::unique_ptr<CameraSimulator> sim_;

@@ -55,9 +55,9 @@ std::optional<ScheduleProblem> checkIlluminationSchedule(const World& world,
       return ScheduleProblem{i, "ramp", "expected a non-negative ramp in seconds, got " + num(c.ramp)};
     // (A next change out of order is reported as such, at its own index.)
     if (i + 1 < schedule.size() && schedule[i + 1].t > c.t && c.t + c.ramp > schedule[i + 1].t)
-      return ScheduleProblem{i, "ramp",
-                             "the ramp runs to " + num(c.t + c.ramp) + " s, into the next change at " +
-                                 num(schedule[i + 1].t) + " s"};
+      return ScheduleProblem{
+          i, "ramp",
+          "the ramp runs to " + num(c.t + c.ramp) + " s, into the next change at " + num(schedule[i + 1].t) + " s"};
   }
   return std::nullopt;
 }
@@ -80,8 +80,7 @@ LightBlend lightAt(const World& world, const Illumination& base, const std::vect
 
 std::string describeLight(const LightBlend& b) {
   if (b.from == b.to || b.weight >= 1) return b.to->name;
-  return b.from->name + " -> " + b.to->name + " " + std::to_string(static_cast<int>(std::lround(100 * b.weight))) +
-         "%";
+  return b.from->name + " -> " + b.to->name + " " + std::to_string(static_cast<int>(std::lround(100 * b.weight))) + "%";
 }
 
 IlluminationChange parseIlluminationChange(const std::string& text) {

@@ -190,10 +190,9 @@ World parseWorld(const std::string& text, const std::string& source) {
       rd.fail("$.version", "unsupported version " + j["version"].dump() + " (this build reads version 1, an integer)");
   }
 
-  rd.allowOnly(
-      j, "$",
-      {"format", "version", "name", "description", "field", "colors", "learn", "start", "illumination",
-       "illumination_schedule", "objects"});
+  rd.allowOnly(j, "$",
+               {"format", "version", "name", "description", "field", "colors", "learn", "start", "illumination",
+                "illumination_schedule", "objects"});
   World w;
   w.name = rd.hasMember(j, "name") ? rd.string(j["name"], "$.name") : source;
   if (rd.hasMember(j, "description")) w.description = rd.string(j["description"], "$.description");
