@@ -176,6 +176,8 @@ int run(const std::vector<std::string>& argv) {
   const cp::World world = cp::loadWorld(args.positional()[0]);
   if (args.has("camera") != args.has("camera-pose"))
     throw cp::cli::UsageError("--camera and --camera-pose go together");
+  if (args.has("camera") && (args.has("illumination-change") || args.has("watch")))
+    throw cp::cli::UsageError("--illumination-change and --watch drive the simulator; they do not go with --camera");
   if (args.has("camera")) return runCameraMode(world, args, *out);
 
   cp::LearnRunOptions opt;

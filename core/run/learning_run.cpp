@@ -216,6 +216,16 @@ LearnRunResult replayLearning(const World& world, const std::string& logPath, co
     loggedEvent();
   }
   finish(res, planner);
+  // The light the recorded frames went through, from the schedule the log's metadata names.
+  const auto& extra = src.metadata().extra;
+  if (extra.contains("illumination_schedule") && extra["illumination_schedule"].is_string()) {
+    try {
+      for (const IlluminationChange& c : parseIlluminationSchedule(extra["illumination_schedule"].get<std::string>()))
+        if (c.t <= res.robotTime) res.lightChanges.push_back(c.t);
+    } catch (const InputError& e) {
+      throw InputError(logPath + ": metadata: illumination_schedule " + e.what());
+    }
+  }
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

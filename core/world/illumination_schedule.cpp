@@ -109,6 +109,16 @@ IlluminationChange parseIlluminationChange(const std::string& text) {
   return c;
 }
 
+std::vector<IlluminationChange> parseIlluminationSchedule(const std::string& text) {
+  std::vector<IlluminationChange> out;
+  if (text.empty()) return out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(parseIlluminationChange(item));
+  if (text.back() == ',') out.push_back(parseIlluminationChange(""));
+  return out;
+}
+
 std::string formatIlluminationChange(const IlluminationChange& c) {
   return num(c.t) + ":" + c.preset + (c.ramp > 0 ? ":" + num(c.ramp) : "");
 }

@@ -42,6 +42,8 @@ std::string describeLight(const LightBlend& b);
 // "T:NAME" or "T:NAME:RAMP" (seconds). Throws InputError quoting `text` if malformed;
 // whether NAME is a preset of a world is checkIlluminationSchedule's business.
 IlluminationChange parseIlluminationChange(const std::string& text);
+// Changes joined by "," (formatIlluminationSchedule's text); "" is the empty schedule.
+std::vector<IlluminationChange> parseIlluminationSchedule(const std::string& text);
 // The inverse: "60:dim" or "60:dim:5"; changes joined by ",".
 std::string formatIlluminationChange(const IlluminationChange& c);
 std::string formatIlluminationSchedule(const std::vector<IlluminationChange>& schedule);

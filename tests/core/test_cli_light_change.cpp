@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/world/world_io.hpp"
 #include "cli_test_support.hpp"
 
 namespace {
@@ -43,6 +45,8 @@ TEST(CliLightChange, BadValuesExit2NamingTheOptionAndTheValue) {
       {"learn " + kWorld + out + " --illumination-change 60:dim:10 --illumination-change 65:lab",
        "--illumination-change '60:dim:10': the ramp runs to 70 s, into the next change at 65 s"},
       {"learn " + kWorld + out + " --watch -1", "--watch '-1'"},
+      {"learn " + kWorld + out + " --camera x --camera-pose 0,0,0.5,0,0,0 --illumination-change 5:dim",
+       "do not go with --camera"},
       {"learn " + kWorld + out + " --watch soon", "--watch 'soon'"},
       {"eval " + kWorld + json + " --illumination-change 60:nope", "--illumination-change '60:nope': unknown preset"},
       {"eval " + kWorld + json + " --watch x", "--watch 'x'"},
@@ -80,6 +84,9 @@ TEST(CliLightChange, LearnReportsTheChangeAndWatchesPastIt) {
   // The log tells a replay which light its frames had.
   cp::LogSource log((out / "run.cplog").string());
   EXPECT_EQ(log.metadata().extra.at("illumination_schedule").get<std::string>(), "2:dim:1");
+  const cp::LearnRunResult replay = cp::replayLearning(
+      cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json"), (out / "run.cplog").string());
+  EXPECT_EQ(replay.lightChanges, std::vector<double>{2});
   // --watch overrides the watch; without a change nothing about light is listed as changing.
   const fs::path out2 = base() / "run2";
   const auto r2 = run("learn " + kWorld + " --out " + quote(out2) + " --watch 7 --max-time 3 --quiet");

@@ -106,6 +106,11 @@ TEST(IlluminationSchedule, TextFormParsesAndRefusesMalformedValues) {
   EXPECT_EQ(b.ramp, 3);
   EXPECT_EQ(cp::formatIlluminationChange(a), "60:dim");
   EXPECT_EQ(cp::formatIlluminationSchedule({a, b}), "60:dim,12.5:warm_venue:3");
+  const auto both = cp::parseIlluminationSchedule("60:dim,12.5:warm_venue:3");
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[1].preset, "warm_venue");
+  EXPECT_TRUE(cp::parseIlluminationSchedule("").empty());
+  EXPECT_THROW(cp::parseIlluminationSchedule("60:dim,"), cp::InputError);
   for (const char* bad : {"", "60", "dim", "x:dim", "60:", "60:dim:", "60:dim:x", "-1:dim", "60:dim:-2", "60:dim:1:2",
                           "inf:dim", "1e999:dim"})
     EXPECT_THROW(cp::parseIlluminationChange(bad), cp::InputError) << bad;
