@@ -37,7 +37,7 @@ int run(const std::vector<std::string>& argv) {
   const MapBundle b = loadCpmap(args.positional()[0]);
   const Encoded e = format->encode(b, options);
   cp::writeFileAtomic(*out, e.bytes.data(), e.bytes.size());
-  std::cout << "wrote " << *out << "\n";
+  std::cout << "wrote " << *out << " from " << args.positional()[0] << " (" << mapSummary(b) << ")\n";
   for (const std::string& n : e.notes) std::cout << "note: " << n << "\n";
   return cp::cli::kOk;
 }

@@ -40,7 +40,7 @@ int run(const std::vector<std::string>& argv) {
   const Decoded d = format->decode(cp::readFileBytes(in), in, options);
   for (const std::string& w : d.warnings) std::cerr << "warning: " << w << "\n";
   saveCpmap(*out, d.bundle);
-  std::cout << "wrote " << *out << " (" << d.bundle.set.size() << " colors)\n";
+  std::cout << "wrote " << *out << " (" << mapSummary(d.bundle) << ")\n";
   return cp::cli::kOk;
 }
 

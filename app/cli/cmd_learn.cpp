@@ -124,7 +124,7 @@ int runCameraMode(const cp::World& world, const cp::cli::Args& args, const std::
   cp::StagedDirectory staged(out, args.has("force"), cp::runOutputFiles());
   cp::PlannerOptions po;
   auto res = cp::learnStaticFrames(world, frames, src.intrinsics(), used.cameraPose(), po);
-  cp::color::MapBundle b{res.models, res.map};
+  cp::color::MapBundle b{res.models, res.map, {}};
   std::vector<std::string> notes;
   cp::writeColorMapExports(staged.path(), b, &notes);
   nlohmann::json summary = {{"mode", "static-camera"},
@@ -192,7 +192,7 @@ int run(const std::vector<std::string>& argv) {
 
   cp::LearnRunResult res = cp::runLearning(world, opt);
 
-  cp::color::MapBundle b{res.models, res.map};
+  cp::color::MapBundle b{res.models, res.map, {}};
   std::vector<std::string> notes;
   cp::writeColorMapExports(dir, b, &notes);
   cp::writeTrajectoryCsv(dir + "/trajectory.csv", res.trajectory);

@@ -25,6 +25,8 @@ std::string hex2(uint8_t v) {
 }
 
 void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source, MapBundle& b);
+void decodeCorrections(const std::vector<uint8_t>& in, LeReader& r, size_t tableOffset, const std::string& source,
+                       MapBundle& b);
 
 }  // namespace
 
@@ -61,6 +63,17 @@ void encodeCpmap(const MapBundle& b, std::vector<uint8_t>& out) {
     w.u64(c.stats.count());
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.mean(ch));
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.variance(ch));
+  }
+  // Version 3: the corrections sit between the color records and the table, so
+  // the table offset and the size check of versions 1 and 2 are unchanged.
+  w.u32(static_cast<uint32_t>(b.corrections.size()));
+  for (const MapCorrection& c : b.corrections) {
+    w.u8(c.label);
+    w.u8(0);
+    w.u8(0);
+    w.u8(0);
+    w.u32(static_cast<uint32_t>(c.cells.size()));
+    for (uint32_t cell : c.cells) w.u32(cell);
   }
   w.patchU32(offsetPos, static_cast<uint32_t>(w.size()));
   out.assign(w.data(), w.data() + w.size());
@@ -101,8 +114,8 @@ namespace {
 void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source, MapBundle& b) {
   LeReader r(in.data(), body, 8);
   const uint16_t version = r.u16("version");
-  if (version != 1 && version != kCpmapVersion)
-    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 and 2)");
+  if (version < 1 || version > kCpmapVersion)
+    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 to 3)");
   b.set = ColorModelSet{};
   const uint8_t space = r.u8("color space");
   if (space > 1) throw InputError(source + ": unknown color space " + std::to_string(space));
@@ -157,6 +170,8 @@ void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string
     c.valid = flags & 2;
     c.stats = GaussStats::fromMoments(count, mean, var);
   }
+  b.corrections.clear();
+  if (version >= 3) decodeCorrections(in, r, tableOffset, source, b);
   if (r.pos() != tableOffset)
     throw InputError(source + ": table offset " + std::to_string(tableOffset) + " does not follow the color records (" +
                      std::to_string(r.pos()) + ")");
@@ -165,6 +180,42 @@ void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string
                      std::to_string(size_t{tableOffset} + tableSize + 4) + ")");
   std::memcpy(b.map.data(), in.data() + tableOffset, tableSize);
   checkTableLabels(b, source);
+  // The stored table already holds them; applying again keeps a hand-edited
+  // list and table from disagreeing.
+  applyCorrections(b.corrections, b.map);
+}
+
+void decodeCorrections(const std::vector<uint8_t>& in, LeReader& r, size_t tableOffset, const std::string& source,
+                       MapBundle& b) {
+  if (tableOffset < r.pos() || tableOffset > r.pos() + r.left())
+    throw InputError(source + ": table offset " + std::to_string(tableOffset) + " does not follow the color records (" +
+                     std::to_string(r.pos()) + ")");
+  // Read only up to the table, so a count too large is reported as a truncated
+  // correction rather than read from the table's bytes.
+  LeReader s(in.data(), tableOffset, r.pos());
+  const uint32_t n = s.u32("correction count");
+  for (uint32_t k = 0; k < n; ++k) {
+    const std::string field = "correction " + std::to_string(k + 1);
+    if (!s.ok(8))
+      throw InputError(source + ": " + field + " of " + std::to_string(n) + ": truncated (the table starts at " +
+                       std::to_string(tableOffset) + ")");
+    MapCorrection c;
+    c.label = s.u8("correction label");
+    const uint8_t* reserved = s.take(3, "correction reserved bytes");
+    if (reserved[0] || reserved[1] || reserved[2])
+      throw InputError(source + ": " + field + ": reserved bytes must be 0");
+    const uint32_t cells = s.u32("correction cell count");
+    if (cells > ColorMap::kCells)
+      throw InputError(source + ": " + field + ": " + std::to_string(cells) + " cells (at most 2097152)");
+    if (!s.ok(size_t{cells} * 4))
+      throw InputError(source + ": " + field + ": truncated (" + std::to_string(cells) + " cells declared, " +
+                       std::to_string(s.left() / 4) + " before the table)");
+    c.cells.resize(cells);
+    for (uint32_t& cell : c.cells) cell = s.u32("correction cell");
+    b.corrections.push_back(std::move(c));
+  }
+  checkCorrections(b.corrections, b.set.size(), source);
+  r = s;
 }
 
 }  // namespace

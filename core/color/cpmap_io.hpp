@@ -1,5 +1,5 @@
 // chromaplan's own color-map file (.cpmap): header, color records with their
-// Gaussian parameters, the 2 MiB table and a CRC-32. Byte layout in
+// Gaussian parameters, the map corrections, the 2 MiB table and a CRC-32. Byte layout in
 // docs/color-maps.md. Decoding validates everything and throws InputError
 // naming the file and the faulty field.
 #pragma once
@@ -12,7 +12,8 @@
 
 namespace cp::color {
 
-constexpr uint16_t kCpmapVersion = 2;  // 2 adds the luma variance floor; 1 is still read
+// 3 adds the corrections section, 2 the luma variance floor; 1 and 2 are still read.
+constexpr uint16_t kCpmapVersion = 3;
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& bundle);
 MapBundle decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source);

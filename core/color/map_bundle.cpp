@@ -7,11 +7,23 @@
 
 namespace cp::color {
 
-MapBundle bundleFromSet(const ColorModelSet& set) {
+MapBundle bundleFromSet(const ColorModelSet& set, const MapCorrections& corrections) {
   MapBundle b;
   b.set = set;
-  buildColorMap(b.set, b.map);
+  b.corrections = corrections;
+  rebuildMap(b);
   return b;
+}
+
+void rebuildMap(MapBundle& b) {
+  buildColorMap(b.set, b.map);
+  applyCorrections(b.corrections, b.map);
+}
+
+std::string mapSummary(const MapBundle& b) {
+  const size_t n = b.corrections.size();
+  return std::to_string(b.set.size()) + " colors, " + std::to_string(n) + (n == 1 ? " correction" : " corrections") +
+         " (" + std::to_string(correctedCellCount(b.corrections)) + " cells)";
 }
 
 void checkTableLabels(const MapBundle& b, const std::string& source) {

@@ -9,12 +9,29 @@ namespace cp::color {
 
 using nlohmann::json;
 
-json statsToJson(const ColorModelSet& set, bool includeUnlearnt) {
+namespace {
+
+constexpr int kLeftOut = -1;
+
+// The label each color gets in the file (kLeftOut if not written): never-learnt
+// colors are left out unless includeUnlearnt or a correction names them.
+std::vector<int> writtenLabels(const ColorModelSet& set, bool includeUnlearnt, const MapCorrections& corrections) {
+  std::vector<bool> named(set.size() + 1, false);
+  for (const MapCorrection& c : corrections) named[c.label] = true;
+  std::vector<int> out(set.size() + 1, kLeftOut);
+  out[0] = 0;
+  int next = 1;
+  for (size_t k = 1; k <= set.size(); ++k)
+    if (includeUnlearnt || named[k] || set.at(static_cast<Label>(k)).stats.count() > 0) out[k] = next++;
+  return out;
+}
+
+json colorsToJson(const ColorModelSet& set, const std::vector<int>& labels) {
   json colors = json::array();
   for (size_t k = 1; k <= set.size(); ++k) {
     const ColorModel& c = set.at(static_cast<Label>(k));
     const bool learnt = c.stats.count() > 0;
-    if (!learnt && !includeUnlearnt) continue;
+    if (labels[k] == kLeftOut) continue;
     json mean = json::array(), var = json::array();
     for (int ch = 0; ch < 3; ++ch) {
       mean.push_back(c.stats.mean(ch));
@@ -30,14 +47,38 @@ json statsToJson(const ColorModelSet& set, bool includeUnlearnt) {
                       {"mean", mean},
                       {"variance", var}});
   }
+  return colors;
+}
+
+json statsJson(const ColorModelSet& set, const json& colors, int version) {
   return {{"format", "chromaplan-color-stats"},
-          {"version", 1},
+          {"version", version},
           {"color_space", "ycbcr-" + conventionName(set.convention)},
           {"channels", {"Y", "Cb", "Cr"}},
           {"unknown_bound", set.params.unknownBound},
           {"variance_floor", set.params.varianceFloor},
           {"luma_variance_floor", set.params.lumaVarianceFloor},
           {"colors", colors}};
+}
+
+}  // namespace
+
+json statsToJson(const ColorModelSet& set, bool includeUnlearnt) {
+  return statsJson(set, colorsToJson(set, writtenLabels(set, includeUnlearnt, {})), 1);
+}
+
+json mapToJson(const MapBundle& b, bool includeUnlearnt) {
+  const std::vector<int> labels = writtenLabels(b.set, includeUnlearnt, b.corrections);
+  json j = statsJson(b.set, colorsToJson(b.set, labels), b.corrections.empty() ? 1 : 2);
+  if (b.corrections.empty()) return j;
+  json list = json::array();
+  for (const MapCorrection& c : b.corrections) {
+    json cells = json::array();
+    for (uint32_t i : c.cells) cells.push_back({i >> 14, (i >> 7) & 127, i & 127});
+    list.push_back({{"label", labels[c.label]}, {"cells", cells}});
+  }
+  j["corrections"] = list;
+  return j;
 }
 
 namespace {
@@ -70,8 +111,8 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
   if (field(j, "format", root) != "chromaplan-color-stats")
     throw InputError(root + ".format: not chromaplan-color-stats");
   const json& version = field(j, "version", root);
-  if (!(version.is_number_integer() && version.get<int64_t>() == 1))
-    throw InputError(root + ".version: " + version.dump() + " is not supported (this build reads version 1)");
+  if (!(version.is_number_integer() && (version.get<int64_t>() == 1 || version.get<int64_t>() == 2)))
+    throw InputError(root + ".version: " + version.dump() + " is not supported (this build reads versions 1 and 2)");
   ColorModelSet set;
   const std::string cs = field(j, "color_space", root).is_string() ? j["color_space"].get<std::string>() : "";
   if (cs.rfind("ycbcr-", 0) != 0)
@@ -137,19 +178,50 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
   return set;
 }
 
+MapBundle mapFromJson(const json& j, const std::string& source) {
+  const ColorModelSet set = statsFromJson(j, source);
+  const std::string root = source + ": $";
+  MapCorrections corrections;
+  if (j.contains("corrections")) {
+    if (j["version"] != 2) throw InputError(root + ".corrections: needs version 2");
+    const json& list = j["corrections"];
+    if (!list.is_array()) throw InputError(root + ".corrections: expected an array");
+    for (size_t k = 0; k < list.size(); ++k) {
+      const std::string p = root + ".corrections[" + std::to_string(k) + "]";
+      MapCorrection c;
+      c.label = static_cast<Label>(integer(field(list[k], "label", p), 0, set.size(), p + ".label"));
+      const json& cells = field(list[k], "cells", p);
+      if (!cells.is_array() || cells.empty()) throw InputError(p + ".cells: expected a non-empty array");
+      for (size_t i = 0; i < cells.size(); ++i) {
+        const std::string q = p + ".cells[" + std::to_string(i) + "]";
+        if (!cells[i].is_array() || cells[i].size() != 3) throw InputError(q + ": expected [iy, icb, icr]");
+        uint64_t ix[3];
+        for (int ch = 0; ch < 3; ++ch) ix[ch] = integer(cells[i][ch], 0, ColorMap::kSide - 1, q);
+        c.cells.push_back(static_cast<uint32_t>(
+            ColorMap::cellIndex(static_cast<int>(ix[0]), static_cast<int>(ix[1]), static_cast<int>(ix[2]))));
+      }
+      normalize(c);
+      corrections.push_back(std::move(c));
+    }
+  }
+  return bundleFromSet(set, corrections);
+}
+
 ColorFormat jsonStatsFormat() {
   ColorFormat f;
   f.name = "json";
   f.runFile = "colors.json";
-  f.summary = "color statistics (names, display colors, count, mean, variance); import rebuilds the map";
+  f.summary =
+      "color statistics (names, display colors, count, mean, variance) and map corrections; import rebuilds the map";
   f.exportOptions = {{"include-unlearnt", "", "also write colors never learnt (count 0)"}};
   f.encode = [](const MapBundle& b, const FormatOptions& o) {
     const bool all = optionFlag(o, "include-unlearnt");
     Encoded e;
     std::string left;
+    const std::vector<int> labels = writtenLabels(b.set, all, b.corrections);
     for (size_t k = 1; k <= b.set.size(); ++k) {
       const ColorModel& c = b.set.at(static_cast<Label>(k));
-      if (c.stats.count() == 0 && !all) {
+      if (labels[k] == kLeftOut) {
         left += (left.empty() ? "" : ", ") + c.name;
       } else if (!left.empty()) {
         e.notes.push_back("labels from '" + c.name +
@@ -161,11 +233,11 @@ ColorFormat jsonStatsFormat() {
     if (!left.empty()) e.notes.insert(e.notes.begin(), "never learnt, left out: " + left);
     // Maps from learn-regions' other models (full covariance, mixtures,
     // histograms, priors) are not the Gaussians' rebuild: say what is lost.
-    if (bundleFromSet(b.set).map != b.map)
+    if (bundleFromSet(b.set, b.corrections).map != b.map)
       e.notes.push_back(
           "the map's table is not the rebuild of these Gaussians (other color models or priors); "
           "the JSON keeps only the statistics, so import rebuilds a different table (.cpmap keeps it)");
-    const std::string text = statsToJson(b.set, all).dump(2) + "\n";
+    const std::string text = mapToJson(b, all).dump(2) + "\n";
     e.bytes.assign(text.begin(), text.end());
     return e;
   };
@@ -176,7 +248,7 @@ ColorFormat jsonStatsFormat() {
     } catch (const json::exception& e) {
       throw InputError(source + ": invalid JSON: " + e.what());
     }
-    return Decoded{bundleFromSet(statsFromJson(j, source)), {}};
+    return Decoded{mapFromJson(j, source), {}};
   };
   return f;
 }

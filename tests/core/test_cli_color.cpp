@@ -210,6 +210,36 @@ TEST_F(CliColor, ExportImportEveryFormat) {
   EXPECT_NE(err().find("--sigma applies to --format cmvision"), std::string::npos) << err();
 }
 
+// Issue 11: export and import keep the map corrections where the format carries
+// the list (.cpmap, JSON), every table format has them in its table, and both
+// commands print the count.
+TEST_F(CliColor, ExportImportKeepTheCorrections) {
+  ASSERT_EQ(run(learnArgs() + " --model independent --priors equal --out " + p("plain.cpmap")), 0) << err();
+  MapBundle a = loadCpmap(p("plain.cpmap"));
+  const Label orange = a.set.find("orange");
+  ASSERT_NE(orange, 0);
+  a.corrections = {correctionOfPixels({{40, 40, 220}, {41, 40, 220}}, orange),
+                   correctionOfPixels({{215, 128, 128}}, 0)};
+  applyCorrections(a.corrections, a.map);
+  saveCpmap(p("map.cpmap"), a);
+  for (const std::string f : {"json", "cpmap", "col"}) {
+    ASSERT_EQ(run("export " + p("map.cpmap") + " --format " + f + " --out " + p("out." + f)), 0) << f << err();
+    EXPECT_NE(out().find("(3 colors, 2 corrections (2 cells))"), std::string::npos) << out();
+    ASSERT_EQ(run("import " + p("out." + f) + " --format " + f + " --out " + p("in_" + f + ".cpmap")), 0) << err();
+    const MapBundle b = loadCpmap(p("in_" + f + ".cpmap"));
+    ASSERT_NE(b.map.lookup(40, 40, 220), 0) << f;
+    EXPECT_EQ(b.set.at(b.map.lookup(40, 40, 220)).name, "orange") << f;
+    EXPECT_EQ(b.map.lookup(215, 128, 128), 0) << f;
+    if (f == "col") {
+      EXPECT_NE(out().find(" colors, 0 corrections (0 cells))"), std::string::npos) << out();  // the table only
+    } else {
+      EXPECT_TRUE(b.corrections == a.corrections) << f;
+      EXPECT_TRUE(b.map == a.map) << f;
+      EXPECT_NE(out().find("(3 colors, 2 corrections (2 cells))"), std::string::npos) << out();
+    }
+  }
+}
+
 // Finding 8 and item 9: unmapped .col colors are named in a note; a color that
 // was never learnt never blocks an export; the CMVision agreement is printed.
 TEST_F(CliColor, ExportNotesAndNeverLearntColors) {

@@ -341,7 +341,7 @@ TEST(StatsJson, RejectsBadLabelsCountsVersionsAndMeans) {
   EXPECT_NE(err([](auto& b) { b["colors"][0]["count"] = 9223372036854775808ull; }).find(".count:"), std::string::npos);
   EXPECT_NE(err([](auto& b) { b["colors"][0]["count"] = 1.8446744073709552e19; }).find(".count: expected an integer"),
             std::string::npos);
-  EXPECT_NE(err([](auto& b) { b["version"] = 2; }).find("$.version: 2 is not supported"), std::string::npos);
+  EXPECT_NE(err([](auto& b) { b["version"] = 3; }).find("$.version: 3 is not supported"), std::string::npos);
   EXPECT_NE(err([](auto& b) { b["version"] = 1.0000000001; }).find("$.version"), std::string::npos);
   EXPECT_NE(err([](auto& b) { b["colors"][2]["mean"][1] = 300; }).find("colors[2]: mean Cb = 300"), std::string::npos);
   EXPECT_NE(err([](auto& b) { b["colors"][2]["mean"][0] = -1; }).find("mean Y"), std::string::npos);

@@ -335,10 +335,12 @@ TEST(ColorRegistry, SslLutReadBySslVisionRules) {
 }
 
 TEST(ColorRegistry, CpmapReadByItsLayoutTable) {
-  const MapBundle a = learntBundle();
+  MapBundle a = learntBundle();
+  a.corrections = {{3, {5, 9, 200000}}, {0, {7}}};
+  applyCorrections(a.corrections, a.map);
   const std::vector<uint8_t> f = findColorFormat("cpmap")->encode(a, {}).bytes;
   ASSERT_EQ(std::memcmp(f.data(), "CPMAP\x1a\n\0", 8), 0);
-  EXPECT_EQ(le(f, 8, 2), 2u);
+  EXPECT_EQ(le(f, 8, 2), 3u);
   EXPECT_EQ(f[12], a.set.size());
   const size_t t = le(f, 32, 4);
   EXPECT_EQ(le(f, 36, 4), 2097152u);
@@ -352,7 +354,22 @@ TEST(ColorRegistry, CpmapReadByItsLayoutTable) {
     EXPECT_EQ(le(f, p, 8), a.set.at(l).stats.count());
     p += 8 + 48;
   }
+  // Version 3: u32 count, then per correction u8 label, 3 reserved bytes, u32 n, n u32 cells.
+  ASSERT_EQ(le(f, p, 4), 2u);
+  p += 4;
+  for (const MapCorrection& c : a.corrections) {
+    EXPECT_EQ(f[p], c.label);
+    EXPECT_EQ(le(f, p + 1, 3), 0u);
+    ASSERT_EQ(le(f, p + 4, 4), c.cells.size());
+    p += 8;
+    for (uint32_t cell : c.cells) {
+      EXPECT_EQ(le(f, p, 4), cell);
+      p += 4;
+    }
+  }
   EXPECT_EQ(p, t);
+  EXPECT_EQ(f[t + 200000], 3);
+  EXPECT_EQ(f[t + 7], 0);
   EXPECT_EQ(std::memcmp(f.data() + t, a.map.data(), 2097152), 0);
 }
 
