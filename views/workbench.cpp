@@ -4,15 +4,19 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/map_bundle.hpp"
+#include "chromaplan/color/segment.hpp"
 #include "chromaplan/color/stats_json.hpp"
+#include "chromaplan/color/ycbcr.hpp"
 #include "chromaplan/run/run_outputs.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/views/gl_texture.hpp"
 #include "chromaplan/views/run/camera_stream.hpp"
+#include "chromaplan/views/run/pixel_inspector.hpp"
 #include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 
@@ -38,6 +42,10 @@ Workbench::~Workbench() = default;
 void Workbench::onDocumentChange(DocumentChange c) {
   if (c == DocumentChange::ColorSelection) {
     applyState();
+    return;
+  }
+  if (c == DocumentChange::MapCorrections) {
+    cameraDirty_ = true;  // shownMap() and the slice follow the corrections' revision
     return;
   }
   if (!doc_.checkError().empty()) statusMessage = "constraint check failed: " + doc_.checkError();
@@ -197,20 +205,33 @@ std::vector<std::string> Workbench::existingExportFiles(const std::string& dir) 
   return out;
 }
 
-bool Workbench::exportColorMaps(const std::string& dir, std::string* message) {
-  try {
-    color::MapBundle bundle;
-    if (stream_ && loadedMap_) {
+color::MapBundle Workbench::exportBundle() {
+  color::MapBundle bundle;
+  const color::MapCorrections& painted = doc_.mapEditor().corrections();
+  if (stream_ && loadedMap_) {
+    bundle = *loadedMap_;
+  } else {
+    auto set = currentModels();
+    if (!set) throw InputError("nothing to export: no run or color map loaded");
+    if (!player_.timeline() && loadedMap_) {
       bundle = *loadedMap_;
     } else {
-      auto set = currentModels();
-      if (!set) throw InputError("nothing to export: no run or color map loaded");
       bundle = color::bundleFromSet(*set);
     }
+  }
+  bundle.corrections.insert(bundle.corrections.end(), painted.begin(), painted.end());
+  color::applyCorrections(painted, bundle.map);
+  return bundle;
+}
+
+bool Workbench::exportColorMaps(const std::string& dir, std::string* message) {
+  try {
+    const color::MapBundle bundle = exportBundle();
     ensureDirectory(dir);
     std::vector<std::string> notes;
     const auto written = writeColorMapExports(dir, bundle, &notes);
-    std::string m = "wrote " + std::to_string(written.size()) + " files to " + dir;
+    std::string m =
+        "wrote " + std::to_string(written.size()) + " files to " + dir + " (" + color::mapSummary(bundle) + ")";
     if (player_.timeline() && !stream_)
       m += " (models at t " + std::to_string(player_.state().time).substr(0, 5) + " s)";
     for (const auto& n : notes) m += "; " + n;
@@ -226,11 +247,10 @@ bool Workbench::exportColorMaps(const std::string& dir, std::string* message) {
 
 bool Workbench::exportStatsJson(const std::string& path, std::string* message) {
   try {
-    auto set = currentModels();
-    if (!set) throw InputError("nothing to export: no run or color map loaded");
+    const color::MapBundle bundle = exportBundle();
     const auto parent = std::filesystem::path(path).parent_path();
     if (!parent.empty()) ensureDirectory(parent.string());
-    writeFileAtomic(path, color::statsToJson(*set).dump(2) + "\n");
+    writeFileAtomic(path, color::mapToJson(bundle).dump(2) + "\n");
     statusMessage = "wrote " + path;
     if (message) *message = statusMessage;
     return true;
@@ -266,26 +286,82 @@ unsigned int Workbench::cameraTexture() {
   if (!cameraDirty_ && cameraTex_->id()) return cameraTex_->id();
   cameraDirty_ = false;
   const auto set = currentModels();
-  const cv::Mat rgba = composeCameraImage(player_.state().camera, set.get(), cameraOverlay_, doc_.selectedColor());
+  // With corrections painted, the frame is segmented again through the corrected map.
+  CameraFrameView cam = player_.state().camera;
+  if (!doc_.mapEditor().corrections().empty())
+    if (const color::ColorMap* m = shownMap()) cam.segmentation = color::segment(*m, cam.ycbcr);
+  const cv::Mat rgba = composeCameraImage(cam, set.get(), cameraOverlay_, doc_.selectedColor());
   return cameraTex_->upload(rgba.data, img.cols, img.rows, true);
+}
+
+const color::ColorMap* Workbench::shownMap() {
+  const auto set = currentModels();
+  if (!set) return nullptr;
+  const uint64_t rev = doc_.mapEditor().revision();
+  if (shownMap_ && set.get() == shownMapModels_ && rev == shownMapRevision_) return shownMap_.get();
+  if (!shownMap_) shownMap_ = std::make_unique<color::ColorMap>();
+  // A loaded map's table is authoritative (it may hold other models than Gaussians).
+  if (loadedMap_ && set.get() == &loadedMap_->set)
+    *shownMap_ = loadedMap_->map;
+  else
+    color::buildColorMap(*set, *shownMap_);
+  color::applyCorrections(doc_.mapEditor().corrections(), *shownMap_);
+  shownMapModels_ = set.get();
+  shownMapRevision_ = rev;
+  return shownMap_.get();
+}
+
+bool Workbench::correctPixels(const cv::Rect& box, int label) {
+  const auto set = currentModels();
+  const cv::Mat& img = player_.state().camera.ycbcr;
+  if (!set || label < 0 || label > static_cast<int>(set->size())) return false;
+  color::MapCorrection c = correctionOfBox(img, box, static_cast<color::Label>(label));
+  const size_t cells = c.cells.size();
+  const std::string what =
+      (label ? "add " + std::to_string(cells) + " cells to " + set->at(static_cast<color::Label>(label)).name
+             : "remove " + std::to_string(cells) + " cells from the map");
+  if (!doc_.addCorrection(std::move(c), what)) return false;
+  statusMessage = what + " (" + std::to_string(correctionCount()) + " corrections)";
+  return true;
+}
+
+size_t Workbench::correctionCount() const {
+  const size_t loaded = loadedMap_ ? loadedMap_->corrections.size() : 0;
+  return loaded + doc_.mapEditor().corrections().size();
+}
+
+bool Workbench::openImage(const std::string& path, std::string* error) {
+  const bool ok = reportFailure(
+      [&] {
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec) && !ec) throw InputError("file not found: " + path);
+        const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+        if (bgr.empty()) throw InputError(path + ": not an image OpenCV can read");
+        CameraFrameView frame;
+        frame.ycbcr = color::toYcbcr(bgr);
+        if (const color::ColorMap* m = shownMap()) frame.segmentation = color::segment(*m, frame.ycbcr);
+        frame.caption = path;
+        player_.updateState([&](RunState& s) { s.camera = std::move(frame); });
+        visible(Panel::Camera) = true;
+        cameraDirty_ = true;
+        statusMessage = "opened image " + path;
+      },
+      error);
+  if (!ok) showError(lastError_);
+  return ok;
 }
 
 unsigned int Workbench::mapSliceTexture(int y) {
   const auto set = currentModels();
   if (!set) return 0;
   y = std::clamp(y, 0, 255);
-  const bool newModels = set.get() != sliceModels_ || !sliceMap_;
-  if (!newModels && y == sliceY_ && sliceTex_->id()) return sliceTex_->id();
-  if (newModels) {
-    if (!sliceMap_) sliceMap_ = std::make_unique<color::ColorMap>();
-    if (stream_ && loadedMap_)
-      *sliceMap_ = loadedMap_->map;
-    else
-      color::buildColorMap(*set, *sliceMap_);
-    sliceModels_ = set.get();
-  }
+  const uint64_t rev = doc_.mapEditor().revision();
+  if (set.get() == sliceModels_ && rev == sliceRevision_ && y == sliceY_ && sliceTex_->id()) return sliceTex_->id();
+  const color::ColorMap* map = shownMap();
+  sliceModels_ = set.get();
+  sliceRevision_ = rev;
   sliceY_ = y;
-  const std::vector<uint8_t> rgba = mapSliceImage(*sliceMap_, *set, y);
+  const std::vector<uint8_t> rgba = mapSliceImage(*map, *set, y);
   return sliceTex_->upload(rgba.data(), color::ColorMap::kSide, color::ColorMap::kSide, false);
 }
 

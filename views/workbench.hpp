@@ -82,8 +82,28 @@ class Workbench {
   // ---- live camera stream (--camera) and a loaded color map (--map)
   void setCameraStream(std::unique_ptr<CameraStream> s);
   CameraStream* cameraStream() { return stream_.get(); }
-  void setMapBundle(std::shared_ptr<const color::MapBundle> m) { loadedMap_ = std::move(m); }
+  void setMapBundle(std::shared_ptr<const color::MapBundle> m) {
+    loadedMap_ = std::move(m);
+    shownMapModels_ = nullptr;
+  }
   std::shared_ptr<const color::MapBundle> mapBundle() const { return loadedMap_; }
+
+  // ---- pixel inspector and map corrections (Camera panel, views/run/pixel_inspector.hpp)
+  // The map the Camera panel segments with: the models at the current frame (or the
+  // loaded map's table) plus the corrections painted here; nullptr without models.
+  const color::ColorMap* shownMap();
+  // "Add to color `label`" (0: remove from map) for the shown image's pixels in `box`
+  // (image pixels): one undo step in the document. False if the box holds no pixel.
+  bool correctPixels(const cv::Rect& box, int label);
+  // Corrections of the loaded map plus those painted here.
+  size_t correctionCount() const;
+  // Shows a photo in the Camera panel (File > Open image...), segmented by shownMap();
+  // it stays until the run's frame changes. An unreadable file is an error in a modal.
+  bool openImage(const std::string& path, std::string* error = nullptr);
+  std::optional<cv::Rect> pixelSelection;   // image pixels; set by the Camera panel or a script
+  std::optional<cv::Point> inspectedPixel;  // the inspector's pixel: hovered, or pinned by a snapshot
+  bool showOpenImage = false;               // File > Open image...: the Camera panel shows its path box
+  char openImageBuf[512] = {0};
 
   // ---- export (Export panel): atomic writes, refuses to overwrite unless asked
   // Files writeColorMapExports + stats would create in `dir` that already exist.
@@ -141,6 +161,7 @@ class Workbench {
   void applyState();
   void syncFieldOverlay();
   void takeStreamFrame();
+  color::MapBundle exportBundle();  // what Export writes: the shown models or map, with the corrections
   // workbench_frame.cpp (ImGui)
   void placePanels();
   void handleShortcuts();
@@ -174,7 +195,10 @@ class Workbench {
   bool cameraDirty_ = true;
   const void* sliceModels_ = nullptr;
   int sliceY_ = -1;
-  std::unique_ptr<color::ColorMap> sliceMap_;
+  uint64_t sliceRevision_ = ~uint64_t{0};
+  std::unique_ptr<color::ColorMap> shownMap_;  // see shownMap(); its key:
+  const void* shownMapModels_ = nullptr;
+  uint64_t shownMapRevision_ = ~uint64_t{0};
 
   // menus and dialogs
   bool runDialog_ = false;

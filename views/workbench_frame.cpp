@@ -68,6 +68,8 @@ void Workbench::drawMenuBar() {
       openDialog_ = true;
       std::snprintf(pathBuf_, sizeof pathBuf_, "%s", doc_.path().c_str());
     }
+    // The image's path box is in the Camera panel, next to the inspector that uses it.
+    if (ImGui::MenuItem("Open image...")) visible(Panel::Camera) = showOpenImage = true;
     if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc_.path().empty())) saveWorldFile(doc_.path());
     if (ImGui::MenuItem("Save as...")) {
       saveAsDialog_ = true;
@@ -78,10 +80,10 @@ void Workbench::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    const EditHistory& h = doc_.history();
-    const std::string u = "Undo " + h.undoLabel(), r = "Redo " + h.redoLabel();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, h.canUndo())) doc_.undo();
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, h.canRedo())) doc_.redo();
+    // World edits and map corrections share one history (WorldDocument::undo).
+    const std::string u = "Undo " + doc_.undoLabel(), r = "Redo " + doc_.redoLabel();
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc_.canUndo())) doc_.undo();
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc_.canRedo())) doc_.redo();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

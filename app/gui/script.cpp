@@ -11,8 +11,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/color_model.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
+#include "chromaplan/views/run/pixel_inspector.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
@@ -228,6 +231,36 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (!session_) return fail("no ImGui session");
         if (std::fabs(session_->uiScale() - number(w[1])) > 1e-3)
           return fail("UI scale is " + std::to_string(session_->uiScale()) + ", expected " + w[1]);
+      } else if (c == "open-image" && need(2)) {
+        std::string err;
+        if (!wb.openImage(w[1], &err)) return fail("open-image failed: " + err);
+        return true;
+      } else if (c == "select" && need(5)) {
+        wb.pixelSelection = cv::Rect(static_cast<int>(integer(w[1])), static_cast<int>(integer(w[2])),
+                                     static_cast<int>(integer(w[3])), static_cast<int>(integer(w[4])));
+      } else if (c == "correct" && need(2)) {
+        const auto set = wb.currentModels();
+        if (!set) return fail("no models to correct");
+        if (!wb.pixelSelection) return fail("nothing selected");
+        const int label = w[1] == "remove" ? 0 : set->find(w[1]);
+        if (w[1] != "remove" && label == 0) return fail("no color '" + w[1] + "' in the models");
+        if (!wb.correctPixels(*wb.pixelSelection, label)) return fail("the selection holds no pixel");
+        return true;  // let a frame show the result
+      } else if ((c == "expect-label" || c == "expect-label-not") && need(4)) {
+        const auto set = wb.currentModels();
+        const color::ColorMap* map = wb.shownMap();
+        views::PixelInfo info;
+        if (!set || !map ||
+            !views::inspectPixel(wb.runState().camera.ycbcr, static_cast<int>(integer(w[1])),
+                                 static_cast<int>(integer(w[2])), *map, *set, info))
+          return fail("no pixel " + w[1] + "," + w[2] + " with a map to look it up in");
+        const std::string is = info.label ? set->at(info.label).name : "none";
+        if ((is == w[3]) != (c == "expect-label"))
+          return fail("pixel " + w[1] + "," + w[2] + " (Y " + std::to_string(info.y) + " Cb " +
+                      std::to_string(info.cb) + " Cr " + std::to_string(info.cr) + ") is '" + is + "'");
+      } else if (c == "expect-corrections" && need(2)) {
+        if (static_cast<long>(wb.correctionCount()) != integer(w[1]))
+          return fail("there are " + std::to_string(wb.correctionCount()) + " corrections, expected " + w[1]);
       } else if (c == "fail" && w.size() >= 2) {
         return fail(rest(w, 1));
       } else if (c == "quit" && need(1)) {

@@ -11,6 +11,10 @@
 //   expect-modal TITLE... | expect-no-modal | expect-status TEXT... (a part of the status line)
 //   expect-playing on|off | expect-dirty on|off | expect-stale on|off
 //   expect-window-within W H (framebuffer pixels) | ui-scale S (View > UI scale) | expect-ui-scale S
+//   open-image PATH (File > Open image...) | select X Y W H (image pixels, as a click or drag)
+//   correct COLOR|remove (the selection: add to COLOR, or remove from the map; one undo step)
+//   expect-label X Y COLOR|none | expect-label-not X Y COLOR|none (the pixel in the shown map)
+//   expect-corrections N
 //   fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once

@@ -19,7 +19,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "chromaplan/color/color_model.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
 #include "chromaplan/views/run/recorded_run.hpp"
@@ -35,11 +37,13 @@ const char kUsage[] =
     "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
     "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
-    "                           [--map-slice Y] --out FILE.png\n";
+    "                           [--map-slice Y] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y] --out FILE.png\n";
 
 struct Options {
   std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
-                     atText;
+                     atText, correctColor;
+  std::optional<cv::Rect> correct;   // a map correction painted before the capture (and the export)
+  std::optional<cv::Point> inspect;  // the pixel the inspector shows
   cp::views::Layout layout = cp::views::Layout::All;
   cp::cli::Size2 size{1280, 720};
   long frame = 0;
@@ -50,12 +54,26 @@ struct Options {
   bool topDown = false, noRun = false, recovery = true, help = false;
 };
 
+// "1,2,3" -> {1, 2, 3}; {} if any part is not an integer.
+std::vector<long> numbers(const std::string& text) {
+  std::vector<long> out;
+  size_t s = 0;
+  while (s <= text.size()) {
+    const size_t e = std::min(text.find(',', s), text.size());
+    const auto v = cp::cli::parseLong(text.substr(s, e - s));
+    if (!v) return {};
+    out.push_back(*v);
+    s = e + 1;
+  }
+  return out;
+}
+
 // Every option is checked here, before any rendering. Throws cp::cli::UsageError (exit 2).
 Options parse(int argc, char** argv) {
   using cp::cli::UsageError;
   const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
                            {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice",
-                            "export", "learning", "world", "illumination", "seed", "size"},
+                            "export", "learning", "world", "illumination", "seed", "size", "correct", "inspect"},
                            {"end", "no-recovery", "no-run", "top-down"});
   Options o;
   o.help = args.wantsHelp();
@@ -92,6 +110,20 @@ Options parse(int argc, char** argv) {
     if (y < 0 || y > 255)
       throw UsageError("option --map-slice expects a luma 0..255, got '" + *args.get("map-slice") + "'");
     o.mapSlice = static_cast<int>(y);
+  }
+  if (auto c = args.get("correct")) {
+    const size_t eq = c->find('=');
+    const auto v = eq == std::string::npos ? std::vector<long>{} : numbers(c->substr(0, eq));
+    if (v.size() != 4 || v[2] <= 0 || v[3] <= 0 || eq + 1 == c->size())
+      throw UsageError("option --correct expects X,Y,W,H=COLOR or X,Y,W,H=remove, got '" + *c + "'");
+    o.correct =
+        cv::Rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]));
+    o.correctColor = c->substr(eq + 1);
+  }
+  if (auto c = args.get("inspect")) {
+    const auto v = numbers(*c);
+    if (v.size() != 2) throw UsageError("option --inspect expects X,Y, got '" + *c + "'");
+    o.inspect = cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1]));
   }
   o.recovery = !args.has("no-recovery");
   o.noRun = args.has("no-run");
@@ -172,6 +204,21 @@ int main(int argc, char** argv) {
         wb.showMapSlice = true;
         wb.mapSliceY = a.mapSlice;
       }
+      if (a.correct) {
+        // Draw one frame first so the camera state of the chosen frame is in place.
+        session.beginFrame();
+        wb.drawFrame();
+        session.endFrame();
+        const auto set = wb.currentModels();
+        const int label = a.correctColor == "remove" ? 0 : (set ? set->find(a.correctColor) : 0);
+        if (!set || (label == 0 && a.correctColor != "remove") || !wb.correctPixels(*a.correct, label)) {
+          std::fprintf(stderr, "chromaplan-snapshot: --correct: no color '%s' or no pixel in the box\n",
+                       a.correctColor.c_str());
+          return 1;
+        }
+        wb.pixelSelection = a.correct;
+      }
+      if (a.inspect) wb.inspectedPixel = a.inspect;
       if (!a.exportDir.empty()) {
         std::snprintf(wb.exportDirBuffer(), wb.exportDirBufferSize(), "%s", a.exportDir.c_str());
         std::string msg;

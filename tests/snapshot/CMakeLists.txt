@@ -174,6 +174,7 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_menu_focus none)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
+  chromaplan_add_gui_test(gui_map_corrections corrections)
   chromaplan_add_gui_test(gui_window_ui_scale ui-scale-ini SIZE 2400x1400
                           ARGS --ui-scale 1.5 --ini @OUTDIR@/gui_window_ui_scale.ini)
 endif()

@@ -1,6 +1,6 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
-#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini),
+#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections),
 #            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
@@ -74,6 +74,23 @@ elseif(CHECK STREQUAL "run")
   file(SIZE "${OUTDIR}/${NAME}.png" sz)
   if(sz LESS 20000)
     message(FATAL_ERROR "screenshot ${OUTDIR}/${NAME}.png looks blank (${sz} bytes)")
+  endif()
+elseif(CHECK STREQUAL "corrections")
+  # The script painted one pink correction and one removal: the JSON lists both, in order.
+  file(READ "${OUTDIR}/${NAME}_export/colors.json" json)
+  string(JSON n ERROR_VARIABLE e LENGTH "${json}" corrections)
+  if(e OR NOT n EQUAL 2)
+    message(FATAL_ERROR "colors.json has no 2 corrections (${n} ${e})")
+  endif()
+  string(JSON l0 GET "${json}" corrections 0 label)
+  string(JSON l1 GET "${json}" corrections 1 label)
+  math(EXPR i0 "${l0} - 1")
+  string(JSON name GET "${json}" colors ${i0} name)
+  if(NOT name STREQUAL "pink" OR NOT l1 EQUAL 0)
+    message(FATAL_ERROR "corrections are to '${name}' and label ${l1}, expected pink and 0")
+  endif()
+  if(NOT EXISTS "${OUTDIR}/${NAME}_export/colormap.cpmap")
+    message(FATAL_ERROR "export did not write colormap.cpmap")
   endif()
 elseif(CHECK STREQUAL "screenshot")
   set(png "${OUTDIR}/${NAME}.png")

@@ -240,5 +240,53 @@ TEST(WorldDocument, MissingFileIsFileNotFoundAndKeepsTheWorld) {
   EXPECT_EQ(doc.path(), kDefault);
 }
 
+// Map corrections (issue 11) share the undo history with world edits: one Ctrl+Z
+// undoes whichever came last, and they never make the world dirty.
+TEST(WorldDocument, MapCorrectionsAreUndoneInOrderWithWorldEdits) {
+  WorldDocument doc;
+  Recorder rec;
+  doc.load(kDefault);
+  doc.setListener(rec.listener());
+  const std::string id = doc.world().objects.at(0).id;
+  EXPECT_FALSE(doc.addCorrection({1, {}}, "nothing"));  // no cells: no step
+  EXPECT_FALSE(doc.canUndo());
+  ASSERT_TRUE(doc.addCorrection({2, {9, 3, 3}}, "add 2 cells to white"));
+  EXPECT_EQ(doc.mapEditor().corrections().at(0).cells, (std::vector<uint32_t>{3, 9}));
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(rec.count(DocumentChange::MapCorrections), 1);
+  ASSERT_TRUE(doc.moveObject(id, 0.1, 0));
+  ASSERT_TRUE(doc.addCorrection({0, {4}}, "remove 1 cells from the map"));
+  EXPECT_EQ(doc.undoLabel(), "remove 1 cells from the map");
+  const auto revision = doc.mapEditor().revision();
+
+  ASSERT_TRUE(doc.undo());  // the removal
+  EXPECT_EQ(doc.mapEditor().corrections().size(), 1u);
+  EXPECT_NE(doc.mapEditor().revision(), revision);
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(doc.undoLabel(), "move " + id);
+  EXPECT_EQ(doc.redoLabel(), "remove 1 cells from the map");
+  ASSERT_TRUE(doc.undo());  // the move
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(doc.mapEditor().corrections().size(), 1u);
+  ASSERT_TRUE(doc.undo());  // the first correction
+  EXPECT_TRUE(doc.mapEditor().corrections().empty());
+  EXPECT_FALSE(doc.undo());
+
+  ASSERT_TRUE(doc.redo());
+  ASSERT_TRUE(doc.redo());
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(doc.mapEditor().corrections().size(), 1u);
+  // A new edit drops what could be redone (the removal).
+  ASSERT_TRUE(doc.addCorrection({1, {7}}, "add 1 cells to green"));
+  EXPECT_FALSE(doc.canRedo());
+  EXPECT_FALSE(doc.redo());
+  EXPECT_EQ(doc.mapEditor().corrections().back().label, 1);
+  EXPECT_EQ(rec.count(DocumentChange::MapCorrections), 6);
+  // A new world forgets them.
+  doc.load(kDefault);
+  EXPECT_TRUE(doc.mapEditor().corrections().empty());
+  EXPECT_FALSE(doc.canUndo());
+}
+
 }  // namespace
 }  // namespace cp::views

@@ -17,6 +17,9 @@ void WorldDocument::set(const World& w, const std::string& path) {
   world_ = w;
   path_ = path;
   history_.clear();
+  mapEditor_.clear();
+  undoOrder_.clear();
+  redoOrder_.clear();
   pendingBefore_.reset();
   selected_ = -1;
   selectedColor_ = -1;
@@ -86,8 +89,14 @@ void WorldDocument::recheck() {
   notify(DocumentChange::World);
 }
 
+void WorldDocument::pushed(char kind) {
+  undoOrder_.push_back(kind);
+  redoOrder_.clear();
+}
+
 void WorldDocument::edit(const std::string& what, const std::function<void(World&)>& f) {
   history_.push(world_, what);
+  pushed('w');
   f(world_);
   uncommitted_ = false;
   recheck();
@@ -96,6 +105,7 @@ void WorldDocument::edit(const std::string& what, const std::function<void(World
 void WorldDocument::endContinuousEdit(const std::string& what, bool edited) {
   if (edited && pendingBefore_) {
     history_.push(*pendingBefore_, what);
+    pushed('w');
     uncommitted_ = false;
   }
   pendingBefore_.reset();
@@ -112,18 +122,56 @@ bool WorldDocument::moveObject(const std::string& id, double dx, double dy) {
   return true;
 }
 
-bool WorldDocument::undo() {
-  if (!history_.undo(world_)) return false;
-  uncommitted_ = false;
-  recheck();
+bool WorldDocument::addCorrection(color::MapCorrection c, const std::string& what) {
+  if (!mapEditor_.add(std::move(c), what)) return false;
+  pushed('m');
+  notify(DocumentChange::MapCorrections);
   return true;
 }
 
+// A step the history no longer holds (EditHistory drops the oldest past its limit) is skipped.
+bool WorldDocument::undo() {
+  while (!undoOrder_.empty()) {
+    const char kind = undoOrder_.back();
+    undoOrder_.pop_back();
+    if (kind == 'm' ? !mapEditor_.undo() : !history_.undo(world_)) continue;
+    redoOrder_.push_back(kind);
+    if (kind == 'm') {
+      notify(DocumentChange::MapCorrections);
+    } else {
+      uncommitted_ = false;
+      recheck();
+    }
+    return true;
+  }
+  return false;
+}
+
 bool WorldDocument::redo() {
-  if (!history_.redo(world_)) return false;
-  uncommitted_ = false;
-  recheck();
-  return true;
+  while (!redoOrder_.empty()) {
+    const char kind = redoOrder_.back();
+    redoOrder_.pop_back();
+    if (kind == 'm' ? !mapEditor_.redo() : !history_.redo(world_)) continue;
+    undoOrder_.push_back(kind);
+    if (kind == 'm') {
+      notify(DocumentChange::MapCorrections);
+    } else {
+      uncommitted_ = false;
+      recheck();
+    }
+    return true;
+  }
+  return false;
+}
+
+const std::string& WorldDocument::undoLabel() const {
+  if (!undoOrder_.empty() && undoOrder_.back() == 'm') return mapEditor_.undoLabel();
+  return history_.undoLabel();
+}
+
+const std::string& WorldDocument::redoLabel() const {
+  if (!redoOrder_.empty() && redoOrder_.back() == 'm') return mapEditor_.redoLabel();
+  return history_.redoLabel();
 }
 
 }  // namespace cp::views

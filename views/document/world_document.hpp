@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "chromaplan/views/document/edit_history.hpp"
+#include "chromaplan/views/document/map_editor.hpp"
 #include "chromaplan/world/constraints.hpp"
 #include "chromaplan/world/world.hpp"
 
@@ -19,6 +20,7 @@ namespace cp::views {
 enum class DocumentChange {
   World,           // the world's content (edit, undo, redo, load, a drag step)
   ColorSelection,  // selectedColor()
+  MapCorrections,  // mapEditor()'s corrections (add, undo, redo)
 };
 
 class WorldDocument {
@@ -60,9 +62,19 @@ class WorldDocument {
   // One discrete edit: snapshot for undo, apply, re-check constraints.
   void edit(const std::string& what, const std::function<void(World&)>& f);
   bool moveObject(const std::string& id, double dx, double dy);  // selects it; false if no such id
+  // Undo and redo the last world edit or map correction, whichever came last.
   bool undo();
   bool redo();
+  bool canUndo() const { return !undoOrder_.empty(); }
+  bool canRedo() const { return !redoOrder_.empty(); }
+  const std::string& undoLabel() const;
+  const std::string& redoLabel() const;
   const EditHistory& history() const { return history_; }
+
+  // Map corrections painted in the pixel inspector: one undo step each. They do not
+  // make the world dirty (the world file does not hold them; they are exported with the map).
+  bool addCorrection(color::MapCorrection c, const std::string& what);
+  const MapEditor& mapEditor() const { return mapEditor_; }
 
   // Continuous edits (a drag widget): the caller changes mutableWorld() in place and
   // calls worldChanged() after each step. beginContinuousEdit() snapshots the world
@@ -75,7 +87,8 @@ class WorldDocument {
 
  private:
   void notify(DocumentChange c) const;
-  void recheck();  // constraints, selection, listener
+  void recheck();          // constraints, selection, listener
+  void pushed(char kind);  // a new undo step of kind 'w' (world) or 'm' (map)
 
   World world_;
   std::string path_;
@@ -84,6 +97,8 @@ class WorldDocument {
   std::vector<ConstraintViolation> violations_;
   std::string checkError_;
   EditHistory history_;
+  MapEditor mapEditor_;
+  std::vector<char> undoOrder_, redoOrder_;  // 'w' or 'm' per step, the last on top
   std::optional<World> pendingBefore_;
   int selected_ = -1;
   int selectedColor_ = -1;

@@ -2,9 +2,20 @@
 // overlays: segmentation by the run's map at that time (alpha), ground-truth
 // labels, accepted pixels (candidate mask), the target region projected from the
 // world model, the planner's expected and found boxes, and recognised landmarks.
+// The pixel inspector (issue 11): hovering shows the pixel's Y, Cb, Cr, its label
+// and its Mahalanobis distance (sigma) to each color below the image, with a
+// crosshair on it; a click or a dragged box selects
+// pixels, which "Add to" / "Remove from map" turn into a map correction (undoable).
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/color_model.hpp"
+#include "chromaplan/views/run/pixel_inspector.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/vtk/vtk_texture_view.hpp"
@@ -15,6 +26,95 @@ namespace cp::views {
 namespace {
 ImU32 col(const Rgb& c, int a = 255) {
   return IM_COL32(c[0], c[1], c[2], a);
+}
+
+std::string labelName(const color::ColorModelSet* set, color::Label l) {
+  return l && set && l <= set->size() ? set->at(l).name : "(unknown)";
+}
+
+void drawOpenImage(Workbench& wb) {
+  if (!wb.showOpenImage) return;
+  ImGui::SetNextItemWidth(-140);
+  const bool enter =
+      ImGui::InputText("##image", wb.openImageBuf, sizeof wb.openImageBuf, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Open image") || enter) && wb.openImageBuf[0]) wb.openImage(wb.openImageBuf);
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) wb.showOpenImage = false;
+}
+
+// Click / drag selection and hover over the image at `o` drawn `scale` times its size.
+void track(Workbench& wb, const cv::Mat& img, ImVec2 o, float scale, ImVec2 size) {
+  static std::optional<cv::Point> dragStart;
+  ImGui::SetCursorScreenPos(o);
+  ImGui::InvisibleButton("##inspector", size);
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  const int px = static_cast<int>(std::floor((m.x - o.x) / scale)),
+            py = static_cast<int>(std::floor((m.y - o.y) / scale));
+  const cv::Point p(std::clamp(px, 0, img.cols - 1), std::clamp(py, 0, img.rows - 1));
+  if (ImGui::IsItemActivated()) dragStart = p;
+  if (dragStart && ImGui::IsItemActive()) {
+    wb.pixelSelection = cv::Rect(std::min(p.x, dragStart->x), std::min(p.y, dragStart->y),
+                                 std::abs(p.x - dragStart->x) + 1, std::abs(p.y - dragStart->y) + 1);
+  } else {
+    dragStart.reset();
+  }
+  if (ImGui::IsItemHovered()) wb.inspectedPixel = p;
+}
+
+// The inspected pixel's values, label and distances (one wrapped line each).
+void drawReadout(Workbench& wb, const cv::Mat& img) {
+  const color::ColorMap* map = wb.shownMap();
+  const auto set = wb.currentModels();
+  PixelInfo info;
+  if (!wb.inspectedPixel || !map || !set ||
+      !inspectPixel(img, wb.inspectedPixel->x, wb.inspectedPixel->y, *map, *set, info)) {
+    ImGui::TextDisabled("hover the image to inspect a pixel");
+    return;
+  }
+  ImGui::Text("pixel %d,%d  Y %d  Cb %d  Cr %d  label: %s", wb.inspectedPixel->x, wb.inspectedPixel->y, info.y, info.cb,
+              info.cr, labelName(set.get(), info.label).c_str());
+  std::string d = "Mahalanobis:";
+  char buf[64];
+  for (size_t k = 0; k < info.distance.size(); ++k) {
+    const std::string& name = set->at(static_cast<color::Label>(k + 1)).name;
+    if (info.distance[k] < 0)
+      std::snprintf(buf, sizeof buf, "  %s -", name.c_str());
+    else
+      std::snprintf(buf, sizeof buf, "  %s %.2f", name.c_str(), info.distance[k]);
+    d += buf;
+  }
+  ImGui::TextWrapped("%s", d.c_str());
+}
+
+// The selection's actions: add its pixels to a color, or remove them from the map.
+void drawCorrectionControls(Workbench& wb) {
+  const auto set = wb.currentModels();
+  if (!set) return;
+  static int target = 1;
+  target = std::clamp(target, 1, std::max<int>(1, static_cast<int>(set->size())));
+  const bool sel = wb.pixelSelection.has_value();
+  if (sel)
+    ImGui::Text("selected %dx%d at %d,%d", wb.pixelSelection->width, wb.pixelSelection->height, wb.pixelSelection->x,
+                wb.pixelSelection->y);
+  else
+    ImGui::TextDisabled("click or drag on the image to select pixels");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!sel || set->size() == 0);
+  ImGui::SetNextItemWidth(110);
+  if (set->size() > 0 && ImGui::BeginCombo("##target", set->at(static_cast<color::Label>(target)).name.c_str())) {
+    for (size_t k = 1; k <= set->size(); ++k)
+      if (ImGui::Selectable(set->at(static_cast<color::Label>(k)).name.c_str(), static_cast<int>(k) == target))
+        target = static_cast<int>(k);
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Add to color")) wb.correctPixels(*wb.pixelSelection, target);
+  ImGui::SameLine();
+  if (ImGui::Button("Remove from map")) wb.correctPixels(*wb.pixelSelection, 0);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%zu corrections (Ctrl+Z undoes)", wb.correctionCount());
 }
 }  // namespace
 
@@ -39,6 +139,7 @@ void drawCameraPanel(Workbench& wb) {
   ImGui::SameLine();
   ImGui::Checkbox("Objects", &ov.detections);
   if (changed) wb.invalidateCamera();
+  drawOpenImage(wb);
 
   const CameraFrameView& cam = wb.runState().camera;
   const unsigned int tex = wb.cameraTexture();
@@ -49,7 +150,7 @@ void drawCameraPanel(Workbench& wb) {
     return;
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float textH = ImGui::GetTextLineHeightWithSpacing();
+  const float textH = 4 * ImGui::GetFrameHeightWithSpacing();
   const float scale = std::max(0.1f, std::min(avail.x / cam.ycbcr.cols, (avail.y - textH) / cam.ycbcr.rows));
   const ImVec2 size(cam.ycbcr.cols * scale, cam.ycbcr.rows * scale);
   const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -77,8 +178,20 @@ void drawCameraPanel(Workbench& wb) {
   }
   if (ov.foundRegion && cam.foundRegion)
     rect(*cam.foundRegion, cam.found ? IM_COL32(0, 255, 255, 255) : IM_COL32(255, 140, 0, 255), 2.0f);
+  if (wb.pixelSelection) rect(*wb.pixelSelection, IM_COL32(255, 255, 0, 255), 1.5f);
+  if (wb.inspectedPixel) {  // a crosshair around the inspected pixel
+    const ImVec2 c = P(wb.inspectedPixel->x + 0.5f, wb.inspectedPixel->y + 0.5f);
+    const float r = std::max(4.0f, scale * 1.5f);
+    dl->AddLine(ImVec2(c.x - 2 * r, c.y), ImVec2(c.x - r, c.y), IM_COL32(255, 255, 255, 230), 1.5f);
+    dl->AddLine(ImVec2(c.x + r, c.y), ImVec2(c.x + 2 * r, c.y), IM_COL32(255, 255, 255, 230), 1.5f);
+    dl->AddLine(ImVec2(c.x, c.y - 2 * r), ImVec2(c.x, c.y - r), IM_COL32(255, 255, 255, 230), 1.5f);
+    dl->AddLine(ImVec2(c.x, c.y + r), ImVec2(c.x, c.y + 2 * r), IM_COL32(255, 255, 255, 230), 1.5f);
+  }
   dl->PopClipRect();
+  track(wb, cam.ycbcr, o, scale, size);
   ImGui::TextDisabled("%dx%d  %s", cam.ycbcr.cols, cam.ycbcr.rows, cam.caption.c_str());
+  drawReadout(wb, cam.ycbcr);
+  drawCorrectionControls(wb);
   ImGui::End();
 }
 

@@ -1,7 +1,8 @@
 // Colors panel: per schedule color the Gaussian at the current frame (mean,
 // sigma, pixel count), validity and turn outcome, and a plot of the pixels
 // learnt per color over the run with a marker at the current time. Clicking a
-// row selects that color workbench-wide (Workbench::selectColor).
+// row selects that color workbench-wide (Workbench::selectColor). Above the table:
+// how many map corrections (issue 11) the shown map carries.
 #include <imgui.h>
 
 #include <algorithm>
@@ -60,6 +61,9 @@ void drawColorsTablePanel(Workbench& wb) {
   const World& w = wb.world();
   const auto& gs = wb.runState().gaussians;
   const auto& prog = wb.runState().progress;
+  ImGui::Text("corrections: %zu", wb.correctionCount());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("map corrections painted in the Camera panel's pixel inspector (and those of a loaded map)");
   const float plotH = wb.timeline() ? std::max(60.0f, ImGui::GetContentRegionAvail().y * 0.35f) : 0.0f;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_SizingStretchProp;

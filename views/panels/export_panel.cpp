@@ -1,6 +1,7 @@
 // Export panel: the color models at the current frame (or the loaded map for a
 // camera stream) in every run-output format of the color-format registry
-// (writeColorMapExports), a stats JSON, and PNG snapshots of a view. Every file
+// (writeColorMapExports), a stats JSON, and PNG snapshots of a view. The map
+// corrections painted in the Camera panel go with them (Workbench::exportBundle). Every file
 // is written atomically; existing files need confirmation.
 #include <imgui.h>
 
@@ -83,6 +84,9 @@ void drawExportPanel(Workbench& wb) {
     ImGui::TextDisabled("nothing to export yet: run learning or open a log / color map");
   else if (wb.timeline())
     ImGui::TextDisabled("exports the models at frame %d (t %.2f s)", wb.frame(), wb.runState().time);
+  if (have && wb.correctionCount() > 0)
+    ImGui::TextDisabled("with %zu map corrections (in every table; listed in colormap.cpmap and the JSON)",
+                        wb.correctionCount());
   if (!wb.statusMessage.empty()) ImGui::TextWrapped("%s", wb.statusMessage.c_str());
   ImGui::End();
 }
