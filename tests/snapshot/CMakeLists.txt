@@ -86,6 +86,12 @@ chromaplan_add_snapshot_test(NAME all_select_yellow  WORLD worlds/default.json V
 chromaplan_add_snapshot_test(NAME editor_violation   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation.png ARGS --select beacon_blue_pink --no-run)
 chromaplan_add_snapshot_test(NAME editor_violation_green WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_green.png ARGS --select beacon_blue_pink --after-color green)
 chromaplan_add_snapshot_test(NAME editor_violation_end   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_end.png ARGS --select beacon_blue_pink --end)
+# Map corrections (issue 11 item 1): a box of the wall painted pink (every pixel sharing its
+# cells turns pink), the inspector's crosshair and readout on a pixel, and the corrected
+# map's slice at that pixel's luma.
+chromaplan_add_snapshot_test(NAME camera_corrected   WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_corrected.png ARGS --end --correct 90,10,40,20=pink --inspect 100,20)
+chromaplan_add_snapshot_test(NAME colorspace_corrected WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_corrected.png ARGS --end --correct 90,10,40,20=pink --map-slice 129)
+chromaplan_add_snapshot_test(NAME negative_uncorrected WORLD worlds/default.json VIEW camera   SIZE 640x480  BASELINE camera_corrected.png EXPECT_DIFFERENT ARGS --end --inspect 100,20)
 # Replays of the fixture's run log (the planner re-run over the logged frames). The
 # camera replay shares the live run's baseline: replaying must reproduce the live pixels.
 chromaplan_add_snapshot_test(NAME replay_all_end     LOG VIEW all        SIZE 1280x720 BASELINE replay_all_end.png ARGS --end)

@@ -114,7 +114,8 @@ void drawCorrectionControls(Workbench& wb) {
   if (ImGui::Button("Remove from map")) wb.correctPixels(*wb.pixelSelection, 0);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextDisabled("%zu corrections (Ctrl+Z undoes)", wb.correctionCount());
+  ImGui::TextDisabled("%zu corrections", wb.correctionCount());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("map corrections: Edit > Undo (Ctrl+Z) takes the last one back");
 }
 }  // namespace
 
