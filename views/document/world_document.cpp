@@ -129,13 +129,16 @@ bool WorldDocument::addCorrection(color::MapCorrection c, const std::string& wha
   return true;
 }
 
+// Moves the top step of `from` to `to` (undo: from the undo order to the redo order).
 // A step the history no longer holds (EditHistory drops the oldest past its limit) is skipped.
-bool WorldDocument::undo() {
-  while (!undoOrder_.empty()) {
-    const char kind = undoOrder_.back();
-    undoOrder_.pop_back();
-    if (kind == 'm' ? !mapEditor_.undo() : !history_.undo(world_)) continue;
-    redoOrder_.push_back(kind);
+bool WorldDocument::step(std::vector<char>& from, std::vector<char>& to, bool undo) {
+  while (!from.empty()) {
+    const char kind = from.back();
+    from.pop_back();
+    const bool done = kind == 'm' ? (undo ? mapEditor_.undo() : mapEditor_.redo())
+                                  : (undo ? history_.undo(world_) : history_.redo(world_));
+    if (!done) continue;
+    to.push_back(kind);
     if (kind == 'm') {
       notify(DocumentChange::MapCorrections);
     } else {
@@ -147,21 +150,12 @@ bool WorldDocument::undo() {
   return false;
 }
 
+bool WorldDocument::undo() {
+  return step(undoOrder_, redoOrder_, true);
+}
+
 bool WorldDocument::redo() {
-  while (!redoOrder_.empty()) {
-    const char kind = redoOrder_.back();
-    redoOrder_.pop_back();
-    if (kind == 'm' ? !mapEditor_.redo() : !history_.redo(world_)) continue;
-    undoOrder_.push_back(kind);
-    if (kind == 'm') {
-      notify(DocumentChange::MapCorrections);
-    } else {
-      uncommitted_ = false;
-      recheck();
-    }
-    return true;
-  }
-  return false;
+  return step(redoOrder_, undoOrder_, false);
 }
 
 const std::string& WorldDocument::undoLabel() const {

@@ -89,6 +89,7 @@ class WorldDocument {
   void notify(DocumentChange c) const;
   void recheck();          // constraints, selection, listener
   void pushed(char kind);  // a new undo step of kind 'w' (world) or 'm' (map)
+  bool step(std::vector<char>& from, std::vector<char>& to, bool undo);
 
   World world_;
   std::string path_;
