@@ -86,6 +86,12 @@ chromaplan_add_snapshot_test(NAME all_select_yellow  WORLD worlds/default.json V
 chromaplan_add_snapshot_test(NAME editor_violation   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation.png ARGS --select beacon_blue_pink --no-run)
 chromaplan_add_snapshot_test(NAME editor_violation_green WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_green.png ARGS --select beacon_blue_pink --after-color green)
 chromaplan_add_snapshot_test(NAME editor_violation_end   WORLD tests/data/snapshot_violation.json VIEW editor SIZE 800x500 BASELINE editor_violation_end.png ARGS --select beacon_blue_pink --end)
+# Map corrections (issue 11 item 1): a box of the wall painted pink (every pixel sharing its
+# cells turns pink), the inspector's crosshair and readout on a pixel, and the corrected
+# map's slice at that pixel's luma.
+chromaplan_add_snapshot_test(NAME camera_corrected   WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_corrected.png ARGS --end --correct 90,10,40,20=pink --inspect 100,20)
+chromaplan_add_snapshot_test(NAME colorspace_corrected WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_corrected.png ARGS --end --correct 90,10,40,20=pink --map-slice 129)
+chromaplan_add_snapshot_test(NAME negative_uncorrected WORLD worlds/default.json VIEW camera   SIZE 640x480  BASELINE camera_corrected.png EXPECT_DIFFERENT ARGS --end --inspect 100,20)
 # Replays of the fixture's run log (the planner re-run over the logged frames). The
 # camera replay shares the live run's baseline: replaying must reproduce the live pixels.
 chromaplan_add_snapshot_test(NAME replay_all_end     LOG VIEW all        SIZE 1280x720 BASELINE replay_all_end.png ARGS --end)
@@ -126,6 +132,9 @@ chromaplan_add_usage_test(snapshot_unknown       chromaplan-snapshot 2 "unknown 
 chromaplan_add_usage_test(snapshot_no_out        chromaplan-snapshot 2 "--out" ${w})
 chromaplan_add_usage_test(snapshot_two_worlds    chromaplan-snapshot 2 "expected one WORLD or LOG" ${w} ${w} --out ${o})
 chromaplan_add_usage_test(snapshot_help          chromaplan-snapshot 0 "usage: chromaplan-snapshot" --help)
+chromaplan_add_usage_test(snapshot_correct       chromaplan-snapshot 2 "option --correct expects X,Y,W,H=COLOR" ${w} --correct 1,2,3=pink --out ${o})
+chromaplan_add_usage_test(snapshot_correct_empty chromaplan-snapshot 2 "option --correct expects" ${w} --correct 1,2,0,4=pink --out ${o})
+chromaplan_add_usage_test(snapshot_inspect       chromaplan-snapshot 2 "option --inspect expects X,Y, got '1,x'" ${w} --inspect 1,x --out ${o})
 chromaplan_add_usage_test(gui_benchmark_abc      chromaplan-gui 2 "option --benchmark-frames expects an integer, got 'abc'" --benchmark-frames abc)
 chromaplan_add_usage_test(gui_benchmark_zero     chromaplan-gui 2 "option --benchmark-frames expects a positive integer" --benchmark-frames 0)
 chromaplan_add_usage_test(gui_seed               chromaplan-gui 2 "option --seed" --seed x1)
@@ -174,6 +183,7 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_menu_focus none)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
+  chromaplan_add_gui_test(gui_map_corrections corrections)
   chromaplan_add_gui_test(gui_window_ui_scale ui-scale-ini SIZE 2400x1400
                           ARGS --ui-scale 1.5 --ini @OUTDIR@/gui_window_ui_scale.ini)
 endif()
