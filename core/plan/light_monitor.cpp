@@ -1,5 +1,6 @@
 #include "chromaplan/plan/light_monitor.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace cp {
@@ -19,16 +20,19 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
       lastCalm_.push_back(-1e9);
     }
     const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
+    const double ratio = std::max(1.0, e.sumY / static_cast<double>(e.pixels) - 16.0) / std::max(1.0, e.modelY - 16.0);
+    const bool off = share >= opt_.alarmFraction || ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio;
     const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
     if (share < opt_.calmFraction) lastCalm_[k] = t;
     if (!wasArmed) continue;
     ++armed;
-    diverging += share >= opt_.alarmFraction;
+    diverging += off;
     pixels += e.pixels;
     outside += e.outside;
     counted.push_back(&e);
   }
-  if (armed == 0 || pixels < opt_.minPixels) return false;  // no evidence: the run neither grows nor ends
+  if (armed < std::max(1, opt_.minColors) || pixels < opt_.minPixels)
+    return false;  // no evidence: the run neither grows nor ends
   lastFraction_ = static_cast<double>(outside) / static_cast<double>(pixels);
   if (diverging < armed) {
     runStart_ = -1;
@@ -46,8 +50,9 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
   trigger_ = buf;
   bool first = true;
   for (const ColorEvidence* e : counted) {
-    std::snprintf(buf, sizeof buf, "%s%s %.0f%%", first ? "" : ", ", e->color.c_str(),
-                  100.0 * static_cast<double>(e->outside) / static_cast<double>(e->pixels));
+    std::snprintf(buf, sizeof buf, "%s%s %.0f%% outside, Y x%.2f", first ? "" : ", ", e->color.c_str(),
+                  100.0 * static_cast<double>(e->outside) / static_cast<double>(e->pixels),
+                  std::max(1.0, e->sumY / static_cast<double>(e->pixels) - 16.0) / std::max(1.0, e->modelY - 16.0));
     trigger_ += buf;
     first = false;
   }

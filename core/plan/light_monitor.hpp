@@ -14,10 +14,12 @@ namespace cp {
 
 struct LightMonitorOptions {
   double outsideBound = 3.5;    // Mahalanobis distance beyond which a pixel is "outside" its color
-  double alarmFraction = 0.45;  // a frame diverges when this share of its sampled pixels is outside
+  double alarmFraction = 0.45;  // a color diverges when this share of its sampled pixels is outside,
+  double lumaRatio = 1.4;       // or when their mean Y (above black, 16) is this factor off its model's
   double sustain = 1.0;         // robot seconds of diverging frames, with no calm frame between
   int minFrames = 3;            // and at least this many of them
   int minPixels = 150;          // a frame with fewer sampled pixels is no evidence either way
+  int minColors = 2;            // armed colors a frame needs: one color alone may just be a shadow
   double calmFraction = 0.3;    // a color whose share outside is below this matched its regions
   double calmWindow = 10.0;     // robot seconds a calm frame keeps its color armed
 };
@@ -25,6 +27,8 @@ struct LightMonitorOptions {
 struct ColorEvidence {
   std::string color;
   int64_t pixels = 0, outside = 0;
+  double sumY = 0;    // of the sampled pixels
+  double modelY = 0;  // the color's learnt mean Y
 };
 
 class LightMonitor {

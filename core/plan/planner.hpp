@@ -91,7 +91,10 @@ struct PlannerOptions {
   // this long (robot seconds) before Done, so a change of light can be detected and
   // the colors relearnt. 0: Done at once, as in the paper.
   double watchTime = 0;
-  bool detectLightChange = true;  // watch known regions for a change of light (also while learning)
+  // Watch known regions for a change of light (also while learning), only in runs
+  // with a watch: a false alarm would otherwise cost an ordinary run its colors
+  // (see docs/results/illumination-change.md for the measured false-alarm rate).
+  bool detectLightChange = true;
   // Beyond the paper: geometry-gated refinement. While the estimate's spread is below
   // localizedSd / localizedHeadingSd, pixels well inside known colors' projected regions
   // update those colors' Gaussians (gated, with forgetting); one color at most every

@@ -38,9 +38,10 @@ std::vector<bool> Planner::learningKnown() const {
 void Planner::observeKnownRegions(const Tick& t) {
   // While relearning, the models in use are the ones the light made wrong: they
   // neither refine nor raise another alarm until the episode ends.
-  if (!t.haveImage || state_.relearning || (!opt_.refine && !opt_.detectLightChange)) return;
+  const bool detect = opt_.detectLightChange && opt_.watchTime > 0;
+  if (!t.haveImage || state_.relearning || (!opt_.refine && !detect)) return;
   const bool confident = localizedWell(1.0);
-  if (!confident && !(opt_.detectLightChange && localizedWell(2.0))) return;
+  if (!confident && !(detect && localizedWell(2.0))) return;
   std::vector<bool> known(world_.colors.size(), false);
   for (const auto& p : progress_) known[p.colorIndex] = p.learnt && p.valid && models_.inMap(labelOf(p.colorIndex));
   if (std::none_of(known.begin(), known.end(), [](bool k) { return k; })) return;
@@ -53,19 +54,21 @@ void Planner::observeKnownRegions(const Tick& t) {
   if (confident)
     for (const auto& s : samples) ++regionEvidence_[s.regionIndex];
 
-  if (opt_.detectLightChange) {
+  if (detect) {
     std::vector<ColorEvidence> ev(world_.colors.size());
     const double b2 = opt_.lightMonitor.outsideBound * opt_.lightMonitor.outsideBound;
     for (const auto& s : samples) {
       ColorEvidence& e = ev[s.colorIndex];
       e.color = world_.colors[s.colorIndex].name;
       const color::Label label = labelOf(s.colorIndex);
+      e.modelY = models_.at(label).stats.mean(0);
       for (int y = 0; y < s.mask.rows; ++y) {
         const uint8_t* m = s.mask.ptr<uint8_t>(y);
         const uint8_t* p = t.frame.image.ptr<uint8_t>(y);
         for (int x = 0; x < s.mask.cols; ++x) {
           if (!m[x]) continue;
           ++e.pixels;
+          e.sumY += p[3 * x];
           e.outside += models_.mahalanobis2(label, p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
         }
       }
