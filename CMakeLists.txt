@@ -52,6 +52,16 @@ add_subdirectory(core)
 add_subdirectory(views)  # the GUI-free document always; the GUI only with CHROMAPLAN_BUILD_GUI
 add_subdirectory(app)
 
+# Install: the executables to bin/; the worlds and assets/ (icon, layout, sample photos)
+# to share/chromaplan, where an installed GUI finds them from its own bin/ directory
+# (views/asset_paths.cpp). The UI font stays in fonts-dejavu-core (views/views.cmake).
+include(GNUInstallDirs)
+install(TARGETS chromaplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET chromaplan-gui)
+  install(TARGETS chromaplan-gui chromaplan-snapshot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY assets worlds DESTINATION ${CMAKE_INSTALL_DATADIR}/chromaplan PATTERN "*.py" EXCLUDE)
+
 if(CHROMAPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev libimgui-dev libstb-dev libfreetype-dev libglfw3-dev libosmesa6-dev
+  fonts-dejavu-core
   xvfb xauth
   clang clang-format clang-tidy libclang-rt-14-dev
 )

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "chromaplan/views/asset_paths.hpp"
+
 namespace cp::views {
 
 namespace {
@@ -54,8 +56,7 @@ ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float
     scale_ = *iniScale_;
     chosen_ = true;
   }
-  // At 1 the atlas and style stay ImGui's defaults (the snapshot baselines are drawn so).
-  if (std::fabs(scale_ - 1.0f) > 0.01f) applyScale(scale_);
+  applyScale(scale_);
   ctx_.initImGuiPlatform();
   ImGui_ImplOpenGL2_Init();
 }
@@ -63,10 +64,21 @@ ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float
 void ImGuiSession::applyScale(float s) {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
-  // Rasterize the default font at the scaled size (crisper than FontGlobalScale).
-  ImFontConfig cfg;
-  cfg.SizePixels = std::round(13.0f * s);
-  io.Fonts->AddFontDefault(&cfg);
+  // Rasterize the font at the scaled size (crisp, unlike FontGlobalScale's stretching).
+  const std::string ttf = uiFontPath();
+  ImFont* font = nullptr;
+  if (!ttf.empty()) font = io.Fonts->AddFontFromFileTTF(ttf.c_str(), std::round(kFontPixels * s));
+  if (!font) {
+    static bool told = false;  // once, not at every scale change
+    if (!told)
+      std::fprintf(stderr, "chromaplan: UI font %s; using ImGui's bitmap font (apt-get install fonts-dejavu-core)\n",
+                   ttf.empty() ? "DejaVuSans.ttf was not found at build time or is gone" : "could not be read");
+    told = true;
+    ImFontConfig cfg;
+    cfg.SizePixels = std::round(13.0f * s);
+    io.Fonts->AddFontDefault(&cfg);
+  }
+  fontFile_ = font ? ttf : std::string();
   ImGuiStyle style;
   ImGui::StyleColorsDark(&style);
   style.ScaleAllSizes(s);

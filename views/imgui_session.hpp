@@ -19,17 +19,22 @@ class ImGuiSession {
   void beginFrame();  // platform + renderer NewFrame, ImGui::NewFrame
   void endFrame();    // clears the default framebuffer, renders ImGui into it
 
-  // Font size and widget sizes (1 = ImGui's 13 px font). A chosen scale is applied before
+  // Font size and widget sizes: 1 = the UI font (asset_paths.hpp) at kFontPixels, or ImGui's
+  // 13 px bitmap font when it is missing. A chosen scale is applied before
   // the next frame and saved in the ini file ("[Chromaplan][Settings]", UiScale=).
   float uiScale() const { return scale_; }
+  // The TTF file the UI font was read from, "" for ImGui's bitmap font.
+  const std::string& fontFile() const { return fontFile_; }
   void setUiScale(float s);
   static constexpr float kMinUiScale = 0.5f, kMaxUiScale = 4.0f;
+  static constexpr float kFontPixels = 14.0f;
 
  private:
   void applyScale(float s);  // fonts and style; outside a frame
 
   RenderContext& ctx_;
   std::string ini_;
+  std::string fontFile_;
   float scale_ = 1.0f;
   bool chosen_ = false;            // a scale from --ui-scale, the View menu or the ini file
   std::optional<float> iniScale_;  // read by the settings handler

@@ -40,6 +40,29 @@ file(GLOB CHROMAPLAN_VIEWS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/panels/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/backend/render_context.cpp)
 add_library(chromaplan_views STATIC ${CHROMAPLAN_VIEWS_SOURCES})
+
+# UI font: DejaVu Sans from Debian's fonts-dejavu-core (scripts/install-deps.sh), found
+# now and used where it is. It is not copied into assets/fonts or the install: Debian
+# keeps one packaged copy of each font so that fixes reach every program (lintian flags
+# a bundled duplicate), and a copied TTF would be a second, unpatched one. Missing: ImGui's bitmap font, said here
+# and on stderr at start (views/imgui_session.cpp).
+find_file(CHROMAPLAN_UI_FONT DejaVuSans.ttf
+  PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF /usr/share/fonts/dejavu
+  DOC "TrueType UI font of the GUI (empty: ImGui's built-in bitmap font)")
+if(CHROMAPLAN_UI_FONT)
+  message(STATUS "GUI font: ${CHROMAPLAN_UI_FONT}")
+else()
+  set(CHROMAPLAN_UI_FONT "")
+  message(WARNING "DejaVuSans.ttf not found (apt-get install fonts-dejavu-core): the GUI falls back to "
+                  "ImGui's bitmap font, which is blurry when scaled")
+endif()
+# Data lookup (views/asset_paths.cpp): an installed binary finds <prefix>/share/chromaplan
+# from its own bin/ directory; one in the build tree uses the source tree
+# (CHROMAPLAN_SOURCE_DIR, defined by chromaplan_util).
+include(GNUInstallDirs)
+file(RELATIVE_PATH CHROMAPLAN_BIN_TO_DATA /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/chromaplan)
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/asset_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CHROMAPLAN_UI_FONT=\"${CHROMAPLAN_UI_FONT}\";CHROMAPLAN_BIN_TO_DATA=\"${CHROMAPLAN_BIN_TO_DATA}\"")
 target_link_libraries(chromaplan_views
   PUBLIC chromaplan_views_document chromaplan_views_run chromaplan_core chromaplan_imgui ${VTK_LIBRARIES}
   PRIVATE chromaplan_warnings)

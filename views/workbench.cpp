@@ -24,7 +24,8 @@ Workbench::Workbench(const WorkbenchOptions& opt)
       colorSpace_(std::make_unique<ColorSpaceView>()),
       cameraTex_(std::make_unique<GlTexture>()),
       sliceTex_(std::make_unique<GlTexture>()) {
-  for (const PanelSpec& s : panelTable()) visible(s.panel) = s.rects[static_cast<size_t>(opt.layout)].shown();
+  const PanelRects start = opt.rects ? *opt.rects : tableLayout(opt.layout);
+  for (const PanelSpec& s : panelTable()) visible(s.panel) = start[static_cast<size_t>(s.panel)].shown();
   if (opt.layout == Layout::Editor) field_->setTopDown(true);
   field_->setDragEnabled(true);
   doc_.setListener([this](DocumentChange c) { onDocumentChange(c); });

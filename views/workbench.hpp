@@ -38,6 +38,9 @@ struct WorkbenchOptions {
   // the user's arrangement persists through imgui.ini.
   bool fixedLayout = false;
   bool menuBar = true;
+  // Placement instead of the layout's column of the panel table (the interactive GUI's
+  // assets/layout/default.ini); the panels it hides start hidden.
+  std::optional<PanelRects> rects;
 };
 
 // A PNG of the framebuffer (or a panel of it) the executable writes after rendering.

@@ -14,6 +14,4 @@ target_link_libraries(chromaplan-snapshot PRIVATE
   ${CHROMAPLAN_OSMESA_LIBRARY} chromaplan_views_osmesa chromaplan_views chromaplan_app_common chromaplan_warnings)
 # Export the glX* overrides from the executable so libGLEW (loaded by VTK) binds to them.
 set_target_properties(chromaplan-snapshot PROPERTIES ENABLE_EXPORTS ON)
-# Default world and world lookup for logs (worlds/<name>.json under the source tree).
-target_compile_definitions(chromaplan-gui PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_definitions(chromaplan-snapshot PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The default world, worlds named by logs, the font, icon and layout: views/asset_paths.hpp.

@@ -5,19 +5,17 @@
 
 #include <string>
 
+#include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "common/args.hpp"
 
 namespace cp::gui {
 
-// The default world and the worlds a log names are looked up under the source tree
-// when they are not found from the working directory.
-inline std::string sourceDir() {
-#ifdef CHROMAPLAN_SOURCE_DIR
-  return CHROMAPLAN_SOURCE_DIR;
-#else
-  return ".";
-#endif
+// The default world and the worlds a log names are looked up under the data directory
+// (the install's share/chromaplan, or the source tree) when they are not found from the
+// working directory.
+inline std::string dataDir() {
+  return views::dataDir();
 }
 
 // A positional argument ending in .cplog is replayed; anything else is a world.

@@ -98,7 +98,7 @@ Options parse(int argc, char** argv) {
 }
 
 std::string defaultWorld() {
-  return cp::gui::sourceDir() + "/worlds/default.json";
+  return cp::gui::dataDir() + "/worlds/default.json";
 }
 
 }  // namespace
@@ -122,11 +122,23 @@ int main(int argc, char** argv) {
     if (a.uiScale > 0) session.setUiScale(static_cast<float>(a.uiScale));
     int rc = 0;
     {
-      cp::views::Workbench wb;
+      // First-use placement of the panels (imgui.ini, once written, wins): assets/layout.
+      cp::views::WorkbenchOptions wo;
+      if (const std::string layout = cp::views::assetPath("layout/default.ini"); layout.empty()) {
+        std::fprintf(stderr, "chromaplan-gui: no %s/assets/layout/default.ini; using the built-in layout\n",
+                     cp::views::dataDir().c_str());
+      } else {
+        try {
+          wo.rects = cp::views::readLayoutFile(layout);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "chromaplan-gui: %s; using the built-in layout\n", e.what());
+        }
+      }
+      cp::views::Workbench wb(wo);
       std::string err;
       const bool log = cp::gui::isRunLog(a.world);
       std::string world = a.world.empty() ? defaultWorld() : a.world;
-      if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()});
+      if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::dataDir()});
       // On failure the Workbench shows the error in a modal; there is no world to run.
       const bool loaded = wb.loadWorldFile(world, &err);
       if (!loaded) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());

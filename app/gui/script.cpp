@@ -6,11 +6,13 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
@@ -228,6 +230,17 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (!session_) return fail("no ImGui session");
         if (std::fabs(session_->uiScale() - number(w[1])) > 1e-3)
           return fail("UI scale is " + std::to_string(session_->uiScale()) + ", expected " + w[1]);
+      } else if (c == "expect-ui-font" && need(2)) {
+        if (!session_) return fail("no ImGui session");
+        const std::string f = session_->fontFile();
+        const std::string got = f.empty() ? "bitmap" : std::filesystem::path(f).filename().string();
+        if (got != w[1]) return fail("UI font is " + (f.empty() ? got : f) + ", expected " + w[1]);
+      } else if (c == "expect-window-icon" && need(1)) {
+        if (!ctx_ || ctx_->windowIconCount() == 0) return fail("the window has no icon");
+      } else if (c == "expect-data-dir" && need(2)) {
+        std::error_code ec;
+        if (!std::filesystem::equivalent(views::dataDir(), w[1], ec))
+          return fail("data directory is " + views::dataDir() + ", expected " + w[1]);
       } else if (c == "fail" && w.size() >= 2) {
         return fail(rest(w, 1));
       } else if (c == "quit" && need(1)) {

@@ -11,6 +11,8 @@
 //   expect-modal TITLE... | expect-no-modal | expect-status TEXT... (a part of the status line)
 //   expect-playing on|off | expect-dirty on|off | expect-stale on|off
 //   expect-window-within W H (framebuffer pixels) | ui-scale S (View > UI scale) | expect-ui-scale S
+//   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
+//   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)
 //   fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once

@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       std::string err;
       const bool log = cp::gui::isRunLog(a.world);
       const std::string world =
-          log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()}) : a.world;
+          log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::dataDir()}) : a.world;
       if (!wb.loadWorldFile(world, &err)) {
         std::fprintf(stderr, "chromaplan-snapshot: %s\n", err.c_str());
         return 1;

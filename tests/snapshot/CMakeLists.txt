@@ -174,6 +174,13 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_menu_focus none)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
+  # `cmake --install` into a fresh prefix: the installed chromaplan, chromaplan-snapshot and
+  # chromaplan-gui run from outside the tree and find the installed assets (font, icon, layout).
+  add_test(NAME views.install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+            -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
+  set_tests_properties(views.install PROPERTIES LABELS views TIMEOUT 300)
   chromaplan_add_gui_test(gui_window_ui_scale ui-scale-ini SIZE 2400x1400
                           ARGS --ui-scale 1.5 --ini @OUTDIR@/gui_window_ui_scale.ini)
 endif()

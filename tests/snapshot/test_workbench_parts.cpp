@@ -3,11 +3,15 @@
 // screen and not overlapping) and the CPU side of the camera and map-slice textures.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/color_model.hpp"
+#include "chromaplan/util/errors.hpp"
+#include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/camera_image.hpp"
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/run_player.hpp"
@@ -128,6 +132,44 @@ TEST(PanelTable, EveryPanelOnceAndLayoutsTileTheScreen) {
   }
   EXPECT_EQ(layoutFromString("editor"), Layout::Editor);
   EXPECT_EQ(layoutFromString("Editor"), std::nullopt);
+}
+
+// The shipped default layout is the snapshots' "all" layout, so the README's
+// screenshots show what a new user's first start shows.
+TEST(LayoutFile, DefaultLayoutIsTheSnapshotLayout) {
+  const std::string path = assetPath("layout/default.ini");
+  ASSERT_FALSE(path.empty()) << "no assets/layout/default.ini under " << dataDir();
+  const PanelRects file = readLayoutFile(path), table = tableLayout(Layout::All);
+  for (const PanelSpec& s : panelTable()) {
+    const PanelRect &a = file[static_cast<size_t>(s.panel)], &b = table[static_cast<size_t>(s.panel)];
+    EXPECT_FLOAT_EQ(a.x, b.x) << s.title;
+    EXPECT_FLOAT_EQ(a.y, b.y) << s.title;
+    EXPECT_FLOAT_EQ(a.w, b.w) << s.title;
+    EXPECT_FLOAT_EQ(a.h, b.h) << s.title;
+  }
+}
+
+std::string layoutError(const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / "chromaplan_layout_test.ini").string();
+  std::ofstream(path) << text;
+  try {
+    readLayoutFile(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LayoutFile, BadLinesNameTheFileAndLine) {
+  std::string all = "[Layout]\n";
+  for (const PanelSpec& s : panelTable()) all += std::string(s.title) + " = 0 0 0 0\n";
+  EXPECT_EQ(layoutError(all), "");  // every panel hidden is a layout
+  EXPECT_NE(layoutError("[Layout]\nField 3D = 0 0 1\n").find(":2: panel 'Field 3D': expected four fractions"),
+            std::string::npos);
+  EXPECT_NE(layoutError("# x\n[Layout]\nNope = 0 0 1 1\n").find(":3: unknown panel 'Nope'"), std::string::npos);
+  EXPECT_NE(layoutError("[Layout]\nCamera = 0.5 0 0.6 1\n").find(":2: panel 'Camera': the rectangle must lie"),
+            std::string::npos);
+  EXPECT_NE(layoutError("[Layout]\nCamera = 0 0 1 1\n").find("no line for panel"), std::string::npos);
 }
 
 TEST(CameraImage, AcceptedPixelsAreTintedAndEmptyFramesGiveNothing) {

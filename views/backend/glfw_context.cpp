@@ -4,11 +4,16 @@
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
+#include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 
 namespace cp::views {
@@ -37,6 +42,7 @@ class GlfwContext final : public RenderContext {
       throw std::runtime_error("glfwCreateWindow failed");
     }
     clampToWorkArea();
+    setIcon();
     if (opt.visible) glfwShowWindow(win_);
     glfwMakeContextCurrent(win_);
     glfwSwapInterval(opt.vsync ? 1 : 0);
@@ -71,6 +77,7 @@ class GlfwContext final : public RenderContext {
     return sx > 0 ? sx : 1.0f;
   }
   void* nativeWindow() const override { return win_; }
+  int windowIconCount() const override { return iconSizes_; }
   void injectKey(int key, bool down) override {
     if (down)
       held_.insert(key);
@@ -109,8 +116,31 @@ class GlfwContext final : public RenderContext {
     glfwSetWindowPos(win_, wx + left, wy + top);
   }
 
+  // assets/icons/chromaplan-N.png (drawn by assets/icons/make_icon.py), every size found:
+  // the window manager picks the one closest to what it shows. None found: GLFW's default.
+  void setIcon() {
+    std::vector<cv::Mat> rgba;
+    for (const int n : {16, 32, 48, 64, 128, 256}) {
+      const std::string path = assetPath("icons/chromaplan-" + std::to_string(n) + ".png");
+      if (path.empty()) continue;
+      cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+      if (m.empty() || m.type() != CV_8UC4) continue;
+      cv::cvtColor(m, m, cv::COLOR_BGRA2RGBA);
+      rgba.push_back(m);
+    }
+    if (rgba.empty()) {
+      std::fprintf(stderr, "chromaplan: no window icon under %s/assets/icons\n", dataDir().c_str());
+      return;
+    }
+    std::vector<GLFWimage> images;
+    for (cv::Mat& m : rgba) images.push_back(GLFWimage{m.cols, m.rows, m.data});
+    glfwSetWindowIcon(win_, static_cast<int>(images.size()), images.data());
+    iconSizes_ = static_cast<int>(images.size());
+  }
+
   std::set<int> held_;
   GLFWwindow* win_ = nullptr;
+  int iconSizes_ = 0;
 };
 
 }  // namespace

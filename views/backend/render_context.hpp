@@ -48,6 +48,8 @@ class RenderContext {
   virtual int framebufferHeight() const = 0;
   // Monitor content scale (HiDPI); 1 off-screen.
   virtual float contentScale() const = 0;
+  // Sizes of the window icon set on the window (assets/icons); 0 off-screen or without one.
+  virtual int windowIconCount() const { return 0; }
   // Native window handle (GLFWwindow*) or nullptr.
   virtual void* nativeWindow() const { return nullptr; }
   // A key press or release (GLFW key code) delivered to ImGui as the window's key callback

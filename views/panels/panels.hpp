@@ -32,6 +32,15 @@ struct PanelSpec {
   std::array<PanelRect, static_cast<size_t>(Layout::Count)> rects;  // indexed by Layout
 };
 
+// One rectangle per panel, indexed by Panel.
+using PanelRects = std::array<PanelRect, static_cast<size_t>(Panel::Count)>;
+// A layout's column of the panel table.
+PanelRects tableLayout(Layout l);
+// A layout file (assets/layout/default.ini): a [Layout] section with one line per panel,
+// "TITLE = X Y W H" in fractions of the area below the menu bar, "0 0 0 0" for hidden.
+// Throws cp::InputError naming PATH:LINE (or the missing panel).
+PanelRects readLayoutFile(const std::string& path);
+
 // Every panel once, in draw order (fixed, so overlap and focus never depend on history).
 const std::array<PanelSpec, static_cast<size_t>(Panel::Count)>& panelTable();
 const PanelSpec& panelSpec(Panel p);
