@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "chromaplan/views/asset_paths.hpp"
+#include "chromaplan/views/redraw.hpp"
 
 namespace cp::views {
 
@@ -109,13 +110,50 @@ void ImGuiSession::beginFrame() {
   ImGui::NewFrame();
 }
 
-void ImGuiSession::endFrame() {
+namespace {
+template <class T>
+void append(std::vector<char>& out, const T& v) {
+  const char* p = reinterpret_cast<const char*>(&v);
+  out.insert(out.end(), p, p + sizeof v);
+}
+// Everything that decides the frame's pixels, field by field (ImDrawCmd has padding).
+void drawDataBytes(const ImDrawData& dd, uint64_t textures, std::vector<char>& out) {
+  out.clear();
+  append(out, dd.DisplayPos);
+  append(out, dd.DisplaySize);
+  append(out, dd.FramebufferScale);
+  append(out, textures);
+  for (int i = 0; i < dd.CmdListsCount; ++i) {
+    const ImDrawList& l = *dd.CmdLists[i];
+    const char* v = reinterpret_cast<const char*>(l.VtxBuffer.Data);
+    out.insert(out.end(), v, v + l.VtxBuffer.size_in_bytes());
+    const char* x = reinterpret_cast<const char*>(l.IdxBuffer.Data);
+    out.insert(out.end(), x, x + l.IdxBuffer.size_in_bytes());
+    for (const ImDrawCmd& c : l.CmdBuffer) {
+      append(out, c.ClipRect);
+      append(out, c.TextureId);
+      append(out, c.VtxOffset);
+      append(out, c.IdxOffset);
+      append(out, c.ElemCount);
+      append(out, c.UserCallback);
+      append(out, c.UserCallbackData);
+    }
+  }
+}
+}  // namespace
+
+bool ImGuiSession::endFrame(bool force) {
   ImGui::Render();
+  drawDataBytes(*ImGui::GetDrawData(), textureChanges(), next_);
+  force = ctx_.takeDamage() || force;  // taken either way: it is about this frame
+  if (!force && !drawEveryFrame() && next_ == drawn_) return false;
+  drawn_.swap(next_);
   glViewport(0, 0, ctx_.framebufferWidth(), ctx_.framebufferHeight());
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+  return true;
 }
 
 std::string defaultImGuiIniPath() {

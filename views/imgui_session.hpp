@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "chromaplan/views/backend/render_context.hpp"
 
@@ -17,7 +18,11 @@ class ImGuiSession {
   ImGuiSession(const ImGuiSession&) = delete;
   ImGuiSession& operator=(const ImGuiSession&) = delete;
   void beginFrame();  // platform + renderer NewFrame, ImGui::NewFrame
-  void endFrame();    // clears the default framebuffer, renders ImGui into it
+  // Clears the default framebuffer and renders ImGui into it - unless the frame would look
+  // exactly like the last one drawn (same draw data, no texture changed, no window damage:
+  // redraw.hpp) and `force` is false. Returns whether it drew; if not, the window still
+  // shows the last frame and the caller need not present it.
+  bool endFrame(bool force = false);
 
   // Font size and widget sizes: 1 = the UI font (asset_paths.hpp) at kFontPixels, or ImGui's
   // 13 px bitmap font when it is missing. A chosen scale is applied before
@@ -36,9 +41,10 @@ class ImGuiSession {
   std::string ini_;
   std::string fontFile_;
   float scale_ = 1.0f;
-  bool chosen_ = false;            // a scale from --ui-scale, the View menu or the ini file
-  std::optional<float> iniScale_;  // read by the settings handler
-  std::optional<float> pending_;   // setUiScale, applied in beginFrame
+  bool chosen_ = false;             // a scale from --ui-scale, the View menu or the ini file
+  std::optional<float> iniScale_;   // read by the settings handler
+  std::optional<float> pending_;    // setUiScale, applied in beginFrame
+  std::vector<char> drawn_, next_;  // the last drawn frame's draw data, and this one's
 };
 
 // $XDG_CONFIG_HOME/chromaplan/imgui.ini (or ~/.config/chromaplan/imgui.ini); creates the directory.

@@ -4,7 +4,7 @@
 # chromaplan-snapshot  headless: OSMesa, no X server. It alone compiles
 #                      osmesa_glx_overrides.cpp and links libOSMesa ahead of libGL.
 
-add_executable(chromaplan-gui gui_main.cpp script.cpp)
+add_executable(chromaplan-gui gui_main.cpp script.cpp frame_benchmark.cpp)
 target_link_libraries(chromaplan-gui PRIVATE chromaplan_app_common chromaplan_views_glfw chromaplan_views chromaplan_warnings)
 
 add_executable(chromaplan-snapshot snapshot_main.cpp osmesa_glx_overrides.cpp)

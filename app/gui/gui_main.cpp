@@ -8,8 +8,9 @@
 // A WORLD starts a learning run (seed 1 unless --seed) on a worker thread; a LOG is
 // replayed through the planner (its world found via the log's metadata or --world).
 // --camera shows a live/video/image-folder stream, segmented with --map if given.
-// --script runs the test hook in script.hpp; --benchmark-frames plays N frames of a
-// real run with all panels open (vsync off) and prints the median and p90 frame time.
+// --script runs the test hook in script.hpp; --benchmark-frames N measures N frames of a
+// real run with all panels open (vsync off) in each of four modes - playing or idle, VTK
+// views rendered on demand or every frame as before - and prints median and p90 (frame_benchmark.hpp).
 // --ui-scale sets the font and widget scale (saved in the ini file, as View > UI scale).
 // A WORLD that cannot be loaded leaves the app open with the error in a modal.
 #include <GLFW/glfw3.h>
@@ -18,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +27,11 @@
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
 #include "chromaplan/views/run/camera_stream.hpp"
+#include "chromaplan/views/vtk/colorspace_view.hpp"
+#include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
+#include "frame_benchmark.hpp"
 #include "gui_common.hpp"
 #include "script.hpp"
 
@@ -162,16 +167,22 @@ int main(int argc, char** argv) {
         wb.pollJob();
         if (!wb.timeline())
           std::fprintf(stderr, "chromaplan-gui: benchmark without a run: %s\n", wb.statusMessage.c_str());
-        wb.player().setPlaying(true);
       }
+      std::optional<cp::gui::FrameBenchmark> bench;
+      if (a.benchmark > 0) bench.emplace(a.benchmark);
+      auto vtkRenders = [&] { return wb.field().renderCount() + wb.colorSpace().renderCount(); };
 
       auto* win = static_cast<GLFWwindow*>(ctx->nativeWindow());
-      std::vector<double> frameMs;
       auto last = std::chrono::steady_clock::now();
-      int frames = 0;
+      bool drew = true;
       while (true) {
         const auto t0 = std::chrono::steady_clock::now();
-        ctx->pollEvents();
+        // Nothing changed in the last frame: sleep until an event or a 60 Hz tick (a playing
+        // run, a finished job) instead of spinning. Scripted and benchmark runs never wait.
+        if (drew || scripted)
+          ctx->pollEvents();
+        else
+          ctx->waitEvents(1.0 / 60.0);
         if (ctx->shouldClose()) {
           glfwSetWindowShouldClose(win, GLFW_FALSE);
           wb.requestQuit();  // prompts if there are unsaved changes
@@ -187,21 +198,20 @@ int main(int argc, char** argv) {
         }
         const double dt = std::chrono::duration<double>(t0 - last).count();
         last = t0;
+        if (bench) bench->beginFrame(wb.player());
+        const long rendersBefore = vtkRenders();
         wb.player().advance(a.benchmark > 0 || script ? 1.0 / 30.0 : dt);
-        if (a.benchmark > 0 && !wb.player().playing() && wb.timeline()) {  // loop the run while benchmarking
-          wb.player().setFrame(0);
-          wb.player().setPlaying(true);
-        }
         if (auto s = wb.takeUiScaleRequest()) session.setUiScale(*s);
         session.beginFrame();
         wb.setUiScale(session.uiScale());
         wb.drawFrame();
-        session.endFrame();
+        auto req = wb.takeScreenshotRequest();
+        drew = session.endFrame(!shot.empty() || req.has_value());  // a screenshot reads this frame back
         if (!shot.empty()) {
           cp::views::writePngAtomic(ctx->readPixels(), shot);
           std::printf("screenshot %s\n", shot.c_str());
         }
-        if (auto req = wb.takeScreenshotRequest()) {
+        if (req) {
           try {
             cp::views::writePngAtomic(crop(ctx->readPixels(), *req), req->path);
             wb.statusMessage = "wrote " + req->path;
@@ -209,21 +219,13 @@ int main(int argc, char** argv) {
             wb.statusMessage = std::string("snapshot failed: ") + e.what();
           }
         }
-        ctx->swapBuffers();
-        ++frames;
-        if (a.benchmark > 0) {
-          frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-          if (frames >= a.benchmark) break;
-        }
+        if (drew) ctx->swapBuffers();
+        if (bench &&
+            !bench->endFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+                             vtkRenders() - rendersBefore, drew))
+          break;
       }
-      if (a.benchmark > 0 && !frameMs.empty()) {
-        // Skip warm-up frames (shader compilation, first uploads) when there are enough.
-        std::vector<double> v(frameMs.begin() + std::min<size_t>(frameMs.size() / 10, 10), frameMs.end());
-        std::sort(v.begin(), v.end());
-        const double med = v[v.size() / 2], p90 = v[std::min(v.size() - 1, v.size() * 9 / 10)];
-        std::printf("benchmark: %zu frames at %dx%d (all panels): median %.2f ms (%.1f fps), p90 %.2f ms\n", v.size(),
-                    ctx->framebufferWidth(), ctx->framebufferHeight(), med, 1000.0 / med, p90);
-      }
+      if (bench) bench->print(ctx->framebufferWidth(), ctx->framebufferHeight());
     }
     return rc;
   } catch (const std::exception& e) {

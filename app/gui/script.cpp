@@ -15,6 +15,8 @@
 #include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
+#include "chromaplan/views/redraw.hpp"
+#include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
@@ -39,6 +41,9 @@ double number(const std::string& t) {
 }
 uint64_t seed(const std::string& t) {
   return valueOf(cli::parseU64(t), t);
+}
+long vtkRenders(views::Workbench& wb) {
+  return wb.field().renderCount() + wb.colorSpace().renderCount();
 }
 
 // "ctrl+shift+z" -> GLFW key codes, modifiers first; empty if a name is unknown.
@@ -241,6 +246,14 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         std::error_code ec;
         if (!std::filesystem::equivalent(views::dataDir(), w[1], ec))
           return fail("data directory is " + views::dataDir() + ", expected " + w[1]);
+      } else if (c == "mark-renders" && need(1)) {
+        rendersAtMark_ = vtkRenders(wb);
+      } else if (c == "expect-renders" && need(2)) {
+        const long n = vtkRenders(wb) - rendersAtMark_;
+        const bool ok = w[1] == "none" ? n == 0 : w[1] == "some" ? n > 0 : n == integer(w[1]);
+        if (!ok) return fail("VTK views rendered " + std::to_string(n) + " times since mark-renders, expected " + w[1]);
+      } else if (c == "render-every-frame" && need(2)) {
+        views::setDrawEveryFrame(w[1] == "on");
       } else if (c == "fail" && w.size() >= 2) {
         return fail(rest(w, 1));
       } else if (c == "quit" && need(1)) {

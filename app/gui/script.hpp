@@ -13,6 +13,8 @@
 //   expect-window-within W H (framebuffer pixels) | ui-scale S (View > UI scale) | expect-ui-scale S
 //   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
 //   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)
+//   mark-renders | expect-renders none|some|N (VTK view renders since mark-renders, all views)
+//   render-every-frame on|off (the behaviour before rendering on demand)
 //   fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once
@@ -55,6 +57,7 @@ class Script {
   std::vector<Line> lines_;
   std::string path_;
   size_t pc_ = 0;
+  long rendersAtMark_ = 0;
   int wait_ = 0;
   bool waitRun_ = false;
   bool failed_ = false, quit_ = false;

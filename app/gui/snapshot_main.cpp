@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
       for (int f = 0; f < 3; ++f) {
         session.beginFrame();
         wb.drawFrame();
-        session.endFrame();
+        session.endFrame(true);  // every frame drawn: the last one is read back
         ctx->swapBuffers();
       }
       cp::views::writePngAtomic(ctx->readPixels(), a.out);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <set>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "chromaplan/views/asset_paths.hpp"
@@ -43,6 +44,10 @@ class GlfwContext final : public RenderContext {
     }
     clampToWorkArea();
     setIcon();
+    // The ImGui backend installs no refresh callback and does not use the user pointer.
+    glfwSetWindowUserPointer(win_, this);
+    glfwSetWindowRefreshCallback(
+        win_, [](GLFWwindow* w) { static_cast<GlfwContext*>(glfwGetWindowUserPointer(w))->damaged_ = true; });
     if (opt.visible) glfwShowWindow(win_);
     glfwMakeContextCurrent(win_);
     glfwSwapInterval(opt.vsync ? 1 : 0);
@@ -58,6 +63,8 @@ class GlfwContext final : public RenderContext {
   void shutdownImGuiPlatform() override { ImGui_ImplGlfw_Shutdown(); }
   void newImGuiFrame() override { ImGui_ImplGlfw_NewFrame(); }
   void pollEvents() override { glfwPollEvents(); }
+  void waitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
+  bool takeDamage() override { return std::exchange(damaged_, false); }
   bool shouldClose() const override { return glfwWindowShouldClose(win_); }
   void requestClose() override { glfwSetWindowShouldClose(win_, GLFW_TRUE); }
   void swapBuffers() override { glfwSwapBuffers(win_); }
@@ -141,6 +148,7 @@ class GlfwContext final : public RenderContext {
   std::set<int> held_;
   GLFWwindow* win_ = nullptr;
   int iconSizes_ = 0;
+  bool damaged_ = true;
 };
 
 }  // namespace

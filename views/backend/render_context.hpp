@@ -41,6 +41,11 @@ class RenderContext {
   virtual void shutdownImGuiPlatform() = 0;
   virtual void newImGuiFrame() = 0;  // call before ImGui::NewFrame()
   virtual void pollEvents() = 0;
+  // Waits up to `seconds` for an event, then handles what came (an idle GUI sleeps here).
+  virtual void waitEvents(double /*seconds*/) { pollEvents(); }
+  // The window system asked for the window to be redrawn (uncovered, resized) since the
+  // last call: the next frame must be drawn even if it looks the same.
+  virtual bool takeDamage() { return false; }
   virtual bool shouldClose() const = 0;
   virtual void requestClose() = 0;
   virtual void swapBuffers() = 0;  // no-op off-screen (glFinish)

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "chromaplan/views/vtk/vtk_geometry.hpp"
 
@@ -53,6 +55,23 @@ void poseMarker(ColoredGeometry& g, const Pose2& p, const Rgb& c, double len, do
   }
 }
 
+bool samePose(const Pose2& a, const Pose2& b) {
+  return a.x == b.x && a.y == b.y && a.theta == b.theta;
+}
+bool samePoses(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), samePose);
+}
+bool samePose(const std::optional<Pose2>& a, const std::optional<Pose2>& b) {
+  return a.has_value() == b.has_value() && (!a || samePose(*a, *b));
+}
+// The workbench hands over the overlay every frame; only a different one is a change.
+bool sameOverlay(const FieldOverlay& a, const FieldOverlay& b) {
+  return samePose(a.robot, b.robot) && samePose(a.robotTruth, b.robotTruth) && samePose(a.target, b.target) &&
+         a.path == b.path && samePoses(a.trajectory, b.trajectory) && samePoses(a.particles, b.particles) &&
+         a.highlighted == b.highlighted && a.selected == b.selected && a.selectedColor == b.selectedColor &&
+         a.targetRegion == b.targetRegion;
+}
+
 Rgb tint(const Rgb& a, const Rgb& b, double t) {
   Rgb r;
   for (int i = 0; i < 3; ++i) r[i] = static_cast<uint8_t>(std::lround(a[i] * (1 - t) + b[i] * t));
@@ -93,6 +112,7 @@ void Field3DView::setWorld(const World& w) {
 }
 
 void Field3DView::setOverlay(const FieldOverlay& o) {
+  if (sameOverlay(o, overlay_)) return;
   overlay_ = o;
   dirty_ = true;
 }

@@ -4,12 +4,18 @@
 // initialized by the time we call them (after the first Render()).
 #include <vtk_glew.h>
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkDataObject.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkMapper.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkTextureObject.h>
 
@@ -20,6 +26,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+
+#include "chromaplan/views/redraw.hpp"
 
 namespace cp::views {
 namespace {
@@ -66,6 +74,40 @@ vtkCamera* VtkTextureView::camera() const {
   return ren_->GetActiveCamera();
 }
 
+std::vector<double> VtkTextureView::sceneStamp() const {
+  // The camera by value: views reset its clipping range before every render, which marks
+  // it modified even when nothing moved.
+  vtkCamera* c = camera();
+  std::vector<double> s(21);
+  c->GetPosition(&s[0]);
+  c->GetFocalPoint(&s[3]);
+  c->GetViewUp(&s[6]);
+  c->GetClippingRange(&s[9]);
+  s[11] = c->GetViewAngle();
+  s[12] = c->GetParallelScale();
+  s[13] = c->GetParallelProjection();
+  s[14] = w_;
+  s[15] = h_;
+  // The background by value too: the renderer's own modification time also moves with
+  // worldToImage's SetWorldPoint, which the panels call every frame for their labels.
+  ren_->GetBackground(&s[16]);
+  // Everything else by modification time (VTK's global counter only grows).
+  vtkMTimeType t = ren_->GetViewProps()->GetMTime();
+  vtkActorCollection* actors = ren_->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* a = actors->GetNextActor()) {
+    t = std::max(t, a->GetMTime());  // includes its property and transform
+    if (vtkMapper* m = a->GetMapper()) {
+      t = std::max(t, m->GetMTime());
+      if (vtkDataObject* in = m->GetInputDataObject(0, 0)) t = std::max(t, in->GetMTime());
+    }
+  }
+  // Two doubles: an MTime may not fit one exactly.
+  s[19] = static_cast<double>(t >> 32);
+  s[20] = static_cast<double>(t & 0xffffffffu);
+  return s;
+}
+
 unsigned int VtkTextureView::render(int w, int h) {
   w = std::max(w, 8);
   h = std::max(h, 8);
@@ -78,6 +120,7 @@ unsigned int VtkTextureView::render(int w, int h) {
   w_ = w;
   h_ = h;
   updateScene(w, h);
+  if (tex_ && !drawEveryFrame() && sceneStamp() == stamp_) return tex_;
   // ImGui (and other views) changed GL state behind VTK's cache: resync it.
   if (std::getenv("CP_DEBUG_GL"))
     if (GLenum e = glGetError()) std::fprintf(stderr, "gl error 0x%x before VTK render\n", e);
@@ -92,6 +135,10 @@ unsigned int VtkTextureView::render(int w, int h) {
   unsigned int tex = 0;
   if (auto* fbo = win_->GetDisplayFramebuffer())
     if (auto* to = fbo->GetColorAttachmentAsTextureObject(0)) tex = to->GetHandle();
+  tex_ = tex;
+  ++renders_;
+  noteTextureChange();
+  stamp_ = sceneStamp();  // after the render: what it modified itself is not a change
   // Leave a neutral state for ImGui's fixed-function OpenGL2 renderer.
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glUseProgram(0);

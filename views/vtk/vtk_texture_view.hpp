@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -16,6 +18,10 @@ class vtkCamera;
 
 namespace cp::views {
 
+// Rendering on demand (as F3D and ParaView do): render() draws the scene again only when
+// something it shows changed since the last render - the image size, the camera (by value),
+// or the modification time of the renderer, its list of props, or any actor, its property,
+// mapper or mapper input. Otherwise the texture of the last render is returned as it is.
 class VtkTextureView {
  public:
   VtkTextureView();
@@ -23,8 +29,11 @@ class VtkTextureView {
   VtkTextureView(const VtkTextureView&) = delete;
   VtkTextureView& operator=(const VtkTextureView&) = delete;
 
-  // Renders the scene at w x h pixels; returns the GL texture name holding it.
+  // The scene at w x h pixels, rendered if it changed (above); returns the GL texture name holding it.
   unsigned int render(int w, int h);
+  // How often this view has rendered (the idle-frame test reads it). With
+  // drawEveryFrame() (redraw.hpp) it renders at every call, as before.
+  long renderCount() const { return renders_; }
   // Lays out an ImGui image of `size`, renders into it and, if `interactive`, turns
   // mouse drags into camera motion (left: orbit, right/middle: pan, wheel: zoom).
   // Returns true if the image is hovered.
@@ -52,8 +61,14 @@ class VtkTextureView {
   vtkSmartPointer<vtkRenderer> ren_;
 
  private:
+  // What a render depends on: the camera's parameters and the newest modification time.
+  std::vector<double> sceneStamp() const;
+
   bool initialized_ = false;
   int w_ = 0, h_ = 0;
+  unsigned int tex_ = 0;
+  long renders_ = 0;
+  std::vector<double> stamp_;  // sceneStamp() right after the last render
 };
 
 // Draws a GL texture with ImGui with blending disabled (VTK's alpha channel is not

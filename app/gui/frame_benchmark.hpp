@@ -1,0 +1,40 @@
+// chromaplan-gui --benchmark-frames N: frame times of the real workbench in four modes,
+// each measured over N frames in the same run: a run playing or idle, with the VTK views
+// rendered on demand or every frame (the behaviour before rendering on demand).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace cp::views {
+class RunPlayer;
+}
+
+namespace cp::gui {
+
+class FrameBenchmark {
+ public:
+  explicit FrameBenchmark(long framesPerMode);
+  // Before a frame: puts the player and the views into the mode this frame measures
+  // (a playing run loops at its end).
+  void beginFrame(views::RunPlayer& player);
+  // After it: the frame's wall time, the VTK renders it did and whether it was drawn
+  // (ImGuiSession::endFrame). False once done.
+  bool endFrame(double ms, long renders, bool drawn);
+  // One line per mode: median, p90, renders per frame, share of frames drawn.
+  void print(int width, int height) const;
+
+ private:
+  struct Mode {
+    const char* name;
+    bool playing, everyFrame;
+    std::vector<double> ms;
+    long renders = 0, drawn = 0;
+  };
+  std::vector<Mode> modes_;
+  long perMode_;
+  long frame_ = 0;  // frames drawn, warm-up included
+  std::size_t mode_ = 0;
+};
+
+}  // namespace cp::gui
