@@ -4,7 +4,7 @@
 # chromaplan-snapshot  headless: OSMesa, no X server. It alone compiles
 #                      osmesa_glx_overrides.cpp and links libOSMesa ahead of libGL.
 
-add_executable(chromaplan-gui gui_main.cpp script.cpp)
+add_executable(chromaplan-gui gui_main.cpp script.cpp frame_benchmark.cpp)
 target_link_libraries(chromaplan-gui PRIVATE chromaplan_app_common chromaplan_views_glfw chromaplan_views chromaplan_warnings)
 
 add_executable(chromaplan-snapshot snapshot_main.cpp osmesa_glx_overrides.cpp)
@@ -14,6 +14,4 @@ target_link_libraries(chromaplan-snapshot PRIVATE
   ${CHROMAPLAN_OSMESA_LIBRARY} chromaplan_views_osmesa chromaplan_views chromaplan_app_common chromaplan_warnings)
 # Export the glX* overrides from the executable so libGLEW (loaded by VTK) binds to them.
 set_target_properties(chromaplan-snapshot PROPERTIES ENABLE_EXPORTS ON)
-# Default world and world lookup for logs (worlds/<name>.json under the source tree).
-target_compile_definitions(chromaplan-gui PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_definitions(chromaplan-snapshot PRIVATE CHROMAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The default world, worlds named by logs, the font, icon and layout: views/asset_paths.hpp.

@@ -15,6 +15,10 @@
 //   correct COLOR|remove (the selection: add to COLOR, or remove from the map; one undo step)
 //   expect-label X Y COLOR|none | expect-label-not X Y COLOR|none (the pixel in the shown map)
 //   expect-corrections N
+//   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
+//   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)
+//   mark-renders | expect-renders none|some|N (VTK view renders since mark-renders, all views)
+//   render-every-frame on|off (the behaviour before rendering on demand)
 //   fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once
@@ -57,6 +61,7 @@ class Script {
   std::vector<Line> lines_;
   std::string path_;
   size_t pc_ = 0;
+  long rendersAtMark_ = 0;
   int wait_ = 0;
   bool waitRun_ = false;
   bool failed_ = false, quit_ = false;

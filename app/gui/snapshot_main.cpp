@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
       std::string err;
       const bool log = cp::gui::isRunLog(a.world);
       const std::string world =
-          log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::sourceDir()}) : a.world;
+          log ? cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::dataDir()}) : a.world;
       if (!wb.loadWorldFile(world, &err)) {
         std::fprintf(stderr, "chromaplan-snapshot: %s\n", err.c_str());
         return 1;
@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
       for (int f = 0; f < 3; ++f) {
         session.beginFrame();
         wb.drawFrame();
-        session.endFrame();
+        session.endFrame(true);  // every frame drawn: the last one is read back
         ctx->swapBuffers();
       }
       cp::views::writePngAtomic(ctx->readPixels(), a.out);

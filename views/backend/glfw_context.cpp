@@ -4,11 +4,17 @@
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
+#include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 
 namespace cp::views {
@@ -37,6 +43,11 @@ class GlfwContext final : public RenderContext {
       throw std::runtime_error("glfwCreateWindow failed");
     }
     clampToWorkArea();
+    setIcon();
+    // The ImGui backend installs no refresh callback and does not use the user pointer.
+    glfwSetWindowUserPointer(win_, this);
+    glfwSetWindowRefreshCallback(
+        win_, [](GLFWwindow* w) { static_cast<GlfwContext*>(glfwGetWindowUserPointer(w))->damaged_ = true; });
     if (opt.visible) glfwShowWindow(win_);
     glfwMakeContextCurrent(win_);
     glfwSwapInterval(opt.vsync ? 1 : 0);
@@ -52,6 +63,8 @@ class GlfwContext final : public RenderContext {
   void shutdownImGuiPlatform() override { ImGui_ImplGlfw_Shutdown(); }
   void newImGuiFrame() override { ImGui_ImplGlfw_NewFrame(); }
   void pollEvents() override { glfwPollEvents(); }
+  void waitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
+  bool takeDamage() override { return std::exchange(damaged_, false); }
   bool shouldClose() const override { return glfwWindowShouldClose(win_); }
   void requestClose() override { glfwSetWindowShouldClose(win_, GLFW_TRUE); }
   void swapBuffers() override { glfwSwapBuffers(win_); }
@@ -71,6 +84,7 @@ class GlfwContext final : public RenderContext {
     return sx > 0 ? sx : 1.0f;
   }
   void* nativeWindow() const override { return win_; }
+  int windowIconCount() const override { return iconSizes_; }
   void injectKey(int key, bool down) override {
     if (down)
       held_.insert(key);
@@ -109,8 +123,32 @@ class GlfwContext final : public RenderContext {
     glfwSetWindowPos(win_, wx + left, wy + top);
   }
 
+  // assets/icons/chromaplan-N.png (drawn by assets/icons/make_icon.py), every size found:
+  // the window manager picks the one closest to what it shows. None found: GLFW's default.
+  void setIcon() {
+    std::vector<cv::Mat> rgba;
+    for (const int n : {16, 32, 48, 64, 128, 256}) {
+      const std::string path = assetPath("icons/chromaplan-" + std::to_string(n) + ".png");
+      if (path.empty()) continue;
+      cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+      if (m.empty() || m.type() != CV_8UC4) continue;
+      cv::cvtColor(m, m, cv::COLOR_BGRA2RGBA);
+      rgba.push_back(m);
+    }
+    if (rgba.empty()) {
+      std::fprintf(stderr, "chromaplan: no window icon under %s/assets/icons\n", dataDir().c_str());
+      return;
+    }
+    std::vector<GLFWimage> images;
+    for (cv::Mat& m : rgba) images.push_back(GLFWimage{m.cols, m.rows, m.data});
+    glfwSetWindowIcon(win_, static_cast<int>(images.size()), images.data());
+    iconSizes_ = static_cast<int>(images.size());
+  }
+
   std::set<int> held_;
   GLFWwindow* win_ = nullptr;
+  int iconSizes_ = 0;
+  bool damaged_ = true;
 };
 
 }  // namespace

@@ -41,6 +41,11 @@ class RenderContext {
   virtual void shutdownImGuiPlatform() = 0;
   virtual void newImGuiFrame() = 0;  // call before ImGui::NewFrame()
   virtual void pollEvents() = 0;
+  // Waits up to `seconds` for an event, then handles what came (an idle GUI sleeps here).
+  virtual void waitEvents(double /*seconds*/) { pollEvents(); }
+  // The window system asked for the window to be redrawn (uncovered, resized) since the
+  // last call: the next frame must be drawn even if it looks the same.
+  virtual bool takeDamage() { return false; }
   virtual bool shouldClose() const = 0;
   virtual void requestClose() = 0;
   virtual void swapBuffers() = 0;  // no-op off-screen (glFinish)
@@ -48,6 +53,8 @@ class RenderContext {
   virtual int framebufferHeight() const = 0;
   // Monitor content scale (HiDPI); 1 off-screen.
   virtual float contentScale() const = 0;
+  // Sizes of the window icon set on the window (assets/icons); 0 off-screen or without one.
+  virtual int windowIconCount() const { return 0; }
   // Native window handle (GLFWwindow*) or nullptr.
   virtual void* nativeWindow() const { return nullptr; }
   // A key press or release (GLFW key code) delivered to ImGui as the window's key callback
