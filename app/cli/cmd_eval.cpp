@@ -24,7 +24,7 @@ namespace {
 constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 10] [--jobs N] [--seed S]
                        [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
                        [--watch SECONDS] [--shard i/N] [--no-localization]
-                       [--no-baseline] [--no-color-refinement] [--quiet]
+                       [--no-baseline] [--color-refinement] [--quiet]
                        --json OUT.json [--report OUT.md] [--force]
        chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
@@ -41,8 +41,8 @@ scored, so no trial counts as a checked success). The report also gives the
 failure categories and the honesty checks (true pose off the carpet, body
 overlapping something solid).
 
---no-color-refinement runs every trial with the paper's learning only: learnt
-colors are not refined from known regions seen later.
+--color-refinement refines learnt colors from known regions seen later at a
+well-localized pose (beyond the paper; see `chromaplan learn --help`).
 --illumination-change T:NAME[:RAMP] (repeatable, in time order) changes the light
 of every trial at robot time T to the world's preset NAME, over RAMP seconds
 (default 0: a step), in place of each world's "illumination_schedule". The maps
@@ -158,7 +158,7 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(
       argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change", "watch"},
-      {"no-localization", "no-baseline", "force", "quiet", "no-color-refinement"});
+      {"no-localization", "no-baseline", "force", "quiet", "color-refinement"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -179,7 +179,7 @@ int run(const std::vector<std::string>& argv) {
   opt.illumination = args.getOr("illumination", "");
   opt.measureLocalization = !args.has("no-localization");
   opt.withoutRecovery = !args.has("no-baseline");
-  opt.run.planner.refine = !args.has("no-color-refinement");
+  opt.run.planner.refine = args.has("color-refinement");
   if (opt.trials < 1 || opt.jobs < 1) throw cp::cli::UsageError("--trials and --jobs must be at least 1");
   if (auto s = args.get("shard")) {
     const cp::ShardSpec shard = cp::parseShard(*s);

@@ -65,8 +65,10 @@ Options:
                        outlasts it; --max-time then defaults to 420 + this)
   --seed S             random seed (default 1)
   --no-recovery        the paper's behaviour: no recovery when a region is not found
-  --no-color-refinement  the paper's behaviour: learnt colors are not refined
-                       from known regions seen later (geometry-gated refinement)
+  --color-refinement   beyond the paper: refine learnt colors from known regions
+                       seen later at a well-localized pose (geometry-gated, with
+                       forgetting; with --watch, the robot also visits the
+                       regions seen least)
   --max-time SEC       robot-time budget (default 420)
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
@@ -166,7 +168,7 @@ int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv,
                      {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
                       "illumination-change", "watch"},
-                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "no-color-refinement"});
+                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -193,7 +195,7 @@ int run(const std::vector<std::string>& argv) {
   // detects the change and relearns), and a budget that leaves room for the watch.
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
-  opt.planner.refine = !args.has("no-color-refinement");
+  opt.planner.refine = args.has("color-refinement");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);
   opt.planner.debugDir = args.getOr("debug-dir", "");
   if (!opt.planner.debugDir.empty()) cp::ensureDirectory(opt.planner.debugDir);

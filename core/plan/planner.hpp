@@ -99,7 +99,9 @@ struct PlannerOptions {
   // localizedSd / localizedHeadingSd, pixels well inside known colors' projected regions
   // update those colors' Gaussians (gated, with forgetting); one color at most every
   // refineInterval robot seconds, and only if the updated map still validates.
-  bool refine = true;
+  // Off by default: measured on generated worlds it gains little during learning
+  // alone (docs/results/color-refinement.md); `--color-refinement` turns it on.
+  bool refine = false;
   double refineInterval = 2.0;
   double localizedSd = 0.08, localizedHeadingSd = 0.06;
   color::OnlineUpdateOptions refineUpdate;

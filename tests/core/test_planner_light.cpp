@@ -46,6 +46,7 @@ Outcome run(const cp::World& w, uint64_t seed, std::optional<double> changeAfter
             double watch = 40) {
   cp::PlannerOptions po;
   po.watchTime = watch;
+  po.refine = true;
   cp::SimSourceConfig sc;
   sc.seed = seed;
   po.robot = sc.robot;
