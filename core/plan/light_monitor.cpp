@@ -10,6 +10,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
   // a change of light moves all colors at once, a pose error or a shadow only some.
   int64_t pixels = 0, outside = 0;
   int armed = 0, diverging = 0;
+  bool darker = false, brighter = false;
   std::vector<const ColorEvidence*> counted;
   for (const auto& e : evidence) {
     if (e.pixels < opt_.minPixels / 3 || e.pixels == 0) continue;
@@ -22,6 +23,10 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
     const double ratio = std::max(1.0, e.sumY / static_cast<double>(e.pixels) - 16.0) / std::max(1.0, e.modelY - 16.0);
     const bool off = share >= opt_.alarmFraction || ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio;
+    // Brighter and darker at once is no change of light (a pose error, a far shadowed
+    // part of the field): within 5% of its model a color agrees with either.
+    darker |= ratio < 0.95;
+    brighter |= ratio > 1.05;
     const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
     if (share < opt_.calmFraction) lastCalm_[k] = t;
     if (!wasArmed) continue;
@@ -34,7 +39,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
   if (armed < std::max(1, opt_.minColors) || pixels < opt_.minPixels)
     return false;  // no evidence: the run neither grows nor ends
   lastFraction_ = static_cast<double>(outside) / static_cast<double>(pixels);
-  if (diverging < armed) {
+  if (diverging < armed || (darker && brighter)) {
     runStart_ = -1;
     runFrames_ = 0;
     raised_ = false;

@@ -15,7 +15,7 @@ namespace cp {
 struct LightMonitorOptions {
   double outsideBound = 3.5;    // Mahalanobis distance beyond which a pixel is "outside" its color
   double alarmFraction = 0.45;  // a color diverges when this share of its sampled pixels is outside,
-  double lumaRatio = 1.4;       // or when their mean Y (above black, 16) is this factor off its model's
+  double lumaRatio = 1.25;      // or when their mean Y (above black, 16) is this factor off its model's
   double sustain = 1.0;         // robot seconds of diverging frames, with no calm frame between
   int minFrames = 3;            // and at least this many of them
   int minPixels = 150;          // a frame with fewer sampled pixels is no evidence either way

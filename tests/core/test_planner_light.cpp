@@ -115,6 +115,14 @@ TEST(LightMonitor, ADarkerSceneDivergesEvenInsideTheBound) {
   for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, ev(0.55));
   EXPECT_TRUE(raised);
   EXPECT_NE(m.trigger().find("Y x0.55"), std::string::npos) << m.trigger();
+  // One color darker and another brighter is no change of light.
+  cp::LightMonitor mixed;
+  EXPECT_FALSE(mixed.observe(0, ev(1.0)));
+  const std::vector<cp::ColorEvidence> opposite{{"green", 1000, 50, 1000 * (16 + 80 * 0.6), 96},
+                                                {"white", 300, 20, 300 * (16 + 180 * 1.5), 196}};
+  bool mixedRaised = false;
+  for (double t = 0.3; t < 2; t += 0.3) mixedRaised = mixedRaised || mixed.observe(t, opposite);
+  EXPECT_FALSE(mixedRaised);
 }
 
 TEST(LightMonitor, OneColorOffIsNoChangeOfLight) {
