@@ -193,9 +193,9 @@ TEST(PlannerLight, NoAlarmWhenTheLightStaysAndRefinementUpdatesColors) {
 }
 
 // Known false alarm (issue 10): on generated world 0 with seed 4100, with no
-// change, white and green come out 57% and 33% darker than their models for
-// over a second during the watch, both at once, and the monitor calls it a
-// change of light. Enable when the monitor tells this apart.
+// change, white and green come out x0.64 and x0.79 as bright as their models
+// for over a second during the watch, both at once and both darker, and the
+// monitor calls it a change of light. Enable when the monitor tells this apart.
 TEST(PlannerLight, DISABLED_NoAlarmOnGeneratedWorldZero) {
   int updates = 0;
   expectNoAlarm(0, 4100, &updates);
