@@ -243,8 +243,15 @@ int run(const std::vector<std::string>& argv) {
                             {"relocalizations", res.relocalizations},
                             {"blocked_events", res.blockedEvents},
                             {"blocked_s", res.blockedSeconds},
-                            {"watch_s", opt.planner.watchTime}};
+                            {"watch_s", opt.planner.watchTime},
+                            {"color_refinement", opt.planner.refine}};
   summary.update(cp::lightChangeJson(schedule, res));
+  // Per color: online updates accepted and refused (beyond the paper; all 0 without --color-refinement).
+  for (const auto& c : res.colors) summary["refinement"][c.name] = {{"accepted", 0}, {"refused", 0}};
+  for (const auto& u : res.refinements) {
+    auto& n = summary["refinement"][u.color][u.accepted ? "accepted" : "refused"];
+    n = n.get<int>() + 1;
+  }
   for (const auto& c : res.colors)
     summary["colors"][c.name] = {{"learnt", c.learnt},
                                  {"valid", c.valid},

@@ -70,6 +70,7 @@ void finish(LearnRunResult& res, const Planner& p) {
       c.failure = c.attempts == 0 ? "the run ended before this color's turn (robot-time budget or interruption)"
                                   : "the run ended during this color's turn (robot-time budget or interruption)";
   res.relearns = p.relearns();
+  res.refinements = p.refineLog();
   res.models = p.models();
   res.map = p.map();
   res.recoveries = p.state().recoveries;

@@ -57,8 +57,9 @@ struct LearnRunResult {
   std::vector<ColorProgress> colors;
   std::vector<TrajectoryPoint> trajectory;
   std::vector<PlanEvent> plan;
-  std::vector<RelearnEpisode> relearns;  // light changes the planner detected
-  std::vector<double> lightChanges;      // truth: robot times the simulator's light began to change
+  std::vector<RelearnEpisode> relearns;   // light changes the planner detected
+  std::vector<RefineUpdate> refinements;  // online color updates, accepted and refused (--color-refinement)
+  std::vector<double> lightChanges;       // truth: robot times the simulator's light began to change
   color::ColorModelSet models;
   color::ColorMap map;
   Pose2 finalTruth, finalEstimate;

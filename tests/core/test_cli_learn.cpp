@@ -53,8 +53,10 @@ TEST(CliLearn, DefaultWorldWritesEveryPromisedFileAndPrintsPerColorLines) {
   EXPECT_TRUE(s.value("success", false));
   EXPECT_EQ(s.value("seed", 0), 3);
   EXPECT_LT(s.value("robot_time_s", 1e9), 120.0);
+  EXPECT_FALSE(s.value("color_refinement", true));  // the paper's learning by default
   for (const char* c : {"white", "green", "yellow", "blue", "pink"}) {
     ASSERT_TRUE(s["colors"].contains(c)) << c;
+    EXPECT_EQ(s["refinement"][c].value("accepted", -1), 0) << c;
     EXPECT_TRUE(s["colors"][c].value("learnt", false)) << c;
     EXPECT_TRUE(s["colors"][c].value("valid", false)) << c;
     // One line per color in the table on stdout, starting with its name.
@@ -88,6 +90,18 @@ TEST(CliLearn, DefaultWorldWritesEveryPromisedFileAndPrintsPerColorLines) {
   // The log replays to the same map: `chromaplan replay` is not ours to test, but the
   // log must at least be a chromaplan run log.
   EXPECT_GT(fs::file_size(out / "run.cplog"), 1000u);
+}
+
+TEST(CliLearn, ColorRefinementCountsItsUpdatesInTheSummary) {
+  const fs::path out = base() / "refine";
+  const Result r =
+      run("learn " + q(kWorld) + " --seed 3 --quiet --no-log --color-refinement --watch 20 --out " + q(out));
+  ASSERT_LE(r.code, 1) << r.out << r.err;
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_TRUE(s.value("color_refinement", false));
+  int accepted = 0;
+  for (const auto& n : s["refinement"]) accepted += n.value("accepted", 0);
+  EXPECT_GT(accepted, 0) << s["refinement"].dump();
 }
 
 TEST(CliLearn, BadWorldExitsTwoAndCreatesNothing) {
