@@ -8,6 +8,18 @@
 
 namespace cp::color {
 
+namespace {
+// `s`'s means with its variances scaled by varScale (capped at 8-bit range), weighing `weight` pixels.
+GaussStats withMoments(const GaussStats& s, double weight, double varScale = 1.0) {
+  std::array<double, 3> mean{}, var{};
+  for (int c = 0; c < 3; ++c) {
+    mean[c] = s.mean(c);
+    var[c] = std::min(127.5 * 127.5, s.variance(c) * varScale);
+  }
+  return GaussStats::fromMoments(static_cast<uint64_t>(std::llround(std::max(1.0, weight))), mean, var);
+}
+}  // namespace
+
 double truncationVarianceFactor(double gate) {
   if (!(gate > 0) || !std::isfinite(gate)) return 1.0;
   const double x = gate * gate;
@@ -36,25 +48,8 @@ GaussStats gatePixels(const ColorModelSet& set, Label label, const cv::Mat& ycbc
   if (gated) *gated = static_cast<int64_t>(batch.count());
   if (seen) *seen = n;
   if (batch.count() < 2) return batch;
-  const double widen = 1.0 / truncationVarianceFactor(gate);
-  std::array<double, 3> mean{}, var{};
-  for (int c = 0; c < 3; ++c) {
-    mean[c] = batch.mean(c);
-    var[c] = std::min(127.5 * 127.5, batch.variance(c) * widen);
-  }
-  return GaussStats::fromMoments(batch.count(), mean, var);
+  return withMoments(batch, static_cast<double>(batch.count()), 1.0 / truncationVarianceFactor(gate));
 }
-
-namespace {
-GaussStats withWeight(const GaussStats& s, double weight) {
-  std::array<double, 3> mean{}, var{};
-  for (int c = 0; c < 3; ++c) {
-    mean[c] = s.mean(c);
-    var[c] = s.variance(c);
-  }
-  return GaussStats::fromMoments(static_cast<uint64_t>(std::llround(std::max(1.0, weight))), mean, var);
-}
-}  // namespace
 
 GaussStats updatedStats(const GaussStats& old, const GaussStats& batch, const OnlineUpdateOptions& opt) {
   if (batch.count() < static_cast<uint64_t>(std::max(1, opt.minPixels))) return old;
@@ -66,8 +61,8 @@ GaussStats updatedStats(const GaussStats& old, const GaussStats& batch, const On
   const double cap = static_cast<double>(std::max<uint64_t>(opt.maxWeight, 2));
   const double kept = std::min(static_cast<double>(old.count()), cap) * opt.forgetting;
   const double added = std::min(static_cast<double>(batch.count()), cap * (1 - opt.forgetting));
-  GaussStats out = withWeight(old, kept);
-  out.merge(withWeight(batch, added));
+  GaussStats out = withMoments(old, kept);
+  out.merge(withMoments(batch, added));
   return out;
 }
 

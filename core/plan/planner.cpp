@@ -294,7 +294,7 @@ void Planner::finishColor(bool success, const std::string& why, double now) {
     cp.learnt = cp.valid = true;
     cp.gaveUp = false;
     cp.failure.clear();
-    if (state_.relearning) colorRelearnt(cp.colorIndex, true, now);
+    if (state_.relearning) colorRelearnt(cp.colorIndex, now);
   } else {
     cp.gaveUp = true;
     cp.failure = why;

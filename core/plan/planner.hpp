@@ -290,7 +290,8 @@ class Planner {
   std::vector<bool> learningKnown() const;  // colors the turn logic treats as known
   color::ColorModelSet& learnSet() { return state_.relearning ? work_ : models_; }
   const color::ColorMap& learnMap() const { return state_.relearning ? workMap_ : map_; }
-  void colorRelearnt(int colorIndex, bool success, double now);
+  // A relearnt color validated: its new model replaces the old one in the map in use.
+  void colorRelearnt(int colorIndex, double now);
 
   World world_;
   PlannerOptions opt_;

@@ -183,8 +183,7 @@ void Planner::startRelearn(double now, const std::string& trigger) {
                                        "stays in use until each new color validates)");
 }
 
-void Planner::colorRelearnt(int colorIndex, bool success, double now) {
-  if (!success) return;
+void Planner::colorRelearnt(int colorIndex, double now) {
   relearnt_[colorIndex] = true;
   const color::Label label = labelOf(colorIndex);
   models_.at(label) = work_.at(label);
