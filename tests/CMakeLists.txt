@@ -1,19 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file. tests/core -> label "core", tests/slow -> label "slow",
-# tests/views (GUI-free view libraries, no display) -> label "core" so the sanitizer preset runs them.
+# -Og for a test target's own files in Release/RelWithDebInfo builds (see below). Appended, so it
+# wins over CMAKE_CXX_FLAGS_RELEASE's -O3; the sanitizer preset's -O1 is left as it is.
+function(chromaplan_quick_test_code target)
+  if(NOT CHROMAPLAN_SANITIZE AND NOT CHROMAPLAN_FUZZ)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
+  endif()
+endfunction()
+
+# One executable per test directory: tests/core -> chromaplan_tests_core (label "core"),
+# tests/slow -> label "slow", tests/views (GUI-free view libraries, no display) -> label "core" so
+# the sanitizer preset runs them. One executable rather than one per file because linking (and,
+# under ASan, gtest's test discovery) of ~60 executables was a third of CI's build time; ctest
+# still runs every test in its own process.
+# Test code is compiled at -Og in optimised builds: the libraries under test keep -O3, the test
+# files (gtest and nlohmann-json templates) compile in half the time, and they do no heavy work.
 # Extra arguments: libraries to link besides chromaplan_core.
 function(chromaplan_add_gtest_dir dir label)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
-  foreach(src ${test_sources})
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE chromaplan_core ${ARGN} GTest::gtest_main chromaplan_warnings)
-    target_compile_definitions(${name} PRIVATE CHROMAPLAN_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-                                               CHROMAPLAN_CLI="$<TARGET_FILE:chromaplan>")
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
-  endforeach()
+  set(name chromaplan_tests_${dir})
+  add_executable(${name} ${test_sources})
+  target_link_libraries(${name} PRIVATE chromaplan_core ${ARGN} GTest::gtest_main chromaplan_warnings)
+  target_compile_definitions(${name} PRIVATE CHROMAPLAN_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                             CHROMAPLAN_CLI="$<TARGET_FILE:chromaplan>")
+  chromaplan_quick_test_code(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 120)
 endfunction()
 
 chromaplan_add_gtest_dir(core core)
