@@ -20,7 +20,8 @@ target_link_libraries(chromaplan_views_run PUBLIC chromaplan_core PRIVATE chroma
 # Always built (no GL, VTK, ImGui or GLFW, so the sanitizer preset with the GUI off
 # builds and tests it too):
 #   chromaplan_views_document  the world being edited (document/): WorldDocument + EditHistory,
-#                              and the map corrections painted in the GUI (MapEditor).
+#                              the map corrections painted in the GUI (MapEditor), and what the
+#                              file dialog lists (file_listing).
 #                              Its include root holds only chromaplan/views/document, so it
 #                              cannot include the GUI side.
 # With CHROMAPLAN_BUILD_GUI: the VTK views, ImGui panels and the Workbench (views.cmake).
@@ -31,7 +32,8 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/document ${CHROMAPLAN_VIEWS_DOCUMEN
 add_library(chromaplan_views_document STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/document/world_document.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/document/edit_history.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/document/map_editor.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/document/map_editor.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/document/file_listing.cpp)
 target_include_directories(chromaplan_views_document PUBLIC ${CHROMAPLAN_VIEWS_DOCUMENT_ROOT})
 target_link_libraries(chromaplan_views_document PUBLIC chromaplan_world chromaplan_color PRIVATE chromaplan_warnings)
 
