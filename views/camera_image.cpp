@@ -29,10 +29,19 @@ cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSe
       bgr = color::renderLabels(*models, only(cam.segmentation), bgr, ov.segmentationAlpha);
   }
   if (ov.accepted && cam.accepted.size() == img.size()) {
+    // A filled cyan tint hid the pixels it marks (over a yellow beacon band it looked
+    // green), so by default only the mask's boundary is drawn, and translucent.
+    cv::Mat where = cam.accepted;
+    if (!ov.acceptedFill) {
+      cv::Mat inner;
+      cv::erode(cam.accepted, inner, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+      where = cam.accepted & ~inner;
+    }
+    const double a = ov.acceptedFill ? 0.55 : kAcceptedAlpha;
     cv::Mat tint(bgr.size(), CV_8UC3, cv::Scalar(255, 255, 0));  // cyan (BGR)
     cv::Mat blended;
-    cv::addWeighted(bgr, 0.45, tint, 0.55, 0, blended);
-    blended.copyTo(bgr, cam.accepted);
+    cv::addWeighted(bgr, 1 - a, tint, a, 0, blended);
+    blended.copyTo(bgr, where);
   }
   cv::Mat rgba;
   cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);

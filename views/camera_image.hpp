@@ -21,14 +21,16 @@ struct CameraOverlayOptions {
   bool groundTruth = false;
   bool expectedRegion = true;
   bool foundRegion = true;
-  bool accepted = true;    // candidate mask (pixels learnt from)
-  bool detections = true;  // recognised landmark boxes
+  bool accepted = true;       // candidate mask (pixels learnt from)
+  bool acceptedFill = false;  // false: its outline, semi-transparent (the image stays visible)
+  bool detections = true;     // recognised landmark boxes
 };
 
 // The frame as RGBA (CV_8UC4, continuous) with the pixel overlays: ground truth and
 // segmentation through `models` (display colors; skipped if null), then the accepted
-// pixels tinted cyan. selectedColor >= 0 (World::colors index) draws only that label.
-// Empty if the frame has no CV_8UC3 image.
+// pixels: their outline blended cyan (kAcceptedAlpha), or all of them tinted if acceptedFill. selectedColor >= 0
+// (World::colors index) draws only that label. Empty if the frame has no CV_8UC3 image.
+constexpr double kAcceptedAlpha = 0.7;
 cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSet* models,
                            const CameraOverlayOptions& ov, int selectedColor);
 

@@ -39,14 +39,20 @@ ImGuiSession::ImGuiSession(RenderContext& ctx, const std::string& iniPath, float
     return std::strcmp(name, "Settings") == 0 ? reinterpret_cast<void*>(1) : nullptr;
   };
   h.ReadLineFn = [](ImGuiContext*, ImGuiSettingsHandler* self, void*, const char* line) {
+    auto* me = static_cast<ImGuiSession*>(self->UserData);
     float s = 0;
     if (std::sscanf(line, "UiScale=%f", &s) == 1 && std::isfinite(s))
-      static_cast<ImGuiSession*>(self->UserData)->iniScale_ = clampScale(s);
+      me->iniScale_ = clampScale(s);
+    else if (line[0])
+      me->appSettings_.emplace_back(line);  // the application's (recent files, tiling)
   };
   h.WriteAllFn = [](ImGuiContext*, ImGuiSettingsHandler* self, ImGuiTextBuffer* buf) {
     const auto* me = static_cast<const ImGuiSession*>(self->UserData);
-    if (!me->chosen_) return;  // the monitor's scale is not a setting
-    buf->appendf("[%s][Settings]\nUiScale=%.3f\n\n", self->TypeName, me->scale_);
+    if (!me->chosen_ && me->appSettings_.empty()) return;
+    buf->appendf("[%s][Settings]\n", self->TypeName);
+    if (me->chosen_) buf->appendf("UiScale=%.3f\n", me->scale_);  // the monitor's scale is not a setting
+    for (const std::string& l : me->appSettings_) buf->appendf("%s\n", l.c_str());
+    buf->append("\n");
   };
   ImGui::GetCurrentContext()->SettingsHandlers.push_back(h);
   // Read now rather than in the first NewFrame, so the saved scale builds the first font atlas.
@@ -84,6 +90,12 @@ void ImGuiSession::applyScale(float s) {
   ImGui::StyleColorsDark(&style);
   style.ScaleAllSizes(s);
   ImGui::GetStyle() = style;
+}
+
+void ImGuiSession::setAppSettings(std::vector<std::string> lines) {
+  if (lines == appSettings_) return;
+  appSettings_ = std::move(lines);
+  ImGui::MarkIniSettingsDirty();
 }
 
 void ImGuiSession::setUiScale(float s) {

@@ -31,6 +31,10 @@ class ImGuiSession {
   // The TTF file the UI font was read from, "" for ImGui's bitmap font.
   const std::string& fontFile() const { return fontFile_; }
   void setUiScale(float s);
+  // The application's lines of "[Chromaplan][Settings]" (KEY=VALUE, anything but UiScale),
+  // as read from the ini file; setAppSettings replaces them for the next save.
+  const std::vector<std::string>& appSettings() const { return appSettings_; }
+  void setAppSettings(std::vector<std::string> lines);
   static constexpr float kMinUiScale = 0.5f, kMaxUiScale = 4.0f;
   static constexpr float kFontPixels = 14.0f;
 
@@ -41,9 +45,10 @@ class ImGuiSession {
   std::string ini_;
   std::string fontFile_;
   float scale_ = 1.0f;
-  bool chosen_ = false;             // a scale from --ui-scale, the View menu or the ini file
-  std::optional<float> iniScale_;   // read by the settings handler
-  std::optional<float> pending_;    // setUiScale, applied in beginFrame
+  bool chosen_ = false;            // a scale from --ui-scale, the View menu or the ini file
+  std::optional<float> iniScale_;  // read by the settings handler
+  std::optional<float> pending_;   // setUiScale, applied in beginFrame
+  std::vector<std::string> appSettings_;
   std::vector<char> drawn_, next_;  // the last drawn frame's draw data, and this one's
 };
 

@@ -69,6 +69,9 @@ bool Workbench::loadWorldFile(const std::string& path, std::string* error) {
       [&] {
         doc_.load(path);
         worldReplaced();
+        mapOverRun_ = false;
+        setExportDir(exportDirFor(path));
+        addRecent(RecentFile::Kind::World, path);
         statusMessage = "loaded " + path;
         if (autoRun_) startLearningRun(player_.request());
       },
@@ -111,6 +114,7 @@ bool Workbench::reportFailure(const std::function<void()>& action, std::string* 
 bool Workbench::startLearningRun(const LiveRunRequest& req) {
   const bool ok = player_.startLive(doc_.world(), req);
   if (ok) {
+    mapOverRun_ = false;
     statusMessage = "learning run started (seed " + std::to_string(req.seed) + ")";
     startRevision_ = doc_.revision();
   }
@@ -120,6 +124,7 @@ bool Workbench::startLearningRun(const LiveRunRequest& req) {
 bool Workbench::startReplay(const std::string& logPath) {
   const bool ok = player_.startReplay(doc_.world(), logPath);
   if (ok) {
+    mapOverRun_ = false;
     statusMessage = "replaying " + logPath;
     startRevision_ = doc_.revision();
   }
@@ -174,7 +179,8 @@ void Workbench::syncFieldOverlay() {
 }
 
 std::shared_ptr<const color::ColorModelSet> Workbench::currentModels() const {
-  if (stream_ && loadedMap_) return std::shared_ptr<const color::ColorModelSet>(loadedMap_, &loadedMap_->set);
+  if ((stream_ || mapOverRun_) && loadedMap_)
+    return std::shared_ptr<const color::ColorModelSet>(loadedMap_, &loadedMap_->set);
   if (player_.timeline()) return player_.timeline()->modelsAt(player_.frame());
   if (loadedMap_) return std::shared_ptr<const color::ColorModelSet>(loadedMap_, &loadedMap_->set);
   return nullptr;
@@ -196,29 +202,19 @@ void Workbench::takeStreamFrame() {
 
 // ---------------------------------------------------------------- export
 
-std::vector<std::string> Workbench::existingExportFiles(const std::string& dir) const {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const std::string& f : colorMapExportFiles()) {
-    const auto p = std::filesystem::path(dir) / f;
-    if (std::filesystem::exists(p, ec)) out.push_back(p.string());
-  }
-  return out;
-}
-
 color::MapBundle Workbench::exportBundle() {
   color::MapBundle bundle;
   const color::MapCorrections& painted = doc_.mapEditor().corrections();
-  if (stream_ && loadedMap_) {
+  auto set = currentModels();
+  if (!set) throw InputError("nothing to export: no run or color map loaded");
+  if (loadedMap_ && set.get() == &loadedMap_->set) {
     bundle = *loadedMap_;
   } else {
-    auto set = currentModels();
-    if (!set) throw InputError("nothing to export: no run or color map loaded");
-    if (!player_.timeline() && loadedMap_) {
-      bundle = *loadedMap_;
-    } else {
-      bundle = color::bundleFromSet(*set);
-    }
+    // A run: its final models (at frame 0 they are empty) unless the current frame is asked for.
+    const RunTimeline* t = player_.timeline();
+    if (t && !exportCurrentFrame && t->frameCount() > 0)
+      if (auto last = t->modelsAt(t->frameCount() - 1)) set = last;
+    bundle = color::bundleFromSet(*set);
   }
   bundle.corrections.insert(bundle.corrections.end(), painted.begin(), painted.end());
   color::applyCorrections(painted, bundle.map);
@@ -233,8 +229,10 @@ bool Workbench::exportColorMaps(const std::string& dir, std::string* message) {
     const auto written = writeColorMapExports(dir, bundle, &notes);
     std::string m =
         "wrote " + std::to_string(written.size()) + " files to " + dir + " (" + color::mapSummary(bundle) + ")";
-    if (player_.timeline() && !stream_)
-      m += " (models at t " + std::to_string(player_.state().time).substr(0, 5) + " s)";
+    if (player_.timeline() && !stream_ && !mapOverRun_)
+      m += exportCurrentFrame ? " (models at t " + std::to_string(player_.state().time).substr(0, 5) + " s)"
+                              : std::string(" (the run's final models)");
+    exportedCorrections_ = doc_.mapEditor().revision();
     for (const auto& n : notes) m += "; " + n;
     statusMessage = m;
     if (message) *message = m;
@@ -342,6 +340,7 @@ bool Workbench::openImage(const std::string& path, std::string* error) {
         frame.ycbcr = color::toYcbcr(bgr);
         if (const color::ColorMap* m = shownMap()) frame.segmentation = color::segment(*m, frame.ycbcr);
         frame.caption = path;
+        addRecent(RecentFile::Kind::Image, path);
         player_.updateState([&](RunState& s) { s.camera = std::move(frame); });
         visible(Panel::Camera) = true;
         cameraDirty_ = true;

@@ -16,6 +16,7 @@
 
 #include "chromaplan/views/camera_image.hpp"
 #include "chromaplan/views/document/world_document.hpp"
+#include "chromaplan/views/file_dialog.hpp"
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/run_player.hpp"
 
@@ -41,6 +42,25 @@ struct WorkbenchOptions {
   // Placement instead of the layout's column of the panel table (the interactive GUI's
   // assets/layout/default.ini); the panels it hides start hidden.
   std::optional<PanelRects> rects;
+};
+
+// One item of the menu bar. The menus are drawn from this list and the --script test's
+// `menu` command runs an item by its path, so a menu action and its script twin are one
+// function (workbench_menu.cpp).
+struct MenuAction {
+  std::string menu;      // "File", or "File/Recent files" for a submenu
+  std::string label;     // "Open run log..."; "-" is a separator
+  std::string shortcut;  // shown only; the keys are bound in handleShortcuts
+  bool enabled = true;
+  std::optional<bool> checked;
+  std::function<void()> run;
+  std::string tooltip;
+};
+
+// A file opened from the File menu, kept in File > Recent files (and the ini file).
+struct RecentFile {
+  enum class Kind { World, RunLog, ColorMap, Image } kind;
+  std::string path;  // absolute
 };
 
 // A PNG of the framebuffer (or a panel of it) the executable writes after rendering.
@@ -72,6 +92,43 @@ class Workbench {
   bool saveWorldFile(const std::string& path, std::string* error = nullptr);  // atomic (saveWorld)
   // Start a learning run (player().request()) whenever a world is loaded (the interactive GUI).
   void setAutoRun(bool on) { autoRun_ = on; }
+
+  // ---- files from the File menu (workbench_files.cpp). Each shows an error in a modal
+  // and keeps what was open on failure. A run log loads the world it names and replays
+  // it; a color map is shown instead of the run's models until the next run.
+  bool openRunLog(const std::string& path, std::string* error = nullptr);
+  bool openColorMap(const std::string& path, std::string* error = nullptr);
+  // Opens `path` as `kind` (world and run log prompt first if the world has unsaved edits).
+  void requestOpenFile(RecentFile::Kind kind, const std::string& path);
+  // File > Open ... dialogs (the file dialog, views/file_dialog.hpp).
+  void showOpenDialog(RecentFile::Kind kind);
+  FileDialog& fileDialog() { return fileDialog_; }
+  // Most recent first, at most kMaxRecent, no duplicates. A missing file is "file not
+  // found" in a modal and leaves the list.
+  const std::vector<RecentFile>& recentFiles() const { return recent_; }
+  bool openRecent(size_t index);
+  static constexpr size_t kMaxRecent = 8;
+  // Settings kept in the ini file ([Chromaplan][Settings]: Recent=, Tiled=): read at start,
+  // and `onSettings` is given the lines whenever they change.
+  void applySettings(const std::vector<std::string>& lines);
+  std::vector<std::string> settingsLines() const;
+  std::function<void(const std::vector<std::string>&)> onSettings;
+  // Without a world (--camera/--map alone): a world of the map's colors and no objects,
+  // and the panels about the world (Field 3D, World editor, Run control) hidden.
+  void showWithoutWorld(const std::shared_ptr<const color::MapBundle>& map);
+
+  // ---- menus (workbench_menu.cpp)
+  std::vector<MenuAction> menuActions();
+  // Runs the enabled item "MENU/LABEL" (a trailing "..." may be left out); false and
+  // *error if there is none or it is disabled.
+  bool runMenuAction(const std::string& path, std::string* error);
+
+  // ---- layout: tiled panels (placed from the layout every frame, so none buries another)
+  // or free windows (placed once, then the user's); View > Reset layout places and shows
+  // the layout's panels again and tiles them.
+  bool tiled() const { return tiled_; }
+  void setTiled(bool on);
+  void resetLayout();
 
   // ---- runs of the current world on the worker thread; the timeline is replaced when one ends
   bool startLearningRun(const LiveRunRequest& req);
@@ -105,12 +162,19 @@ class Workbench {
   bool openImage(const std::string& path, std::string* error = nullptr);
   std::optional<cv::Rect> pixelSelection;   // image pixels; set by the Camera panel or a script
   std::optional<cv::Point> inspectedPixel;  // the inspector's pixel: hovered, or pinned by a snapshot
-  bool showOpenImage = false;               // File > Open image...: the Camera panel shows its path box
-  char openImageBuf[512] = {0};
 
-  // ---- export (Export panel): atomic writes, refuses to overwrite unless asked
-  // Files writeColorMapExports + stats would create in `dir` that already exist.
-  std::vector<std::string> existingExportFiles(const std::string& dir) const;
+  // ---- export (Export panel): atomic writes, refuses to overwrite unless asked.
+  // The directory defaults to DIR/STEM_export next to the world or log opened (absolute);
+  // the models are the run's final ones unless exportCurrentFrame.
+  bool exportCurrentFrame = false;
+  static std::string exportDirFor(const std::string& file);
+  void setExportDir(const std::string& dir);
+  // The Camera panel's frame at native size: FILE_raw.png (the image) and FILE_labels.png
+  // (its segmentation by the shown map, unknown black). Existing files: *existing lists them.
+  std::vector<std::string> cameraExportFiles(const std::string& dir) const;
+  bool exportCamera(const std::string& dir, std::string* message);
+  // Corrections painted since the last export (the quit prompt asks before they are lost).
+  bool correctionsUnexported() const;
   bool exportColorMaps(const std::string& dir, std::string* message);
   bool exportStatsJson(const std::string& path, std::string* message);
   void requestScreenshot(const std::string& path, std::optional<Panel> panel = std::nullopt);
@@ -121,9 +185,9 @@ class Workbench {
 
   // ---- frame
   void drawFrame();    // between ImGui::NewFrame() and ImGui::Render()
-  void requestQuit();  // prompts if dirty
+  void requestQuit();  // prompts if dirty or map corrections are not exported
   bool quitConfirmed() const { return quitConfirmed_; }
-  void requestOpen(const std::string& path);  // prompts if dirty
+  void requestOpen(const std::string& path) { requestOpenFile(RecentFile::Kind::World, path); }
   // Title of the modal dialog drawn in the last frame ("" if none), and a button to press
   // in it on the next frame as if clicked (the --script test answers prompts with these).
   const std::string& shownModal() const { return shownModal_; }
@@ -174,6 +238,10 @@ class Workbench {
   void locateScreenshotPanel();
   bool modalButton(const char* label);  // ImGui::Button, or pressed by pressModalButton
   void resolvePending(bool proceed);    // the unsaved-changes prompt's answer
+  void openFile(RecentFile::Kind kind, const std::string& path);
+  void addRecent(RecentFile::Kind kind, const std::string& path);
+  void settingsChanged();
+  void drawMenus(const std::vector<MenuAction>& items);
 
   WorkbenchOptions opt_;
   WorldDocument doc_;
@@ -185,7 +253,9 @@ class Workbench {
 
   std::unique_ptr<CameraStream> stream_;
   std::shared_ptr<const color::MapBundle> loadedMap_;
-  char exportDir_[512] = "export";
+  char exportDir_[1024] = {0};
+  uint64_t exportedCorrections_ = 0;  // mapEditor().revision() at the last export
+  bool mapOverRun_ = false;           // File > Open color map: its models are shown, not the run's
   std::optional<ScreenshotRequest> screenshot_;
   std::optional<Panel> screenshotPanel_;
 
@@ -211,10 +281,14 @@ class Workbench {
   bool overwritePrompt_ = false;
   enum class Pending { None, Quit, Open } pending_ = Pending::None;
   std::string pendingPath_;
+  RecentFile::Kind pendingKind_ = RecentFile::Kind::World;
+  FileDialog fileDialog_;
+  RecentFile::Kind dialogKind_ = RecentFile::Kind::World;
+  bool dialogSave_ = false;
+  std::vector<RecentFile> recent_;
+  bool tiled_ = true, resetLayout_ = false;
   bool openPrompt_ = false;
   bool quitConfirmed_ = false;
-  char pathBuf_[512] = {0};
-  bool openDialog_ = false, saveAsDialog_ = false;
   std::string shownModal_, modalAnswer_;
   std::string errorText_;
   bool errorPrompt_ = false;

@@ -13,7 +13,7 @@
 namespace cp::views {
 
 void Workbench::requestQuit() {
-  if (!doc_.dirty()) {
+  if (!doc_.dirty() && !correctionsUnexported()) {
     quitConfirmed_ = true;
     return;
   }
@@ -21,12 +21,15 @@ void Workbench::requestQuit() {
   openPrompt_ = true;
 }
 
-void Workbench::requestOpen(const std::string& path) {
-  if (!doc_.dirty()) {
-    loadWorldFile(path);
+void Workbench::requestOpenFile(RecentFile::Kind kind, const std::string& path) {
+  // A world or a log replaces the world: ask first if it has unsaved edits.
+  const bool replacesWorld = kind == RecentFile::Kind::World || kind == RecentFile::Kind::RunLog;
+  if (!replacesWorld || !doc_.dirty()) {
+    openFile(kind, path);
     return;
   }
   pending_ = Pending::Open;
+  pendingKind_ = kind;
   pendingPath_ = path;
   openPrompt_ = true;
 }
@@ -63,58 +66,7 @@ void Workbench::handleShortcuts() {
 
 void Workbench::drawMenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open world...")) {
-      openDialog_ = true;
-      std::snprintf(pathBuf_, sizeof pathBuf_, "%s", doc_.path().c_str());
-    }
-    // The image's path box is in the Camera panel, next to the inspector that uses it.
-    if (ImGui::MenuItem("Open image...")) visible(Panel::Camera) = showOpenImage = true;
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc_.path().empty())) saveWorldFile(doc_.path());
-    if (ImGui::MenuItem("Save as...")) {
-      saveAsDialog_ = true;
-      std::snprintf(pathBuf_, sizeof pathBuf_, "%s", doc_.path().c_str());
-    }
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Edit")) {
-    // World edits and map corrections share one history (WorldDocument::undo).
-    const std::string u = "Undo " + doc_.undoLabel(), r = "Redo " + doc_.redoLabel();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc_.canUndo())) doc_.undo();
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc_.canRedo())) doc_.redo();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("View")) {
-    for (const PanelSpec& s : panelTable()) ImGui::MenuItem(s.title, nullptr, &visible(s.panel));
-    ImGui::Separator();
-    bool td = field_->topDown();
-    if (ImGui::MenuItem("Top-down field", "T", &td)) field_->setTopDown(td);
-    if (ImGui::MenuItem("Reset 3D camera")) field_->resetCamera();
-    if (ImGui::BeginMenu("UI scale")) {
-      for (const float s : {0.75f, 1.0f, 1.25f, 1.5f, 2.0f, 2.5f, 3.0f}) {
-        char label[16];
-        std::snprintf(label, sizeof label, "%.0f%%", s * 100);
-        if (ImGui::MenuItem(label, nullptr, std::fabs(uiScale_ - s) < 0.01f)) requestUiScale(s);
-      }
-      ImGui::EndMenu();
-    }
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Run")) {
-    RunJob& job = player_.job();
-    if (ImGui::MenuItem("Run learning...", "Ctrl+R", false, !job.running())) openRunDialog();
-    if (ImGui::MenuItem("Cancel run", nullptr, false, job.running())) job.cancel();
-    ImGui::Separator();
-    if (ImGui::MenuItem(player_.playing() ? "Pause" : "Play", "Space")) player_.togglePlaying();
-    if (ImGui::MenuItem("Step", "Right")) player_.setFrame(player_.frame() + 1);
-    if (ImGui::MenuItem("Back", "Left")) player_.setFrame(player_.frame() - 1);
-    if (ImGui::MenuItem("Next phase", "P")) player_.stepPhase();
-    if (ImGui::MenuItem("Next color", "C")) player_.stepColor();
-    if (ImGui::MenuItem("Restart")) player_.setFrame(0);
-    ImGui::EndMenu();
-  }
+  drawMenus(menuActions());
   ImGui::SameLine(ImGui::GetWindowWidth() * 0.45f);
   ImGui::TextDisabled("%s%s%s", doc_.world().name.c_str(), doc_.dirty() ? " (unsaved)" : "",
                       runStale() ? " (run stale)" : "");
@@ -165,7 +117,7 @@ bool Workbench::modalButton(const char* label) {
 
 void Workbench::resolvePending(bool proceed) {
   if (proceed && pending_ == Pending::Quit) quitConfirmed_ = true;
-  if (proceed && pending_ == Pending::Open) loadWorldFile(pendingPath_);
+  if (proceed && pending_ == Pending::Open) openFile(pendingKind_, pendingPath_);
   pending_ = Pending::None;
 }
 
@@ -207,7 +159,10 @@ void Workbench::drawModals() {
     openPrompt_ = false;
   }
   if (begin("Unsaved changes")) {
-    ImGui::Text("The world \"%s\" has unsaved changes.", doc_.world().name.c_str());
+    if (doc_.dirty()) ImGui::Text("The world \"%s\" has unsaved changes.", doc_.world().name.c_str());
+    if (pending_ == Pending::Quit && correctionsUnexported())
+      ImGui::Text("%zu map corrections are not exported (Export > Color maps writes them).",
+                  doc_.mapEditor().corrections().size());
     auto answer = [&](bool proceed) {
       ImGui::CloseCurrentPopup();
       resolvePending(proceed);
@@ -230,29 +185,27 @@ void Workbench::drawModals() {
     if (modalButton("OK")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  for (int dlg = 0; dlg < 2; ++dlg) {
-    bool& flag = dlg == 0 ? openDialog_ : saveAsDialog_;
-    const char* title = dlg == 0 ? "Open world" : "Save world as";
-    if (flag) {
-      ImGui::OpenPopup(title);
-      flag = false;
-    }
-    if (begin(title)) {
-      ImGui::SetNextItemWidth(480);
-      ImGui::InputText("path", pathBuf_, sizeof pathBuf_);
-      if (modalButton("OK")) {
-        if (dlg == 0)
-          requestOpen(pathBuf_);
-        else
-          saveWorldFile(pathBuf_);
-        ImGui::CloseCurrentPopup();
-      }
-      ImGui::SameLine();
-      if (modalButton("Cancel")) ImGui::CloseCurrentPopup();
-      ImGui::EndPopup();
-    }
+  if (const auto chosen = fileDialog_.draw([this](const char* label) { return modalButton(label); })) {
+    if (dialogSave_)
+      saveWorldFile(*chosen);
+    else
+      requestOpenFile(dialogKind_, *chosen);
   }
+  if (fileDialog_.shown()) shownModal_ = fileDialog_.title();
   modalAnswer_.clear();  // a label no button of the open modal has is dropped, not kept for a later one
+}
+
+void Workbench::setTiled(bool on) {
+  tiled_ = on;
+  settingsChanged();
+}
+
+void Workbench::resetLayout() {
+  const PanelRects start = opt_.rects ? *opt_.rects : tableLayout(opt_.layout);
+  for (const PanelSpec& s : panelTable()) visible(s.panel) = start[static_cast<size_t>(s.panel)].shown();
+  resetLayout_ = true;
+  setTiled(true);
+  statusMessage = "layout reset";
 }
 
 void Workbench::placePanels() {
@@ -289,12 +242,19 @@ void Workbench::drawFrame() {
   if (opt_.menuBar) drawMenuBar();
   syncFieldOverlay();
   placePanels();
-  const ImGuiCond cond = opt_.fixedLayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  // Tiled (the default) and snapshots: every frame at the layout's place, so no panel buries
+  // another and a resized window re-tiles. Free windows: placed once, or again after Reset layout.
+  const ImGuiCond cond = opt_.fixedLayout || tiled_ || resetLayout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  resetLayout_ = false;
   for (const PanelSpec& s : panelTable()) {
     if (!visible(s.panel)) continue;
     const PanelRect& r = rects_[static_cast<int>(s.panel)];
-    ImGui::SetNextWindowPos(ImVec2(r.x, r.y), cond);
-    ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
+    if (r.shown()) {
+      ImGui::SetNextWindowPos(ImVec2(r.x, r.y), cond);
+      ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
+    } else {  // not in the layout (shown from the View menu): a free window
+      ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 30, ImGui::GetFontSize() * 20), ImGuiCond_FirstUseEver);
+    }
     s.draw(*this);
   }
   drawModals();

@@ -13,6 +13,8 @@
 // views rendered on demand or every frame as before - and prints median and p90 (frame_benchmark.hpp).
 // --ui-scale sets the font and widget scale (saved in the ini file, as View > UI scale).
 // A WORLD that cannot be loaded leaves the app open with the error in a modal.
+// --camera and/or --map without a WORLD load no world: the panels show the map's colors
+// and the images, no field.
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -140,14 +142,23 @@ int main(int argc, char** argv) {
         }
       }
       cp::views::Workbench wb(wo);
+      // Recent files and tiling from the ini file; every change goes back to the session.
+      wb.applySettings(session.appSettings());
+      wb.onSettings = [&session](const std::vector<std::string>& lines) { session.setAppSettings(lines); };
       std::string err;
       const bool log = cp::gui::isRunLog(a.world);
-      std::string world = a.world.empty() ? defaultWorld() : a.world;
+      // --camera or --map without a world shows only what was given: no default field.
+      const bool noWorld = a.world.empty() && a.worldOpt.empty() && (!a.camera.empty() || !a.map.empty());
+      std::string world = a.world.empty() ? (a.worldOpt.empty() ? defaultWorld() : a.worldOpt) : a.world;
       if (log) world = cp::views::findWorldForLog(a.world, a.worldOpt, {".", cp::gui::dataDir()});
       // On failure the Workbench shows the error in a modal; there is no world to run.
-      const bool loaded = wb.loadWorldFile(world, &err);
-      if (!loaded) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
+      const bool loaded = !noWorld && wb.loadWorldFile(world, &err);
+      if (!loaded && !noWorld) std::fprintf(stderr, "chromaplan-gui: %s\n", err.c_str());
       if (!a.map.empty()) wb.setMapBundle(std::make_shared<cp::color::MapBundle>(cp::color::loadCpmap(a.map)));
+      if (noWorld) {
+        wb.showWithoutWorld(wb.mapBundle());
+        if (!a.map.empty()) wb.setExportDir(cp::views::Workbench::exportDirFor(a.map));
+      }
       if (!a.camera.empty()) wb.setCameraStream(std::make_unique<cp::views::CameraStream>(a.camera, wb.mapBundle()));
       wb.player().request().seed = a.seed;
       std::unique_ptr<cp::gui::Script> script;

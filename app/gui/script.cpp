@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/color_model.hpp"
 #include "chromaplan/views/asset_paths.hpp"
@@ -167,6 +169,11 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (!wb.startReplay(w[1])) return fail("a run is already in progress");
         waitRun_ = true;
         return true;
+      } else if (c == "wait-run" && need(1)) {
+        if (!wb.player().job().running() && !wb.player().job().finished() && !wb.timeline())
+          return fail("no run in progress or loaded");
+        waitRun_ = true;  // a run started by a menu or dialog (File > Open run log...)
+        return true;
       } else if (c == "expect-run" && (need(1) || need(2))) {
         const auto* t = wb.timeline();
         if (!t || t->frameCount() <= 0) return fail("no run loaded");
@@ -190,8 +197,9 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       } else if (c == "open" && need(2)) {
         wb.requestOpen(w[1]);  // File > Open world...: prompts if dirty, an error in a modal
         return true;
-      } else if (c == "expect-world" && need(2)) {
-        if (doc.world().name != w[1]) return fail("the world is '" + doc.world().name + "', expected '" + w[1] + "'");
+      } else if (c == "expect-world" && w.size() >= 2) {
+        if (doc.world().name != rest(w, 1))
+          return fail("the world is '" + doc.world().name + "', expected '" + rest(w, 1) + "'");
       } else if (c == "key" && need(2)) {
         if (!ctx_) return fail("no window to send keys to");
         held_ = keyChord(w[1]);
@@ -287,6 +295,80 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (!ok) return fail("VTK views rendered " + std::to_string(n) + " times since mark-renders, expected " + w[1]);
       } else if (c == "render-every-frame" && need(2)) {
         views::setDrawEveryFrame(w[1] == "on");
+      } else if (c == "menu" && w.size() >= 2) {
+        // A menu item by its path ("File/Open run log"): the same action as clicking it.
+        std::string err;
+        if (!wb.runMenuAction(rest(w, 1), &err)) return fail(err);
+        return true;
+      } else if (c == "dialog-name" && w.size() >= 2) {
+        if (wb.fileDialog().title() != wb.shownModal()) return fail("no file dialog open");
+        wb.fileDialog().typeName(rest(w, 1));  // as typed into the name field
+      } else if (c == "dialog-dir" && need(2)) {
+        if (wb.fileDialog().title() != wb.shownModal()) return fail("no file dialog open");
+        wb.fileDialog().goTo(w[1]);
+        return true;
+      } else if (c == "dialog-filter" && need(2)) {
+        if (!wb.fileDialog().chooseFilter(static_cast<size_t>(integer(w[1])))) return fail("no filter " + w[1]);
+      } else if (c == "expect-dialog-entry" && need(3)) {
+        bool found = false;
+        for (const auto& e : wb.fileDialog().listing().entries) found |= e.name == w[1];
+        if (found != (w[2] == "on"))
+          return fail("the file dialog " + std::string(found ? "lists" : "does not list") + " '" + w[1] + "' in " +
+                      wb.fileDialog().listing().dir);
+      } else if (c == "expect-dialog-error" && w.size() >= 2) {
+        if (wb.fileDialog().error().find(rest(w, 1)) == std::string::npos)
+          return fail("the file dialog's error is '" + wb.fileDialog().error() + "'");
+      } else if (c == "expect-recent" && need(2)) {
+        if (static_cast<long>(wb.recentFiles().size()) != integer(w[1]))
+          return fail("there are " + std::to_string(wb.recentFiles().size()) + " recent files, expected " + w[1]);
+      } else if (c == "open-recent" && need(2)) {
+        wb.openRecent(static_cast<size_t>(integer(w[1]) - 1));  // File > Recent files > N
+        return true;
+      } else if (c == "expect-colors" && need(2)) {
+        std::string names;
+        for (const auto& col : doc.world().colors) names += (names.empty() ? "" : ",") + col.name;
+        if (names != w[1]) return fail("the colors are '" + names + "', expected '" + w[1] + "'");
+      } else if (c == "expect-objects" && need(2)) {
+        if (static_cast<long>(doc.world().objects.size()) != integer(w[1]))
+          return fail("the world has " + std::to_string(doc.world().objects.size()) + " objects, expected " + w[1]);
+      } else if (c == "expect-panel" && w.size() >= 3) {
+        const std::string title = rest(w, 2), state = w[1];
+        bool found = false;
+        for (const views::PanelSpec& s : views::panelTable())
+          if (title == s.title) {
+            found = true;
+            if (wb.visible(s.panel) != (state == "on")) return fail("panel '" + title + "' is not " + state);
+          }
+        if (!found) return fail("no panel '" + title + "'");
+      } else if (c == "expect-panel-at" && w.size() >= 4) {
+        // expect-panel-at X Y TITLE: the panel's window covers window point X,Y (tiling).
+        const std::string title = rest(w, 3);
+        const ImGuiWindow* win = ImGui::FindWindowByName(title.c_str());
+        const float x = static_cast<float>(number(w[1])), y = static_cast<float>(number(w[2]));
+        if (!win || x < win->Pos.x || y < win->Pos.y || x >= win->Pos.x + win->Size.x || y >= win->Pos.y + win->Size.y)
+          return fail("panel '" + title + "' is not at " + w[1] + "," + w[2]);
+      } else if (c == "expect-tiled" && need(2)) {
+        if (wb.tiled() != (w[1] == "on")) return fail(std::string("tiling is ") + (wb.tiled() ? "on" : "off"));
+      } else if (c == "move-panel" && w.size() >= 4) {
+        // move-panel X Y TITLE: as if the user dragged the window there.
+        ImGui::SetWindowPos(rest(w, 3).c_str(),
+                            ImVec2(static_cast<float>(number(w[1])), static_cast<float>(number(w[2]))));
+        return true;
+      } else if (c == "export-here" && need(2)) {
+        // The Export panel's buttons into its directory field: colormaps or camera.
+        std::string msg;
+        const std::string dir = wb.exportDirBuffer();
+        if (w[1] == "colormaps" ? !wb.exportColorMaps(dir, &msg) : !wb.exportCamera(dir, &msg)) return fail(msg);
+      } else if (c == "expect-export-dir" && need(2)) {
+        if (std::string(wb.exportDirBuffer()) != w[1])
+          return fail("the export directory is '" + std::string(wb.exportDirBuffer()) + "'");
+      } else if (c == "export-current-frame" && need(2)) {
+        wb.exportCurrentFrame = w[1] == "on";
+      } else if (c == "expect-png" && need(4)) {
+        const cv::Mat img = cv::imread(w[1], cv::IMREAD_UNCHANGED);
+        if (img.empty()) return fail("no PNG " + w[1]);
+        if (img.cols != integer(w[2]) || img.rows != integer(w[3]))
+          return fail(w[1] + " is " + std::to_string(img.cols) + "x" + std::to_string(img.rows));
       } else if (c == "fail" && w.size() >= 2) {
         return fail(rest(w, 1));
       } else if (c == "quit" && need(1)) {

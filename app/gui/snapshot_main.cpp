@@ -37,6 +37,7 @@ const char kUsage[] =
     "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
     "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
+    "                           [--accepted-fill]\n"
     "                           [--map-slice Y] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y] --out FILE.png\n";
 
 struct Options {
@@ -51,7 +52,7 @@ struct Options {
   std::optional<double> at;
   uint64_t seed = 1;
   int mapSlice = -1;
-  bool topDown = false, noRun = false, recovery = true, help = false;
+  bool topDown = false, noRun = false, recovery = true, help = false, acceptedFill = false;
 };
 
 // "1,2,3" -> {1, 2, 3}; {} if any part is not an integer.
@@ -74,7 +75,7 @@ Options parse(int argc, char** argv) {
   const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
                            {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice",
                             "export", "learning", "world", "illumination", "seed", "size", "correct", "inspect"},
-                           {"end", "no-recovery", "no-run", "top-down"});
+                           {"end", "no-recovery", "no-run", "top-down", "accepted-fill"});
   Options o;
   o.help = args.wantsHelp();
   if (o.help) return o;
@@ -128,6 +129,7 @@ Options parse(int argc, char** argv) {
   o.recovery = !args.has("no-recovery");
   o.noRun = args.has("no-run");
   o.topDown = args.has("top-down");
+  o.acceptedFill = args.has("accepted-fill");
   return o;
 }
 
@@ -200,6 +202,7 @@ int main(int argc, char** argv) {
       }
       wb.player().setFrame(frame);
       if (a.topDown) wb.field().setTopDown(true);
+      wb.cameraOverlay().acceptedFill = a.acceptedFill;  // the Camera panel's "fill" box
       if (a.mapSlice >= 0) {
         wb.showMapSlice = true;
         wb.mapSliceY = a.mapSlice;
@@ -219,8 +222,12 @@ int main(int argc, char** argv) {
         wb.pixelSelection = a.correct;
       }
       if (a.inspect) wb.inspectedPixel = a.inspect;
+      // The snapshot exports the chosen frame's models, and shows a relative directory so
+      // that the pixels do not depend on where the tree is checked out.
+      wb.exportCurrentFrame = true;
+      std::snprintf(wb.exportDirBuffer(), wb.exportDirBufferSize(), "%s",
+                    a.exportDir.empty() ? "export" : a.exportDir.c_str());
       if (!a.exportDir.empty()) {
-        std::snprintf(wb.exportDirBuffer(), wb.exportDirBufferSize(), "%s", a.exportDir.c_str());
         std::string msg;
         if (!wb.exportColorMaps(a.exportDir, &msg)) {
           std::fprintf(stderr, "chromaplan-snapshot: %s\n", msg.c_str());

@@ -92,6 +92,10 @@ chromaplan_add_snapshot_test(NAME editor_violation_end   WORLD tests/data/snapsh
 chromaplan_add_snapshot_test(NAME camera_corrected   WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_corrected.png ARGS --end --correct 90,10,40,20=pink --inspect 100,20)
 chromaplan_add_snapshot_test(NAME colorspace_corrected WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_corrected.png ARGS --end --correct 90,10,40,20=pink --map-slice 129)
 chromaplan_add_snapshot_test(NAME negative_uncorrected WORLD worlds/default.json VIEW camera   SIZE 640x480  BASELINE camera_corrected.png EXPECT_DIFFERENT ARGS --end --inspect 100,20)
+# Camera overlays (issue 11 item 4): the accepted pixels outlined (translucent cyan, the
+# default) with the legend; filled ("fill") they must differ.
+chromaplan_add_snapshot_test(NAME camera_accepted_outline WORLD worlds/default.json VIEW camera SIZE 640x480 BASELINE camera_accepted_outline.png ARGS --learning yellow)
+chromaplan_add_snapshot_test(NAME negative_accepted_fill  WORLD worlds/default.json VIEW camera SIZE 640x480 BASELINE camera_accepted_outline.png EXPECT_DIFFERENT ARGS --learning yellow --accepted-fill)
 # Replays of the fixture's run log (the planner re-run over the logged frames). The
 # camera replay shares the live run's baseline: replaying must reproduce the live pixels.
 chromaplan_add_snapshot_test(NAME replay_all_end     LOG VIEW all        SIZE 1280x720 BASELINE replay_all_end.png ARGS --end)
@@ -157,18 +161,24 @@ gtest_discover_tests(test_workbench_parts PROPERTIES LABELS views DISCOVERY_TIME
 # ---- GUI under a real (virtual) display: label "views"
 find_program(CHROMAPLAN_XVFB_RUN xvfb-run)
 if(CHROMAPLAN_XVFB_RUN)
-  #   chromaplan_add_gui_test(NAME CHECK [SIZE WxH] [ARGS more chromaplan-gui arguments...])
+  #   chromaplan_add_gui_test(NAME CHECK [LOG] [SIZE WxH] [ARGS more chromaplan-gui arguments...])
+  # LOG: needs the snapshot.make_log fixture (@OUTDIR@/run_default/run.cplog and colormap.cpmap).
+  # A NAME.ini.in next to the script is configured to @OUTDIR@/NAME.ini before the run, and a
+  # NAME.pre.cmake is run first (with CHROMAPLAN, the CLI) to make its input files.
   function(chromaplan_add_gui_test name check)
-    cmake_parse_arguments(G "" "SIZE" "ARGS" ${ARGN})
+    cmake_parse_arguments(G "LOG" "SIZE" "ARGS" ${ARGN})
     string(REPLACE ";" "|" extra "${G_ARGS}")  # decoded in run_gui_test.cmake
     add_test(NAME views.${name}
       COMMAND ${CMAKE_COMMAND}
-        -DGUI=$<TARGET_FILE:chromaplan-gui>
+        -DGUI=$<TARGET_FILE:chromaplan-gui> -DCHROMAPLAN=$<TARGET_FILE:chromaplan>
         -DSCRIPT_IN=${CMAKE_CURRENT_SOURCE_DIR}/${name}.script.in
         -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
         -DNAME=${name} -DCHECK=${check} "-DARGS=${extra}" -DSIZE=${G_SIZE}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.cmake)
     set_tests_properties(views.${name} PROPERTIES LABELS views TIMEOUT 180)
+    if(G_LOG)
+      set_tests_properties(views.${name} PROPERTIES FIXTURES_REQUIRED snapshot_log)
+    endif()
   endfunction()
   chromaplan_add_gui_test(gui_move_violation moved-json)
   chromaplan_add_gui_test(gui_smoke screenshot)
@@ -186,6 +196,21 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
   chromaplan_add_gui_test(gui_map_corrections corrections)
+  # Issue 11 item 4, files, layout and menus: the file dialog; File > Open run log / color map
+  # and recent files (kept in the ini file, a missing one dropped); export next to the world,
+  # final models, the camera frame at native size; --camera/--map without a world; tiling and
+  # View > Reset layout; menu items and Ctrl+R from the script; the quit prompt for unexported
+  # map corrections.
+  chromaplan_add_gui_test(gui_file_dialog none)
+  chromaplan_add_gui_test(gui_open_log_map none LOG)
+  chromaplan_add_gui_test(gui_recent_files recent-ini ARGS --ini @OUTDIR@/gui_recent_files.ini)
+  chromaplan_add_gui_test(gui_export_defaults export-final)
+  chromaplan_add_gui_test(gui_camera_map_only none LOG
+                          ARGS --camera @SOURCE_DIR@/assets/samples/static-default/frames
+                               --map @OUTDIR@/gui_camera_map_only.cpmap)
+  chromaplan_add_gui_test(gui_layout none)
+  chromaplan_add_gui_test(gui_menu_actions none)
+  chromaplan_add_gui_test(gui_quit_corrections none)
   # `cmake --install` into a fresh prefix: the installed chromaplan, chromaplan-snapshot and
   # chromaplan-gui run from outside the tree and find the installed assets (font, icon, layout).
   add_test(NAME views.install

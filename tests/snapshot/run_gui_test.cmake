@@ -1,11 +1,19 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
-# Variables: GUI, SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
-#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections),
+# Variables: GUI, CHROMAPLAN (the CLI), SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
+#            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections|
+#            recent-ini|export-final),
 #            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
 file(REMOVE_RECURSE "${OUTDIR}/${NAME}_export")
 file(REMOVE "${OUTDIR}/${NAME}.ini")
+get_filename_component(script_dir "${SCRIPT_IN}" DIRECTORY)
+if(EXISTS "${script_dir}/${NAME}.pre.cmake")  # makes the run's input files
+  include("${script_dir}/${NAME}.pre.cmake")
+endif()
+if(EXISTS "${script_dir}/${NAME}.ini.in")  # an ini file the run starts from
+  configure_file("${script_dir}/${NAME}.ini.in" "${OUTDIR}/${NAME}.ini" @ONLY)
+endif()
 if(NOT SIZE)
   set(SIZE 1600x900)
 endif()
@@ -118,6 +126,40 @@ elseif(CHECK STREQUAL "ui-scale-ini")
   file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "the second start (scale from the ini file) exited with ${rc}")
+  endif()
+elseif(CHECK STREQUAL "recent-ini")
+  # The recent files are saved: the world opened last first, the missing one dropped.
+  file(READ "${OUTDIR}/${NAME}.ini" ini)
+  if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\n[^[]*Recent=world [^\n]*/${NAME}_world\\.json\n")
+    message(FATAL_ERROR "${NAME}.ini has no recent world ${NAME}_world.json:\n${ini}")
+  endif()
+  if(ini MATCHES "gone\\.json")
+    message(FATAL_ERROR "${NAME}.ini still lists the missing gone.json:\n${ini}")
+  endif()
+  if(NOT ini MATCHES "Tiled=0")
+    message(FATAL_ERROR "${NAME}.ini does not keep free windows (Tiled=0):\n${ini}")
+  endif()
+elseif(CHECK STREQUAL "export-final")
+  # Exported at frame 0, where the run's models are still empty: the final models (every
+  # scheduled color with pixels) are in the file, and a current-frame export has none.
+  foreach(sub final current)
+    file(READ "${OUTDIR}/${NAME}_export/${sub}/colors.json" json)
+    string(JSON n LENGTH "${json}" colors)
+    set(with 0)
+    if(n GREATER 0)
+      math(EXPR last "${n} - 1")
+      foreach(i RANGE ${last})
+        string(JSON cnt ERROR_VARIABLE e GET "${json}" colors ${i} count)
+        if(NOT e AND cnt GREATER 0)
+          math(EXPR with "${with} + 1")
+        endif()
+      endforeach()
+    endif()
+    set(${sub}_with ${with})
+  endforeach()
+  message(STATUS "colors with samples: final ${final_with}, current frame ${current_with}")
+  if(final_with LESS 4 OR NOT current_with EQUAL 0)
+    message(FATAL_ERROR "expected >= 4 learnt colors in the final export and 0 at frame 0, got ${final_with} and ${current_with}")
   endif()
 elseif(CHECK STREQUAL "benchmark")
   if(NOT out MATCHES "benchmark: .* median")

@@ -32,15 +32,34 @@ std::string labelName(const color::ColorModelSet* set, color::Label l) {
   return l && set && l <= set->size() ? set->at(l).name : "(unknown)";
 }
 
-void drawOpenImage(Workbench& wb) {
-  if (!wb.showOpenImage) return;
-  ImGui::SetNextItemWidth(-140);
-  const bool enter =
-      ImGui::InputText("##image", wb.openImageBuf, sizeof wb.openImageBuf, ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::SameLine();
-  if ((ImGui::Button("Open image") || enter) && wb.openImageBuf[0]) wb.openImage(wb.openImageBuf);
-  ImGui::SameLine();
-  if (ImGui::Button("Close")) wb.showOpenImage = false;
+// One swatch and name per overlay that is switched on, in the colors the overlays use.
+void drawOverlayLegend(const CameraOverlayOptions& ov) {
+  struct Item {
+    bool on;
+    ImU32 color;
+    const char* name;
+  };
+  const Item items[] = {{ov.accepted, IM_COL32(0, 255, 255, 180), "accepted"},
+                        {ov.expectedRegion, IM_COL32(255, 0, 255, 255), "expected"},
+                        {ov.foundRegion, IM_COL32(0, 255, 255, 255), "found"},
+                        {ov.foundRegion, IM_COL32(255, 140, 0, 255), "found, rejected"},
+                        {true, IM_COL32(255, 255, 0, 255), "selection"}};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float h = ImGui::GetTextLineHeight();
+  bool first = true;
+  for (const Item& it : items) {
+    if (!it.on) continue;
+    const float w = h + ImGui::CalcTextSize(it.name).x + ImGui::GetStyle().ItemSpacing.x;
+    if (!first && ImGui::GetItemRectMax().x + w + ImGui::GetStyle().ItemSpacing.x <
+                      ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+      ImGui::SameLine();
+    first = false;
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    dl->AddRect(ImVec2(p.x + 1, p.y + 2), ImVec2(p.x + h - 3, p.y + h - 2), it.color, 0.0f, 0, 2.0f);
+    ImGui::Dummy(ImVec2(h, h));
+    ImGui::SameLine(0, 2);
+    ImGui::TextDisabled("%s", it.name);
+  }
 }
 
 // Click / drag selection and hover over the image at `o` drawn `scale` times its size.
@@ -134,13 +153,15 @@ void drawCameraPanel(Workbench& wb) {
   changed |= ImGui::Checkbox("Ground truth", &ov.groundTruth);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("Accepted", &ov.accepted);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("fill", &ov.acceptedFill);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fill the accepted pixels instead of outlining them");
   ImGui::Checkbox("Expected", &ov.expectedRegion);
   ImGui::SameLine();
   ImGui::Checkbox("Found", &ov.foundRegion);
   ImGui::SameLine();
   ImGui::Checkbox("Objects", &ov.detections);
   if (changed) wb.invalidateCamera();
-  drawOpenImage(wb);
 
   const CameraFrameView& cam = wb.runState().camera;
   const unsigned int tex = wb.cameraTexture();
@@ -151,7 +172,7 @@ void drawCameraPanel(Workbench& wb) {
     return;
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float textH = 4 * ImGui::GetFrameHeightWithSpacing();
+  const float textH = 5 * ImGui::GetFrameHeightWithSpacing();
   const float scale = std::max(0.1f, std::min(avail.x / cam.ycbcr.cols, (avail.y - textH) / cam.ycbcr.rows));
   const ImVec2 size(cam.ycbcr.cols * scale, cam.ycbcr.rows * scale);
   const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -191,6 +212,8 @@ void drawCameraPanel(Workbench& wb) {
   dl->PopClipRect();
   track(wb, cam.ycbcr, o, scale, size);
   ImGui::TextDisabled("%dx%d  %s", cam.ycbcr.cols, cam.ycbcr.rows, cam.caption.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", cam.caption.c_str());
+  drawOverlayLegend(ov);
   drawReadout(wb, cam.ycbcr);
   drawCorrectionControls(wb);
   ImGui::End();

@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/panels/text_fit.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
@@ -95,15 +97,21 @@ void drawColorsTablePanel(Workbench& wb) {
       if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns))
         wb.document().selectColor(sel ? -1 : ci);
       ImGui::TableNextColumn();
-      if (g && g->samples > 0)
-        ImGui::Text("%.0f %.0f %.0f", g->mean[0], g->mean[1], g->mean[2]);
-      else
+      // Narrow columns cut these off: the whole value is in a tooltip then.
+      char cell[96];
+      if (g && g->samples > 0) {
+        std::snprintf(cell, sizeof cell, "%.0f %.0f %.0f", g->mean[0], g->mean[1], g->mean[2]);
+        textFit(cell);
+      } else {
         ImGui::TextDisabled("-");
+      }
       ImGui::TableNextColumn();
-      if (g && g->samples > 0)
-        ImGui::Text("%.1f %.1f %.1f", g->var[0], g->var[1], g->var[2]);
-      else
+      if (g && g->samples > 0) {
+        std::snprintf(cell, sizeof cell, "%.1f %.1f %.1f", g->var[0], g->var[1], g->var[2]);
+        textFit(cell);
+      } else {
         ImGui::TextDisabled("-");
+      }
       ImGui::TableNextColumn();
       if (g) ImGui::Text("%d", g->samples);
       ImGui::TableNextColumn();

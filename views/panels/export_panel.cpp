@@ -1,19 +1,55 @@
-// Export panel: the color models at the current frame (or the loaded map for a
-// camera stream) in every run-output format of the color-format registry
-// (writeColorMapExports), a stats JSON, and PNG snapshots of a view. The map
-// corrections painted in the Camera panel go with them (Workbench::exportBundle). Every file
-// is written atomically; existing files need confirmation.
+// Export panel: the run's final color models (or those at the current frame, or the
+// loaded map) in every run-output format of the color-format registry
+// (writeColorMapExports), a stats JSON, the camera frame at native size and PNG
+// snapshots of the 3D views. The map corrections painted in the Camera panel go with
+// them (Workbench::exportBundle). The directory defaults to one next to the world or log.
+// Every file is written atomically; existing files need confirmation.
 #include <imgui.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "chromaplan/color/color_formats.hpp"
+#include "chromaplan/run/run_outputs.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
+
+namespace {
+std::vector<std::string> existing(const std::vector<std::string>& files) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const std::string& f : files)
+    if (std::filesystem::exists(f, ec)) out.push_back(f);
+  return out;
+}
+
+// Runs `action` now, or after an "Overwrite?" prompt if some of `files` exist.
+void writeOrAsk(Workbench& wb, const std::vector<std::string>& files, const std::function<void()>& action) {
+  const auto there = existing(files);
+  if (there.empty())
+    action();
+  else
+    wb.promptOverwrite(there.size() == 1 ? there.front() + " exists. Overwrite?"
+                                         : std::to_string(there.size()) + " files already exist (e.g. " +
+                                               there.front() + ").\nOverwrite them?",
+                       action);
+}
+
+// A button that moves to the next line when it would not fit on this one.
+bool flowButton(const char* label, bool first) {
+  if (!first) {
+    const float w = ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2;
+    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w;
+    if (right < ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+  }
+  return ImGui::Button(label);
+}
+}  // namespace
 
 void drawExportPanel(Workbench& wb) {
   if (!ImGui::Begin(panelTitle(Panel::Export), &wb.visible(Panel::Export))) {
@@ -23,16 +59,14 @@ void drawExportPanel(Workbench& wb) {
   const bool have = wb.currentModels() != nullptr;
   ImGui::SetNextItemWidth(-70);
   ImGui::InputText("directory", wb.exportDirBuffer(), wb.exportDirBufferSize());
+  if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("%s", wb.exportDirBuffer());
   const std::string dir = wb.exportDirBuffer();
+  auto in = [&](const std::string& f) { return (std::filesystem::path(dir) / f).string(); };
   ImGui::BeginDisabled(!have || dir.empty());
-  if (ImGui::Button("Color maps")) {
-    const auto existing = wb.existingExportFiles(dir);
-    if (existing.empty())
-      wb.exportColorMaps(dir, nullptr);
-    else
-      wb.promptOverwrite(std::to_string(existing.size()) + " export file(s) already exist in " + dir + " (e.g. " +
-                             existing.front() + ").\nOverwrite them?",
-                         [&wb, dir] { wb.exportColorMaps(dir, nullptr); });
+  if (flowButton("Color maps", true)) {
+    std::vector<std::string> files;
+    for (const std::string& f : colorMapExportFiles()) files.push_back(in(f));
+    writeOrAsk(wb, files, [&wb, dir] { wb.exportColorMaps(dir, nullptr); });
   }
   if (ImGui::IsItemHovered()) {
     static const std::string files = [] {
@@ -43,51 +77,52 @@ void drawExportPanel(Workbench& wb) {
     }();
     ImGui::SetTooltip("%s", files.c_str());
   }
-  ImGui::SameLine();
-  if (ImGui::Button("Stats JSON")) {
-    const std::string path = (std::filesystem::path(dir) / "color_stats.json").string();
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-      wb.exportStatsJson(path, nullptr);
-    else
-      wb.promptOverwrite(path + " exists. Overwrite?", [&wb, path] { wb.exportStatsJson(path, nullptr); });
+  if (flowButton("Stats JSON", false)) {
+    const std::string path = in("color_stats.json");
+    writeOrAsk(wb, {path}, [&wb, path] { wb.exportStatsJson(path, nullptr); });
   }
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  ImGui::BeginDisabled(dir.empty());
+  if (flowButton("Camera PNG", false))
+    writeOrAsk(wb, wb.cameraExportFiles(dir), [&wb, dir] { wb.exportCamera(dir, nullptr); });
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "camera_raw.png: the frame at its own size; camera_labels.png: its segmentation by the shown map");
   static const struct {
     const char* label;
     Panel panel;
     const char* file;
-  } kShots[] = {{"Field PNG", Panel::Field, "field.png"},
-                {"Camera PNG", Panel::Camera, "camera.png"},
-                {"Color space PNG", Panel::ColorSpace, "colorspace.png"}};
-  ImGui::BeginDisabled(dir.empty());
+  } kShots[] = {{"Field PNG", Panel::Field, "field.png"}, {"Color space PNG", Panel::ColorSpace, "colorspace.png"}};
   for (const auto& s : kShots) {
-    if (ImGui::Button(s.label)) {
-      const std::string path = (std::filesystem::path(dir) / s.file).string();
-      auto shoot = [&wb, path, p = s.panel] {
+    if (flowButton(s.label, false)) {
+      const std::string path = in(s.file);
+      writeOrAsk(wb, {path}, [&wb, path, p = s.panel] {
         std::error_code ec;
         std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
         wb.requestScreenshot(path, p);
-      };
-      std::error_code ec;
-      if (std::filesystem::exists(path, ec))
-        wb.promptOverwrite(path + " exists. Overwrite?", shoot);
-      else
-        shoot();
+      });
     }
-    ImGui::SameLine();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the panel as shown, from the next frame");
   }
-  ImGui::NewLine();
   ImGui::EndDisabled();
-  if (!have)
+  if (!have) {
     ImGui::TextDisabled("nothing to export yet: run learning or open a log / color map");
-  else if (wb.timeline())
-    ImGui::TextDisabled("exports the models at frame %d (t %.2f s)", wb.frame(), wb.runState().time);
+  } else if (wb.timeline()) {
+    ImGui::Checkbox("current frame", &wb.exportCurrentFrame);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("export the models at the shown frame instead of the run's final ones");
+    ImGui::SameLine();
+    if (wb.exportCurrentFrame)
+      ImGui::TextDisabled("models at frame %d (t %.2f s)", wb.frame(), wb.runState().time);
+    else
+      ImGui::TextDisabled("the run's final models");
+  }
+  ImGui::PushTextWrapPos(0);
   if (have && wb.correctionCount() > 0)
     ImGui::TextDisabled("with %zu map corrections (in every table; listed in colormap.cpmap and the JSON)",
                         wb.correctionCount());
-  if (!wb.statusMessage.empty()) ImGui::TextWrapped("%s", wb.statusMessage.c_str());
+  if (!wb.statusMessage.empty()) ImGui::TextUnformatted(wb.statusMessage.c_str());
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 

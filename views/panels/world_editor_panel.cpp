@@ -8,6 +8,7 @@
 
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/panels/text_fit.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
@@ -91,7 +92,7 @@ void drawWorldEditorPanel(Workbench& wb) {
   const auto bad = doc.violatingObjects();
   auto isBad = [&](int i) { return std::binary_search(bad.begin(), bad.end(), i); };
   ImGui::Text("%s%s", w.name.c_str(), doc.dirty() ? "  [unsaved]" : "");
-  ImGui::TextDisabled("%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str());
+  textFit(doc.path().empty() ? "(not saved yet)" : doc.path().c_str(), true);
 
   if (ImGui::Button("Add panel")) {
     WorldObject o = makePanel(w);
@@ -209,9 +210,8 @@ void drawWorldEditorPanel(Workbench& wb) {
     ImGui::TextColored(kBad, "Constraints: %zu violation(s)", vs.size());
     for (size_t i = 0; i < vs.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
-      ImGui::PushStyleColor(ImGuiCol_Text, kBad);
-      if (ImGui::Selectable(vs[i].message.c_str(), false)) doc.select(vs[i].objectA);
-      ImGui::PopStyleColor();
+      if (wrappedSelectable("##violation", vs[i].message.c_str(), ImGui::ColorConvertFloat4ToU32(kBad)))
+        doc.select(vs[i].objectA);
       ImGui::PopID();
     }
   }
