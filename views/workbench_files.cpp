@@ -38,12 +38,6 @@ const char* kindName(Kind k) {
   return "world";
 }
 
-std::string absolute(const std::string& p) {
-  std::error_code ec;
-  const fs::path a = fs::absolute(p, ec);
-  return (ec ? fs::path(p) : a).lexically_normal().string();
-}
-
 void throwIfMissing(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec) && !ec) throw InputError("file not found: " + path);
@@ -64,7 +58,7 @@ void Workbench::showOpenDialog(Kind kind) {
   for (const auto& d : kDialogs) {
     if (d.kind != kind) continue;
     // Start where the last file of the kind was, else the last file, else next to the world.
-    std::string start = doc_.path().empty() ? std::string() : parentDirectory(absolute(doc_.path()));
+    std::string start = doc_.path().empty() ? std::string() : parentDirectory(absolutePath(doc_.path()));
     if (!recent_.empty()) start = parentDirectory(recent_.front().path);
     for (const RecentFile& r : recent_)
       if (r.kind == kind) {
@@ -99,7 +93,7 @@ bool Workbench::openRunLog(const std::string& path, std::string* error) {
   const bool ok = reportFailure(
       [&] {
         throwIfMissing(path);
-        const std::string dir = fs::path(absolute(path)).parent_path().string();
+        const std::string dir = fs::path(absolutePath(path)).parent_path().string();
         const std::string world = findWorldForLog(path, "", {dir, ".", dataDir()});
         World w = loadWorld(world);  // before anything changes: a bad world keeps the old one
         doc_.set(w, world);
@@ -152,7 +146,7 @@ void Workbench::showWithoutWorld(const std::shared_ptr<const color::MapBundle>& 
 }
 
 void Workbench::addRecent(Kind kind, const std::string& path) {
-  const std::string a = absolute(path);
+  const std::string a = absolutePath(path);
   recent_.erase(std::remove_if(recent_.begin(), recent_.end(), [&](const RecentFile& r) { return r.path == a; }),
                 recent_.end());
   recent_.insert(recent_.begin(), RecentFile{kind, a});
@@ -201,7 +195,7 @@ void Workbench::settingsChanged() {
 // ---------------------------------------------------------------- export
 
 std::string Workbench::exportDirFor(const std::string& file) {
-  const fs::path a = absolute(file);
+  const fs::path a = absolutePath(file);
   return (a.parent_path() / (a.stem().string() + "_export")).string();
 }
 

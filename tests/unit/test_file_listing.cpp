@@ -70,6 +70,7 @@ TEST_F(FileListing, ParentOfADirectoryAndOfTheRoot) {
   EXPECT_EQ(parentDirectory((dir_ / "worlds/").string()), dir_.string());
   EXPECT_EQ(parentDirectory((dir_ / "worlds/../Art").string()), dir_.string());
   EXPECT_EQ(parentDirectory("/"), "/");
+  EXPECT_EQ(absolutePath((dir_ / "worlds/./../b.json").string()), (dir_ / "b.json").string());
 }
 
 TEST_F(FileListing, TypedPathsAreDirectoriesFilesOrMissingRelativeToTheListedDirectory) {

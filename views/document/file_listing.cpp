@@ -78,6 +78,10 @@ DirectoryListing listDirectory(const std::string& dir, const std::vector<std::st
   return out;
 }
 
+std::string absolutePath(const std::string& path) {
+  return normalised(path).string();
+}
+
 std::string parentDirectory(const std::string& dir) {
   const fs::path p = normalised(dir);
   return (p.has_relative_path() ? p.parent_path() : p).string();

@@ -33,6 +33,9 @@ bool matchesExtension(const std::string& name, const std::vector<std::string>& e
 DirectoryListing listDirectory(const std::string& dir, const std::vector<std::string>& extensions,
                                bool showHidden = false);
 
+// `path` absolute, without "." / ".." / a trailing separator (it need not exist).
+std::string absolutePath(const std::string& path);
+
 // The directory above `dir` (absolute); "/" stays "/".
 std::string parentDirectory(const std::string& dir);
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "chromaplan/views/run/pixel_inspector.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/panels/text_fit.hpp"
 #include "chromaplan/views/vtk/vtk_texture_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 
@@ -49,10 +51,7 @@ void drawOverlayLegend(const CameraOverlayOptions& ov) {
   bool first = true;
   for (const Item& it : items) {
     if (!it.on) continue;
-    const float w = h + ImGui::CalcTextSize(it.name).x + ImGui::GetStyle().ItemSpacing.x;
-    if (!first && ImGui::GetItemRectMax().x + w + ImGui::GetStyle().ItemSpacing.x <
-                      ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
-      ImGui::SameLine();
+    if (!first) sameLineIfFits(h + 2 + ImGui::CalcTextSize(it.name).x);
     first = false;
     const ImVec2 p = ImGui::GetCursorScreenPos();
     dl->AddRect(ImVec2(p.x + 1, p.y + 2), ImVec2(p.x + h - 3, p.y + h - 2), it.color, 0.0f, 0, 2.0f);
@@ -118,7 +117,7 @@ void drawCorrectionControls(Workbench& wb) {
                 wb.pixelSelection->y);
   else
     ImGui::TextDisabled("click or drag on the image to select pixels");
-  ImGui::SameLine();
+  sameLineIfFits(110);
   ImGui::BeginDisabled(!sel || set->size() == 0);
   ImGui::SetNextItemWidth(110);
   if (set->size() > 0 && ImGui::BeginCombo("##target", set->at(static_cast<color::Label>(target)).name.c_str())) {
@@ -127,13 +126,15 @@ void drawCorrectionControls(Workbench& wb) {
         target = static_cast<int>(k);
     ImGui::EndCombo();
   }
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Add to color"));
   if (ImGui::Button("Add to color")) wb.correctPixels(*wb.pixelSelection, target);
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Remove from map"));
   if (ImGui::Button("Remove from map")) wb.correctPixels(*wb.pixelSelection, 0);
   ImGui::EndDisabled();
-  ImGui::SameLine();
-  ImGui::TextDisabled("%zu corrections", wb.correctionCount());
+  char count[48];
+  std::snprintf(count, sizeof count, "%zu corrections", wb.correctionCount());
+  sameLineIfFits(ImGui::CalcTextSize(count).x);
+  ImGui::TextDisabled("%s", count);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("map corrections: Edit > Undo (Ctrl+Z) takes the last one back");
 }
 }  // namespace
@@ -145,21 +146,23 @@ void drawCameraPanel(Workbench& wb) {
   }
   CameraOverlayOptions& ov = wb.cameraOverlay();
   bool changed = false;
+  // The toggles flow onto more lines in a narrow panel instead of being cut off.
   changed |= ImGui::Checkbox("Segmentation", &ov.segmentation);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
   changed |= ImGui::SliderFloat("alpha", &ov.segmentationAlpha, 0.0f, 1.0f, "%.2f");
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Ground truth"));
   changed |= ImGui::Checkbox("Ground truth", &ov.groundTruth);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Accepted"));
   changed |= ImGui::Checkbox("Accepted", &ov.accepted);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("fill"));
   changed |= ImGui::Checkbox("fill", &ov.acceptedFill);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("fill the accepted pixels instead of outlining them");
+  sameLineIfFits(checkboxWidth("Expected"));
   ImGui::Checkbox("Expected", &ov.expectedRegion);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Found"));
   ImGui::Checkbox("Found", &ov.foundRegion);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Objects"));
   ImGui::Checkbox("Objects", &ov.detections);
   if (changed) wb.invalidateCamera();
 

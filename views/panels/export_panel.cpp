@@ -15,6 +15,7 @@
 #include "chromaplan/run/run_outputs.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/panels/text_fit.hpp"
 #include "chromaplan/views/workbench.hpp"
 
 namespace cp::views {
@@ -42,11 +43,7 @@ void writeOrAsk(Workbench& wb, const std::vector<std::string>& files, const std:
 
 // A button that moves to the next line when it would not fit on this one.
 bool flowButton(const char* label, bool first) {
-  if (!first) {
-    const float w = ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2;
-    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w;
-    if (right < ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
-  }
+  if (!first) sameLineIfFits(buttonWidth(label));
   return ImGui::Button(label);
 }
 }  // namespace

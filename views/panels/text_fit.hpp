@@ -1,5 +1,6 @@
 // Text that does not fit where it is drawn: a line cut off by its column shows the
-// whole text in a tooltip, and a clickable message wraps to the panel's width.
+// whole text in a tooltip, a clickable message wraps to the panel's width, and a row of
+// buttons or checkboxes flows onto the next line.
 // Included by panels only (it uses ImGui).
 #pragma once
 
@@ -14,6 +15,19 @@ inline void textFit(const char* text, bool disabled = false) {
   ImGui::TextUnformatted(text);
   if (disabled) ImGui::PopStyleColor();
   if (cut && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+// Before an item `width` wide: stays on the line of the last item if it fits there, else
+// starts a new line (toolbars and button rows that would be cut off in a narrow panel).
+inline void sameLineIfFits(float width) {
+  const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
+  if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+}
+inline float buttonWidth(const char* label) {
+  return ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2;
+}
+inline float checkboxWidth(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
 }
 
 // A Selectable whose label wraps to the available width (ImGui's Selectable does not wrap).
