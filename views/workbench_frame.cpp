@@ -167,8 +167,10 @@ void Workbench::drawModals() {
       ImGui::CloseCurrentPopup();
       resolvePending(proceed);
     };
-    if (modalButton("Save") && !doc_.path().empty() && saveWorldFile(doc_.path())) answer(true);
-    ImGui::SameLine();
+    if (doc_.dirty()) {  // only corrections to lose: nothing to save here (Export writes them)
+      if (modalButton("Save") && !doc_.path().empty() && saveWorldFile(doc_.path())) answer(true);
+      ImGui::SameLine();
+    }
     if (modalButton("Discard")) answer(true);
     ImGui::SameLine();
     if (modalButton("Cancel")) answer(false);
