@@ -182,6 +182,11 @@ class Workbench {
   char* exportDirBuffer() { return exportDir_; }
   size_t exportDirBufferSize() const { return sizeof exportDir_; }
   void promptOverwrite(const std::string& what, std::function<void()> action);
+  // Runs `action` now, or after the "Overwrite?" prompt if some of `files` exist.
+  void writeOrAsk(const std::vector<std::string>& files, std::function<void()> action);
+  // The Export panel's buttons into the directory field (also the script's export-here).
+  enum class Export { ColorMaps, StatsJson, Camera };
+  void requestExport(Export what);
 
   // ---- frame
   void drawFrame();    // between ImGui::NewFrame() and ImGui::Render()

@@ -10,6 +10,7 @@
 #include "chromaplan/color/map_bundle.hpp"
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/run/run_outputs.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/views/asset_paths.hpp"
@@ -201,6 +202,41 @@ std::string Workbench::exportDirFor(const std::string& file) {
 
 void Workbench::setExportDir(const std::string& dir) {
   std::snprintf(exportDir_, sizeof exportDir_, "%s", dir.c_str());
+}
+
+void Workbench::writeOrAsk(const std::vector<std::string>& files, std::function<void()> action) {
+  std::vector<std::string> there;
+  std::error_code ec;
+  for (const std::string& f : files)
+    if (fs::exists(f, ec)) there.push_back(f);
+  if (there.empty()) {
+    action();
+    return;
+  }
+  promptOverwrite(there.size() == 1 ? there.front() + " exists. Overwrite?"
+                                    : std::to_string(there.size()) + " files already exist (e.g. " + there.front() +
+                                          ").\nOverwrite them?",
+                  std::move(action));
+}
+
+void Workbench::requestExport(Export what) {
+  const std::string dir = exportDir_;
+  switch (what) {
+    case Export::ColorMaps: {
+      std::vector<std::string> files;
+      for (const std::string& f : colorMapExportFiles()) files.push_back((fs::path(dir) / f).string());
+      writeOrAsk(files, [this, dir] { exportColorMaps(dir, nullptr); });
+      break;
+    }
+    case Export::StatsJson: {
+      const std::string path = (fs::path(dir) / "color_stats.json").string();
+      writeOrAsk({path}, [this, path] { exportStatsJson(path, nullptr); });
+      break;
+    }
+    case Export::Camera:
+      writeOrAsk(cameraExportFiles(dir), [this, dir] { exportCamera(dir, nullptr); });
+      break;
+  }
 }
 
 bool Workbench::correctionsUnexported() const {

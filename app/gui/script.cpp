@@ -355,10 +355,13 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
                             ImVec2(static_cast<float>(number(w[1])), static_cast<float>(number(w[2]))));
         return true;
       } else if (c == "export-here" && need(2)) {
-        // The Export panel's buttons into its directory field: colormaps or camera.
-        std::string msg;
-        const std::string dir = wb.exportDirBuffer();
-        if (w[1] == "colormaps" ? !wb.exportColorMaps(dir, &msg) : !wb.exportCamera(dir, &msg)) return fail(msg);
+        // The Export panel's buttons into its directory field: the "Overwrite?" prompt
+        // comes up if files are there; the status line says what was written.
+        using E = views::Workbench::Export;
+        if (w[1] != "colormaps" && w[1] != "stats" && w[1] != "camera")
+          return fail("export-here colormaps|stats|camera");
+        wb.requestExport(w[1] == "colormaps" ? E::ColorMaps : w[1] == "stats" ? E::StatsJson : E::Camera);
+        return true;
       } else if (c == "expect-export-dir" && need(2)) {
         if (std::string(wb.exportDirBuffer()) != w[1])
           return fail("the export directory is '" + std::string(wb.exportDirBuffer()) + "'");

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "chromaplan/color/color_formats.hpp"
-#include "chromaplan/run/run_outputs.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/panels/text_fit.hpp"
@@ -21,26 +20,6 @@
 namespace cp::views {
 
 namespace {
-std::vector<std::string> existing(const std::vector<std::string>& files) {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const std::string& f : files)
-    if (std::filesystem::exists(f, ec)) out.push_back(f);
-  return out;
-}
-
-// Runs `action` now, or after an "Overwrite?" prompt if some of `files` exist.
-void writeOrAsk(Workbench& wb, const std::vector<std::string>& files, const std::function<void()>& action) {
-  const auto there = existing(files);
-  if (there.empty())
-    action();
-  else
-    wb.promptOverwrite(there.size() == 1 ? there.front() + " exists. Overwrite?"
-                                         : std::to_string(there.size()) + " files already exist (e.g. " +
-                                               there.front() + ").\nOverwrite them?",
-                       action);
-}
-
 // A button that moves to the next line when it would not fit on this one.
 bool flowButton(const char* label, bool first) {
   if (!first) sameLineIfFits(buttonWidth(label));
@@ -60,11 +39,7 @@ void drawExportPanel(Workbench& wb) {
   const std::string dir = wb.exportDirBuffer();
   auto in = [&](const std::string& f) { return (std::filesystem::path(dir) / f).string(); };
   ImGui::BeginDisabled(!have || dir.empty());
-  if (flowButton("Color maps", true)) {
-    std::vector<std::string> files;
-    for (const std::string& f : colorMapExportFiles()) files.push_back(in(f));
-    writeOrAsk(wb, files, [&wb, dir] { wb.exportColorMaps(dir, nullptr); });
-  }
+  if (flowButton("Color maps", true)) wb.requestExport(Workbench::Export::ColorMaps);
   if (ImGui::IsItemHovered()) {
     static const std::string files = [] {
       std::string list;
@@ -74,14 +49,10 @@ void drawExportPanel(Workbench& wb) {
     }();
     ImGui::SetTooltip("%s", files.c_str());
   }
-  if (flowButton("Stats JSON", false)) {
-    const std::string path = in("color_stats.json");
-    writeOrAsk(wb, {path}, [&wb, path] { wb.exportStatsJson(path, nullptr); });
-  }
+  if (flowButton("Stats JSON", false)) wb.requestExport(Workbench::Export::StatsJson);
   ImGui::EndDisabled();
   ImGui::BeginDisabled(dir.empty());
-  if (flowButton("Camera PNG", false))
-    writeOrAsk(wb, wb.cameraExportFiles(dir), [&wb, dir] { wb.exportCamera(dir, nullptr); });
+  if (flowButton("Camera PNG", false)) wb.requestExport(Workbench::Export::Camera);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "camera_raw.png: the frame at its own size; camera_labels.png: its segmentation by the shown map");
@@ -93,7 +64,7 @@ void drawExportPanel(Workbench& wb) {
   for (const auto& s : kShots) {
     if (flowButton(s.label, false)) {
       const std::string path = in(s.file);
-      writeOrAsk(wb, {path}, [&wb, path, p = s.panel] {
+      wb.writeOrAsk({path}, [&wb, path, p = s.panel] {
         std::error_code ec;
         std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
         wb.requestScreenshot(path, p);
