@@ -44,7 +44,7 @@ TEST_F(FileListing, DirectoriesFirstThenFilesMatchingTheFilterByName) {
 TEST_F(FileListing, SeveralExtensionsAndNoFilter) {
   EXPECT_EQ(names(listDirectory(dir_.string(), {".cplog", ".cpmap"})),
             (std::vector<std::string>{"Art", "worlds", "map.cpmap", "run.cplog"}));
-  EXPECT_EQ(listDirectory(dir_.string(), {}).entries.size(), 8u);  // 2 directories, 6 files, no dot names
+  EXPECT_EQ(listDirectory(dir_.string(), {}).entries.size(), 8u);         // 2 directories, 6 files, no dot names
   EXPECT_EQ(listDirectory(dir_.string(), {}, true).entries.size(), 10u);  // and .cache, .hidden.json
 }
 
