@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "chromaplan/views/run/pixel_inspector.hpp"
 
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/panels/text_fit.hpp"
 #include "chromaplan/views/vtk/vtk_texture_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 
@@ -32,15 +34,31 @@ std::string labelName(const color::ColorModelSet* set, color::Label l) {
   return l && set && l <= set->size() ? set->at(l).name : "(unknown)";
 }
 
-void drawOpenImage(Workbench& wb) {
-  if (!wb.showOpenImage) return;
-  ImGui::SetNextItemWidth(-140);
-  const bool enter =
-      ImGui::InputText("##image", wb.openImageBuf, sizeof wb.openImageBuf, ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::SameLine();
-  if ((ImGui::Button("Open image") || enter) && wb.openImageBuf[0]) wb.openImage(wb.openImageBuf);
-  ImGui::SameLine();
-  if (ImGui::Button("Close")) wb.showOpenImage = false;
+// One swatch and name per overlay that is switched on, in the colors the overlays use.
+void drawOverlayLegend(const CameraOverlayOptions& ov) {
+  struct Item {
+    bool on;
+    ImU32 color;
+    const char* name;
+  };
+  const Item items[] = {{ov.accepted, IM_COL32(0, 255, 255, 180), "accepted"},
+                        {ov.expectedRegion, IM_COL32(255, 0, 255, 255), "expected"},
+                        {ov.foundRegion, IM_COL32(0, 255, 255, 255), "found"},
+                        {ov.foundRegion, IM_COL32(255, 140, 0, 255), "found, rejected"},
+                        {true, IM_COL32(255, 255, 0, 255), "selection"}};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float h = ImGui::GetTextLineHeight();
+  bool first = true;
+  for (const Item& it : items) {
+    if (!it.on) continue;
+    if (!first) sameLineIfFits(h + 2 + ImGui::CalcTextSize(it.name).x);
+    first = false;
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    dl->AddRect(ImVec2(p.x + 1, p.y + 2), ImVec2(p.x + h - 3, p.y + h - 2), it.color, 0.0f, 0, 2.0f);
+    ImGui::Dummy(ImVec2(h, h));
+    ImGui::SameLine(0, 2);
+    ImGui::TextDisabled("%s", it.name);
+  }
 }
 
 // Click / drag selection and hover over the image at `o` drawn `scale` times its size.
@@ -99,7 +117,7 @@ void drawCorrectionControls(Workbench& wb) {
                 wb.pixelSelection->y);
   else
     ImGui::TextDisabled("click or drag on the image to select pixels");
-  ImGui::SameLine();
+  sameLineIfFits(110);
   ImGui::BeginDisabled(!sel || set->size() == 0);
   ImGui::SetNextItemWidth(110);
   if (set->size() > 0 && ImGui::BeginCombo("##target", set->at(static_cast<color::Label>(target)).name.c_str())) {
@@ -108,13 +126,15 @@ void drawCorrectionControls(Workbench& wb) {
         target = static_cast<int>(k);
     ImGui::EndCombo();
   }
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Add to color"));
   if (ImGui::Button("Add to color")) wb.correctPixels(*wb.pixelSelection, target);
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Remove from map"));
   if (ImGui::Button("Remove from map")) wb.correctPixels(*wb.pixelSelection, 0);
   ImGui::EndDisabled();
-  ImGui::SameLine();
-  ImGui::TextDisabled("%zu corrections", wb.correctionCount());
+  char count[48];
+  std::snprintf(count, sizeof count, "%zu corrections", wb.correctionCount());
+  sameLineIfFits(ImGui::CalcTextSize(count).x);
+  ImGui::TextDisabled("%s", count);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("map corrections: Edit > Undo (Ctrl+Z) takes the last one back");
 }
 }  // namespace
@@ -126,21 +146,25 @@ void drawCameraPanel(Workbench& wb) {
   }
   CameraOverlayOptions& ov = wb.cameraOverlay();
   bool changed = false;
+  // The toggles flow onto more lines in a narrow panel instead of being cut off.
   changed |= ImGui::Checkbox("Segmentation", &ov.segmentation);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
   changed |= ImGui::SliderFloat("alpha", &ov.segmentationAlpha, 0.0f, 1.0f, "%.2f");
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Ground truth"));
   changed |= ImGui::Checkbox("Ground truth", &ov.groundTruth);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Accepted"));
   changed |= ImGui::Checkbox("Accepted", &ov.accepted);
+  sameLineIfFits(checkboxWidth("fill"));
+  changed |= ImGui::Checkbox("fill", &ov.acceptedFill);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fill the accepted pixels instead of outlining them");
+  sameLineIfFits(checkboxWidth("Expected"));
   ImGui::Checkbox("Expected", &ov.expectedRegion);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Found"));
   ImGui::Checkbox("Found", &ov.foundRegion);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Objects"));
   ImGui::Checkbox("Objects", &ov.detections);
   if (changed) wb.invalidateCamera();
-  drawOpenImage(wb);
 
   const CameraFrameView& cam = wb.runState().camera;
   const unsigned int tex = wb.cameraTexture();
@@ -151,7 +175,7 @@ void drawCameraPanel(Workbench& wb) {
     return;
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float textH = 4 * ImGui::GetFrameHeightWithSpacing();
+  const float textH = 5 * ImGui::GetFrameHeightWithSpacing();
   const float scale = std::max(0.1f, std::min(avail.x / cam.ycbcr.cols, (avail.y - textH) / cam.ycbcr.rows));
   const ImVec2 size(cam.ycbcr.cols * scale, cam.ycbcr.rows * scale);
   const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -191,6 +215,8 @@ void drawCameraPanel(Workbench& wb) {
   dl->PopClipRect();
   track(wb, cam.ycbcr, o, scale, size);
   ImGui::TextDisabled("%dx%d  %s", cam.ycbcr.cols, cam.ycbcr.rows, cam.caption.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", cam.caption.c_str());
+  drawOverlayLegend(ov);
   drawReadout(wb, cam.ycbcr);
   drawCorrectionControls(wb);
   ImGui::End();
