@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "chromaplan/color/color_map.hpp"
+#include "chromaplan/color/map_plane.hpp"
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/color/ycbcr.hpp"
 
@@ -40,22 +41,22 @@ cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSe
   return rgba;
 }
 
-std::vector<uint8_t> mapSliceImage(const color::ColorMap& map, const color::ColorModelSet& set, int y) {
-  y = std::clamp(y, 0, 255);
-  const int n = color::ColorMap::kSide;
-  std::vector<uint8_t> rgba(static_cast<size_t>(n) * n * 4);
-  for (int icr = 0; icr < n; ++icr)
-    for (int icb = 0; icb < n; ++icb) {
-      const color::Label l = map.cell(y >> 1, icb, icr);
-      uint8_t* d = &rgba[(static_cast<size_t>(n - 1 - icr) * n + icb) * 4];  // Cr up
-      if (l > 0 && l <= set.size()) {
-        const auto& c = set.at(l).display;
-        d[0] = c.r, d[1] = c.g, d[2] = c.b;
-      } else {
-        d[0] = d[1] = d[2] = 28;
-      }
-      d[3] = 255;
+std::vector<uint8_t> mapSliceImage(const color::ColorMap& map, const color::ColorModelSet& set, Projection p,
+                                   int slice) {
+  const ProjectionAxes& ax = projectionAxes(p);
+  const cv::Mat labels = color::mapPlane(map, ax.across, ax.up, ax.normal, slice);
+  std::vector<uint8_t> rgba(labels.total() * 4);
+  for (size_t i = 0; i < labels.total(); ++i) {
+    const color::Label l = labels.data[i];
+    uint8_t* d = &rgba[i * 4];
+    if (l > 0 && l <= set.size()) {
+      const auto& c = set.at(l).display;
+      d[0] = c.r, d[1] = c.g, d[2] = c.b;
+    } else {
+      d[0] = d[1] = d[2] = 28;
     }
+    d[3] = 255;
+  }
   return rgba;
 }
 

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "chromaplan/views/run/colorspace_projection.hpp"
 #include "chromaplan/views/view_data.hpp"
 
 namespace cp::color {
@@ -32,8 +33,10 @@ struct CameraOverlayOptions {
 cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSet* models,
                            const CameraOverlayOptions& ov, int selectedColor);
 
-// The map's Cb x Cr plane at luma y (0..255) as kSide x kSide RGBA, x = Cb, Cr up;
-// each cell in its label's display color from `set`, unknown cells dark grey.
-std::vector<uint8_t> mapSliceImage(const color::ColorMap& map, const color::ColorModelSet& set, int y);
+// The map's plane of projection `p` through `slice` (0..255 in its third channel) as
+// kSide x kSide RGBA (color::mapPlane: x along the first channel, the second up); each
+// cell in its label's display color from `set`, unknown cells dark grey.
+std::vector<uint8_t> mapSliceImage(const color::ColorMap& map, const color::ColorModelSet& set, Projection p,
+                                   int slice);
 
 }  // namespace cp::views

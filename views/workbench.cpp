@@ -352,18 +352,33 @@ bool Workbench::openImage(const std::string& path, std::string* error) {
   return ok;
 }
 
-unsigned int Workbench::mapSliceTexture(int y) {
+unsigned int Workbench::mapSliceTexture(Projection p, int slice) {
   const auto set = currentModels();
   if (!set) return 0;
-  y = std::clamp(y, 0, 255);
+  slice = std::clamp(slice, 0, 255);
   const uint64_t rev = doc_.mapEditor().revision();
-  if (set.get() == sliceModels_ && rev == sliceRevision_ && y == sliceY_ && sliceTex_->id()) return sliceTex_->id();
+  if (set.get() == sliceModels_ && rev == sliceRevision_ && p == sliceProjection_ && slice == sliceValue_ &&
+      sliceTex_->id())
+    return sliceTex_->id();
   const color::ColorMap* map = shownMap();
   sliceModels_ = set.get();
   sliceRevision_ = rev;
-  sliceY_ = y;
-  const std::vector<uint8_t> rgba = mapSliceImage(*map, *set, y);
+  sliceProjection_ = p;
+  sliceValue_ = slice;
+  const std::vector<uint8_t> rgba = mapSliceImage(*map, *set, p, slice);
   return sliceTex_->upload(rgba.data(), color::ColorMap::kSide, color::ColorMap::kSide, false);
+}
+
+std::optional<color::ChannelBox> Workbench::shownMapBounds() {
+  const color::ColorMap* map = shownMap();
+  if (!map) return std::nullopt;
+  // shownMap() is keyed by the models and the corrections' revision: so are its bounds.
+  if (boundsModels_ != shownMapModels_ || boundsRevision_ != shownMapRevision_) {
+    mapBounds_ = color::labelledBounds(*map);
+    boundsModels_ = shownMapModels_;
+    boundsRevision_ = shownMapRevision_;
+  }
+  return mapBounds_;
 }
 
 }  // namespace cp::views

@@ -17,6 +17,7 @@
 #include "chromaplan/views/camera_image.hpp"
 #include "chromaplan/views/document/world_document.hpp"
 #include "chromaplan/views/panels/panels.hpp"
+#include "chromaplan/views/run/colorspace_projection.hpp"
 #include "chromaplan/views/run_player.hpp"
 
 namespace cp::color {
@@ -147,11 +148,15 @@ class Workbench {
   CameraOverlayOptions& cameraOverlay() { return cameraOverlay_; }
   const WorkbenchOptions& options() const { return opt_; }
   unsigned int cameraTexture();  // uploads the composited camera image when needed
-  // Color-map slice at luma Y (128x128 cells, x = Cb, y = Cr) of the models at the
-  // current frame, each cell in its label's display color; 0 if no models.
-  unsigned int mapSliceTexture(int y);
-  bool showMapSlice = false;
-  int mapSliceY = 128;
+  // The shown map's plane of projection `p` through `slice` (128x128 cells, see
+  // mapSliceImage), each cell in its label's display color; 0 if no models.
+  unsigned int mapSliceTexture(Projection p, int slice);
+  // The box holding the shown map's labelled cells (nullopt: none, or no models).
+  std::optional<color::ChannelBox> shownMapBounds();
+  // Color space panel: the 2D projection shown (nullopt: the 3D view), and each
+  // projection's slice value of its third channel.
+  std::optional<Projection> colorSpacePlane;
+  std::array<int, kProjectionCount> planeSlice{128, 128, 128};
   void invalidateCamera() { cameraDirty_ = true; }
   std::string statusMessage;
 
@@ -197,8 +202,12 @@ class Workbench {
   std::unique_ptr<GlTexture> cameraTex_, sliceTex_;
   bool cameraDirty_ = true;
   const void* sliceModels_ = nullptr;
-  int sliceY_ = -1;
+  int sliceValue_ = -1;
+  Projection sliceProjection_ = Projection::CbCr;
   uint64_t sliceRevision_ = ~uint64_t{0};
+  std::optional<color::ChannelBox> mapBounds_;  // shownMapBounds(), for the key:
+  const void* boundsModels_ = nullptr;
+  uint64_t boundsRevision_ = ~uint64_t{0};
   std::unique_ptr<color::ColorMap> shownMap_;  // see shownMap(); its key:
   const void* shownMapModels_ = nullptr;
   uint64_t shownMapRevision_ = ~uint64_t{0};

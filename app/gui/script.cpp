@@ -279,6 +279,23 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         std::error_code ec;
         if (!std::filesystem::equivalent(views::dataDir(), w[1], ec))
           return fail("data directory is " + views::dataDir() + ", expected " + w[1]);
+      } else if (c == "colorspace-view" && need(2)) {
+        if (w[1] == "3d") {
+          wb.colorSpacePlane.reset();
+        } else {
+          wb.colorSpacePlane = views::projectionFromKey(w[1]);
+          if (!wb.colorSpacePlane) return fail("no color space view '" + w[1] + "' (3d, cbcr, ycb, ycr)");
+        }
+      } else if (c == "colorspace-full-cube" && need(2)) {
+        wb.colorSpace().setFullCube(w[1] == "on");
+      } else if (c == "colorspace-sigma" && need(3)) {
+        const long k = integer(w[1]);
+        if (k < 1 || k > 3) return fail("colorspace-sigma expects 1, 2 or 3");
+        wb.colorSpace().setShell(static_cast<int>(k), w[2] == "on");
+      } else if (c == "expect-colorspace-box" && need(2)) {
+        const bool full = wb.colorSpace().shownBox() == color::ChannelBox{};
+        if ((w[1] == "full") != full)
+          return fail(std::string("the color space shows ") + (full ? "the full cube" : "a fitted box"));
       } else if (c == "mark-renders" && need(1)) {
         rendersAtMark_ = vtkRenders(wb);
       } else if (c == "expect-renders" && need(2)) {

@@ -17,6 +17,8 @@
 //   expect-corrections N
 //   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
 //   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)
+//   colorspace-view 3d|cbcr|ycb|ycr | colorspace-full-cube on|off | colorspace-sigma 1|2|3 on|off
+//   expect-colorspace-box full|fitted (the Color space panel's radio buttons, buttons and toggles)
 //   mark-renders | expect-renders none|some|N (VTK view renders since mark-renders, all views)
 //   render-every-frame on|off (the behaviour before rendering on demand)
 //   fail TEXT...

@@ -3,18 +3,23 @@
 // fixed frame time, no wall-clock text, and a run is a pure function of (world, seed).
 //
 //   chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]
-//                       [--view all|field|camera|colorspace|editor|run|export] [--size WxH]
+//                       [--view all|field|camera|colorspace[-cbcr|-ycb|-ycr]|editor|run|export] [--size WxH]
 //                       [--seed N] [--illumination NAME] [--no-recovery] [--no-run]
-//                       [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice Y]
-//                       --out FILE.png
+//                       [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice V]
+//                       [--full-cube] [--shells 1,2,3] [--mouse X,Y] --out FILE.png
 //
 // WORLD: runs the learning (seed 1 unless --seed) synchronously and shows the chosen
 // frame of the RecordedRun. --after-color C: the first frame after C's turn ended;
 // --learning C: the first frame whose pixels were learnt for C (camera overlays). LOG (*.cplog): replays it through the
 // planner (its world from the log metadata, or --world). Without a frame option: frame 0. --no-run renders the world
 // alone (editor snapshots). --export DIR writes the color-map exports of the chosen frame into DIR first (as the Export
-// panel's button does).
+// panel's button does). colorspace-cbcr, -ycb, -ycr: the Color space panel's 2D projection, through --map-slice V
+// (its third channel; 128 if not given). --full-cube and --shells are the 3D view's buttons and sigma toggles;
+// --mouse puts the mouse at window pixel X,Y (the hover tooltips).
+#include <imgui.h>
+
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -25,6 +30,7 @@
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
 #include "chromaplan/views/run/recorded_run.hpp"
+#include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 #include "chromaplan/views/workbench.hpp"
 #include "common/args.hpp"
@@ -34,16 +40,22 @@ namespace {
 
 const char kUsage[] =
     "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
-    "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
+    "                           [--view all|field|camera|colorspace[-cbcr|-ycb|-ycr]|editor|run|export]\n"
+    "                           [--size WxH]"
     "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
-    "                           [--map-slice Y] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y] --out FILE.png\n";
+    "                           [--map-slice V] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y]\n"
+    "                           [--full-cube] [--shells 1,2,3] [--mouse X,Y] --out FILE.png\n";
 
 struct Options {
   std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
                      atText, correctColor;
-  std::optional<cv::Rect> correct;   // a map correction painted before the capture (and the export)
-  std::optional<cv::Point> inspect;  // the pixel the inspector shows
+  std::optional<cv::Rect> correct;             // a map correction painted before the capture (and the export)
+  std::optional<cv::Point> inspect;            // the pixel the inspector shows
+  std::optional<cv::Point> mouse;              // window pixels
+  std::optional<cp::views::Projection> plane;  // --view colorspace-KEY
+  std::optional<std::array<bool, 3>> shells;   // 1, 2, 3 sigma
+  bool fullCube = false;
   cp::views::Layout layout = cp::views::Layout::All;
   cp::cli::Size2 size{1280, 720};
   long frame = 0;
@@ -71,10 +83,11 @@ std::vector<long> numbers(const std::string& text) {
 // Every option is checked here, before any rendering. Throws cp::cli::UsageError (exit 2).
 Options parse(int argc, char** argv) {
   using cp::cli::UsageError;
-  const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
-                           {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice",
-                            "export", "learning", "world", "illumination", "seed", "size", "correct", "inspect"},
-                           {"end", "no-recovery", "no-run", "top-down"});
+  const cp::cli::Args args(
+      std::vector<std::string>(argv + 1, argv + argc),
+      {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice", "export", "learning",
+       "world", "illumination", "seed", "size", "correct", "inspect", "mouse", "shells"},
+      {"end", "no-recovery", "no-run", "top-down", "full-cube"});
   Options o;
   o.help = args.wantsHelp();
   if (o.help) return o;
@@ -86,7 +99,12 @@ Options parse(int argc, char** argv) {
   o.out = args.getOr("out", "");
   if (o.out.empty()) throw UsageError("option --out FILE.png is required");
   o.view = args.getOr("view", o.view);
-  const auto layout = cp::views::layoutFromString(o.view);
+  const std::string planePrefix = "colorspace-";
+  if (o.view.rfind(planePrefix, 0) == 0) {
+    o.plane = cp::views::projectionFromKey(o.view.substr(planePrefix.size()));
+    if (!o.plane) throw UsageError("option --view: unknown view '" + o.view + "'");
+  }
+  const auto layout = cp::views::layoutFromString(o.plane ? "colorspace" : o.view);
   if (!layout) throw UsageError("option --view: unknown view '" + o.view + "'");
   o.layout = *layout;
   o.frame = args.getInt("frame", 0);
@@ -106,10 +124,11 @@ Options parse(int argc, char** argv) {
   o.seed = args.getU64("seed", o.seed);
   o.size = args.getSize("size", o.size, 64, 8192);
   if (args.has("map-slice")) {
-    const long y = args.getInt("map-slice", 0);
-    if (y < 0 || y > 255)
-      throw UsageError("option --map-slice expects a luma 0..255, got '" + *args.get("map-slice") + "'");
-    o.mapSlice = static_cast<int>(y);
+    const long v = args.getInt("map-slice", 0);
+    if (v < 0 || v > 255)
+      throw UsageError("option --map-slice expects a value 0..255, got '" + *args.get("map-slice") + "'");
+    if (!o.plane) throw UsageError("option --map-slice needs a 2D color space view (--view colorspace-cbcr|ycb|ycr)");
+    o.mapSlice = static_cast<int>(v);
   }
   if (auto c = args.get("correct")) {
     const size_t eq = c->find('=');
@@ -125,6 +144,22 @@ Options parse(int argc, char** argv) {
     if (v.size() != 2) throw UsageError("option --inspect expects X,Y, got '" + *c + "'");
     o.inspect = cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1]));
   }
+  if (auto c = args.get("mouse")) {
+    const auto v = numbers(*c);
+    if (v.size() != 2) throw UsageError("option --mouse expects X,Y, got '" + *c + "'");
+    o.mouse = cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1]));
+  }
+  if (auto c = args.get("shells")) {
+    std::array<bool, 3> on{false, false, false};
+    if (*c != "none") {
+      const auto v = numbers(*c);
+      if (v.empty() || std::any_of(v.begin(), v.end(), [](long k) { return k < 1 || k > 3; }))
+        throw UsageError("option --shells expects sigmas from 1,2,3 (or none), got '" + *c + "'");
+      for (long k : v) on[static_cast<size_t>(k - 1)] = true;
+    }
+    o.shells = on;
+  }
+  o.fullCube = args.has("full-cube");
   o.recovery = !args.has("no-recovery");
   o.noRun = args.has("no-run");
   o.topDown = args.has("top-down");
@@ -200,10 +235,13 @@ int main(int argc, char** argv) {
       }
       wb.player().setFrame(frame);
       if (a.topDown) wb.field().setTopDown(true);
-      if (a.mapSlice >= 0) {
-        wb.showMapSlice = true;
-        wb.mapSliceY = a.mapSlice;
+      if (a.plane) {
+        wb.colorSpacePlane = a.plane;
+        if (a.mapSlice >= 0) wb.planeSlice[static_cast<size_t>(*a.plane)] = a.mapSlice;
       }
+      if (a.shells)
+        for (int k = 1; k <= 3; ++k) wb.colorSpace().setShell(k, (*a.shells)[static_cast<size_t>(k - 1)]);
+      if (a.fullCube) wb.colorSpace().setFullCube(true);
       if (a.correct) {
         // Draw one frame first so the camera state of the chosen frame is in place.
         session.beginFrame();
@@ -245,6 +283,7 @@ int main(int argc, char** argv) {
       }
       // A few frames so auto-sized ImGui items settle; the last one is captured.
       for (int f = 0; f < 3; ++f) {
+        if (a.mouse) ImGui::GetIO().MousePos = ImVec2(static_cast<float>(a.mouse->x), static_cast<float>(a.mouse->y));
         session.beginFrame();
         wb.drawFrame();
         session.endFrame(true);  // every frame drawn: the last one is read back

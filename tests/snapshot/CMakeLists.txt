@@ -80,6 +80,23 @@ chromaplan_add_snapshot_test(NAME camera_learn_pink  WORLD worlds/default.json V
 chromaplan_add_snapshot_test(NAME camera_end         WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_end.png ARGS --end)
 chromaplan_add_snapshot_test(NAME colorspace_green   WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_green.png ARGS --after-color green)
 chromaplan_add_snapshot_test(NAME colorspace_end     WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_end.png ARGS --end)
+# Color space you can read (issue 11 item 2): the 3D view fitted to the data (Gaussians'
+# 3 sigma and the map's cells) with Y/Cb/Cr axes, ticks every 32 and the legend; the
+# whole cube (the "Full cube" button); the 1-sigma shells alone; the 2D projections
+# through a slice of the third channel with the map's plane under the ellipses, Cb-Cr with
+# the hover tooltip (--mouse, window pixels).
+chromaplan_add_snapshot_test(NAME colorspace_full_cube WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_full_cube.png ARGS --end --full-cube)
+chromaplan_add_snapshot_test(NAME colorspace_sigma1  WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_sigma1.png ARGS --end --shells 1)
+chromaplan_add_snapshot_test(NAME colorspace_cbcr    WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png ARGS --end --map-slice 120 --mouse 300,200)
+chromaplan_add_snapshot_test(NAME colorspace_ycb     WORLD worlds/default.json VIEW colorspace-ycb SIZE 640x480 BASELINE colorspace_ycb.png ARGS --end --map-slice 128)
+chromaplan_add_snapshot_test(NAME colorspace_ycr     WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycr.png ARGS --end --map-slice 128)
+# ... and their negative twins: the other view, slice, shells or no hover must be rejected.
+chromaplan_add_snapshot_test(NAME negative_fitted_vs_full WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_end.png EXPECT_DIFFERENT ARGS --end --full-cube)
+chromaplan_add_snapshot_test(NAME negative_sigma_all  WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_sigma1.png EXPECT_DIFFERENT ARGS --end)
+chromaplan_add_snapshot_test(NAME negative_cbcr_slice WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png EXPECT_DIFFERENT ARGS --end --map-slice 60 --mouse 300,200)
+chromaplan_add_snapshot_test(NAME negative_ycb_as_ycr WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycb.png EXPECT_DIFFERENT ARGS --end --map-slice 128)
+chromaplan_add_snapshot_test(NAME negative_ycr_no_ellipses WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycr.png EXPECT_DIFFERENT ARGS --end --map-slice 128 --shells none)
+chromaplan_add_snapshot_test(NAME negative_cbcr_no_hover WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png EXPECT_DIFFERENT ARGS --end --map-slice 120)
 # Workbench color selection (Colors table click): Camera shows only yellow's label, Color
 # space dims the other colors, Field 3D outlines yellow's regions and dims the rest.
 chromaplan_add_snapshot_test(NAME all_select_yellow  WORLD worlds/default.json VIEW all        SIZE 1280x720 BASELINE all_select_yellow.png ARGS --end --select-color yellow)
@@ -90,7 +107,7 @@ chromaplan_add_snapshot_test(NAME editor_violation_end   WORLD tests/data/snapsh
 # cells turns pink), the inspector's crosshair and readout on a pixel, and the corrected
 # map's slice at that pixel's luma.
 chromaplan_add_snapshot_test(NAME camera_corrected   WORLD worlds/default.json VIEW camera     SIZE 640x480  BASELINE camera_corrected.png ARGS --end --correct 90,10,40,20=pink --inspect 100,20)
-chromaplan_add_snapshot_test(NAME colorspace_corrected WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_corrected.png ARGS --end --correct 90,10,40,20=pink --map-slice 129)
+chromaplan_add_snapshot_test(NAME colorspace_corrected WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_corrected.png ARGS --end --correct 90,10,40,20=pink --map-slice 129)
 chromaplan_add_snapshot_test(NAME negative_uncorrected WORLD worlds/default.json VIEW camera   SIZE 640x480  BASELINE camera_corrected.png EXPECT_DIFFERENT ARGS --end --inspect 100,20)
 # Replays of the fixture's run log (the planner re-run over the logged frames). The
 # camera replay shares the live run's baseline: replaying must reproduce the live pixels.
@@ -126,6 +143,10 @@ chromaplan_add_usage_test(snapshot_frame_negative chromaplan-snapshot 2 "option 
 chromaplan_add_usage_test(snapshot_at_suffix     chromaplan-snapshot 2 "option --at expects a number, got '1.5s'" ${w} --at 1.5s --out ${o})
 chromaplan_add_usage_test(snapshot_seed_negative chromaplan-snapshot 2 "option --seed" ${w} --seed -1 --out ${o})
 chromaplan_add_usage_test(snapshot_map_slice     chromaplan-snapshot 2 "option --map-slice" ${w} --map-slice 300 --out ${o})
+chromaplan_add_usage_test(snapshot_map_slice_3d  chromaplan-snapshot 2 "option --map-slice needs a 2D color space view" ${w} --map-slice 10 --out ${o})
+chromaplan_add_usage_test(snapshot_plane_view    chromaplan-snapshot 2 "option --view: unknown view 'colorspace-crcb'" ${w} --view colorspace-crcb --out ${o})
+chromaplan_add_usage_test(snapshot_shells        chromaplan-snapshot 2 "option --shells expects sigmas from 1,2,3" ${w} --shells 1,4 --out ${o})
+chromaplan_add_usage_test(snapshot_mouse         chromaplan-snapshot 2 "option --mouse expects X,Y" ${w} --mouse 3 --out ${o})
 chromaplan_add_usage_test(snapshot_size          chromaplan-snapshot 2 "option --size" ${w} --size 10x10 --out ${o})
 chromaplan_add_usage_test(snapshot_view          chromaplan-snapshot 2 "option --view: unknown view 'nope'" ${w} --view nope --out ${o})
 chromaplan_add_usage_test(snapshot_unknown       chromaplan-snapshot 2 "unknown option --bogus" ${w} --bogus --out ${o})
@@ -186,6 +207,8 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
   chromaplan_add_gui_test(gui_map_corrections corrections)
+  # Issue 11 item 2: the Color space panel's full cube, sigma toggles and projections, rendered on demand.
+  chromaplan_add_gui_test(gui_colorspace none)
   # `cmake --install` into a fresh prefix: the installed chromaplan, chromaplan-snapshot and
   # chromaplan-gui run from outside the tree and find the installed assets (font, icon, layout).
   add_test(NAME views.install

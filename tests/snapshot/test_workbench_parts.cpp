@@ -195,7 +195,7 @@ TEST(CameraImage, MapSliceShowsLabelsWithCrUp) {
   const color::Label pink = set.add("pink", {250, 20, 200});
   color::ColorMap map;
   map.cell(100 >> 1, 3, 120) = pink;  // luma 100, Cb cell 3, Cr cell 120
-  const auto rgba = mapSliceImage(map, set, 100);
+  const auto rgba = mapSliceImage(map, set, Projection::CbCr, 100);
   const int n = color::ColorMap::kSide;
   ASSERT_EQ(rgba.size(), static_cast<size_t>(n) * n * 4);
   auto px = [&](int row, int col) { return &rgba[(static_cast<size_t>(row) * n + col) * 4]; };
@@ -204,8 +204,11 @@ TEST(CameraImage, MapSliceShowsLabelsWithCrUp) {
   EXPECT_EQ(p[1], 20);
   EXPECT_EQ(p[2], 200);
   EXPECT_EQ(p[3], 255);
-  EXPECT_EQ(px(0, 0)[0], 28);                     // unknown: dark grey
-  EXPECT_EQ(mapSliceImage(map, set, 90)[0], 28);  // another luma plane is empty
+  EXPECT_EQ(px(0, 0)[0], 28);                                       // unknown: dark grey
+  EXPECT_EQ(mapSliceImage(map, set, Projection::CbCr, 90)[0], 28);  // another luma plane is empty
+  // Y-Cr through Cb = 7 (cell 3): Y across, Cr up.
+  const auto ycr = mapSliceImage(map, set, Projection::YCr, 7);
+  EXPECT_EQ(ycr[(static_cast<size_t>(n - 1 - 120) * n + 50) * 4], 250);
 }
 
 }  // namespace

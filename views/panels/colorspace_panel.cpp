@@ -1,12 +1,13 @@
-// Color space panel: YCbCr box, the current frame's pixels colored by their
-// label (segmentation with the run's map at that time), and every learnt
-// Gaussian as ellipsoid shells at 1, 2 and 3 sigma.
+// Color space panel: the 3D YCbCr view (the current frame's pixels colored by their
+// label, every learnt Gaussian as ellipsoid shells at 1, 2 and 3 sigma, the camera
+// fitted to the data or the whole cube) or one of the 2D projections Cb-Cr, Y-Cb and
+// Y-Cr with the map's plane through a slice under the Gaussians' ellipses.
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <cstdio>
 
+#include "chromaplan/views/colorspace_plane.hpp"
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/workbench.hpp"
@@ -19,41 +20,43 @@ void drawColorSpacePanel(Workbench& wb) {
     return;
   }
   ColorSpaceView& view = wb.colorSpace();
+  // Which view: 3D, or a projection.
+  if (ImGui::RadioButton("3D", !wb.colorSpacePlane)) wb.colorSpacePlane.reset();
+  for (int i = 0; i < kProjectionCount; ++i) {
+    const auto p = static_cast<Projection>(i);
+    ImGui::SameLine();
+    if (ImGui::RadioButton(projectionAxes(p).title, wb.colorSpacePlane == p)) wb.colorSpacePlane = p;
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
   for (int k = 1; k <= 3; ++k) {
+    ImGui::SameLine();
     bool on = view.shell(k);
     char label[16];
     std::snprintf(label, sizeof label, "%d sigma", k);
     if (ImGui::Checkbox(label, &on)) view.setShell(k, on);
-    ImGui::SameLine();
+  }
+  view.setDataBox(dataBox(wb.runState().gaussians, wb.shownMapBounds()));
+  if (ImGui::Button(view.fullCube() ? "Fit to data" : "Full cube")) view.setFullCube(!view.fullCube());
+  ImGui::SameLine();
+  if (wb.colorSpacePlane) {
+    const ProjectionAxes& ax = projectionAxes(*wb.colorSpacePlane);
+    char label[32];
+    std::snprintf(label, sizeof label, "%s slice", channelName(ax.normal));
+    ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x * 0.6f));
+    ImGui::SliderInt(label, &wb.planeSlice[static_cast<int>(*wb.colorSpacePlane)], 0, 255);
+    drawColorSpacePlane(wb, *wb.colorSpacePlane, ImGui::GetContentRegionAvail());
+    ImGui::End();
+    return;
   }
   if (ImGui::Button("Reset view")) view.resetCamera();
   ImGui::SameLine();
   int learnt = 0;
   for (const auto& g : wb.runState().gaussians) learnt += g.samples > 0;
   ImGui::TextDisabled("%zu samples, %d Gaussians", wb.runState().samples.size(), learnt);
-  ImGui::Checkbox("map slice", &wb.showMapSlice);
-  if (wb.showMapSlice) {
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(160);
-    ImGui::SliderInt("Y", &wb.mapSliceY, 0, 255);
-  }
   const ImVec2 o = ImGui::GetCursorScreenPos();
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  view.drawImGui(avail, true);
-  view.drawAxisLabels(o);
-  if (wb.showMapSlice) {
-    // The color map's Cb x Cr plane at the chosen luma, inset in the corner.
-    if (const unsigned int tex = wb.mapSliceTexture(wb.mapSliceY)) {
-      const float side = std::max(64.0f, std::min(avail.x, avail.y) * 0.38f);
-      const ImVec2 p(o.x + avail.x - side - 4, o.y + avail.y - side - 4);
-      ImDrawList* dl = ImGui::GetWindowDrawList();
-      dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), p, ImVec2(p.x + side, p.y + side));
-      dl->AddRect(p, ImVec2(p.x + side, p.y + side), IM_COL32(200, 200, 200, 255));
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "map at Y=%d (x Cb, y Cr)", wb.mapSliceY);
-      dl->AddText(ImVec2(p.x + 3, p.y + 2), IM_COL32(230, 230, 230, 255), buf);
-    }
-  }
+  const bool hovered = view.drawImGui(ImGui::GetContentRegionAvail(), true);
+  view.drawOverlay(o, hovered);
   ImGui::End();
 }
 
