@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <utility>
 
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/color_model.hpp"
@@ -53,7 +54,7 @@ void drawColorSpacePlane(Workbench& wb, Projection p, ImVec2 size) {
   // learnt Gaussians are small against the whole 0..255 square.
   const ColorSpaceView& view = wb.colorSpace();
   const std::vector<GaussianDisplay>& gaussians = wb.runState().gaussians;
-  const color::ChannelBox& box = view.shownBox();                                 // the panel has set the data box
+  const color::ChannelBox& box = view.shownBox();                                     // the panel has set the data box
   auto farEdge = [](int hi) { return hi == 255 ? 256.0 : static_cast<double>(hi); };  // the last cell's far edge
   const double a0 = box.lo[ax.across], a1 = farEdge(box.hi[ax.across]);
   const double u0 = box.lo[ax.up], u1 = farEdge(box.hi[ax.up]);
@@ -113,8 +114,11 @@ void drawColorSpacePlane(Workbench& wb, Projection p, ImVec2 size) {
                       ImDrawFlags_Closed, 1.2f);
     }
     const ImVec2 c = toScreen(mean[ax.across], mean[ax.up]);
-    dl->AddLine(ImVec2(c.x - 4, c.y), ImVec2(c.x + 5, c.y), IM_COL32(255, 255, 255, 255), 1.5f);
-    dl->AddLine(ImVec2(c.x, c.y - 4), ImVec2(c.x, c.y + 5), IM_COL32(255, 255, 255, 255), 1.5f);
+    for (const auto& [col, width] :
+         {std::pair{IM_COL32(0, 0, 0, 255), 3.5f}, std::pair{IM_COL32(255, 255, 255, 255), 1.5f}}) {
+      dl->AddLine(ImVec2(c.x - 4, c.y), ImVec2(c.x + 5, c.y), col, width);
+      dl->AddLine(ImVec2(c.x, c.y - 4), ImVec2(c.x, c.y + 5), col, width);
+    }
   }
   dl->PopClipRect();
   drawColorLegend(dl, ImVec2(cursor.x + size.x - 4, cursor.y + top), gaussians);

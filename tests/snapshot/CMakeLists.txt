@@ -84,18 +84,18 @@ chromaplan_add_snapshot_test(NAME colorspace_end     WORLD worlds/default.json V
 # 3 sigma and the map's cells) with Y/Cb/Cr axes, ticks every 32 and the legend; the
 # whole cube (the "Full cube" button); the 1-sigma shells alone; the 2D projections
 # through a slice of the third channel with the map's plane under the ellipses, Cb-Cr with
-# the hover tooltip (--mouse, window pixels).
+# the hover tooltip (--mouse, window pixels), the 1-sigma view with the tooltip of yellow's mean.
 chromaplan_add_snapshot_test(NAME colorspace_full_cube WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_full_cube.png ARGS --end --full-cube)
-chromaplan_add_snapshot_test(NAME colorspace_sigma1  WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_sigma1.png ARGS --end --shells 1)
-chromaplan_add_snapshot_test(NAME colorspace_cbcr    WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png ARGS --end --map-slice 120 --mouse 300,200)
+chromaplan_add_snapshot_test(NAME colorspace_sigma1  WORLD worlds/default.json VIEW colorspace SIZE 640x480  BASELINE colorspace_sigma1.png ARGS --end --shells 1 --mouse 300,232)
+chromaplan_add_snapshot_test(NAME colorspace_cbcr    WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png ARGS --end --map-slice 120 --mouse 222,330)
 chromaplan_add_snapshot_test(NAME colorspace_ycb     WORLD worlds/default.json VIEW colorspace-ycb SIZE 640x480 BASELINE colorspace_ycb.png ARGS --end --map-slice 128)
-chromaplan_add_snapshot_test(NAME colorspace_ycr     WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycr.png ARGS --end --map-slice 128)
+chromaplan_add_snapshot_test(NAME colorspace_ycr     WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycr.png ARGS --end --map-slice 120)
 # ... and their negative twins: the other view, slice, shells or no hover must be rejected.
 chromaplan_add_snapshot_test(NAME negative_fitted_vs_full WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_end.png EXPECT_DIFFERENT ARGS --end --full-cube)
-chromaplan_add_snapshot_test(NAME negative_sigma_all  WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_sigma1.png EXPECT_DIFFERENT ARGS --end)
-chromaplan_add_snapshot_test(NAME negative_cbcr_slice WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png EXPECT_DIFFERENT ARGS --end --map-slice 60 --mouse 300,200)
+chromaplan_add_snapshot_test(NAME negative_sigma_all  WORLD worlds/default.json VIEW colorspace SIZE 640x480 BASELINE colorspace_sigma1.png EXPECT_DIFFERENT ARGS --end --mouse 300,232)
+chromaplan_add_snapshot_test(NAME negative_cbcr_slice WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png EXPECT_DIFFERENT ARGS --end --map-slice 60 --mouse 222,330)
 chromaplan_add_snapshot_test(NAME negative_ycb_as_ycr WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycb.png EXPECT_DIFFERENT ARGS --end --map-slice 128)
-chromaplan_add_snapshot_test(NAME negative_ycr_no_ellipses WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycr.png EXPECT_DIFFERENT ARGS --end --map-slice 128 --shells none)
+chromaplan_add_snapshot_test(NAME negative_ycr_no_ellipses WORLD worlds/default.json VIEW colorspace-ycr SIZE 640x480 BASELINE colorspace_ycr.png EXPECT_DIFFERENT ARGS --end --map-slice 120 --shells none)
 chromaplan_add_snapshot_test(NAME negative_cbcr_no_hover WORLD worlds/default.json VIEW colorspace-cbcr SIZE 640x480 BASELINE colorspace_cbcr.png EXPECT_DIFFERENT ARGS --end --map-slice 120)
 # Workbench color selection (Colors table click): Camera shows only yellow's label, Color
 # space dims the other colors, Field 3D outlines yellow's regions and dims the rest.
