@@ -276,7 +276,7 @@ void ColorSpaceView::drawOverlay(ImVec2 o, bool hovered) const {
         (z - a).norm() > 1e-6 ? Eigen::Vector2d(a.y() - z.y(), z.x() - a.x()).normalized() : Eigen::Vector2d(0, 1);
     if (n.dot(mid - centre) < 0) n = -n;
     away[c] = n;
-    text(mid + 40 * n, channelName(c), kAxisText[c], true);
+    text(mid + 50 * n, channelName(c), kAxisText[c], true);
   }
   for (int c = 0; c < 3; ++c)
     for (int t : ticks(b.lo[c], b.hi[c])) {
