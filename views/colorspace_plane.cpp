@@ -100,15 +100,18 @@ void drawColorSpacePlane(Workbench& wb, Projection p, ImVec2 size) {
   // The Gaussians' ellipses: a dark line under the colored one, so an ellipse stays
   // visible over map cells of its own color. Fainter further out; a cross at the mean.
   dl->PushClipRect(o, end, true);
-  for (const GaussianDisplay& g : gaussians) {
+  for (size_t gi = 0; gi < gaussians.size(); ++gi) {
+    const GaussianDisplay& g = gaussians[gi];
     if (g.samples <= 0) continue;
+    // A selected color (ColorSpaceView::highlight) keeps its ellipses; the others fade.
+    const bool faded = view.highlight() != -1 && view.highlight() != static_cast<int>(gi);
     const Eigen::Vector3d mean(g.mean[0], g.mean[1], g.mean[2]);
     for (int k = 1; k <= 3; ++k) {
       if (!view.shell(k)) continue;
       std::vector<ImVec2> pts;
       for (const Eigen::Vector2d& q : projectedEllipse(mean, covarianceOf(g), p, k))
         pts.push_back(toScreen(q.x(), q.y()));
-      const int alpha = g.valid ? 255 - 60 * (k - 1) : 110;
+      const int alpha = (g.valid ? 255 - 60 * (k - 1) : 110) / (faded ? 4 : 1);
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(0, 0, 0, alpha), ImDrawFlags_Closed, 2.5f);
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(g.rgb[0], g.rgb[1], g.rgb[2], alpha),
                       ImDrawFlags_Closed, 1.2f);
