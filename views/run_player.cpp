@@ -78,7 +78,7 @@ void RunPlayer::updateState(const std::function<void(RunState&)>& f) {
 
 void RunPlayer::advance(double dt) {
   if (!playing_ || !timeline_) return;
-  playAccum_ += dt * timeline_->fps();
+  playAccum_ += dt * timeline_->fps() * speed_;
   const int steps = static_cast<int>(playAccum_);
   playAccum_ -= steps;
   if (steps > 0) {
@@ -89,6 +89,10 @@ void RunPlayer::advance(double dt) {
     }
     setFrame(std::min(frame_ + steps, last));
   }
+}
+
+void RunPlayer::setSpeed(double s) {
+  speed_ = std::clamp(s, kMinSpeed, kMaxSpeed);
 }
 
 }  // namespace cp::views

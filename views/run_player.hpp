@@ -43,11 +43,17 @@ class RunPlayer {
   // Replaces parts of the state outside the timeline (a live camera stream).
   void updateState(const std::function<void(RunState&)>& f);
 
-  // ---- playing at the timeline's fps
+  // ---- playing at the timeline's fps times speed()
   bool playing() const { return playing_; }
   void setPlaying(bool p) { playing_ = p; }
   void togglePlaying() { playing_ = !playing_; }
   void advance(double dtSeconds);  // moves the frame while playing; stops at the end
+  // Playback speed, a factor of real time in [kMinSpeed, kMaxSpeed] (clamped).
+  static constexpr double kMinSpeed = 0.25, kMaxSpeed = 4.0;
+  double speed() const { return speed_; }
+  void setSpeed(double s);
+  void slower() { setSpeed(speed_ / 2); }  // halves, down to kMinSpeed
+  void faster() { setSpeed(speed_ * 2); }  // doubles, up to kMaxSpeed
 
  private:
   void notify() const;
@@ -56,6 +62,7 @@ class RunPlayer {
   int frame_ = 0;
   bool playing_ = false;
   double playAccum_ = 0;
+  double speed_ = 1.0;
   RunState state_;
   RunJob job_;
   LiveRunRequest request_;

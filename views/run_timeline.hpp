@@ -25,6 +25,27 @@ struct ColorProgressView {
   double timeToLearn = 0;
 };
 
+// Something that happened in a run, drawn as a tick on the Run control's timeline and
+// named in its tooltip (views/run/timeline_events.hpp computes them from the frames).
+enum class TimelineEventKind {
+  Phase,        // the planner entered another phase
+  ColorLearnt,  // a color's turn ended with a valid Gaussian (also a relearnt color)
+  ColorFailed,  // a color's turn was given up, or its Gaussian failed Valid() and is searched again
+  Lost,         // localization lost (or the body blocked): the planner re-localizes
+  Relocalized,  // the re-localization ended
+  Relearn,      // a change of light was detected: every color is relearnt
+  RelearnEnd,   // the relearning episode closed
+};
+
+struct TimelineEvent {
+  int frame = 0;
+  double time = 0;  // robot seconds
+  TimelineEventKind kind = TimelineEventKind::Phase;
+  std::string color;       // the color concerned ("" if none)
+  Rgb rgb{160, 160, 160};  // tick color: the color's display color, else one per kind
+  std::string label;       // the tooltip's text
+};
+
 struct RunState {
   int frame = 0;
   double time = 0;                         // seconds of robot time
@@ -67,6 +88,8 @@ class RunTimeline {
   // Pixel count per schedule color over time (for plots): series[color][sample], at times().
   virtual const std::vector<std::vector<float>>* progressSeries() const { return nullptr; }
   virtual const std::vector<float>* progressTimes() const { return nullptr; }
+  // The run's events in frame order (timeline ticks); null if unknown.
+  virtual const std::vector<TimelineEvent>* events() const { return nullptr; }
 };
 
 }  // namespace cp::views

@@ -58,6 +58,12 @@ void Workbench::handleShortcuts() {
   if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) player_.setFrame(player_.frame() - 1);
   if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) player_.stepPhase();
   if (!io.KeyCtrl && ImGui::IsKeyPressed('C', false)) player_.stepColor();
+  // Run and timeline (issue 11 item 3): first / last frame, playback speed ('[' and ']' are GLFW codes).
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) player_.setFrame(0);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_End), false) && timeline())
+    player_.setFrame(timeline()->frameCount() - 1);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed('[', false)) player_.slower();
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(']', false)) player_.faster();
   if (io.KeyCtrl && ImGui::IsKeyPressed('R', false)) openRunDialog();
 }
 
@@ -112,7 +118,11 @@ void Workbench::drawMenuBar() {
     if (ImGui::MenuItem("Back", "Left")) player_.setFrame(player_.frame() - 1);
     if (ImGui::MenuItem("Next phase", "P")) player_.stepPhase();
     if (ImGui::MenuItem("Next color", "C")) player_.stepColor();
-    if (ImGui::MenuItem("Restart")) player_.setFrame(0);
+    if (ImGui::MenuItem("First frame", "Home")) player_.setFrame(0);
+    if (ImGui::MenuItem("Last frame", "End", false, timeline() != nullptr))
+      player_.setFrame(timeline()->frameCount() - 1);
+    if (ImGui::MenuItem("Slower", "[", false, player_.speed() > RunPlayer::kMinSpeed)) player_.slower();
+    if (ImGui::MenuItem("Faster", "]", false, player_.speed() < RunPlayer::kMaxSpeed)) player_.faster();
     ImGui::EndMenu();
   }
   ImGui::SameLine(ImGui::GetWindowWidth() * 0.45f);

@@ -62,8 +62,8 @@ std::vector<int> keyChord(const std::string& spec) {
     int code = -1;
     for (const auto& [name, k] : kNamed)
       if (part == name) code = k;
-    if (part.size() == 1 && std::isalnum(static_cast<unsigned char>(part[0])))
-      code = std::toupper(static_cast<unsigned char>(part[0]));  // GLFW letters and digits are ASCII
+    if (part.size() == 1 && (std::isalnum(static_cast<unsigned char>(part[0])) || part == "[" || part == "]"))
+      code = std::toupper(static_cast<unsigned char>(part[0]));  // GLFW letters, digits and brackets are ASCII
     if (code < 0) return {};
     keys.push_back(code);
   }
@@ -176,6 +176,16 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       } else if (c == "frame" && need(2)) {
         wb.player().setFrame(w[1] == "end" && wb.timeline() ? wb.timeline()->frameCount() - 1
                                                             : static_cast<int>(integer(w[1])));
+      } else if (c == "expect-frame" && need(2)) {
+        const auto* t = wb.timeline();
+        if (!t) return fail("no run loaded");
+        const long want = w[1] == "end" ? t->frameCount() - 1 : integer(w[1]);
+        if (wb.frame() != want) return fail("the frame is " + std::to_string(wb.frame()) + ", expected " + w[1]);
+      } else if (c == "speed" && need(2)) {
+        wb.player().setSpeed(number(w[1]));
+      } else if (c == "expect-speed" && need(2)) {
+        if (std::fabs(wb.player().speed() - number(w[1])) > 1e-9)
+          return fail("playback speed is " + std::to_string(wb.player().speed()) + ", expected " + w[1]);
       } else if (c == "next-phase" && need(1)) {
         const int before = wb.frame();
         wb.player().stepPhase();

@@ -3,8 +3,9 @@
 //   save PATH | screenshot PATH | frames N | play | pause | undo | redo | top-down on|off | quit
 //   run-learning [SEED] | replay LOG   (start on the worker thread; frames pass until it ends)
 //   expect-run [COLOR] | expect-no-run | frame N|end | next-phase | next-color | export DIR
+//   expect-frame N|end | speed S (playback, clamped to 0.25..4) | expect-speed S
 //   open PATH (File > Open world...) | expect-world NAME
-//   key [ctrl+][shift+][alt+]KEY   (a letter, digit, space, left, right, home, end, escape,
+//   key [ctrl+][shift+][alt+]KEY   (a letter, digit, [, ], space, left, right, home, end, escape,
 //                                   enter or tab: pressed for one frame, then released)
 //   click X Y (left button, window coordinates) | expect-popup on|off (a menu, popup or modal open)
 //   press BUTTON        (a button of the open modal, on the next frame, as if clicked)

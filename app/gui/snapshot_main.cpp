@@ -37,7 +37,9 @@ const char kUsage[] =
     "                           [--view all|field|camera|colorspace|editor|run|export] [--size WxH]\n"
     "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
-    "                           [--map-slice Y] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y] --out FILE.png\n";
+    "                           [--map-slice Y] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y]\n"
+    "                           [--no-field-guides] [--no-event-ticks] --out FILE.png\n"
+    "  --no-field-guides: Field 3D without its grid and legend; --no-event-ticks: no ticks under the timeline\n";
 
 struct Options {
   std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
@@ -51,7 +53,7 @@ struct Options {
   std::optional<double> at;
   uint64_t seed = 1;
   int mapSlice = -1;
-  bool topDown = false, noRun = false, recovery = true, help = false;
+  bool topDown = false, noRun = false, recovery = true, help = false, noFieldGuides = false, noEventTicks = false;
 };
 
 // "1,2,3" -> {1, 2, 3}; {} if any part is not an integer.
@@ -74,7 +76,7 @@ Options parse(int argc, char** argv) {
   const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
                            {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice",
                             "export", "learning", "world", "illumination", "seed", "size", "correct", "inspect"},
-                           {"end", "no-recovery", "no-run", "top-down"});
+                           {"end", "no-recovery", "no-run", "top-down", "no-field-guides", "no-event-ticks"});
   Options o;
   o.help = args.wantsHelp();
   if (o.help) return o;
@@ -128,6 +130,8 @@ Options parse(int argc, char** argv) {
   o.recovery = !args.has("no-recovery");
   o.noRun = args.has("no-run");
   o.topDown = args.has("top-down");
+  o.noFieldGuides = args.has("no-field-guides");
+  o.noEventTicks = args.has("no-event-ticks");
   return o;
 }
 
@@ -200,6 +204,11 @@ int main(int argc, char** argv) {
       }
       wb.player().setFrame(frame);
       if (a.topDown) wb.field().setTopDown(true);
+      if (a.noFieldGuides) {
+        wb.field().setGridVisible(false);
+        wb.showFieldLegend = false;
+      }
+      if (a.noEventTicks) wb.showTimelineEvents = false;
       if (a.mapSlice >= 0) {
         wb.showMapSlice = true;
         wb.mapSliceY = a.mapSlice;

@@ -97,6 +97,13 @@ chromaplan_add_snapshot_test(NAME negative_uncorrected WORLD worlds/default.json
 chromaplan_add_snapshot_test(NAME replay_all_end     LOG VIEW all        SIZE 1280x720 BASELINE replay_all_end.png ARGS --end)
 chromaplan_add_snapshot_test(NAME replay_camera_pink LOG VIEW camera     SIZE 640x480  BASELINE camera_learn_pink.png ARGS --learning pink)
 # Negative tests: the comparison must reject these.
+# Issue 11 item 3: the timeline's event ticks (run view) and Field 3D's 0.5 m grid and
+# marker legend (top-down, while blue is learnt); each negative switches the feature off.
+chromaplan_add_snapshot_test(NAME run_timeline_end   WORLD worlds/default.json VIEW run   SIZE 1280x720 BASELINE run_timeline_end.png ARGS --end)
+chromaplan_add_snapshot_test(NAME negative_no_event_ticks WORLD worlds/default.json VIEW run SIZE 1280x720 BASELINE run_timeline_end.png EXPECT_DIFFERENT ARGS --end --no-event-ticks)
+chromaplan_add_snapshot_test(NAME field_grid_legend  WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_grid_legend.png ARGS --top-down --learning blue)
+chromaplan_add_snapshot_test(NAME negative_no_field_guides WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_grid_legend.png EXPECT_DIFFERENT ARGS --top-down --learning blue --no-field-guides)
+
 chromaplan_add_snapshot_test(NAME negative_other_world WORLD worlds/swapped_pink_blue.json VIEW field SIZE 640x480 BASELINE field_default.png EXPECT_DIFFERENT)
 chromaplan_add_snapshot_test(NAME negative_3x3_block   WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_default.png PERTURB)
 chromaplan_add_snapshot_test(NAME negative_other_time  WORLD worlds/default.json VIEW camera SIZE 640x480 BASELINE camera_learn_blue.png EXPECT_DIFFERENT ARGS --learning pink)
@@ -186,6 +193,8 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_missing_world none ARGS @OUTDIR@/no_such_world.json)
   chromaplan_add_gui_test(gui_stale_run none)
   chromaplan_add_gui_test(gui_map_corrections corrections)
+  # Issue 11 item 3: Home/End go to the first/last frame, [ and ] change the speed (0.25x..4x).
+  chromaplan_add_gui_test(gui_timeline none)
   # `cmake --install` into a fresh prefix: the installed chromaplan, chromaplan-snapshot and
   # chromaplan-gui run from outside the tree and find the installed assets (font, icon, layout).
   add_test(NAME views.install

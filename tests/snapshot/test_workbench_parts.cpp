@@ -76,6 +76,30 @@ TEST(RunPlayer, PlaysAtTheTimelineRateAndStopsAtTheEnd) {
   EXPECT_FALSE(p.playing());
 }
 
+TEST(RunPlayer, SpeedScalesPlaybackWithinAQuarterAndFourTimes) {
+  RunPlayer p;
+  p.setTimeline(std::make_unique<FakeTimeline>());
+  p.setPlaying(true);
+  p.setSpeed(4);
+  p.advance(0.05);  // 1.5 frames at 30 fps, times 4: 6
+  EXPECT_EQ(p.frame(), 6);
+  p.setFrame(0);
+  p.setSpeed(0.25);
+  p.advance(0.2);  // 6 frames of real time, a quarter of them
+  EXPECT_EQ(p.frame(), 1);
+  p.setSpeed(100);
+  EXPECT_EQ(p.speed(), RunPlayer::kMaxSpeed);
+  p.setSpeed(0);
+  EXPECT_EQ(p.speed(), RunPlayer::kMinSpeed);
+  p.faster();
+  p.faster();
+  EXPECT_EQ(p.speed(), 1.0);
+  p.slower();
+  p.slower();
+  p.slower();  // clamped at a quarter
+  EXPECT_EQ(p.speed(), 0.25);
+}
+
 TEST(RunPlayer, ResetDropsTheRun) {
   RunPlayer p;
   int notified = 0;

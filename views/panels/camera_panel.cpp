@@ -43,6 +43,19 @@ void drawOpenImage(Workbench& wb) {
   if (ImGui::Button("Close")) wb.showOpenImage = false;
 }
 
+// Between kept images the panel shows the latest earlier one, with the overlays of the
+// frame it was taken at: say so on the image, so it is never read as the current frame.
+void drawImageFrameMark(Workbench& wb, const CameraFrameView& cam, ImDrawList* dl, ImVec2 o, ImVec2 size) {
+  if (!wb.timeline() || cam.imageFrame < 0 || cam.imageFrame == wb.frame()) return;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "image from frame %d (%d frames earlier)", cam.imageFrame,
+                wb.frame() - cam.imageFrame);
+  const ImVec2 ts = ImGui::CalcTextSize(buf);
+  const float pad = 3;
+  dl->AddRectFilled(o, ImVec2(o.x + std::min(size.x, ts.x + 2 * pad), o.y + ts.y + 2 * pad), IM_COL32(0, 0, 0, 170));
+  dl->AddText(ImVec2(o.x + pad, o.y + pad), IM_COL32(255, 200, 60, 255), buf);
+}
+
 // Click / drag selection and hover over the image at `o` drawn `scale` times its size.
 void track(Workbench& wb, const cv::Mat& img, ImVec2 o, float scale, ImVec2 size) {
   static std::optional<cv::Point> dragStart;
@@ -188,6 +201,7 @@ void drawCameraPanel(Workbench& wb) {
     dl->AddLine(ImVec2(c.x, c.y - 2 * r), ImVec2(c.x, c.y - r), IM_COL32(255, 255, 255, 230), 1.5f);
     dl->AddLine(ImVec2(c.x, c.y + r), ImVec2(c.x, c.y + 2 * r), IM_COL32(255, 255, 255, 230), 1.5f);
   }
+  drawImageFrameMark(wb, cam, dl, o, size);
   dl->PopClipRect();
   track(wb, cam.ycbcr, o, scale, size);
   ImGui::TextDisabled("%dx%d  %s", cam.ycbcr.cols, cam.ycbcr.rows, cam.caption.c_str());

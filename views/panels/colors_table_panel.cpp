@@ -1,12 +1,16 @@
 // Colors panel: per schedule color the Gaussian at the current frame (mean,
 // sigma, pixel count), validity and turn outcome, and a plot of the pixels
-// learnt per color over the run with a marker at the current time. Clicking a
+// learnt per color over the run (axes in pixels and seconds, a legend of the colors)
+// with a marker at the current time. Clicking a
 // row selects that color workbench-wide (Workbench::selectColor). Above the table:
 // how many map corrections (issue 11) the shown map carries.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "chromaplan/views/panels/panels.hpp"
 #include "chromaplan/views/workbench.hpp"
@@ -15,6 +19,30 @@ namespace cp::views {
 
 namespace {
 
+// A round step for about `target` ticks over [0, span]: 1, 2 or 5 times a power of ten.
+double niceStep(double span, int target) {
+  const double raw = std::max(span / std::max(target, 1), 1e-9);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+// 1, 10, 100, 1k, 10k, 100k, 1M.
+std::string countLabel(double v) {
+  char buf[16];
+  if (v >= 1e6)
+    std::snprintf(buf, sizeof buf, "%gM", v / 1e6);
+  else if (v >= 1e3)
+    std::snprintf(buf, sizeof buf, "%gk", v / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Pixels in each schedule color's Gaussian over robot time: log y axis (pixels) with a
+// tick per decade, x axis in seconds, a legend of the colors (the active one bold), and
+// the current time as a white line.
 void drawProgressPlot(Workbench& wb, float height) {
   const RunTimeline* t = wb.timeline();
   if (!t || !t->progressSeries() || !t->progressTimes() || t->progressTimes()->empty()) return;
@@ -28,14 +56,40 @@ void drawProgressPlot(Workbench& wb, float height) {
   const float logMax = std::log10(1.0f + maxV);
   const float tmax = std::max(times.back(), 1e-3f);
   const ImVec2 size(ImGui::GetContentRegionAvail().x, height);
-  if (size.x < 20 || size.y < 20) return;
+  const float lh = ImGui::GetTextLineHeight();
+  const float left = ImGui::CalcTextSize("100k").x + 8, bottom = lh + 4, top = lh + 4, right = 8;
+  if (size.x < left + right + 20 || size.y < top + bottom + 20) return;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##progress", size);
+  const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImU32 axis = IM_COL32(170, 170, 175, 255), grid = IM_COL32(60, 60, 68, 255),
+              text = IM_COL32(200, 200, 200, 255);
   dl->AddRectFilled(o, ImVec2(o.x + size.x, o.y + size.y), IM_COL32(25, 25, 30, 255));
+  const ImVec2 p0(o.x + left, o.y + size.y - bottom), p1(o.x + size.x - right, o.y + top);  // plot corners
   auto P = [&](float tt, float v) {
-    return ImVec2(o.x + 4 + (size.x - 8) * tt / tmax, o.y + size.y - 4 - (size.y - 8) * std::log10(1.0f + v) / logMax);
+    return ImVec2(p0.x + (p1.x - p0.x) * tt / tmax, p0.y - (p0.y - p1.y) * std::log10(1.0f + v) / logMax);
   };
+  // y: a tick per decade.
+  for (double v = 1; v <= maxV * 1.0001; v *= 10) {
+    const float y = P(0, static_cast<float>(v)).y;
+    dl->AddLine(ImVec2(p0.x, y), ImVec2(p1.x, y), grid);
+    const std::string l = countLabel(v);
+    dl->AddText(ImVec2(p0.x - 4 - ImGui::CalcTextSize(l.c_str()).x, y - lh / 2), text, l.c_str());
+  }
+  // x: seconds at a round step.
+  const double step = niceStep(tmax, std::max(2, static_cast<int>((p1.x - p0.x) / 60)));
+  for (double s = 0; s <= tmax + 1e-9; s += step) {
+    const float x = P(static_cast<float>(s), 0).x;
+    dl->AddLine(ImVec2(x, p0.y), ImVec2(x, p0.y + 3), axis);
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%g", s);
+    dl->AddText(ImVec2(x - ImGui::CalcTextSize(buf).x / 2, p0.y + 3), text, buf);
+  }
+  dl->AddLine(ImVec2(p0.x, p0.y), ImVec2(p1.x, p0.y), axis);
+  dl->AddLine(ImVec2(p0.x, p0.y), ImVec2(p0.x, p1.y), axis);
+  dl->AddText(ImVec2(p1.x - ImGui::CalcTextSize("s").x, p0.y + 3 - lh), text, "s");
+  dl->AddText(ImVec2(o.x + 4, o.y + 2), text, "pixels (log)");
   std::vector<ImVec2> pts;
   for (size_t c = 0; c < series.size(); ++c) {
     pts.clear();
@@ -45,10 +99,28 @@ void drawProgressPlot(Workbench& wb, float height) {
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(rgb[0], rgb[1], rgb[2], 255), 0, 1.5f);
   }
   const float x = P(static_cast<float>(wb.runState().time), 0).x;
-  dl->AddLine(ImVec2(x, o.y), ImVec2(x, o.y + size.y), IM_COL32(255, 255, 255, 160));
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "pixels learnt, log scale (max %.0f), %.0f s", maxV, tmax);
-  dl->AddText(ImVec2(o.x + 6, o.y + 3), IM_COL32(200, 200, 200, 255), buf);
+  dl->AddLine(ImVec2(x, p1.y), ImVec2(x, p0.y), IM_COL32(255, 255, 255, 160));
+  // Legend: a swatch and the name per series, right-aligned on the title line.
+  float lx = p1.x;
+  for (size_t c = series.size(); c-- > 0;) {
+    if (c >= prog.size()) continue;
+    const ImVec2 ts = ImGui::CalcTextSize(prog[c].name.c_str());
+    lx -= ts.x + lh + 6;
+    if (lx < o.x + ImGui::CalcTextSize("pixels (log)").x + 8) break;
+    const Rgb& rgb = prog[c].rgb;
+    dl->AddRectFilled(ImVec2(lx, o.y + 4), ImVec2(lx + lh - 4, o.y + lh), IM_COL32(rgb[0], rgb[1], rgb[2], 255));
+    dl->AddText(ImVec2(lx + lh, o.y + 2), prog[c].active ? IM_COL32(255, 255, 255, 255) : text, prog[c].name.c_str());
+  }
+  if (hovered) {
+    const float mt = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / (p1.x - p0.x), 0.0f, 1.0f) * tmax;
+    const size_t i =
+        std::min<size_t>(std::lower_bound(times.begin(), times.end(), mt) - times.begin(), times.size() - 1);
+    ImGui::BeginTooltip();
+    ImGui::Text("t = %.1f s: pixels in each color's Gaussian", times[i]);
+    for (size_t c = 0; c < series.size() && c < prog.size(); ++c)
+      if (i < series[c].size()) ImGui::Text("  %s  %.0f", prog[c].name.c_str(), series[c][i]);
+    ImGui::EndTooltip();
+  }
 }
 
 }  // namespace
@@ -64,7 +136,7 @@ void drawColorsTablePanel(Workbench& wb) {
   ImGui::Text("corrections: %zu", wb.correctionCount());
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("map corrections painted in the Camera panel's pixel inspector (and those of a loaded map)");
-  const float plotH = wb.timeline() ? std::max(60.0f, ImGui::GetContentRegionAvail().y * 0.35f) : 0.0f;
+  const float plotH = wb.timeline() ? std::max(110.0f, ImGui::GetContentRegionAvail().y * 0.45f) : 0.0f;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_SizingStretchProp;
   if (ImGui::BeginTable("colors", 5, flags, ImVec2(0, ImGui::GetContentRegionAvail().y - plotH))) {

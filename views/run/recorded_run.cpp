@@ -10,6 +10,7 @@
 #include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/views/run/state_views.hpp"
+#include "chromaplan/views/run/timeline_events.hpp"
 #include "chromaplan/world/world_io.hpp"
 
 namespace cp::views {
@@ -63,6 +64,7 @@ void RecordedRun::capture(const Frame& f, const Planner& p) {
   r.colorIndex = s.colorIndex;
   r.orderIndex = s.orderIndex;
   r.recoveries = s.recoveries;
+  r.relearning = s.relearning;
   r.event = s.lastEvent;
   r.timeInColor = s.colorIndex >= 0 ? f.timestamp - s.colorStartTime : 0.0;
   r.timeLimit = s.timeLimit;
@@ -196,6 +198,10 @@ void RecordedRun::finish() {
     for (size_t c = 0; c < schedule_.size(); ++c)
       series_[c].push_back(static_cast<float>(frames_[i].progress[c].pixels));
   }
+  std::vector<TimelineFrame> tf;
+  tf.reserve(frames_.size());
+  for (const auto& f : frames_) tf.push_back({f.time, f.phase, f.event, f.relearning, f.progress});
+  events_ = timelineEvents(tf);
 }
 
 size_t RecordedRun::memoryBytes() const {

@@ -38,6 +38,7 @@ struct RecordedFrame {
   int colorIndex = -1;  // palette index
   int orderIndex = 0;
   int recoveries = 0;
+  bool relearning = false;  // PlannerState::relearning (a change of light is being relearnt)
   std::string event;
   double timeInColor = 0, timeLimit = 0, rotation = 0;
   int targetRegion = -1;
@@ -84,6 +85,7 @@ class RecordedRun final : public RunTimeline {
   std::shared_ptr<const color::ColorModelSet> modelsAt(int frame) const override;
   const std::vector<std::vector<float>>* progressSeries() const override { return &series_; }
   const std::vector<float>* progressTimes() const override { return &seriesTimes_; }
+  const std::vector<TimelineEvent>* events() const override { return &events_; }
 
   const World& world() const { return world_; }
   const std::vector<RecordedFrame>& frames() const { return frames_; }
@@ -104,6 +106,7 @@ class RecordedRun final : public RunTimeline {
   std::vector<std::shared_ptr<const color::ColorModelSet>> models_;
   std::vector<std::vector<float>> series_;
   std::vector<float> seriesTimes_;
+  std::vector<TimelineEvent> events_;  // timelineEvents() of frames_, built by finish()
   std::string describe_ = "recorded run";
   double fps_ = 30;
   int imageFrames_ = 0;

@@ -26,6 +26,9 @@ constexpr Rgb kTarget{230, 60, 230};
 constexpr Rgb kPath{255, 140, 0};
 constexpr Rgb kTrajectory{120, 200, 255};
 constexpr Rgb kParticle{255, 90, 90};
+constexpr Rgb kGrid{96, 96, 104};         // every 0.5 m
+constexpr Rgb kGridMetre{140, 140, 150};  // every metre, and the axes through the centre
+constexpr double kGridZ = 0.003;          // above the carpet and lines, below footprints (0.004+)
 
 Eigen::Vector3d ground(double x, double y, double z = 0) {
   return {x, y, z};
@@ -82,6 +85,7 @@ Rgb tint(const Rgb& a, const Rgb& b, double t) {
 
 Field3DView::Field3DView() {
   regions_ = vtkSmartPointer<vtkPolyData>::New();
+  grid_ = vtkSmartPointer<vtkPolyData>::New();
   outlines_ = vtkSmartPointer<vtkPolyData>::New();
   overlayGeom_ = vtkSmartPointer<vtkPolyData>::New();
   particles_ = vtkSmartPointer<vtkPolyData>::New();
@@ -91,6 +95,7 @@ Field3DView::Field3DView() {
   auto groundPd = vtkSmartPointer<vtkPolyData>::New();
   groundGeom.assign(groundPd);
   groundActor_ = makeFlatActor(groundPd);
+  gridActor_ = makeFlatActor(grid_);
   regionsActor_ = makeFlatActor(regions_);
   outlinesActor_ = makeFlatActor(outlines_);
   outlinesActor_->GetProperty()->SetLineWidth(3);
@@ -98,17 +103,63 @@ Field3DView::Field3DView() {
   overlayActor_->GetProperty()->SetLineWidth(2);
   particlesActor_ = makeFlatActor(particles_);
   particlesActor_->GetProperty()->SetPointSize(3);
-  for (auto* a :
-       {groundActor_.Get(), regionsActor_.Get(), outlinesActor_.Get(), overlayActor_.Get(), particlesActor_.Get()})
+  for (auto* a : {groundActor_.Get(), regionsActor_.Get(), gridActor_.Get(), outlinesActor_.Get(), overlayActor_.Get(),
+                  particlesActor_.Get()})
     ren_->AddActor(a);
+  rebuildGrid();
   resetCamera();
 }
 
 Field3DView::~Field3DView() = default;
 
 void Field3DView::setWorld(const World& w) {
+  const bool sameField = w.field.length == world_.field.length && w.field.width == world_.field.width &&
+                         w.field.border == world_.field.border;
   world_ = w;
   dirty_ = true;
+  if (!sameField) rebuildGrid();
+}
+
+// Lines every kGridStep over the carpet (field plus border, rounded out to the step),
+// through the field centre (the world's origin); whole metres brighter.
+void Field3DView::rebuildGrid() {
+  const double halfX = std::ceil((world_.field.length / 2 + world_.field.border) / kGridStep) * kGridStep;
+  const double halfY = std::ceil((world_.field.width / 2 + world_.field.border) / kGridStep) * kGridStep;
+  ColoredGeometry g;
+  auto shade = [](double v) {
+    const double m = std::fabs(v - std::round(v));
+    return m < 1e-6 ? kGridMetre : kGrid;
+  };
+  for (double x = -halfX; x <= halfX + 1e-9; x += kGridStep)
+    g.polyline({ground(x, -halfY, kGridZ), ground(x, halfY, kGridZ)}, shade(x));
+  for (double y = -halfY; y <= halfY + 1e-9; y += kGridStep)
+    g.polyline({ground(-halfX, y, kGridZ), ground(halfX, y, kGridZ)}, shade(y));
+  g.assign(grid_);
+}
+
+bool Field3DView::gridVisible() const {
+  return gridActor_->GetVisibility() != 0;
+}
+
+void Field3DView::setGridVisible(bool on) {
+  gridActor_->SetVisibility(on);
+}
+
+std::vector<Field3DView::LegendEntry> Field3DView::legend() const {
+  using S = LegendEntry::Style;
+  std::vector<LegendEntry> l;
+  l.push_back({S::Solid, kRobot, overlay_.robot ? "estimated pose" : "start pose"});
+  if (overlay_.robotTruth) l.push_back({S::Outline, kRobotTruth, "true pose"});
+  if (overlay_.target) l.push_back({S::Outline, kTarget, "target pose (view)"});
+  if (overlay_.targetRegion >= 0) l.push_back({S::Outline, kTarget, "target region"});
+  if (overlay_.path.size() >= 2) l.push_back({S::Line, kPath, "planned path"});
+  if (overlay_.trajectory.size() >= 2) l.push_back({S::Line, kTrajectory, "trajectory"});
+  if (!overlay_.particles.empty()) l.push_back({S::Dots, kParticle, "particles"});
+  if (!overlay_.highlighted.empty()) l.push_back({S::Outline, kRed, "constraint violation"});
+  if (overlay_.selected >= 0) l.push_back({S::Outline, kSelected, "selected object"});
+  if (overlay_.selectedColor >= 0) l.push_back({S::Outline, kSelectedColor, "selected color's regions"});
+  if (gridVisible()) l.push_back({S::Grid, kGridMetre, "grid 0.5 m"});
+  return l;
 }
 
 void Field3DView::setOverlay(const FieldOverlay& o) {
@@ -273,6 +324,25 @@ Eigen::Vector2d Field3DView::imageToGround(ImVec2 p) const {
   ren_->GetWorldPoint(w);
   if (w[3] != 0) return {w[0] / w[3], w[1] / w[3]};
   return {w[0], w[1]};
+}
+
+std::optional<Eigen::Vector2d> Field3DView::groundAt(ImVec2 p) const {
+  if (width() <= 0 || height() <= 0) return std::nullopt;
+  auto unproject = [&](double depth) {
+    ren_->SetDisplayPoint(p.x, height() - p.y, depth);
+    ren_->DisplayToWorld();
+    double w[4];
+    ren_->GetWorldPoint(w);
+    const double h = w[3] != 0 ? w[3] : 1;
+    return Eigen::Vector3d(w[0] / h, w[1] / h, w[2] / h);
+  };
+  const Eigen::Vector3d a = unproject(0), b = unproject(1);
+  const double dz = b.z() - a.z();
+  if (std::abs(dz) < 1e-12) return std::nullopt;
+  const double t = -a.z() / dz;
+  if (t < 0) return std::nullopt;
+  const Eigen::Vector3d g = a + t * (b - a);
+  return Eigen::Vector2d(g.x(), g.y());
 }
 
 int Field3DView::pickObject(const Eigen::Vector2d& g) const {

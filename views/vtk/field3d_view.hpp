@@ -1,10 +1,13 @@
 // Field3D: the world model as a 3D scene - carpet, lines, walls, goals, beacons and
 // every other object as flat colored quads (World::placedRegions), plus the robot,
-// target pose, planned path, trajectory and particles. Orbit/pan/zoom with the
-// mouse; top-down toggle (orthographic) in which objects can be dragged.
+// target pose, planned path, trajectory and particles, over a 0.5 m metric grid.
+// Orbit/pan/zoom with the mouse; top-down toggle (orthographic) in which objects can
+// be dragged. legend() names the markers drawn; groundAt() gives the cursor's field x/y.
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "chromaplan/views/view_data.hpp"
 #include "chromaplan/views/vtk/vtk_texture_view.hpp"
@@ -38,6 +41,20 @@ class Field3DView : public VtkTextureView {
   std::optional<Drag> takeDrag();
   // Top-down only: image pixel (top-left origin) -> ground-plane point.
   Eigen::Vector2d imageToGround(ImVec2 p) const;
+  // Any view: the field point (metres, z = 0) under image pixel `p` of the last render,
+  // none if the pixel's ray does not meet the ground in front of the camera.
+  std::optional<Eigen::Vector2d> groundAt(ImVec2 p) const;
+
+  // What the legend shows: one entry per kind of marker the scene draws now.
+  struct LegendEntry {
+    enum class Style { Solid, Outline, Line, Dots, Grid } style;
+    Rgb rgb;
+    std::string label;
+  };
+  std::vector<LegendEntry> legend() const;
+  static constexpr double kGridStep = 0.5;  // metres between grid lines
+  bool gridVisible() const;
+  void setGridVisible(bool on);
 
   void orbit(double dx, double dy) override;
 
@@ -47,6 +64,7 @@ class Field3DView : public VtkTextureView {
 
  private:
   void rebuild(const Eigen::Vector3d& eye);
+  void rebuildGrid();
   int pickObject(const Eigen::Vector2d& ground) const;
 
   World world_;
@@ -60,8 +78,8 @@ class Field3DView : public VtkTextureView {
   Eigen::Vector2d dragOffset_{0, 0};
   std::optional<Drag> pendingDrag_;
 
-  vtkSmartPointer<vtkPolyData> regions_, outlines_, overlayGeom_, particles_;
-  vtkSmartPointer<vtkActor> groundActor_, regionsActor_, outlinesActor_, overlayActor_, particlesActor_;
+  vtkSmartPointer<vtkPolyData> regions_, outlines_, overlayGeom_, particles_, grid_;
+  vtkSmartPointer<vtkActor> groundActor_, gridActor_, regionsActor_, outlinesActor_, overlayActor_, particlesActor_;
 };
 
 }  // namespace cp::views
