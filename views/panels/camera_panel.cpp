@@ -47,9 +47,12 @@ void drawOpenImage(Workbench& wb) {
 // frame it was taken at: say so on the image, so it is never read as the current frame.
 void drawImageFrameMark(Workbench& wb, const CameraFrameView& cam, ImDrawList* dl, ImVec2 o, ImVec2 size) {
   if (!wb.timeline() || cam.imageFrame < 0 || cam.imageFrame == wb.frame()) return;
+  // The longest wording that fits the image's width.
   char buf[96];
   std::snprintf(buf, sizeof buf, "image from frame %d (%d frames earlier)", cam.imageFrame,
                 wb.frame() - cam.imageFrame);
+  if (ImGui::CalcTextSize(buf).x + 6 > size.x) std::snprintf(buf, sizeof buf, "image of frame %d", cam.imageFrame);
+  if (ImGui::CalcTextSize(buf).x + 6 > size.x) std::snprintf(buf, sizeof buf, "f%d", cam.imageFrame);
   const ImVec2 ts = ImGui::CalcTextSize(buf);
   const float pad = 3;
   dl->AddRectFilled(o, ImVec2(o.x + std::min(size.x, ts.x + 2 * pad), o.y + ts.y + 2 * pad), IM_COL32(0, 0, 0, 170));

@@ -57,7 +57,26 @@ void drawProgressPlot(Workbench& wb, float height) {
   const float tmax = std::max(times.back(), 1e-3f);
   const ImVec2 size(ImGui::GetContentRegionAvail().x, height);
   const float lh = ImGui::GetTextLineHeight();
-  const float left = ImGui::CalcTextSize("100k").x + 8, bottom = lh + 4, top = lh + 4, right = 8;
+  const float left = ImGui::CalcTextSize("100k").x + 8, bottom = lh + 4, right = 8;
+  // Legend: the title, then a swatch and the name per series, flowing onto more lines
+  // above the plot as the width needs.
+  const char* title = "pixels (log)";
+  struct Item {
+    ImVec2 at;
+    size_t c;
+  };
+  std::vector<Item> legend;
+  float lx = 4 + ImGui::CalcTextSize(title).x + 10, ly = 2;
+  for (size_t c = 0; c < series.size() && c < prog.size(); ++c) {
+    const float w = lh + ImGui::CalcTextSize(prog[c].name.c_str()).x + 10;
+    if (lx + w > size.x - right && lx > 4) {
+      lx = 4;
+      ly += lh;
+    }
+    legend.push_back({ImVec2(lx, ly), c});
+    lx += w;
+  }
+  const float top = ly + lh + 6;
   if (size.x < left + right + 20 || size.y < top + bottom + 20) return;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##progress", size);
@@ -70,10 +89,14 @@ void drawProgressPlot(Workbench& wb, float height) {
   auto P = [&](float tt, float v) {
     return ImVec2(p0.x + (p1.x - p0.x) * tt / tmax, p0.y - (p0.y - p1.y) * std::log10(1.0f + v) / logMax);
   };
-  // y: a tick per decade.
-  for (double v = 1; v <= maxV * 1.0001; v *= 10) {
+  // y: a grid line per decade, labelled as often as the labels fit.
+  const float decadePx = (p0.y - p1.y) / logMax;
+  const int labelEvery = std::max(1, static_cast<int>(std::ceil(lh / std::max(decadePx, 1.0f))));
+  int decade = 0;
+  for (double v = 1; v <= maxV * 1.0001; v *= 10, ++decade) {
     const float y = P(0, static_cast<float>(v)).y;
     dl->AddLine(ImVec2(p0.x, y), ImVec2(p1.x, y), grid);
+    if (decade % labelEvery) continue;
     const std::string l = countLabel(v);
     dl->AddText(ImVec2(p0.x - 4 - ImGui::CalcTextSize(l.c_str()).x, y - lh / 2), text, l.c_str());
   }
@@ -89,7 +112,6 @@ void drawProgressPlot(Workbench& wb, float height) {
   dl->AddLine(ImVec2(p0.x, p0.y), ImVec2(p1.x, p0.y), axis);
   dl->AddLine(ImVec2(p0.x, p0.y), ImVec2(p0.x, p1.y), axis);
   dl->AddText(ImVec2(p1.x - ImGui::CalcTextSize("s").x, p0.y + 3 - lh), text, "s");
-  dl->AddText(ImVec2(o.x + 4, o.y + 2), text, "pixels (log)");
   std::vector<ImVec2> pts;
   for (size_t c = 0; c < series.size(); ++c) {
     pts.clear();
@@ -100,16 +122,13 @@ void drawProgressPlot(Workbench& wb, float height) {
   }
   const float x = P(static_cast<float>(wb.runState().time), 0).x;
   dl->AddLine(ImVec2(x, p1.y), ImVec2(x, p0.y), IM_COL32(255, 255, 255, 160));
-  // Legend: a swatch and the name per series, right-aligned on the title line.
-  float lx = p1.x;
-  for (size_t c = series.size(); c-- > 0;) {
-    if (c >= prog.size()) continue;
-    const ImVec2 ts = ImGui::CalcTextSize(prog[c].name.c_str());
-    lx -= ts.x + lh + 6;
-    if (lx < o.x + ImGui::CalcTextSize("pixels (log)").x + 8) break;
-    const Rgb& rgb = prog[c].rgb;
-    dl->AddRectFilled(ImVec2(lx, o.y + 4), ImVec2(lx + lh - 4, o.y + lh), IM_COL32(rgb[0], rgb[1], rgb[2], 255));
-    dl->AddText(ImVec2(lx + lh, o.y + 2), prog[c].active ? IM_COL32(255, 255, 255, 255) : text, prog[c].name.c_str());
+  dl->AddText(ImVec2(o.x + 4, o.y + 2), text, title);
+  for (const Item& it : legend) {
+    const ColorProgressView& p = prog[it.c];
+    const ImVec2 a(o.x + it.at.x, o.y + it.at.y);
+    dl->AddRectFilled(ImVec2(a.x, a.y + 2), ImVec2(a.x + lh - 4, a.y + lh - 2),
+                      IM_COL32(p.rgb[0], p.rgb[1], p.rgb[2], 255));
+    dl->AddText(ImVec2(a.x + lh, a.y), p.active ? IM_COL32(255, 255, 255, 255) : text, p.name.c_str());
   }
   if (hovered) {
     const float mt = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / (p1.x - p0.x), 0.0f, 1.0f) * tmax;
