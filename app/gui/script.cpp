@@ -186,6 +186,15 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       } else if (c == "expect-speed" && need(2)) {
         if (std::fabs(wb.player().speed() - number(w[1])) > 1e-9)
           return fail("playback speed is " + std::to_string(wb.player().speed()) + ", expected " + w[1]);
+      } else if (c == "expect-field-ground" && need(3)) {
+        // The Field 3D cursor readout's inverse: field point -> pixel of the last render -> field point.
+        const Eigen::Vector2d want(number(w[1]), number(w[2]));
+        const Eigen::Vector2d px = wb.field().worldToImage(Eigen::Vector3d(want.x(), want.y(), 0));
+        const auto got = wb.field().groundAt(ImVec2(static_cast<float>(px.x()), static_cast<float>(px.y())));
+        if (!got) return fail("pixel " + std::to_string(px.x()) + "," + std::to_string(px.y()) + " shows no ground");
+        if ((*got - want).norm() > 0.01)
+          return fail("the ground under " + w[1] + "," + w[2] + " reads " + std::to_string(got->x()) + "," +
+                      std::to_string(got->y()));
       } else if (c == "next-phase" && need(1)) {
         const int before = wb.frame();
         wb.player().stepPhase();

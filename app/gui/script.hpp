@@ -4,6 +4,7 @@
 //   run-learning [SEED] | replay LOG   (start on the worker thread; frames pass until it ends)
 //   expect-run [COLOR] | expect-no-run | frame N|end | next-phase | next-color | export DIR
 //   expect-frame N|end | speed S (playback, clamped to 0.25..4) | expect-speed S
+//   expect-field-ground X Y (Field 3D: the pixel showing field point X,Y reads back as X,Y, 1 cm)
 //   open PATH (File > Open world...) | expect-world NAME
 //   key [ctrl+][shift+][alt+]KEY   (a letter, digit, [, ], space, left, right, home, end, escape,
 //                                   enter or tab: pressed for one frame, then released)
