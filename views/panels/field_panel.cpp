@@ -42,6 +42,9 @@ void drawLegend(const Field3DView& view, ImVec2 o, ImVec2 size) {
       case S::Outline:
         dl->AddTriangle(l0, tip, l1, c, 1.5f);
         break;
+      case S::Box:
+        dl->AddRect(ImVec2(x + 1, cy - lh * 0.35f), ImVec2(x + sym - 1, cy + lh * 0.35f), c, 0.0f, 0, 1.5f);
+        break;
       case S::Line:
         dl->AddLine(ImVec2(x, cy), ImVec2(x + sym, cy), c, 2.0f);
         break;

@@ -151,13 +151,13 @@ std::vector<Field3DView::LegendEntry> Field3DView::legend() const {
   l.push_back({S::Solid, kRobot, overlay_.robot ? "estimated pose" : "start pose"});
   if (overlay_.robotTruth) l.push_back({S::Outline, kRobotTruth, "true pose"});
   if (overlay_.target) l.push_back({S::Outline, kTarget, "target pose (view)"});
-  if (overlay_.targetRegion >= 0) l.push_back({S::Outline, kTarget, "target region"});
+  if (overlay_.targetRegion >= 0) l.push_back({S::Box, kTarget, "target region"});
   if (overlay_.path.size() >= 2) l.push_back({S::Line, kPath, "planned path"});
   if (overlay_.trajectory.size() >= 2) l.push_back({S::Line, kTrajectory, "trajectory"});
   if (!overlay_.particles.empty()) l.push_back({S::Dots, kParticle, "particles"});
-  if (!overlay_.highlighted.empty()) l.push_back({S::Outline, kRed, "constraint violation"});
-  if (overlay_.selected >= 0) l.push_back({S::Outline, kSelected, "selected object"});
-  if (overlay_.selectedColor >= 0) l.push_back({S::Outline, kSelectedColor, "selected color's regions"});
+  if (!overlay_.highlighted.empty()) l.push_back({S::Box, kRed, "constraint violation"});
+  if (overlay_.selected >= 0) l.push_back({S::Box, kSelected, "selected object"});
+  if (overlay_.selectedColor >= 0) l.push_back({S::Box, kSelectedColor, "selected color's regions"});
   if (gridVisible()) l.push_back({S::Grid, kGridMetre, "grid 0.5 m"});
   return l;
 }

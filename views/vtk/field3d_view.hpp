@@ -47,7 +47,7 @@ class Field3DView : public VtkTextureView {
 
   // What the legend shows: one entry per kind of marker the scene draws now.
   struct LegendEntry {
-    enum class Style { Solid, Outline, Line, Dots, Grid } style;
+    enum class Style { Solid, Outline, Box, Line, Dots, Grid } style;  // Solid/Outline: pose prisms; Box: regions
     Rgb rgb;
     std::string label;
   };
