@@ -152,7 +152,7 @@ class Workbench {
   unsigned int mapSliceTexture(int y);
   bool showMapSlice = false;
   int mapSliceY = 128;
-  bool showFieldLegend = true;     // Field 3D: the marker legend and the cursor's x/y
+  bool showFieldLegend = true;     // Field 3D: the marker legend
   bool showTimelineEvents = true;  // Run control: the event ticks under the slider
   void invalidateCamera() { cameraDirty_ = true; }
   std::string statusMessage;

@@ -108,10 +108,8 @@ void drawFieldPanel(Workbench& wb) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const bool hovered = view.drawImGui(avail, true);
   const ImVec2 shown(std::max(avail.x, 8.0f), std::max(avail.y, 8.0f));  // as drawImGui sizes it
-  if (wb.showFieldLegend) {
-    drawLegend(view, origin, shown);
-    if (hovered) drawCursorReadout(view, origin, shown);
-  }
+  if (wb.showFieldLegend) drawLegend(view, origin, shown);
+  if (hovered) drawCursorReadout(view, origin, shown);
 
   static World before;  // world at drag start (one drag at a time)
   if (auto d = view.takeDrag()) {

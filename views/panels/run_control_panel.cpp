@@ -4,7 +4,10 @@
 // the planner's phase, color, timers, rotation and last event at the current frame.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/views/panels/panels.hpp"
@@ -85,7 +88,8 @@ void drawEventTicks(RunPlayer& player, const RunTimeline& t, float x0, float w) 
     ImGui::SameLine();
     ImGui::TextWrapped("frame %d (%.2f s): %s", e.frame, e.time, e.label.c_str());
   }
-  if (near.size() > kShown) ImGui::TextDisabled("... %zu more here (zoom in: widen the panel)", near.size() - kShown);
+  if (near.size() > kShown)
+    ImGui::TextDisabled("... and %zu more here (a wider panel separates them)", near.size() - kShown);
   ImGui::PopTextWrapPos();
   ImGui::EndTooltip();
 }
