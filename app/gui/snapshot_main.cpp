@@ -14,6 +14,8 @@
 // planner (its world from the log metadata, or --world). Without a frame option: frame 0. --no-run renders the world
 // alone (editor snapshots). --export DIR writes the color-map exports of the chosen frame into DIR first (as the Export
 // panel's button does).
+#include <imgui.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -38,14 +40,16 @@ const char kUsage[] =
     "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
     "                           [--map-slice Y] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y]\n"
-    "                           [--no-field-guides] [--no-event-ticks] --out FILE.png\n"
-    "  --no-field-guides: Field 3D without its grid and legend; --no-event-ticks: no ticks under the timeline\n";
+    "                           [--no-field-guides] [--no-event-ticks] [--mouse X,Y] --out FILE.png\n"
+    "  --no-field-guides: Field 3D without its grid and legend; --no-event-ticks: no ticks under the timeline\n"
+    "  --mouse X,Y: the mouse at window pixel X,Y (hover: tick tooltips, the field cursor's x/y)\n";
 
 struct Options {
   std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
                      atText, correctColor;
   std::optional<cv::Rect> correct;   // a map correction painted before the capture (and the export)
   std::optional<cv::Point> inspect;  // the pixel the inspector shows
+  std::optional<cv::Point> mouse;    // where the mouse hovers in the captured frames
   cp::views::Layout layout = cp::views::Layout::All;
   cp::cli::Size2 size{1280, 720};
   long frame = 0;
@@ -73,10 +77,11 @@ std::vector<long> numbers(const std::string& text) {
 // Every option is checked here, before any rendering. Throws cp::cli::UsageError (exit 2).
 Options parse(int argc, char** argv) {
   using cp::cli::UsageError;
-  const cp::cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
-                           {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice",
-                            "export", "learning", "world", "illumination", "seed", "size", "correct", "inspect"},
-                           {"end", "no-recovery", "no-run", "top-down", "no-field-guides", "no-event-ticks"});
+  const cp::cli::Args args(
+      std::vector<std::string>(argv + 1, argv + argc),
+      {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice", "export", "learning",
+       "world", "illumination", "seed", "size", "correct", "inspect", "mouse"},
+      {"end", "no-recovery", "no-run", "top-down", "no-field-guides", "no-event-ticks"});
   Options o;
   o.help = args.wantsHelp();
   if (o.help) return o;
@@ -126,6 +131,11 @@ Options parse(int argc, char** argv) {
     const auto v = numbers(*c);
     if (v.size() != 2) throw UsageError("option --inspect expects X,Y, got '" + *c + "'");
     o.inspect = cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1]));
+  }
+  if (auto c = args.get("mouse")) {
+    const auto v = numbers(*c);
+    if (v.size() != 2) throw UsageError("option --mouse expects X,Y, got '" + *c + "'");
+    o.mouse = cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1]));
   }
   o.recovery = !args.has("no-recovery");
   o.noRun = args.has("no-run");
@@ -254,6 +264,8 @@ int main(int argc, char** argv) {
       }
       // A few frames so auto-sized ImGui items settle; the last one is captured.
       for (int f = 0; f < 3; ++f) {
+        // The OSMesa context has no pointer: the position set here is what ImGui sees.
+        if (a.mouse) ImGui::GetIO().MousePos = ImVec2(static_cast<float>(a.mouse->x), static_cast<float>(a.mouse->y));
         session.beginFrame();
         wb.drawFrame();
         session.endFrame(true);  // every frame drawn: the last one is read back

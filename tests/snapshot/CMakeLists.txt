@@ -101,6 +101,12 @@ chromaplan_add_snapshot_test(NAME replay_camera_pink LOG VIEW camera     SIZE 64
 # marker legend (top-down, while blue is learnt); each negative switches the feature off.
 chromaplan_add_snapshot_test(NAME run_timeline_end   WORLD worlds/default.json VIEW run   SIZE 1280x720 BASELINE run_timeline_end.png ARGS --end)
 chromaplan_add_snapshot_test(NAME negative_no_event_ticks WORLD worlds/default.json VIEW run SIZE 1280x720 BASELINE run_timeline_end.png EXPECT_DIFFERENT ARGS --end --no-event-ticks)
+# --mouse hovers: the tooltip of the ticks at the run's end (the mouse on the strip's right end,
+# under the slider), and Field 3D's cursor x/y; without the mouse they must be gone.
+chromaplan_add_snapshot_test(NAME run_timeline_tooltip WORLD worlds/default.json VIEW run SIZE 1280x720 BASELINE run_timeline_tooltip.png ARGS --end --mouse 1262,586)
+chromaplan_add_snapshot_test(NAME negative_no_tooltip WORLD worlds/default.json VIEW run SIZE 1280x720 BASELINE run_timeline_tooltip.png EXPECT_DIFFERENT ARGS --end)
+chromaplan_add_snapshot_test(NAME field_cursor       WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_cursor.png ARGS --top-down --learning blue --mouse 200,150)
+chromaplan_add_snapshot_test(NAME negative_no_cursor WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_cursor.png EXPECT_DIFFERENT ARGS --top-down --learning blue)
 chromaplan_add_snapshot_test(NAME field_grid_legend  WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_grid_legend.png ARGS --top-down --learning blue)
 chromaplan_add_snapshot_test(NAME negative_no_field_guides WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_grid_legend.png EXPECT_DIFFERENT ARGS --top-down --learning blue --no-field-guides)
 

@@ -67,10 +67,11 @@ TEST(TimelineEvents, EveryKindFromTheFramesThatShowIt) {
     EXPECT_EQ(ev[i].kind, want[i].second) << i << ": " << ev[i].label;
     EXPECT_DOUBLE_EQ(ev[i].time, fs[ev[i].frame].time);
   }
-  EXPECT_EQ(ev[2].label, "lost: lost (spread 0.9 m)");
+  EXPECT_EQ(ev[2].label, "lost (spread 0.9 m)");  // the event text says it already
   EXPECT_EQ(ev[5].color, "green");
   EXPECT_EQ(ev[5].label, "green failed Valid(): Valid() failed");
-  EXPECT_EQ(ev[7].label, "learnt green: learnt green");
+  EXPECT_EQ(ev[7].label, "learnt green");
+  EXPECT_EQ(ev[3].label, "re-localization ended: re-localized");
   EXPECT_EQ(ev[7].rgb, (Rgb{0, 200, 0}));  // a color's tick in its display color
   EXPECT_EQ(ev[9].color, "pink");
   EXPECT_EQ(ev[12].label, "relearnt green: learnt green");

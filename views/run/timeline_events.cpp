@@ -18,8 +18,10 @@ int activeColor(const TimelineFrame& f) {
   return -1;
 }
 
+// "what: event", or the event alone where it already says what ("learnt pink: ...").
 std::string withEvent(std::string what, const std::string& event) {
-  return event.empty() ? what : what + ": " + event;
+  if (event.empty()) return what;
+  return event.rfind(what, 0) == 0 ? event : what + ": " + event;
 }
 
 }  // namespace
