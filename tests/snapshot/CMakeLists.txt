@@ -147,6 +147,7 @@ chromaplan_add_usage_test(snapshot_two_worlds    chromaplan-snapshot 2 "expected
 chromaplan_add_usage_test(snapshot_help          chromaplan-snapshot 0 "usage: chromaplan-snapshot" --help)
 chromaplan_add_usage_test(snapshot_correct       chromaplan-snapshot 2 "option --correct expects X,Y,W,H=COLOR" ${w} --correct 1,2,3=pink --out ${o})
 chromaplan_add_usage_test(snapshot_correct_empty chromaplan-snapshot 2 "option --correct expects" ${w} --correct 1,2,0,4=pink --out ${o})
+chromaplan_add_usage_test(snapshot_mouse         chromaplan-snapshot 2 "option --mouse expects X,Y, got '12'" ${w} --mouse 12 --out ${o})
 chromaplan_add_usage_test(snapshot_inspect       chromaplan-snapshot 2 "option --inspect expects X,Y, got '1,x'" ${w} --inspect 1,x --out ${o})
 chromaplan_add_usage_test(gui_benchmark_abc      chromaplan-gui 2 "option --benchmark-frames expects an integer, got 'abc'" --benchmark-frames abc)
 chromaplan_add_usage_test(gui_benchmark_zero     chromaplan-gui 2 "option --benchmark-frames expects a positive integer" --benchmark-frames 0)
