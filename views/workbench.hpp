@@ -226,6 +226,8 @@ class Workbench {
   // projection's slice value of its third channel.
   std::optional<Projection> colorSpacePlane;
   std::array<int, kProjectionCount> planeSlice{128, 128, 128};
+  bool showFieldLegend = true;     // Field 3D: the marker legend
+  bool showTimelineEvents = true;  // Run control: the event ticks under the slider
   void invalidateCamera() { cameraDirty_ = true; }
   std::string statusMessage;
 

@@ -61,6 +61,12 @@ void Workbench::handleShortcuts() {
   if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) player_.setFrame(player_.frame() - 1);
   if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) player_.stepPhase();
   if (!io.KeyCtrl && ImGui::IsKeyPressed('C', false)) player_.stepColor();
+  // Run and timeline (issue 11 item 3): first / last frame, playback speed ('[' and ']' are GLFW codes).
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) player_.setFrame(0);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_End), false) && timeline())
+    player_.setFrame(timeline()->frameCount() - 1);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed('[', false)) player_.slower();
+  if (!io.KeyCtrl && ImGui::IsKeyPressed(']', false)) player_.faster();
   if (io.KeyCtrl && ImGui::IsKeyPressed('R', false)) openRunDialog();
 }
 

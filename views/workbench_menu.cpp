@@ -87,7 +87,14 @@ std::vector<MenuAction> Workbench::menuActions() {
       "Run", "Next phase", [this] { player_.stepPhase(); }, "P");
   add(
       "Run", "Next color", [this] { player_.stepColor(); }, "C");
-  add("Run", "Restart", [this] { player_.setFrame(0); });
+  add(
+      "Run", "First frame", [this] { player_.setFrame(0); }, "Home");
+  add(
+      "Run", "Last frame", [this] { player_.setFrame(timeline()->frameCount() - 1); }, "End", timeline() != nullptr);
+  add(
+      "Run", "Slower", [this] { player_.slower(); }, "[", player_.speed() > RunPlayer::kMinSpeed);
+  add(
+      "Run", "Faster", [this] { player_.faster(); }, "]", player_.speed() < RunPlayer::kMaxSpeed);
   return m;
 }
 

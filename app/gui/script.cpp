@@ -64,8 +64,8 @@ std::vector<int> keyChord(const std::string& spec) {
     int code = -1;
     for (const auto& [name, k] : kNamed)
       if (part == name) code = k;
-    if (part.size() == 1 && std::isalnum(static_cast<unsigned char>(part[0])))
-      code = std::toupper(static_cast<unsigned char>(part[0]));  // GLFW letters and digits are ASCII
+    if (part.size() == 1 && (std::isalnum(static_cast<unsigned char>(part[0])) || part == "[" || part == "]"))
+      code = std::toupper(static_cast<unsigned char>(part[0]));  // GLFW letters, digits and brackets are ASCII
     if (code < 0) return {};
     keys.push_back(code);
   }
@@ -183,6 +183,25 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       } else if (c == "frame" && need(2)) {
         wb.player().setFrame(w[1] == "end" && wb.timeline() ? wb.timeline()->frameCount() - 1
                                                             : static_cast<int>(integer(w[1])));
+      } else if (c == "expect-frame" && need(2)) {
+        const auto* t = wb.timeline();
+        if (!t) return fail("no run loaded");
+        const long want = w[1] == "end" ? t->frameCount() - 1 : integer(w[1]);
+        if (wb.frame() != want) return fail("the frame is " + std::to_string(wb.frame()) + ", expected " + w[1]);
+      } else if (c == "speed" && need(2)) {
+        wb.player().setSpeed(number(w[1]));
+      } else if (c == "expect-speed" && need(2)) {
+        if (std::fabs(wb.player().speed() - number(w[1])) > 1e-9)
+          return fail("playback speed is " + std::to_string(wb.player().speed()) + ", expected " + w[1]);
+      } else if (c == "expect-field-ground" && need(3)) {
+        // The Field 3D cursor readout's inverse: field point -> pixel of the last render -> field point.
+        const Eigen::Vector2d want(number(w[1]), number(w[2]));
+        const Eigen::Vector2d px = wb.field().worldToImage(Eigen::Vector3d(want.x(), want.y(), 0));
+        const auto got = wb.field().groundAt(ImVec2(static_cast<float>(px.x()), static_cast<float>(px.y())));
+        if (!got) return fail("pixel " + std::to_string(px.x()) + "," + std::to_string(px.y()) + " shows no ground");
+        if ((*got - want).norm() > 0.01)
+          return fail("the ground under " + w[1] + "," + w[2] + " reads " + std::to_string(got->x()) + "," +
+                      std::to_string(got->y()));
       } else if (c == "next-phase" && need(1)) {
         const int before = wb.frame();
         wb.player().stepPhase();

@@ -45,7 +45,10 @@ const char kUsage[] =
     "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
     "                           [--accepted-fill] [--map-slice V] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y]\n"
-    "                           [--full-cube] [--shells 1,2,3] [--mouse X,Y] --out FILE.png\n";
+    "                           [--full-cube] [--shells 1,2,3] [--no-field-guides] [--no-event-ticks]\n"
+    "                           [--mouse X,Y] --out FILE.png\n"
+    "  --no-field-guides: Field 3D without its grid and legend; --no-event-ticks: no ticks under the timeline\n"
+    "  --mouse X,Y: the mouse at window pixel X,Y (hover: tick tooltips, the field cursor's x/y, color space)\n";
 
 struct Options {
   std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
@@ -64,6 +67,7 @@ struct Options {
   uint64_t seed = 1;
   int mapSlice = -1;
   bool topDown = false, noRun = false, recovery = true, help = false, acceptedFill = false;
+  bool noFieldGuides = false, noEventTicks = false;
 };
 
 // "1,2,3" -> {1, 2, 3}; {} if any part is not an integer.
@@ -87,7 +91,7 @@ Options parse(int argc, char** argv) {
       std::vector<std::string>(argv + 1, argv + argc),
       {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice", "export", "learning",
        "world", "illumination", "seed", "size", "correct", "inspect", "mouse", "shells"},
-      {"end", "no-recovery", "no-run", "top-down", "full-cube", "accepted-fill"});
+      {"end", "no-recovery", "no-run", "top-down", "full-cube", "accepted-fill", "no-field-guides", "no-event-ticks"});
   Options o;
   o.help = args.wantsHelp();
   if (o.help) return o;
@@ -164,6 +168,8 @@ Options parse(int argc, char** argv) {
   o.noRun = args.has("no-run");
   o.topDown = args.has("top-down");
   o.acceptedFill = args.has("accepted-fill");
+  o.noFieldGuides = args.has("no-field-guides");
+  o.noEventTicks = args.has("no-event-ticks");
   return o;
 }
 
@@ -236,6 +242,11 @@ int main(int argc, char** argv) {
       }
       wb.player().setFrame(frame);
       if (a.topDown) wb.field().setTopDown(true);
+      if (a.noFieldGuides) {
+        wb.field().setGridVisible(false);
+        wb.showFieldLegend = false;
+      }
+      if (a.noEventTicks) wb.showTimelineEvents = false;
       wb.cameraOverlay().acceptedFill = a.acceptedFill;  // the Camera panel's "fill" box
       if (a.plane) {
         wb.colorSpacePlane = a.plane;
@@ -289,6 +300,7 @@ int main(int argc, char** argv) {
       }
       // A few frames so auto-sized ImGui items settle; the last one is captured.
       for (int f = 0; f < 3; ++f) {
+        // The OSMesa context has no pointer: the position set here is what ImGui sees.
         if (a.mouse) ImGui::GetIO().MousePos = ImVec2(static_cast<float>(a.mouse->x), static_cast<float>(a.mouse->y));
         session.beginFrame();
         wb.drawFrame();
