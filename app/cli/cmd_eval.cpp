@@ -24,7 +24,7 @@ namespace {
 constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 10] [--jobs N] [--seed S]
                        [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
                        [--watch SECONDS] [--shard i/N] [--no-localization]
-                       [--no-baseline] [--color-refinement] [--quiet]
+                       [--no-baseline] [--color-refinement] [--unknown-start] [--quiet]
                        --json OUT.json [--report OUT.md] [--force]
        chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
@@ -43,6 +43,12 @@ overlapping something solid).
 
 --color-refinement refines learnt colors from known regions seen later at a
 well-localized pose (beyond the paper; see `chromaplan learn --help`).
+--unknown-start: the planner is not told the start (beyond the paper, see
+`chromaplan learn --help`); each trial's robot is put at a legal pose drawn
+uniformly over the carpet from the trial's seed. Every world needs a green carpet
+and white field lines (checked before the first trial, else exit 2). The report
+gets an "Unknown start" section: time to the first confident fix, wrong-mode
+rates, mode switches and wrong colors kept.
 --illumination-change T:NAME[:RAMP] (repeatable, in time order) changes the light
 of every trial at robot time T to the world's preset NAME, over RAMP seconds
 (default 0: a step), in place of each world's "illumination_schedule". The maps
@@ -158,7 +164,7 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(
       argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change", "watch"},
-      {"no-localization", "no-baseline", "force", "quiet", "color-refinement"});
+      {"no-localization", "no-baseline", "force", "quiet", "color-refinement", "unknown-start"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -187,6 +193,12 @@ int run(const std::vector<std::string>& argv) {
     opt.shardCount = shard.count;
   }
   const auto worlds = expandWorlds(pos);
+  opt.unknownStart = args.has("unknown-start");
+  if (opt.unknownStart)
+    for (const auto& w : worlds) {
+      const std::string problem = cp::Planner::unknownStartProblem(cp::loadWorld(w));
+      if (!problem.empty()) throw cp::InputError(w + ": --unknown-start: " + problem);
+    }
   opt.watchTime = cp::cli::watchSeconds(args);
   if (args.has("illumination-change")) {
     // Checked against every world before the first trial (runEvaluation loads them again).

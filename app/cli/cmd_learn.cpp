@@ -13,6 +13,7 @@
 #include "chromaplan/run/run_outputs.hpp"
 #include "chromaplan/run/run_pictures.hpp"
 #include "chromaplan/run/static_learning.hpp"
+#include "chromaplan/run/unknown_start.hpp"
 #include "chromaplan/stream/video_source.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
@@ -65,6 +66,14 @@ Options:
                        outlasts it; --max-time then defaults to 420 + this)
   --seed S             random seed (default 1)
   --no-recovery        the paper's behaviour: no recovery when a region is not found
+  --unknown-start      beyond the paper: the planner is not told the world's start
+                       (the simulator still puts the robot there). It learns the
+                       floor and line colors without a pose, localizes globally
+                       and settles symmetric modes with the colors it learns;
+                       summary.json's "unknown_start" and the report give the
+                       time to the first confident fix and the mode chosen. The
+                       world needs a green carpet and white field lines (else
+                       exit 2); not with --camera
   --color-refinement   beyond the paper: refine learnt colors from known regions
                        seen later at a well-localized pose (geometry-gated, with
                        forgetting; with --watch, the robot also visits the
@@ -168,7 +177,7 @@ int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv,
                      {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
                       "illumination-change", "watch"},
-                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement"});
+                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement", "unknown-start"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -182,6 +191,13 @@ int run(const std::vector<std::string>& argv) {
     throw cp::cli::UsageError("--camera and --camera-pose go together");
   if (args.has("camera") && (args.has("illumination-change") || args.has("watch")))
     throw cp::cli::UsageError("--illumination-change and --watch drive the simulator; they do not go with --camera");
+  if (args.has("camera") && args.has("unknown-start"))
+    throw cp::cli::UsageError("--unknown-start drives the simulator; a --camera has a known pose");
+  if (args.has("unknown-start")) {
+    // Nothing to bootstrap from: refuse before any run starts.
+    const std::string problem = cp::Planner::unknownStartProblem(world);
+    if (!problem.empty()) throw cp::InputError(args.positional()[0] + ": --unknown-start: " + problem);
+  }
   if (args.has("camera")) return runCameraMode(world, args, *out);
 
   cp::LearnRunOptions opt;
@@ -196,6 +212,7 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
   opt.planner.refine = args.has("color-refinement");
+  opt.planner.unknownStart = args.has("unknown-start");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);
   opt.planner.debugDir = args.getOr("debug-dir", "");
   if (!opt.planner.debugDir.empty()) cp::ensureDirectory(opt.planner.debugDir);
@@ -246,6 +263,7 @@ int run(const std::vector<std::string>& argv) {
                             {"watch_s", opt.planner.watchTime},
                             {"color_refinement", opt.planner.refine}};
   summary.update(cp::lightChangeJson(schedule, res));
+  if (res.unknownStart) summary["unknown_start"] = cp::unknownStartJson(res);
   // Per color: online updates accepted and refused (beyond the paper; all 0 without --color-refinement).
   for (const auto& c : res.colors) summary["refinement"][c.name] = {{"accepted", 0}, {"refused", 0}};
   for (const auto& u : res.refinements) {

@@ -150,6 +150,40 @@ std::string configKey(const TrialResult& t) {
   return key;
 }
 
+// The section on unknown starts (issue 13): only when some trial had one.
+void unknownStartSection(std::ostringstream& md, const std::vector<TrialResult>& trials) {
+  int n = 0, ok = 0, fixed = 0, wrongFix = 0, wrongEnd = 0, ambiguous = 0, switches = 0, kept = 0;
+  std::vector<double> fix, learn;
+  for (const auto& t : trials) {
+    if (!t.unknownStart) continue;
+    ++n;
+    ok += t.success;
+    if (t.fixTime >= 0) {
+      ++fixed;
+      fix.push_back(t.fixTime);
+      wrongFix += t.fixWrongMode;
+    }
+    wrongEnd += t.finalWrongMode;
+    ambiguous += t.ambiguous;
+    switches += t.modeSwitches;
+    kept += t.wrongColorsKept;
+    if (t.success) learn.push_back(t.timeToLearn);
+  }
+  if (n == 0) return;
+  md << "\n## Unknown start\n\n";
+  md << "The planner was not told the start; the robot was put at a legal pose drawn uniformly from each trial's "
+        "seed. *Wrong mode at fix*: the first confident fix was more than 0.5 m or 45° off the truth; *at end*: the "
+        "run ended so. *Wrong colors kept*: learnt colors whose labels are mostly another color's pixels "
+        "(precision < 30% over >= 200 labelled pixels). *Switches*: wrong-mode episodes caught (colors relabelled "
+        "or relearnt).\n\n";
+  md << "| trials | success | confident fix | median time to first fix | wrong mode at fix | wrong mode at end | "
+        "ambiguous at end | switches | wrong colors kept | median time to learn (successes) |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| " << n << " | " << pctOf(ok, n) << " | " << pctOf(fixed, n) << " | " << median(fix, " s") << " | "
+     << pctOf(wrongFix, fixed) << " | " << pctOf(wrongEnd, n) << " | " << ambiguous << " | " << switches << " | "
+     << kept << " | " << median(learn, " s") << " |\n";
+}
+
 // The section on changes of light (issue 10, item 4): only when some trial had a
 // schedule, watched after learning, or relearnt.
 void lightChangeSection(std::ostringstream& md, const std::vector<std::string>& order,
@@ -336,6 +370,7 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
   }
 
   if (all.watched > 0 || all.changed > 0 || all.falseAlarmTrials > 0) lightChangeSection(md, order, byConfig, all);
+  unknownStartSection(md, trials);
 
   md << "\n## Failure categories\n\n";
   md << "Trials per category (a trial with several causes counts under each). lost: true pose error above 30 cm "

@@ -19,6 +19,7 @@
 #include "chromaplan/localization/localization_pipeline.hpp"
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/plan/path_follower.hpp"
+#include "chromaplan/run/unknown_start.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/hash.hpp"
 #include "chromaplan/world/illumination_schedule.hpp"
@@ -212,8 +213,24 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
     if (f.truePose) honesty.check(*f.truePose);
   };
 
+  // Unknown start: the simulator puts the robot at a random legal pose; the planner is not told.
+  World runWorld = world;
+  if (opt.unknownStart) {
+    tr.unknownStart = true;
+    runWorld.start = randomLegalStart(world, splitmix(seed ^ 0x57a27ull));
+    tr.start = runWorld.start;
+    run.planner.unknownStart = true;
+  }
   run.planner.recovery = true;
-  const LearnRunResult res = runLearning(world, run);
+  const LearnRunResult res = runLearning(runWorld, run);
+  if (opt.unknownStart) {
+    const FixOutcome fo = fixOutcome(res);
+    tr.fixTime = fo.fixTime;
+    tr.fixWrongMode = fo.wrongMode;
+    tr.finalWrongMode = fo.finalWrongMode;
+    tr.ambiguous = fo.ambiguous;
+    tr.modeSwitches = fo.switches;
+  }
   tr.timeToLearn = res.robotTime;
   tr.recoveries = res.recoveries;
   tr.blockedEvents = res.blockedEvents;
@@ -226,7 +243,7 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
   if (opt.withoutRecovery) {
     LearnRunOptions r2 = run;
     r2.planner.recovery = false;
-    resNo = runLearning(world, r2);
+    resNo = runLearning(runWorld, r2);
     tr.ranNoRecovery = true;
   }
 
@@ -262,6 +279,9 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
   if (tr.ranNoRecovery)
     store(resNo, tr.selfCertifiedNoRecovery, tr.successNoRecovery, tr.checkNoRecovery, tr.segNoRecovery,
           tr.failuresNoRecovery);
+  for (const auto& c : tr.segLearnt.colors)
+    for (const auto& p : res.colors)
+      if (p.name == c.color && p.learnt && c.predicted >= 200 && c.precision() < 0.3) ++tr.wrongColorsKept;
   tr.honesty = honesty.count();
   tr.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return tr;
@@ -412,6 +432,14 @@ nlohmann::json trialsToJson(const std::vector<TrialResult>& trials, const EvalOp
          {"watch_s", t.watchTime},
          {"light_changes", t.lightChanges},
          {"relearns", relearnsJson(t.relearns)}});
+    if (t.unknownStart)
+      arr.back()["unknown_start"] = {{"start", {t.start.x, t.start.y, t.start.theta}},
+                                     {"fix_s", t.fixTime},
+                                     {"fix_wrong_mode", t.fixWrongMode},
+                                     {"final_wrong_mode", t.finalWrongMode},
+                                     {"ambiguous", t.ambiguous},
+                                     {"mode_switches", t.modeSwitches},
+                                     {"wrong_colors_kept", t.wrongColorsKept}};
   }
   return {{"format", "chromaplan-eval"},
           {"version", kFormatVersion},
@@ -478,6 +506,19 @@ std::vector<TrialResult> trialsFromJson(const nlohmann::json& j, const std::stri
       t.watchTime = r.value("watch_s", 0.0);
       if (r.contains("light_changes")) t.lightChanges = r["light_changes"].get<std::vector<double>>();
       if (r.contains("relearns")) t.relearns = relearnsFromJson(r["relearns"]);
+      if (r.contains("unknown_start")) {
+        const auto& u = r["unknown_start"];
+        t.unknownStart = true;
+        const auto st = u.at("start").get<std::vector<double>>();
+        if (st.size() != 3) throw InputError(where + ".unknown_start.start: expected [x, y, theta]");
+        t.start = Pose2{st[0], st[1], st[2]};
+        t.fixTime = u.at("fix_s").get<double>();
+        t.fixWrongMode = u.at("fix_wrong_mode").get<bool>();
+        t.finalWrongMode = u.at("final_wrong_mode").get<bool>();
+        t.ambiguous = u.at("ambiguous").get<bool>();
+        t.modeSwitches = u.at("mode_switches").get<int>();
+        t.wrongColorsKept = u.at("wrong_colors_kept").get<int>();
+      }
       out.push_back(t);
     }
   } catch (const nlohmann::json::exception& e) {

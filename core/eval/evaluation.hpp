@@ -37,6 +37,9 @@ struct EvalOptions {
   // PlannerOptions::watchTime of every run (eval --watch); nullopt: watchTimeFor(the
   // schedule in effect), 0 without one. The robot-time budget grows by the watch.
   std::optional<double> watchTime;
+  // Beyond the paper (issue 13): the planner is not told the start; each trial's robot is
+  // put at a legal pose drawn uniformly from the trial's seed (randomLegalStart).
+  bool unknownStart = false;
   bool withoutRecovery = true;      // also run every trial with recovery off
   bool measureLocalization = true;  // drive to test poses after learning
   int shardIndex = 0, shardCount = 1;
@@ -74,6 +77,15 @@ struct TrialResult {
   double watchTime = 0;                                  // the planner's watch after learning
   std::vector<double> lightChanges;                      // truth: changes that began within the run
   std::vector<RelearnEpisode> relearns;                  // what the planner detected and relearnt
+  // Unknown start (issue 13), of the run with recovery.
+  bool unknownStart = false;
+  Pose2 start;                  // where the robot was put
+  double fixTime = -1;          // robot seconds to the first confident fix (-1: none)
+  bool fixWrongMode = false;    // the first fix was > 0.5 m or 45 degrees off the truth
+  bool finalWrongMode = false;  // the run ended so far off
+  bool ambiguous = false;       // another hypothesis was never contradicted
+  int modeSwitches = 0;         // wrong-mode episodes caught (colors relabelled or relearnt)
+  int wrongColorsKept = 0;      // learnt colors whose labels are mostly another color's pixels (precision < 0.3)
 };
 
 // Runs one trial (deterministic for its seed).

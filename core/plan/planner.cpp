@@ -51,24 +51,47 @@ const char* toString(PlannerPhase p) {
       return "relocalize";
     case PlannerPhase::Watch:
       return "watch";
+    case PlannerPhase::Bootstrap:
+      return "bootstrap";
     case PlannerPhase::Done:
       return "done";
   }
   return "?";
 }
 
+namespace {
+// Unknown start: the planner's copy of the world has no start, so nothing can use it.
+World plannerWorld(const World& world, const PlannerOptions& opt) {
+  World w = world;
+  if (opt.unknownStart) w.start = Pose2{};
+  return w;
+}
+ParticleFilterOptions filterOptions(const PlannerOptions& opt) {
+  ParticleFilterOptions o = opt.localization;
+  // Global localization spreads the cloud over the whole carpet: more particles.
+  if (opt.unknownStart) o.numParticles = std::max(o.numParticles, opt.unknownStartParticles);
+  return o;
+}
+}  // namespace
+
 Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
-    : world_(world),
+    : world_(plannerWorld(world, opt)),
       opt_(opt),
-      regions_(world.placedRegions()),
-      paths_(world),
-      loc_(world, opt.localization, opt.robot, seed),
+      regions_(world_.placedRegions()),
+      paths_(world_),
+      loc_(world_, filterOptions(opt), opt.robot, seed),
       monitor_(opt.lightMonitor) {
   // Model labels equal ground-truth labels: every palette color, in palette order.
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
   models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
   models_.params.unknownBound = opt_.unknownBound;
-  loc_.filter().reset(world_.start, 0.02, 0.02);
+  if (opt_.unknownStart) {
+    loc_.filter().relocalize();  // no belief: particles over the whole carpet
+    state_.phase = PlannerPhase::Bootstrap;
+  } else {
+    loc_.filter().reset(world_.start, 0.02, 0.02);
+  }
+  learntRegion_.assign(world_.colors.size(), -1);
   pending_.resize(world_.colors.size());
   lastRefine_.assign(world_.colors.size(), -1e9);
   regionEvidence_.assign(regions_.size(), 0);
@@ -295,6 +318,7 @@ void Planner::finishColor(bool success, const std::string& why, double now) {
     cp.gaveUp = false;
     cp.failure.clear();
     if (state_.relearning) colorRelearnt(cp.colorIndex, now);
+    if (opt_.unknownStart) hypothesesAfterLearning(cp.colorIndex, state_.targetRegion);
   } else {
     cp.gaveUp = true;
     cp.failure = why;
@@ -420,6 +444,7 @@ bool Planner::wantsImage() const {
       return state_.phaseFrames + 1 >= opt_.settleFrames;
     case PlannerPhase::Rotate:
     case PlannerPhase::Relocalize:
+    case PlannerPhase::Bootstrap:
       return state_.phaseFrames % 3 == 2;
     case PlannerPhase::Watch:
       return state_.watchLooking || state_.watchRegion < 0 ||
@@ -447,8 +472,10 @@ WalkCommand Planner::step(const Frame& frame) {
   const std::vector<bool> turnKnown = learningKnown();
   const Tick t{frame, frame.timestamp, loc_.estimate(), turnKnown, !frame.image.empty()};
   // The no-view verdict has the first frame to itself, so its event reaches the plan.
-  if (!noViewChecked_ && reportNoView(t.now)) return t.hold();
+  if (state_.phase == PlannerPhase::Bootstrap) return bootstrapStep(t);
+  if (!noViewChecked_ && reportNoView(t.now, opt_.unknownStart ? t.est : world_.start)) return t.hold();
   observeKnownRegions(t);
+  if (!boot_.hypotheses.empty() && t.haveImage) scoreHypotheses(t);
   endOfTurnTest(t.now);
   if (checkLost(t)) return relocalize(t);
 
@@ -473,6 +500,7 @@ WalkCommand Planner::step(const Frame& frame) {
       return relocalize(t);
     case PlannerPhase::Watch:
       return watch(t);
+    case PlannerPhase::Bootstrap:
     case PlannerPhase::Done:
       break;
   }
@@ -564,7 +592,7 @@ WalkCommand Planner::relocalize(const Tick& t) {
   return cmd;
 }
 
-bool Planner::reportNoView(double now) {
+bool Planner::reportNoView(double now, const Pose2& from) {
   // A color with no legal view even once every other color is known can never be
   // learnt: it fails now, not after its time limit, and is not re-queued.
   noViewChecked_ = true;
@@ -572,7 +600,7 @@ bool Planner::reportNoView(double now) {
   const std::vector<int> queue = state_.queue;
   std::string event;
   for (int c : queue) {
-    const TargetChoice tc = bestTargetPose(c, world_.start, all);
+    const TargetChoice tc = bestTargetPose(c, from, all);
     if (tc.ok) continue;
     state_.colorIndex = c;
     ColorProgress& p = current();
@@ -874,6 +902,19 @@ std::string Planner::stateJson(double time) const {
                       {"score", state_.candidate.score},
                       {"box", {b.x, b.y, b.width, b.height}},
                       {"expected_box", {x.x, x.y, x.width, x.height}}};
+  }
+  if (opt_.unknownStart) {
+    // Unknown start (issue 13): the bootstrap's progress and the hypotheses still open.
+    nlohmann::json b = {{"stage", boot_.stage}, {"fix_at", boot_.fixAt}, {"symmetric", boot_.symmetric}};
+    int alive = 0;
+    for (const auto& h : boot_.hypotheses) alive += h.alive;
+    b["hypotheses"] = alive;
+    b["mode_switches"] = boot_.switches.size();
+    if (!boot_.switches.empty() && boot_.switches.back().t == time) {
+      const ModeSwitch& m = boot_.switches.back();
+      b["switch"] = {{"why", m.why}, {"relabelled", m.relabelled}, {"relearnt", m.relearnt}};
+    }
+    j["unknown_start"] = b;
   }
   j["event"] = state_.lastEvent;
   return j.dump();

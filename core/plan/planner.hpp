@@ -19,6 +19,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@
 #include "chromaplan/color/online_update.hpp"
 #include "chromaplan/localization/localization.hpp"
 #include "chromaplan/localization/localization_pipeline.hpp"
+#include "chromaplan/localization/particle_modes.hpp"
 #include "chromaplan/perception/known_regions.hpp"
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/perception/observation.hpp"
@@ -51,6 +53,7 @@ enum class PlannerPhase {
   Validate,
   Relocalize,
   Watch,
+  Bootstrap,  // unknown start (issue 13): learn floor and line colors, localize globally
   Done
 };
 const char* toString(PlannerPhase p);
@@ -110,6 +113,12 @@ struct PlannerOptions {
   TargetSearchOptions search;
   color::LearnOptions learn;
   ParticleFilterOptions localization;
+  // Beyond the paper (issue 13): the start pose is unknown. The planner ignores the
+  // world's start, learns the floor and line colors without a pose, localizes globally
+  // from lines and walls with unknownStartParticles particles over the whole carpet and
+  // settles symmetric modes with what it learns next (planner_bootstrap.cpp).
+  bool unknownStart = false;
+  int unknownStartParticles = 1500;
   RobotConfig robot;     // the robot's camera, head geometry and speed limits
   std::string debugDir;  // if set, every search writes an annotated image here
 };
@@ -185,6 +194,57 @@ struct PlannerState {
   int refineUpdates = 0, refineRefused = 0;
 };
 
+// A pose hypothesis kept after the first fix from an unknown start: the robot may be
+// at toThis(estimate) instead of the estimate (another mode of the cloud, or the
+// geometry's symmetry). relabel[c]: the color really seen when the planner learnt c
+// under the chosen mode, if this hypothesis is the truth (-1: not learnt since the fix).
+struct ModeHypothesis {
+  PlaneTransform toThis;
+  Pose2 poseAtFix;
+  double weightAtFix = 0;
+  bool symmetry = false;  // from the geometry's symmetry rather than the cloud
+  std::vector<int> relabel;
+  int64_t agree = 0, disagree = 0;  // pixels of learnt colors its projection explains / contradicts
+  bool alive = true;
+  std::string dropped;  // why it was dropped
+};
+
+// A change of mode after the first fix: the colors learnt under the wrong one were
+// relabelled (when that is consistent) or are relearnt.
+struct ModeSwitch {
+  double t = 0;
+  std::string why;
+  std::vector<std::string> relabelled;  // "learnt as -> really"
+  std::vector<std::string> relearnt;    // colors forgotten and queued again
+};
+
+struct BootstrapState {
+  int stage = 0;  // 0 floor color, 1 line color, 2 global localization, 3 done
+  int views = 0;  // floor headings looked at / line-scan images used
+  double turned = 0, turnTarget = 0;
+  int stageFrames = 0;
+  int attempts = 0;
+  double stageStart = 0;
+  double fixAt = -1;  // robot time of the first confident fix (-1: none)
+  int goodImages = 0;
+  int modesAtFix = 0;
+  bool symmetric = false;  // the lines and walls look the same under another pose
+  bool ambiguous = false;  // at the end, another hypothesis was never contradicted
+  Pose2 fixPose;
+  std::string note;
+  std::vector<ModeHypothesis> hypotheses;
+  std::vector<ModeSwitch> switches;
+  int64_t learntFloorPixels = 0, learntLinePixels = 0;
+  int64_t chosenAgree = 0, chosenDisagree = 0;  // the chosen mode's pixel evidence since the fix or last switch
+  // Global localization: line and wall points of the scan, in the robot frame where it began.
+  Pose2 scanPose;  // the robot in that frame (odometry)
+  std::vector<Eigen::Vector2d> scanPoints;
+  std::vector<double> scanSigmas;
+  int scans = 0;          // full turns scanned
+  double walkUntil = -1;  // walking to a new place to scan from (no lines near)
+  double fixFit = 0;      // share of the scan's points the chosen pose explains
+};
+
 class Planner {
  public:
   Planner(const World& world, const PlannerOptions& opt, uint64_t seed);
@@ -213,6 +273,10 @@ class Planner {
   std::vector<bool> knownColors() const;
   const std::vector<RefineUpdate>& refineLog() const { return refineLog_; }
   const std::vector<RelearnEpisode>& relearns() const { return relearns_; }
+  const BootstrapState& bootstrap() const { return boot_; }
+  // Unknown start: whether the world gives anything to bootstrap from (a carpet and field
+  // lines); empty if so, else the reason in words.
+  static std::string unknownStartProblem(const World& world);
   // The whole state as one JSON object (for the run log's event records).
   std::string stateJson(double time) const;
   // Camera at the estimated pose with the given head angles.
@@ -263,7 +327,19 @@ class Planner {
   bool landmarksKnown(const std::vector<bool>& known) const;
   double clearance() const;  // for paths and view poses, from the estimate's uncertainty
   std::vector<Eigen::Vector2d> planPath(const Pose2& est) const;  // to the target pose
-  bool reportNoView(double now);                                  // true if some color has no view
+  bool reportNoView(double now, const Pose2& from);               // true if some color has no view
+  // --- Beyond the paper: unknown start (planner_bootstrap.cpp) ---
+  WalkCommand bootstrapStep(const Tick& t);
+  WalkCommand bootstrapFloor(const Tick& t);
+  WalkCommand bootstrapLines(const Tick& t);
+  WalkCommand bootstrapLocalize(const Tick& t);
+  void addScanPoints(const LineObservation& lines, const Pose2& at);  // `at`: the robot in the scan frame
+  void bootstrapFailed(const std::string& why, double now);
+  void takeFix(const Tick& t, const std::vector<PoseMode>& modes);
+  void hypothesesAfterLearning(int colorIndex, int region);
+  void scoreHypotheses(const Tick& t);
+  void switchHypothesis(size_t h, double now, const std::string& why);
+  bool learnPixels(int colorIndex, const std::vector<std::pair<cv::Mat, cv::Mat>>& views, double now, int64_t* pixels);
   TargetSearchOptions searchOptions() const;
   cv::Mat blockingOthers() const;
 
@@ -319,6 +395,12 @@ class Planner {
   color::ColorMap workMap_;               // map of work_ alone (Valid() of relearnt colors)
   color::ColorMap oldMap_, oldBlockMap_;  // the maps in use when the change was detected
   std::vector<bool> relearnt_;            // by palette index, in the current episode
+  // Unknown start (planner_bootstrap.cpp).
+  BootstrapState boot_;
+  std::vector<std::pair<cv::Mat, cv::Mat>> bootViews_;       // images and candidate masks of the stage
+  std::vector<std::array<double, 6>> floorStats_;            // per floor view: mean Y Cb Cr, sd Y Cb Cr
+  std::vector<std::pair<Pose2, HeadAngles>> lineViewPoses_;  // per line-scan view: robot in the scan frame, head
+  std::vector<int> learntRegion_;                            // per palette color: region learnt from after the fix
 };
 
 }  // namespace cp

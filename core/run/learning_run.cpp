@@ -76,6 +76,8 @@ void finish(LearnRunResult& res, const Planner& p) {
   res.recoveries = p.state().recoveries;
   res.relocalizations = p.state().relocalizations;
   res.finalEstimate = p.localization().estimate();
+  res.unknownStart = p.options().unknownStart;
+  res.bootstrap = p.bootstrap();
   res.success = !res.colors.empty();
   for (const auto& c : res.colors) res.success = res.success && c.learnt && c.valid;
 }
@@ -102,6 +104,7 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
     if (!src.illuminationSchedule().empty())
       meta.extra["illumination_schedule"] = formatIlluminationSchedule(src.illuminationSchedule());
     meta.extra["recovery"] = po.recovery ? "on" : "off";
+    if (po.unknownStart) meta.extra["unknown_start"] = "on";  // absent in known-start logs (unchanged)
     meta.extra["kind"] = "learning-run";
     log = std::make_unique<RunLogWriter>(opt.logPath, meta);
   }
@@ -179,6 +182,11 @@ LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::strin
       throw InputError(source + ": metadata: bad recovery '" + v + "' (on or off)");
     out.recovery = v == "on" || v == "true";
   }
+  if (extra.contains("unknown_start")) {
+    const std::string v = text("unknown_start");
+    if (v != "on" && v != "off") throw InputError(source + ": metadata: bad unknown_start '" + v + "' (on or off)");
+    out.unknownStart = v == "on";
+  }
   return out;
 }
 
@@ -189,6 +197,7 @@ LearnRunResult replayLearning(const World& world, const std::string& logPath, co
   const LoggedRunSettings logged = loggedRunSettings(src.metadata(), logPath);
   PlannerOptions po = opt.planner;
   po.recovery = opt.recovery.value_or(logged.recovery);
+  po.unknownStart = logged.unknownStart;
   Planner planner(world, po, opt.seed.value_or(logged.seed));
   auto loggedEvent = [&] {
     if (opt.onLoggedEvent && !src.eventsBeforeLastFrame().empty())

@@ -63,6 +63,9 @@ struct LearnRunResult {
   color::ColorModelSet models;
   color::ColorMap map;
   Pose2 finalTruth, finalEstimate;
+  // Unknown start (issue 13): the bootstrap, the first fix and the mode hypotheses.
+  bool unknownStart = false;
+  BootstrapState bootstrap;
 };
 
 LearnRunResult runLearning(const World& world, const LearnRunOptions& opt);
@@ -72,6 +75,7 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt);
 struct LoggedRunSettings {
   uint64_t seed = 1;
   bool recovery = true;
+  bool unknownStart = false;  // "unknown_start": "on" (absent: off)
 };
 // Throws InputError naming `source` on an ill-formed value.
 LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::string& source);
@@ -80,6 +84,7 @@ struct ReplayOptions {
   PlannerOptions planner;                        // recovery is taken from the log unless overridden below
   std::optional<uint64_t> seed;                  // default: the log's seed
   std::optional<bool> recovery;                  // default: the log's recovery setting
+                                                 // (the log's unknown-start setting is always used)
   const std::atomic<bool>* interrupt = nullptr;  // as for a live run
   // Called after every planner step, as in a live run.
   std::function<void(const Frame&, const Planner&)> onFrame;

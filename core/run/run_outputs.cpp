@@ -7,6 +7,7 @@
 #include "chromaplan/color/color_formats.hpp"
 #include "chromaplan/run/light_change.hpp"
 #include "chromaplan/run/run_pictures.hpp"
+#include "chromaplan/run/unknown_start.hpp"
 #include "chromaplan/world/illumination_schedule.hpp"
 
 #include "chromaplan/util/atomic_file.hpp"
@@ -204,10 +205,11 @@ std::string learnReport(const World& world, const LearnRunResult& r, const std::
          << "](" << p << ")\n\n";
   }
   if (!schedule.empty() || !r.relearns.empty()) md << lightChangeSection(schedule, r);
+  if (r.unknownStart) md << unknownStartSection(r);
   md << "\n## Plan\n\n| t (s) | phase | color | target | event |\n|---|---|---|---|---|\n";
   for (const auto& e : r.plan)
     if (e.phase == "plan-target" || e.phase == "walk" || e.phase == "learn" || e.phase == "select-color" ||
-        e.phase == "done" || e.phase == "rotate" || e.phase == "relocalize")
+        e.phase == "done" || e.phase == "rotate" || e.phase == "relocalize" || e.phase == "bootstrap")
       md << "| " << std::setprecision(1) << e.t << " | " << e.phase << " | " << e.color << " | " << e.target << " | "
          << e.event << " |\n";
   return md.str();

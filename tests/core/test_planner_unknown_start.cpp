@@ -1,0 +1,167 @@
+// Unknown start (issue 13): the planner is not told the start, bootstraps the floor and
+// line colors without a pose and localizes globally; known-start runs are unchanged.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "chromaplan/localization/particle_modes.hpp"
+#include "chromaplan/plan/path_planner.hpp"
+#include "chromaplan/plan/planner.hpp"
+#include "chromaplan/run/learning_run.hpp"
+#include "chromaplan/run/unknown_start.hpp"
+#include "chromaplan/util/math.hpp"
+#include "chromaplan/world/world_generator.hpp"
+#include "chromaplan/world/world_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+cp::World defaultWorld() {
+  return cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json");
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_unknown_start" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+bool sameParticles(const cp::Planner& a, const cp::Planner& b) {
+  const auto& pa = a.localization().particles();
+  const auto& pb = b.localization().particles();
+  if (pa.size() != pb.size()) return false;
+  for (size_t i = 0; i < pa.size(); ++i)
+    if (pa[i].pose.x != pb[i].pose.x || pa[i].pose.y != pb[i].pose.y || pa[i].pose.theta != pb[i].pose.theta ||
+        pa[i].weight != pb[i].weight)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(UnknownStart, PlannerInitialBeliefDoesNotDependOnTheWorldStart) {
+  cp::World a = defaultWorld(), b = defaultWorld();
+  b.start = cp::Pose2{1.3, -0.7, 2.0};
+  cp::PlannerOptions opt;
+  opt.unknownStart = true;
+  const cp::Planner pa(a, opt, 7), pb(b, opt, 7);
+  EXPECT_TRUE(sameParticles(pa, pb));
+  EXPECT_EQ(pa.world().start.x, 0);
+  EXPECT_EQ(pb.world().start.x, 0);  // the planner's copy holds no start at all
+  EXPECT_EQ(pb.world().start.theta, 0);
+  EXPECT_EQ(pa.state().phase, cp::PlannerPhase::Bootstrap);
+  // The cloud covers the carpet: its position spread is metres, not centimetres.
+  const Eigen::Matrix3d c = pa.localization().covariance();
+  EXPECT_GT(std::sqrt(c(0, 0) + c(1, 1)), 1.0);
+  // A known start is trusted: there the belief does depend on it.
+  opt.unknownStart = false;
+  const cp::Planner ka(a, opt, 7), kb(b, opt, 7);
+  EXPECT_FALSE(sameParticles(ka, kb));
+}
+
+TEST(UnknownStart, WorldsWithoutCarpetOrLinesAreRefused) {
+  const cp::World w = defaultWorld();
+  EXPECT_EQ(cp::Planner::unknownStartProblem(w), "");
+  cp::World noLines = w;
+  noLines.objects.erase(std::remove_if(noLines.objects.begin(), noLines.objects.end(),
+                                       [](const cp::WorldObject& o) { return o.kind == cp::ObjectKind::Line; }),
+                        noLines.objects.end());
+  EXPECT_NE(cp::Planner::unknownStartProblem(noLines).find("no field lines"), std::string::npos);
+  cp::World noCarpet = w;
+  noCarpet.objects.erase(std::remove_if(noCarpet.objects.begin(), noCarpet.objects.end(),
+                                        [](const cp::WorldObject& o) { return o.kind == cp::ObjectKind::Carpet; }),
+                         noCarpet.objects.end());
+  EXPECT_NE(cp::Planner::unknownStartProblem(noCarpet).find("no carpet"), std::string::npos);
+  const cp::World home = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/home_room.json");
+  EXPECT_NE(cp::Planner::unknownStartProblem(home), "");
+}
+
+TEST(UnknownStart, ParticleModesSeparatesTwoClusters) {
+  std::vector<cp::Particle> ps;
+  for (int i = 0; i < 60; ++i) ps.push_back({cp::Pose2{1.0 + 0.01 * (i % 5), 0.5, 0.1}, 1.0});
+  for (int i = 0; i < 40; ++i) ps.push_back({cp::Pose2{-1.0, -0.5 - 0.01 * (i % 4), 0.1 + cp::kPi}, 1.0});
+  const auto modes = cp::particleModes(ps);
+  ASSERT_EQ(modes.size(), 2u);
+  EXPECT_NEAR(modes[0].weight, 0.6, 1e-9);
+  EXPECT_NEAR(modes[1].weight, 0.4, 1e-9);
+  EXPECT_NEAR(modes[0].pose.x, 1.02, 0.01);
+  EXPECT_NEAR(modes[1].pose.x, -1.0, 0.01);
+  EXPECT_LT(modes[0].sdXY, 0.05);
+  // The transform between the modes maps one onto the other.
+  const cp::PlaneTransform T = cp::transformBetween(modes[0].pose, modes[1].pose);
+  const cp::Pose2 q = T.apply(modes[0].pose);
+  EXPECT_NEAR(q.x, modes[1].pose.x, 1e-9);
+  EXPECT_NEAR(q.y, modes[1].pose.y, 1e-9);
+  const cp::Pose2 back = T.inverse().apply(q);
+  EXPECT_NEAR(back.x, modes[0].pose.x, 1e-9);
+  EXPECT_NEAR(back.theta, modes[0].pose.theta, 1e-9);
+}
+
+TEST(UnknownStart, RandomStartsAreLegalAndSeeded) {
+  const cp::World w = defaultWorld();
+  const cp::PathPlanner paths(w);
+  double spread = 0;
+  for (uint64_t s = 1; s <= 20; ++s) {
+    const cp::Pose2 p = cp::randomLegalStart(w, s);
+    EXPECT_TRUE(paths.free(Eigen::Vector2d(p.x, p.y), paths.robotRadius())) << s;
+    const cp::Pose2 again = cp::randomLegalStart(w, s);
+    EXPECT_EQ(p.x, again.x);
+    EXPECT_EQ(p.theta, again.theta);
+    spread += std::hypot(p.x - w.start.x, p.y - w.start.y);
+  }
+  EXPECT_GT(spread / 20, 0.5);  // not the world's start
+}
+
+TEST(UnknownStart, KnownStartLogIsTheOneWithoutTheOption) {
+  // The option off must be exactly the behaviour without it: same log bytes, and no
+  // unknown-start record in it.
+  const cp::World w = defaultWorld();
+  const fs::path dir = scratch("known");
+  cp::LearnRunOptions a;
+  a.sim.seed = 3;
+  a.maxRobotTime = 20;
+  a.logPath = (dir / "a.cplog").string();
+  cp::LearnRunOptions b = a;
+  b.planner.unknownStart = false;
+  b.logPath = (dir / "b.cplog").string();
+  cp::runLearning(w, a);
+  cp::runLearning(w, b);
+  const std::string la = slurp(a.logPath), lb = slurp(b.logPath);
+  ASSERT_FALSE(la.empty());
+  EXPECT_EQ(la, lb);
+  EXPECT_EQ(la.find("unknown_start"), std::string::npos);
+  EXPECT_EQ(la.find("bootstrap"), std::string::npos);
+}
+
+TEST(UnknownStart, BootstrapLearnsFloorAndLinesAndTakesAFixOnAGeneratedWorld) {
+  // A generated world (not a bundled one), the robot put at a random legal pose.
+  cp::World w = cp::generateWorld(424242, 0).world;
+  w.start = cp::randomLegalStart(w, 99);
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 5;
+  opt.planner.unknownStart = true;
+  opt.maxRobotTime = 60;
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  ASSERT_TRUE(r.unknownStart);
+  for (const auto& c : r.colors)
+    if (c.name == "green" || c.name == "white") EXPECT_TRUE(c.learnt) << c.name << ": " << c.failure;
+  const cp::FixOutcome o = cp::fixOutcome(r);
+  ASSERT_TRUE(o.fixed) << r.bootstrap.note;
+  EXPECT_LE(o.fixTime, 45);
+  // The fix is either right or one of the geometry's symmetric poses, which the planner keeps.
+  if (o.wrongMode) EXPECT_TRUE(r.bootstrap.symmetric || !r.bootstrap.hypotheses.empty());
+}
