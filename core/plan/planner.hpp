@@ -204,7 +204,10 @@ struct ModeHypothesis {
   double weightAtFix = 0;
   bool symmetry = false;  // from the geometry's symmetry rather than the cloud
   std::vector<int> relabel;
-  int64_t agree = 0, disagree = 0;  // pixels of learnt colors its projection explains / contradicts
+  // Where this hypothesis and the chosen mode predict differently: pixels its projection
+  // explains / contradicts, and the chosen mode's on the same pixels.
+  int64_t agree = 0, disagree = 0;
+  int64_t chosenAgree = 0, chosenDisagree = 0;
   bool alive = true;
   std::string dropped;  // why it was dropped
 };
@@ -219,7 +222,7 @@ struct ModeSwitch {
 };
 
 struct BootstrapState {
-  int stage = 0;  // 0 floor color, 1 line color, 2 global localization, 3 done
+  int stage = 0;  // 0 floor color, 1 line color, 2 global localization, 3 settling modes, 4 done
   int views = 0;  // floor headings looked at / line-scan images used
   double turned = 0, turnTarget = 0;
   int stageFrames = 0;
@@ -333,7 +336,8 @@ class Planner {
   WalkCommand bootstrapFloor(const Tick& t);
   WalkCommand bootstrapLines(const Tick& t);
   WalkCommand bootstrapLocalize(const Tick& t);
-  void addScanPoints(const LineObservation& lines, const Pose2& at);  // `at`: the robot in the scan frame
+  void addScanPoints(const LineObservation& lines, const Pose2& at);
+  WalkCommand bootstrapSettle(const Tick& t);  // `at`: the robot in the scan frame
   void bootstrapFailed(const std::string& why, double now);
   void takeFix(const Tick& t, const std::vector<PoseMode>& modes);
   void hypothesesAfterLearning(int colorIndex, int region);

@@ -35,6 +35,12 @@ constexpr double kLocalizeTimeout = 30;  // robot seconds without a confident fi
 constexpr double kChromaTolerance = 12;  // code values: one surface's chroma across views
 constexpr int kMinLineColumns = 12;      // px: a line piece spans at least this many image columns
 constexpr int kLineAttempts = 4;         // line scans (walking on between them) before giving up
+// A hypothesis is settled once both it and the chosen mode were judged on this many pixels
+// (where they predict differently) and one was contradicted more than kHypothesisRatio times as
+// often as the other, plus half that many pixels.
+constexpr int64_t kHypothesisPixels = 4000;
+constexpr int64_t kHypothesisRatio = 2;
+constexpr double kSettleTime = 25;  // robot seconds at most turning in place to settle the modes
 
 int firstColorOf(const World& w, ObjectKind kind) {
   for (const auto& o : w.objects)
@@ -104,8 +110,10 @@ WalkCommand Planner::bootstrapStep(const Tick& t) {
       return bootstrapFloor(t);
     case 1:
       return bootstrapLines(t);
-    default:
+    case 2:
       return bootstrapLocalize(t);
+    default:
+      return bootstrapSettle(t);
   }
 }
 
@@ -156,7 +164,7 @@ void Planner::bootstrapFailed(const std::string& why, double now) {
   }
   state_.queue.clear();
   boot_.note = why;
-  boot_.stage = 3;
+  boot_.stage = 4;
   enter(PlannerPhase::Done, "unknown start failed: " + why);
 }
 
@@ -574,11 +582,36 @@ void Planner::takeFix(const Tick& t, const std::vector<PoseMode>& modes) {
   loc_.filter().reset(chosen.pose, std::clamp(chosen.sdXY / std::sqrt(2.0), 0.03, 0.15),
                       std::clamp(chosen.sdTheta, 0.03, 0.2));
   boot_.stage = 3;
+  boot_.stageStart = t.now;
   char buf[160];
   std::snprintf(buf, sizeof buf, "unknown start: %s fix at (%.2f, %.2f, %.0f deg), %d mode(s), %zu hypothesis(es)",
                 boot_.fixAt >= 0 ? "first confident" : "unconfident", chosen.pose.x, chosen.pose.y,
                 chosen.pose.theta * 180 / kPi, boot_.modesAtFix, boot_.hypotheses.size());
-  enter(PlannerPhase::SelectColor, buf);
+  if (boot_.hypotheses.empty()) {
+    boot_.stage = 4;
+    enter(PlannerPhase::SelectColor, buf);
+  } else {
+    state_.lastEvent = std::string(buf) + ": turning to settle them before learning";
+  }
+}
+
+WalkCommand Planner::bootstrapSettle(const Tick& t) {
+  // Before any landmark is learnt, settle the modes by what stands where (the floor color is
+  // the same under every mode): turn in place, the head sweeping low over the field.
+  const double elapsed = t.now - boot_.stageStart;
+  if (t.haveImage) scoreHypotheses(t);
+  bool open = false;
+  for (const auto& h : boot_.hypotheses) open |= h.alive;
+  if (!open || elapsed >= kSettleTime) {
+    boot_.stage = 4;
+    enter(PlannerPhase::SelectColor, open ? "unknown start: modes not settled by the floor alone; learning under "
+                                            "the chosen one"
+                                          : "unknown start: modes settled");
+    return t.hold();
+  }
+  WalkCommand cmd = t.look(HeadAngles{1.0 * std::sin(1.3 * elapsed), -0.2});
+  cmd.turn = kLocalizeTurnRate;
+  return cmd;
 }
 
 namespace {
@@ -587,12 +620,13 @@ int mapRegion(const World& w, const std::vector<PlacedRegion>& regions, int ri, 
   const PlacedRegion& r = regions[ri];
   const Eigen::Vector2d c = T.apply(Eigen::Vector2d(r.center.head<2>()));
   int best = -1;
-  double bestDist = 0.3;
+  double bestDist = 0.5;
   for (size_t j = 0; j < regions.size(); ++j) {
     const PlacedRegion& o = regions[j];
     if (w.objects[o.objectIndex].kind != w.objects[r.objectIndex].kind) continue;
-    if (std::abs(o.width - r.width) > 0.03 || std::abs(o.height - r.height) > 0.03) continue;
-    if (std::abs(o.center.z() - r.center.z()) > 0.05) continue;
+    // Generated worlds do not mirror sizes and places exactly: a third of the size, 10 cm up or down.
+    if (std::abs(o.width - r.width) > 0.35 * r.width || std::abs(o.height - r.height) > 0.35 * r.height) continue;
+    if (std::abs(o.center.z() - r.center.z()) > 0.1) continue;
     const double d = (o.center.head<2>() - c).norm();
     if (d < bestDist) best = static_cast<int>(j), bestDist = d;
   }
@@ -601,19 +635,17 @@ int mapRegion(const World& w, const std::vector<PlacedRegion>& regions, int ri, 
 }  // namespace
 
 void Planner::hypothesesAfterLearning(int c, int region) {
-  if (region < 0 || boot_.stage < 3) return;
+  if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;
   for (auto& h : boot_.hypotheses) {
     if (!h.alive) continue;
+    // Under this hypothesis the color came from whatever stands where the region maps to; -1:
+    // nothing of that shape (the image test then judges it).
     const int mapped = mapRegion(world_, regions_, region, h.toThis);
-    if (mapped < 0) {
-      h.alive = false;
-      h.dropped = "learning " + world_.colors[c].name + " found its region where this mode has none";
-      continue;
-    }
-    h.relabel[c] = regions_[mapped].colorIndex;
+    h.relabel[c] = mapped < 0 ? -1 : regions_[mapped].colorIndex;
+    if (mapped < 0) continue;
     for (size_t o = 0; o < h.relabel.size(); ++o)
-      if (static_cast<int>(o) != c && h.relabel[o] == h.relabel[c]) {
+      if (static_cast<int>(o) != c && h.relabel[o] >= 0 && h.relabel[o] == h.relabel[c]) {
         h.alive = false;
         h.dropped = "under this mode " + world_.colors[c].name + " and " + world_.colors[o].name + " would both be " +
                     world_.colors[h.relabel[c]].name;
@@ -624,65 +656,100 @@ void Planner::hypothesesAfterLearning(int c, int region) {
 void Planner::scoreHypotheses(const Tick& t) {
   if (state_.phase == PlannerPhase::Learn || state_.phase == PlannerPhase::Validate) return;
   if (!localizedWell(1.5) || loc_.lastSegmentation().empty()) return;
-  std::vector<int> postFix;  // colors learnt since the fix
-  for (size_t c = 0; c < learntRegion_.size(); ++c)
-    if (learntRegion_[c] >= 0) postFix.push_back(static_cast<int>(c));
-  if (postFix.empty()) return;
+  bool open = false;
+  for (const auto& h : boot_.hypotheses) open |= h.alive;
+  if (!open) return;
   const cv::Mat& seg = loc_.lastSegmentation();
   const auto& rc = opt_.robot;
-  // Pixels of post-fix colors the projection under `pose` explains / contradicts, reading
-  // a learnt label c as relabel[c].
-  const auto score = [&](const Pose2& pose, const std::vector<int>* relabel, int64_t* agree, int64_t* disagree) {
+  const int floor = firstColorOf(world_, ObjectKind::Carpet);
+  // What the model shows under `pose`: category (0 nothing modelled or a line, 1 floor, 2
+  // standing object, unlabelled clutter included) and labelled color + 1, and where the color
+  // is the same over 5 x 5 px (away from projected edges, which a small pose error moves).
+  struct View {
+    cv::Mat category, color, interior;
+  };
+  const auto project = [&](const Pose2& pose) {
     const ModelProjection mp =
         projectModel(world_, Camera(rc.camera, CameraPose::fromRobot(pose, t.frame.head, rc.head)),
                      /*includeClutter=*/true);
-    cv::Mat expected(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));
-    for (int y = 0; y < expected.rows; ++y)
-      for (int x = 0; x < expected.cols; ++x) {
+    View v{cv::Mat(mp.regionIds.size(), CV_8UC1, cv::Scalar(0)), cv::Mat(mp.regionIds.size(), CV_8UC1, cv::Scalar(0)),
+           cv::Mat()};
+    for (int y = 0; y < v.category.rows; ++y)
+      for (int x = 0; x < v.category.cols; ++x) {
         const int id = mp.regionIds.at<uint16_t>(y, x);
-        if (id > 0 && world_.objects[regions_[id - 1].objectIndex].labelled())
-          expected.at<uint8_t>(y, x) = static_cast<uint8_t>(regions_[id - 1].colorIndex + 1);
+        if (id == 0) continue;
+        const PlacedRegion& r = regions_[id - 1];
+        const ObjectKind kind = world_.objects[r.objectIndex].kind;
+        v.category.at<uint8_t>(y, x) = kind == ObjectKind::Carpet ? 1 : kind == ObjectKind::Line ? 0 : 2;
+        if (world_.objects[r.objectIndex].labelled())
+          v.color.at<uint8_t>(y, x) = static_cast<uint8_t>(r.colorIndex + 1);
       }
-    // Away from projected edges only: a small pose error moves them.
     cv::Mat lo, hi;
     const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
-    cv::erode(expected, lo, k);
-    cv::dilate(expected, hi, k);
+    cv::erode(v.color, lo, k);
+    cv::dilate(v.color, hi, k);
+    v.interior = lo == hi;
+    return v;
+  };
+  // +1 the pixel agrees with the view, -1 it contradicts it, 0 no evidence. The floor color was
+  // learnt without a pose (the same under every hypothesis); a color learnt since the fix is
+  // read as relabel[c].
+  const auto judge = [&](const View& v, const std::vector<int>* relabel, int y, int x) {
+    const int s = seg.at<uint8_t>(y, x), e = v.category.at<uint8_t>(y, x);
+    if (s > 0 && learntRegion_[s - 1] >= 0) {
+      const int reading = relabel ? (*relabel)[s - 1] : s - 1;
+      return reading >= 0 && reading + 1 == v.color.at<uint8_t>(y, x) ? 1 : -1;
+    }
+    if (e == 1) return s == floor + 1 ? 1 : 0;
+    if (e == 2) return s == floor + 1 ? -1 : s == 0 ? 1 : 0;  // floor where something should stand
+    return 0;
+  };
+  // Only the pixels where the two poses predict differently tell them apart.
+  const View chosen = project(t.est);
+  const auto compare = [&](const View& other, const std::vector<int>& relabel, int64_t* ca, int64_t* cd, int64_t* ha,
+                           int64_t* hd) {
     for (int y = 0; y < seg.rows; ++y)
       for (int x = 0; x < seg.cols; ++x) {
-        const int s = seg.at<uint8_t>(y, x);
-        if (s == 0 || learntRegion_[s - 1] < 0 || lo.at<uint8_t>(y, x) != hi.at<uint8_t>(y, x)) continue;
-        const int reading = relabel ? (*relabel)[s - 1] : s - 1;
-        if (reading + 1 == expected.at<uint8_t>(y, x))
-          ++*agree;
-        else
-          ++*disagree;
+        if (!chosen.interior.at<uint8_t>(y, x) || !other.interior.at<uint8_t>(y, x)) continue;
+        if (chosen.category.at<uint8_t>(y, x) == other.category.at<uint8_t>(y, x) &&
+            chosen.color.at<uint8_t>(y, x) == other.color.at<uint8_t>(y, x)) {
+          // Same prediction: only a relabelled learnt color can still tell them apart.
+          const int s = seg.at<uint8_t>(y, x);
+          if (!(s > 0 && learntRegion_[s - 1] >= 0 && relabel[s - 1] != s - 1)) continue;
+        }
+        const int jc = judge(chosen, nullptr, y, x), jh = judge(other, &relabel, y, x);
+        *ca += jc > 0, *cd += jc<0, *ha += jh> 0, *hd += jh < 0;
       }
   };
-  int64_t ca = 0, cd = 0;
-  score(t.est, nullptr, &ca, &cd);
-  boot_.chosenAgree += ca;
-  boot_.chosenDisagree += cd;
   const auto rate = [](int64_t a, int64_t d) { return static_cast<double>(d) / static_cast<double>(a + d + 1); };
   for (size_t i = 0; i < boot_.hypotheses.size(); ++i) {
     ModeHypothesis& h = boot_.hypotheses[i];
     if (!h.alive) continue;
-    score(h.toThis.apply(t.est), &h.relabel, &h.agree, &h.disagree);
-    const int64_t nc = boot_.chosenAgree + boot_.chosenDisagree, nh = h.agree + h.disagree;
-    if (nc < 1500 || nh < 1500) continue;
-    const double rc0 = rate(boot_.chosenAgree, boot_.chosenDisagree), rh = rate(h.agree, h.disagree);
-    char why[200];
-    if (rc0 > rh + 0.25 && boot_.chosenDisagree - h.disagree > 1000) {
+    // The chosen mode's evidence against this hypothesis is kept with it (hAgree/hDisagree pairs).
+    int64_t ca = 0, cd = 0;
+    compare(project(h.toThis.apply(t.est)), h.relabel, &ca, &cd, &h.agree, &h.disagree);
+    h.chosenAgree += ca;
+    h.chosenDisagree += cd;
+    boot_.chosenAgree += ca;
+    boot_.chosenDisagree += cd;
+    const int64_t nc = h.chosenAgree + h.chosenDisagree, nh = h.agree + h.disagree;
+    if (nc < kHypothesisPixels || nh < kHypothesisPixels) continue;
+    const double rc0 = rate(h.chosenAgree, h.chosenDisagree), rh = rate(h.agree, h.disagree);
+    char why[240];
+    // On the pixels where the two predict differently, one contradicted far more often.
+    if (h.chosenDisagree > kHypothesisRatio * h.disagree + kHypothesisPixels / 2) {
       std::snprintf(why, sizeof why,
-                    "the other mode explains the learnt colors better (%.0f%% of their pixels contradict the chosen "
-                    "mode, %.0f%% the other)",
-                    100 * rc0, 100 * rh);
+                    "another mode explains the image better (where the two predict differently, %lld judged pixels "
+                    "contradict the chosen mode, %lld the other; %.0f%% / %.0f%%)",
+                    static_cast<long long>(h.chosenDisagree), static_cast<long long>(h.disagree), 100 * rc0, 100 * rh);
       switchHypothesis(i, t.now, why);
       return;
     }
-    if (rh > rc0 + 0.25 && h.disagree - boot_.chosenDisagree > 1000) {
-      std::snprintf(why, sizeof why, "its projections contradict %.0f%% of the learnt colors' pixels (chosen: %.0f%%)",
-                    100 * rh, 100 * rc0);
+    if (h.disagree > kHypothesisRatio * h.chosenDisagree + kHypothesisPixels / 2) {
+      std::snprintf(why, sizeof why,
+                    "where it differs from the chosen mode, %lld judged pixels contradict it, %lld the chosen mode "
+                    "(%.0f%% / %.0f%%)",
+                    static_cast<long long>(h.disagree), static_cast<long long>(h.chosenDisagree), 100 * rh, 100 * rc0);
       h.alive = false;
       h.dropped = why;
     }
@@ -705,6 +772,10 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   std::vector<int> newRegion(world_.colors.size(), -1);
   std::vector<bool> gained(world_.colors.size(), false), lost(world_.colors.size(), false);
   for (size_t c = 0; c < target.size(); ++c) {
+    if (learntRegion_[c] >= 0 && target[c] < 0) {
+      lost[c] = true;  // learnt from nothing this mode knows of: forget it
+      continue;
+    }
     if (target[c] < 0) continue;
     const int tc = target[c];
     const bool bootColor = learntRegion_[tc] < 0 && knownColors()[tc];  // floor or line: learnt without a pose
@@ -774,19 +845,14 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
     hyps.push_back(k);
   }
   for (auto& k : hyps) {
-    k.agree = k.disagree = 0;
+    k.agree = k.disagree = k.chosenAgree = k.chosenDisagree = 0;
     k.relabel.assign(world_.colors.size(), -1);
     for (const auto& p : progress_)
       if (p.learnt && learntRegion_[p.colorIndex] < 0) k.relabel[p.colorIndex] = p.colorIndex;
     for (size_t c = 0; c < learntRegion_.size(); ++c) {
       if (learntRegion_[c] < 0) continue;
       const int m = mapRegion(world_, regions_, learntRegion_[c], k.toThis);
-      if (m < 0) {
-        k.alive = false;
-        k.dropped = "its region of " + world_.colors[c].name + " does not exist";
-      } else {
-        k.relabel[c] = regions_[m].colorIndex;
-      }
+      k.relabel[c] = m < 0 ? -1 : regions_[m].colorIndex;
     }
   }
   for (const auto& k : boot_.hypotheses)
@@ -795,6 +861,10 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   boot_.chosenAgree = boot_.chosenDisagree = 0;
   boot_.switches.push_back(sw);
   rebuildMap(now);
+  if (boot_.stage == 3) {
+    state_.lastEvent = "unknown start: switched mode: " + why;
+    return;  // still settling
+  }
   // The current turn (if any) was planned under the wrong mode: choose again.
   state_.colorIndex = -1;
   state_.targetRegion = -1;

@@ -74,13 +74,19 @@ nlohmann::json unknownStartJson(const LearnRunResult& r) {
                       {"fix_error_deg", o.errorTheta < 0 ? -1.0 : o.errorTheta * 180 / kPi},
                       {"fix_wrong_mode", o.wrongMode},
                       {"final_wrong_mode", o.finalWrongMode},
-                      {"note", b.note}};
+                      {"note", b.note},
+                      {"chosen_pixels_explained", b.chosenAgree},
+                      {"chosen_pixels_contradicted", b.chosenDisagree}};
   nlohmann::json hyps = nlohmann::json::array();
   for (const auto& h : b.hypotheses)
     hyps.push_back({{"pose_at_fix", {h.poseAtFix.x, h.poseAtFix.y, h.poseAtFix.theta * 180 / kPi}},
                     {"weight_at_fix", h.weightAtFix},
                     {"from_symmetry", h.symmetry},
                     {"alive", h.alive},
+                    {"pixels_explained", h.agree},
+                    {"pixels_contradicted", h.disagree},
+                    {"chosen_pixels_explained", h.chosenAgree},
+                    {"chosen_pixels_contradicted", h.chosenDisagree},
                     {"dropped", h.dropped}});
   j["hypotheses"] = hyps;
   nlohmann::json sw = nlohmann::json::array();

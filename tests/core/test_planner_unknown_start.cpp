@@ -17,6 +17,7 @@
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/world_generator.hpp"
 #include "chromaplan/world/world_io.hpp"
+#include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -158,10 +159,40 @@ TEST(UnknownStart, BootstrapLearnsFloorAndLinesAndTakesAFixOnAGeneratedWorld) {
   const cp::LearnRunResult r = cp::runLearning(w, opt);
   ASSERT_TRUE(r.unknownStart);
   for (const auto& c : r.colors)
-    if (c.name == "green" || c.name == "white") EXPECT_TRUE(c.learnt) << c.name << ": " << c.failure;
+    if (c.name == "green" || c.name == "white") {
+      EXPECT_TRUE(c.learnt) << c.name << ": " << c.failure;
+    }
   const cp::FixOutcome o = cp::fixOutcome(r);
   ASSERT_TRUE(o.fixed) << r.bootstrap.note;
   EXPECT_LE(o.fixTime, 45);
-  // The fix is either right or one of the geometry's symmetric poses, which the planner keeps.
-  if (o.wrongMode) EXPECT_TRUE(r.bootstrap.symmetric || !r.bootstrap.hypotheses.empty());
+  std::printf("  fix at %.1f s, error %.3f m / %.1f deg, %d mode(s), symmetric %d\n", o.fixTime, o.errorXY,
+              o.errorTheta * 180 / cp::kPi, r.bootstrap.modesAtFix, r.bootstrap.symmetric);
+  // The fix is either right or one of the modes the planner keeps as a hypothesis.
+  if (o.wrongMode) {
+    EXPECT_FALSE(r.bootstrap.hypotheses.empty());
+  } else {
+    EXPECT_LT(o.errorXY, 0.15);
+  }
+}
+
+TEST(UnknownStartCli, BadInputExitsTwoBeforeAnyRun) {
+  using cp::test::quote;
+  const fs::path dir = cp::test::scratchDir("unknown_start_cli");
+  const std::string world = std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/default.json";
+  // With a static camera: refused.
+  auto r = cp::test::runCli("learn " + quote(world) + " --unknown-start --camera " + quote(dir / "none.png") +
+                                " --camera-pose 0,0,1,0,0,0 --out " + quote(dir / "cam"),
+                            dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--unknown-start"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "cam"));
+  // A world with nothing to bootstrap from (no field lines): refused before any run.
+  const std::string home = std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/home_room.json";
+  r = cp::test::runCli("learn " + quote(home) + " --unknown-start --out " + quote(dir / "home"), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("home_room.json: --unknown-start:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "home"));
+  r = cp::test::runCli("eval " + quote(home) + " --unknown-start --trials 1 --json " + quote(dir / "e.json"), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "e.json"));
 }
