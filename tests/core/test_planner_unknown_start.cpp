@@ -196,3 +196,25 @@ TEST(UnknownStartCli, BadInputExitsTwoBeforeAnyRun) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_FALSE(fs::exists(dir / "e.json"));
 }
+
+TEST(UnknownStart, ReplayOfAnUnknownStartLogReproducesTheRun) {
+  // The log says the start was unknown; a replay must not trust the world's start either.
+  const cp::World w = cp::generateWorld(424243, 1).world;
+  const fs::path dir = scratch("replay");
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 8;
+  opt.planner.unknownStart = true;
+  opt.maxRobotTime = 40;
+  opt.logPath = (dir / "run.cplog").string();
+  const cp::LearnRunResult live = cp::runLearning(w, opt);
+  const cp::LearnRunResult again = cp::replayLearning(w, opt.logPath);
+  ASSERT_TRUE(again.unknownStart);
+  EXPECT_EQ(again.bootstrap.fixAt, live.bootstrap.fixAt);
+  EXPECT_EQ(again.bootstrap.fixPose.x, live.bootstrap.fixPose.x);
+  ASSERT_EQ(again.colors.size(), live.colors.size());
+  for (size_t i = 0; i < live.colors.size(); ++i) {
+    EXPECT_EQ(again.colors[i].learnt, live.colors[i].learnt) << live.colors[i].name;
+    EXPECT_EQ(again.colors[i].pixelsAccepted, live.colors[i].pixelsAccepted) << live.colors[i].name;
+  }
+  EXPECT_NE(slurp(opt.logPath).find("\"unknown_start\""), std::string::npos);
+}
