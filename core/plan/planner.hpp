@@ -202,7 +202,8 @@ struct ModeHypothesis {
   PlaneTransform toThis;
   Pose2 poseAtFix;
   double weightAtFix = 0;
-  bool symmetry = false;  // from the geometry's symmetry rather than the cloud
+  bool symmetry = false;   // from the geometry's symmetry rather than the cloud
+  bool wasChosen = false;  // the mode used before a switch
   std::vector<int> relabel;
   // Where this hypothesis and the chosen mode predict differently: pixels its projection
   // explains / contradicts, and the chosen mode's on the same pixels.

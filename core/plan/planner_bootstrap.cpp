@@ -828,6 +828,7 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   was.toThis = back;
   was.poseAtFix = boot_.fixPose;
   was.symmetry = h.symmetry;
+  was.wasChosen = true;
   hyps.push_back(was);
   for (size_t i = 0; i < boot_.hypotheses.size(); ++i) {
     if (i == hi || !boot_.hypotheses[i].alive) continue;

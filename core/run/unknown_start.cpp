@@ -82,6 +82,7 @@ nlohmann::json unknownStartJson(const LearnRunResult& r) {
     hyps.push_back({{"pose_at_fix", {h.poseAtFix.x, h.poseAtFix.y, h.poseAtFix.theta * 180 / kPi}},
                     {"weight_at_fix", h.weightAtFix},
                     {"from_symmetry", h.symmetry},
+                    {"was_chosen", h.wasChosen},
                     {"alive", h.alive},
                     {"pixels_explained", h.agree},
                     {"pixels_contradicted", h.disagree},
@@ -111,6 +112,10 @@ std::string unknownStartSection(const LearnRunResult& r) {
   md << std::setprecision(2) << "; chosen mode (" << b.fixPose.x << ", " << b.fixPose.y << ", " << std::setprecision(0)
      << b.fixPose.theta * 180 / kPi << " deg) of " << b.modesAtFix << " mode(s)\n";
   md << std::setprecision(2);
+  if (!b.switches.empty())
+    md << std::setprecision(2) << "- after " << b.switches.size() << " mode switch(es) the run ended at ("
+       << r.finalEstimate.x << ", " << r.finalEstimate.y << ", " << std::setprecision(0)
+       << r.finalEstimate.theta * 180 / kPi << " deg)\n";
   if (o.errorXY >= 0)
     md << "- the fix against the simulator's truth: " << o.errorXY << " m, " << std::setprecision(1)
        << o.errorTheta * 180 / kPi << " deg" << (o.wrongMode ? " — **a wrong mode**" : "") << "\n";
@@ -118,7 +123,9 @@ std::string unknownStartSection(const LearnRunResult& r) {
   for (const auto& h : b.hypotheses)
     md << std::setprecision(2) << "- hypothesis (" << h.poseAtFix.x << ", " << h.poseAtFix.y << ", "
        << std::setprecision(0) << h.poseAtFix.theta * 180 / kPi << " deg at the fix"
-       << (h.symmetry ? ", the geometry's symmetry" : ", a mode of the cloud")
+       << (h.wasChosen  ? ", the mode used before a switch"
+           : h.symmetry ? ", the geometry's symmetry"
+                        : ", a mode of the scan search")
        << "): " << (h.alive ? "never contradicted" : "dropped: " + h.dropped) << "\n";
   for (const auto& s : b.switches) {
     md << std::setprecision(1) << "- **mode switch** at " << s.t << " s: " << s.why << ".";
