@@ -174,7 +174,10 @@ void drawRunControlPanel(Workbench& wb) {
   }
   ImGui::Checkbox("event ticks", &wb.showTimelineEvents);
   ImGui::SameLine();
-  ImGui::TextDisabled("%s", t->describe().c_str());
+  // The description is a long sentence (world, seed, light, frames, colors): wrapped, not cut off.
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", t->describe().c_str());
+  ImGui::PopStyleColor();
   ImGui::End();
 }
 
