@@ -177,9 +177,7 @@ TEST(CliLearn, KilledForceRunLeavesTheOldSetOrTheNew) {
   const auto oldSet = setOf(oldRef), newSet = setOf(newRef);
   ASSERT_NE(oldSet, newSet);
   int sawOld = 0, sawNew = 0;
-  // Up to the end of the run (staging, then the swap near the end), and well past it so that one
-  // kill surely lands after the commit.
-  for (double f : {0.02, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 3.0}) {
+  auto killAt = [&](double f) {
     const int ms = static_cast<int>(f * runMs);
     const fs::path out = base() / ("kill_" + std::to_string(ms));
     fs::copy(oldRef, out);
@@ -191,7 +189,13 @@ TEST(CliLearn, KilledForceRunLeavesTheOldSetOrTheNew) {
     EXPECT_TRUE(got == oldSet || got == newSet) << "mixed set after a kill at " << ms << " ms";
     sawOld += got == oldSet;
     sawNew += got == newSet;
-  }
+  };
+  // Up to the end of the run (staging, then the swap near the end), and past it.
+  for (double f : {0.0, 0.02, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0, 3.0}) killAt(f);
+  // The offsets are fractions of a run timed a moment ago; when the machine's load has grown
+  // since, even 3x may land before the commit. Wait longer until one kill lands after it, so that
+  // a change of load cannot fail the test, but a run that never commits still does.
+  for (double f = 6.0; sawNew == 0 && f <= 48.0; f *= 2.0) killAt(f);
   EXPECT_GT(sawOld, 0) << "no kill landed before the commit";
   EXPECT_GT(sawNew, 0) << "no run finished";
 }
