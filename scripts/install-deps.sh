@@ -9,7 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev libimgui-dev libstb-dev libfreetype-dev libglfw3-dev libosmesa6-dev
   fonts-dejavu-core
-  xvfb xauth
+  xvfb xauth xdotool
   clang clang-format clang-tidy libclang-rt-14-dev
 )
 

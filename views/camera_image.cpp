@@ -17,7 +17,7 @@ cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSe
   // Core conversions: YCbCr -> BGR, label images through the run's models (display colors).
   cv::Mat bgr = color::ycbcrToBgr(img);
   if (models) {
-    // A selected color: only its label (value = World::colors index + 1) is drawn.
+    // A selected color: only its label (value = selectedColor + 1) is drawn.
     auto only = [&](const cv::Mat& labels) {
       if (selectedColor < 0) return labels;
       cv::Mat m = labels.clone();

@@ -30,7 +30,7 @@ struct CameraOverlayOptions {
 // The frame as RGBA (CV_8UC4, continuous) with the pixel overlays: ground truth and
 // segmentation through `models` (display colors; skipped if null), then the accepted
 // pixels: their outline blended cyan (kAcceptedAlpha), or all of them tinted if acceptedFill. selectedColor >= 0
-// (World::colors index) draws only that label. Empty if the frame has no CV_8UC3 image.
+// (label - 1 in `models`) draws only that label. Empty if the frame has no CV_8UC3 image.
 constexpr double kAcceptedAlpha = 0.7;
 cv::Mat composeCameraImage(const CameraFrameView& cam, const color::ColorModelSet* models,
                            const CameraOverlayOptions& ov, int selectedColor);

@@ -32,6 +32,15 @@ struct ColorSample {
   int label = -1;
 };
 
+// A pose hypothesis of an unknown start's bootstrap (issue 13): the chosen mode (where the
+// estimate is) or another mode the planner keeps until what it sees settles them.
+struct PoseModeView {
+  Pose2 pose;
+  std::string label;    // "chosen mode", "mode 2: 31% of the cloud", "half turn (symmetry)"
+  bool chosen = false;  // the mode the planner works under
+  bool alive = true;    // false: dropped, contradicted by what was seen
+};
+
 // Things drawn over the 3D field besides the world itself.
 struct FieldOverlay {
   std::optional<Pose2> robot;         // robot (estimated) pose marker
@@ -44,6 +53,7 @@ struct FieldOverlay {
   int selected = -1;                  // object index outlined (editor selection)
   int selectedColor = -1;             // World::colors index whose regions are outlined (-1 = none)
   int targetRegion = -1;              // World::placedRegions() index of the planner's target (-1 = none)
+  std::vector<PoseModeView> modes;    // bootstrap frames of an unknown start only (else empty)
 };
 
 // A landmark the vision front end recognised in the frame (observation box).

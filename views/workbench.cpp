@@ -11,12 +11,14 @@
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/color/stats_json.hpp"
 #include "chromaplan/color/ycbcr.hpp"
+#include "chromaplan/plan/planner.hpp"
 #include "chromaplan/run/run_outputs.hpp"
 #include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/util/errors.hpp"
 #include "chromaplan/views/gl_texture.hpp"
 #include "chromaplan/views/run/camera_stream.hpp"
 #include "chromaplan/views/run/pixel_inspector.hpp"
+#include "chromaplan/views/run/state_views.hpp"
 #include "chromaplan/views/vtk/colorspace_view.hpp"
 #include "chromaplan/views/vtk/field3d_view.hpp"
 
@@ -112,6 +114,12 @@ bool Workbench::reportFailure(const std::function<void()>& action, std::string* 
 // ---------------------------------------------------------------- run
 
 bool Workbench::startLearningRun(const LiveRunRequest& req) {
+  // As `learn --unknown-start`: a world with nothing to bootstrap from starts no doomed run.
+  if (req.unknownStart)
+    if (const std::string problem = Planner::unknownStartProblem(doc_.world()); !problem.empty()) {
+      showError("unknown start: " + problem);
+      return false;
+    }
   const bool ok = player_.startLive(doc_.world(), req);
   if (ok) {
     mapOverRun_ = false;
@@ -175,6 +183,7 @@ void Workbench::syncFieldOverlay() {
   o.highlighted = doc_.violatingObjects();
   o.selected = doc_.selected();
   o.selectedColor = doc_.selectedColor();
+  if (!showFieldModes) o.modes.clear();
   field_->setOverlay(o);
 }
 
@@ -184,6 +193,41 @@ std::shared_ptr<const color::ColorModelSet> Workbench::currentModels() const {
   if (player_.timeline()) return player_.timeline()->modelsAt(player_.frame());
   if (loadedMap_) return std::shared_ptr<const color::ColorModelSet>(loadedMap_, &loadedMap_->set);
   return nullptr;
+}
+
+bool Workbench::mapShown() const {
+  const auto set = currentModels();
+  return loadedMap_ && set.get() == &loadedMap_->set;
+}
+
+std::vector<ColorRow> Workbench::colorRows() const {
+  const World& w = doc_.world();
+  auto worldIndex = [&](const std::string& name) {
+    for (size_t i = 0; i < w.colors.size(); ++i)
+      if (w.colors[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  std::vector<ColorRow> rows;
+  if (mapShown()) {
+    // The map's own colors: a map of another world (or none) lists what it holds.
+    for (size_t k = 1; k <= loadedMap_->set.size(); ++k) {
+      const GaussianDisplay g = gaussianDisplay(loadedMap_->set, static_cast<color::Label>(k));
+      const int wi = worldIndex(g.name);
+      rows.push_back({g.name, g.rgb, wi >= 0 && w.colors[wi].background, g, std::nullopt, wi});
+    }
+    return rows;
+  }
+  const RunState& st = player_.state();
+  for (size_t i = 0; i < w.colors.size(); ++i) {
+    const ColorDef& c = w.colors[i];
+    ColorRow r{c.name, c.display, c.background, std::nullopt, std::nullopt, static_cast<int>(i)};
+    for (const GaussianDisplay& g : st.gaussians)
+      if (g.name == c.name) r.gaussian = g;
+    for (const ColorProgressView& p : st.progress)
+      if (p.name == c.name) r.progress = p;
+    rows.push_back(std::move(r));
+  }
+  return rows;
 }
 
 void Workbench::setCameraStream(std::unique_ptr<CameraStream> s) {
@@ -212,7 +256,7 @@ color::MapBundle Workbench::exportBundle() {
   } else {
     // A run: its final models (at frame 0 they are empty) unless the current frame is asked for.
     const RunTimeline* t = player_.timeline();
-    if (t && !exportCurrentFrame && t->frameCount() > 0)
+    if (t && !exportCurrentFrame_ && t->frameCount() > 0)
       if (auto last = t->modelsAt(t->frameCount() - 1)) set = last;
     bundle = color::bundleFromSet(*set);
   }
@@ -230,8 +274,8 @@ bool Workbench::exportColorMaps(const std::string& dir, std::string* message) {
     std::string m =
         "wrote " + std::to_string(written.size()) + " files to " + dir + " (" + color::mapSummary(bundle) + ")";
     if (player_.timeline() && !stream_ && !mapOverRun_)
-      m += exportCurrentFrame ? " (models at t " + std::to_string(player_.state().time).substr(0, 5) + " s)"
-                              : std::string(" (the run's final models)");
+      m += exportCurrentFrame_ ? " (models at t " + std::to_string(player_.state().time).substr(0, 5) + " s)"
+                               : std::string(" (the run's final models)");
     exportedCorrections_ = doc_.mapEditor().revision();
     for (const auto& n : notes) m += "; " + n;
     statusMessage = m;
@@ -286,10 +330,21 @@ unsigned int Workbench::cameraTexture() {
   cameraDirty_ = false;
   const auto set = currentModels();
   // With corrections painted, the frame is segmented again through the corrected map.
+  // So is a run's frame under an opened color map: its segmentation is the run's, not the map's.
   CameraFrameView cam = player_.state().camera;
-  if (!doc_.mapEditor().corrections().empty())
+  if (!doc_.mapEditor().corrections().empty() || (mapShown() && !stream_))
     if (const color::ColorMap* m = shownMap()) cam.segmentation = color::segment(*m, cam.ycbcr);
-  const cv::Mat rgba = composeCameraImage(cam, set.get(), cameraOverlay_, doc_.selectedColor());
+  // The selected world color is drawn by its label in the shown models, found by name (a
+  // map's labels need not follow the world's order); one the models lack draws nothing.
+  int selectedLabel = -1;
+  const int sel = doc_.selectedColor();
+  if (set && sel >= 0 && sel < static_cast<int>(doc_.world().colors.size())) {
+    selectedLabel = static_cast<int>(set->size());
+    for (size_t k = 1; k <= set->size(); ++k)
+      if (set->at(static_cast<color::Label>(k)).name == doc_.world().colors[sel].name)
+        selectedLabel = static_cast<int>(k) - 1;
+  }
+  const cv::Mat rgba = composeCameraImage(cam, set.get(), cameraOverlay_, selectedLabel);
   return cameraTex_->upload(rgba.data, img.cols, img.rows, true);
 }
 

@@ -64,6 +64,18 @@ struct RecentFile {
   std::string path;  // absolute
 };
 
+// One row of the Colors table: a color of the world, or of the color map when that is
+// what is shown (File > Open color map, --map without a world), so the table lists the
+// same colors as the Camera segmentation and Export use.
+struct ColorRow {
+  std::string name;
+  Rgb rgb{128, 128, 128};
+  bool background = false;
+  std::optional<GaussianDisplay> gaussian;    // none: not scheduled
+  std::optional<ColorProgressView> progress;  // a run's turn of this color
+  int worldColor = -1;                        // World::colors index of that name (selection), -1: none
+};
+
 // A PNG of the framebuffer (or a panel of it) the executable writes after rendering.
 struct ScreenshotRequest {
   std::string path;
@@ -109,7 +121,8 @@ class Workbench {
   const std::vector<RecentFile>& recentFiles() const { return recent_; }
   bool openRecent(size_t index);
   static constexpr size_t kMaxRecent = 8;
-  // Settings kept in the ini file ([Chromaplan][Settings]: Recent=, Tiled=): read at start,
+  // Settings kept in the ini file ([Chromaplan][Settings]: Recent=, Tiled=,
+  // ExportCurrentFrame=): read at start,
   // and `onSettings` is given the lines whenever they change.
   void applySettings(const std::vector<std::string>& lines);
   std::vector<std::string> settingsLines() const;
@@ -123,10 +136,14 @@ class Workbench {
   // Runs the enabled item "MENU/LABEL" (a trailing "..." may be left out); false and
   // *error if there is none or it is disabled.
   bool runMenuAction(const std::string& path, std::string* error);
+  // Where the menu header "MENU" or the item "MENU/LABEL" was drawn in the last frame that
+  // drew it (window pixels); a driver outside the app clicks there (the xdotool test).
+  std::optional<PanelRect> menuItemRect(const std::string& path) const;
 
-  // ---- layout: tiled panels (placed from the layout every frame, so none buries another)
-  // or free windows (placed once, then the user's); View > Reset layout places and shows
-  // the layout's panels again and tiles them.
+  // ---- layout: tiled panels (placed from the layout at start, when the window or UI scale
+  // changes and on Reset layout, so none buries another; a panel moved in between stays) or
+  // free windows (placed once, then the user's); View > Reset layout places and shows the
+  // layout's panels again and tiles them.
   bool tiled() const { return tiled_; }
   void setTiled(bool on);
   void resetLayout();
@@ -139,6 +156,11 @@ class Workbench {
   void openRunDialog() { runDialog_ = true; }
   // Color models at the current frame (run) or of the loaded map (camera stream).
   std::shared_ptr<const color::ColorModelSet> currentModels() const;
+  // The loaded color map's models are the ones shown (not a run's).
+  bool mapShown() const;
+  // The Colors table's rows: the shown map's colors (with its Gaussians) when mapShown(),
+  // else the world's colors with the run's Gaussians and progress at the current frame.
+  std::vector<ColorRow> colorRows() const;
 
   // ---- live camera stream (--camera) and a loaded color map (--map)
   void setCameraStream(std::unique_ptr<CameraStream> s);
@@ -166,8 +188,10 @@ class Workbench {
 
   // ---- export (Export panel): atomic writes, refuses to overwrite unless asked.
   // The directory defaults to DIR/STEM_export next to the world or log opened (absolute);
-  // the models are the run's final ones unless exportCurrentFrame.
-  bool exportCurrentFrame = false;
+  // the models are the run's final ones unless exportCurrentFrame() (Export's "current
+  // frame", kept in the ini file like the layout choice).
+  bool exportCurrentFrame() const { return exportCurrentFrame_; }
+  void setExportCurrentFrame(bool on);
   static std::string exportDirFor(const std::string& file);
   void setExportDir(const std::string& dir);
   // The Camera panel's frame at native size: FILE_raw.png (the image) and FILE_labels.png
@@ -227,6 +251,7 @@ class Workbench {
   std::optional<Projection> colorSpacePlane;
   std::array<int, kProjectionCount> planeSlice{128, 128, 128};
   bool showFieldLegend = true;     // Field 3D: the marker legend
+  bool showFieldModes = true;      // Field 3D: an unknown start's pose modes while bootstrapping
   bool showTimelineEvents = true;  // Run control: the event ticks under the slider
   void invalidateCamera() { cameraDirty_ = true; }
   std::string statusMessage;
@@ -266,6 +291,7 @@ class Workbench {
   std::unique_ptr<CameraStream> stream_;
   std::shared_ptr<const color::MapBundle> loadedMap_;
   char exportDir_[1024] = {0};
+  bool exportCurrentFrame_ = false;
   uint64_t exportedCorrections_ = 0;  // mapEditor().revision() at the last export
   bool mapOverRun_ = false;           // File > Open color map: its models are shown, not the run's
   std::optional<ScreenshotRequest> screenshot_;
@@ -302,7 +328,9 @@ class Workbench {
   RecentFile::Kind dialogKind_ = RecentFile::Kind::World;
   bool dialogSave_ = false;
   std::vector<RecentFile> recent_;
+  std::vector<std::pair<std::string, PanelRect>> menuRects_;  // menuItemRect(): path, rect
   bool tiled_ = true, resetLayout_ = false;
+  std::optional<std::array<PanelRect, static_cast<int>(Panel::Count)>> tiledRects_;  // rects_ when last tiled
   bool openPrompt_ = false;
   bool quitConfirmed_ = false;
   std::string shownModal_, modalAnswer_;

@@ -173,6 +173,7 @@ void Workbench::applySettings(const std::vector<std::string>& lines) {
   recent_.clear();
   for (const std::string& l : lines) {
     if (l.rfind("Tiled=", 0) == 0) tiled_ = l.substr(6) != "0";
+    if (l.rfind("ExportCurrentFrame=", 0) == 0) exportCurrentFrame_ = l.substr(19) == "1";
     if (l.rfind("Recent=", 0) != 0 || recent_.size() >= kMaxRecent) continue;
     // Recent=KIND PATH
     const std::string v = l.substr(7);
@@ -184,7 +185,8 @@ void Workbench::applySettings(const std::vector<std::string>& lines) {
 }
 
 std::vector<std::string> Workbench::settingsLines() const {
-  std::vector<std::string> out{std::string("Tiled=") + (tiled_ ? "1" : "0")};
+  std::vector<std::string> out{std::string("Tiled=") + (tiled_ ? "1" : "0"),
+                               std::string("ExportCurrentFrame=") + (exportCurrentFrame_ ? "1" : "0")};
   for (const RecentFile& r : recent_) out.push_back(std::string("Recent=") + kindName(r.kind) + " " + r.path);
   return out;
 }
@@ -198,6 +200,12 @@ void Workbench::settingsChanged() {
 std::string Workbench::exportDirFor(const std::string& file) {
   const fs::path a = absolutePath(file);
   return (a.parent_path() / (a.stem().string() + "_export")).string();
+}
+
+void Workbench::setExportCurrentFrame(bool on) {
+  if (on == exportCurrentFrame_) return;
+  exportCurrentFrame_ = on;
+  settingsChanged();
 }
 
 void Workbench::setExportDir(const std::string& dir) {

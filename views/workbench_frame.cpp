@@ -99,6 +99,7 @@ void Workbench::drawRunDialog() {
     ImGui::EndCombo();
   }
   ImGui::Checkbox("recovery (beyond the paper)", &req.recovery);
+  ImGui::Checkbox("unknown start (the planner is not told the start pose)", &req.unknownStart);
   ImGui::SetNextItemWidth(320);
   ImGui::InputText("run log (optional)", runLogBuf_, sizeof runLogBuf_);
   if (!doc_.violations().empty())
@@ -205,6 +206,7 @@ void Workbench::drawModals() {
 
 void Workbench::setTiled(bool on) {
   tiled_ = on;
+  tiledRects_.reset();  // tiling turned on places the panels at once
   settingsChanged();
 }
 
@@ -250,9 +252,19 @@ void Workbench::drawFrame() {
   if (opt_.menuBar) drawMenuBar();
   syncFieldOverlay();
   placePanels();
-  // Tiled (the default) and snapshots: every frame at the layout's place, so no panel buries
-  // another and a resized window re-tiles. Free windows: placed once, or again after Reset layout.
-  const ImGuiCond cond = opt_.fixedLayout || tiled_ || resetLayout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  // Tiled (the default): the panels are put at the layout's places at start, whenever those
+  // change (a resized window, another UI scale) and on Reset layout or Tile panels, so none
+  // buries another; in between a panel the user moves stays where it is put (placing it every
+  // frame overrode every move and imgui.ini). Free windows: placed once, or again after Reset
+  // layout. Snapshots: every frame.
+  auto sameRects = [](const auto& a, const auto& b) {
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].w != b[i].w || a[i].h != b[i].h) return false;
+    return true;
+  };
+  const bool retile = tiled_ && (resetLayout_ || !tiledRects_ || !sameRects(*tiledRects_, rects_));
+  const ImGuiCond cond = opt_.fixedLayout || retile || resetLayout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  if (tiled_) tiledRects_ = rects_;
   resetLayout_ = false;
   for (const PanelSpec& s : panelTable()) {
     if (!visible(s.panel)) continue;

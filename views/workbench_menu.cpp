@@ -58,7 +58,9 @@ std::vector<MenuAction> Workbench::menuActions() {
   }
   sep("View");
   add("View", "Tile panels", [this] { setTiled(!tiled_); })->checked = tiled_;
-  m.back().tooltip = "on: the panels keep the layout's places, so none covers another; off: free windows";
+  m.back().tooltip =
+      "on: the panels are put at the layout's places at start, when the window or UI scale changes and on Reset "
+      "layout, so none covers another (one you move stays until then); off: free windows";
   add("View", "Reset layout", [this] { resetLayout(); });
   sep("View");
   add(
@@ -115,7 +117,24 @@ bool Workbench::runMenuAction(const std::string& path, std::string* error) {
   return false;
 }
 
+std::optional<PanelRect> Workbench::menuItemRect(const std::string& path) const {
+  for (const auto& [p, r] : menuRects_)
+    if (p == path) return r;
+  return std::nullopt;
+}
+
 void Workbench::drawMenus(const std::vector<MenuAction>& items) {
+  // Each drawn header and item's rectangle replaces the one kept from an earlier frame.
+  auto keepRect = [this](const std::string& path) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const PanelRect r{a.x, a.y, b.x - a.x, b.y - a.y};
+    for (auto& [p, old] : menuRects_)
+      if (p == path) {
+        old = r;
+        return;
+      }
+    menuRects_.emplace_back(path, r);
+  };
   // Items are grouped by menu in order; a submenu ("File/Recent files") opens inside its parent.
   std::string top, sub;
   bool topOpen = false, subOpen = false;
@@ -137,6 +156,7 @@ void Workbench::drawMenus(const std::vector<MenuAction>& items) {
       closeTop();
       top = t;
       topOpen = ImGui::BeginMenu(t.c_str());
+      if (!topOpen) keepRect(t);  // once open, the last item is the menu's window, not its header
     }
     if (!topOpen) continue;
     if (s != sub) {
@@ -153,6 +173,7 @@ void Workbench::drawMenus(const std::vector<MenuAction>& items) {
                         a.enabled) &&
         a.run)
       a.run();
+    keepRect(a.menu + "/" + a.label);
     if (!a.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", a.tooltip.c_str());
   }
   closeTop();

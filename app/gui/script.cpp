@@ -5,6 +5,7 @@
 #include <imgui_internal.h>
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/color_model.hpp"
+#include "chromaplan/util/atomic_file.hpp"
 #include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
 #include "chromaplan/views/imgui_session.hpp"
@@ -46,6 +48,12 @@ double number(const std::string& t) {
 }
 uint64_t seed(const std::string& t) {
   return valueOf(cli::parseU64(t), t);
+}
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+bool popupOpen() {
+  return ImGui::GetCurrentContext()->OpenPopupStack.Size > 0;
 }
 long vtkRenders(views::Workbench& wb) {
   return wb.field().renderCount() + wb.colorSpace().renderCount();
@@ -109,6 +117,20 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
   if (wait_ > 0) {
     --wait_;
     return true;
+  }
+  if (waitFor_ != WaitFor::None) {
+    const bool met = waitFor_ == WaitFor::Modal   ? wb.shownModal() == waitTitle_
+                     : waitFor_ == WaitFor::Popup ? popupOpen()
+                                                  : false;
+    if (!met && nowSeconds() < waitUntil_) return true;
+    if (!met && waitFor_ != WaitFor::Time) {
+      failed_ = true;
+      error_ = path_ + ": timed out waiting for " +
+               (waitFor_ == WaitFor::Modal ? "the modal '" + waitTitle_ + "' (shown: '" + wb.shownModal() + "')"
+                                           : std::string("a menu or popup to open"));
+      return false;
+    }
+    waitFor_ = WaitFor::None;
   }
   for (auto k = held_.rbegin(); k != held_.rend(); ++k) ctx_->injectKey(*k, false);
   held_.clear();
@@ -229,9 +251,29 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (!ctx_) return fail("no window to click in");
         ctx_->injectClick(number(w[1]), number(w[2]));
         return true;  // the button is down for one frame
+      } else if ((c == "signal" && w.size() >= 3) || (c == "signal-menu" && w.size() >= 3)) {
+        // For a driver outside the app (tests/snapshot/xdotool_driver.sh): "N ACTION..." in FILE.
+        std::string what = rest(w, 2);
+        if (c == "signal-menu") {
+          const auto r = wb.menuItemRect(what);
+          if (!r) return fail("the menu item '" + what + "' was not drawn in the last frame");
+          what = "click " + std::to_string(static_cast<int>(r->x + r->w / 2)) + " " +
+                 std::to_string(static_cast<int>(r->y + r->h / 2));
+        }
+        writeFileAtomic(w[1], std::to_string(++signals_) + " " + what + "\n");
+        return true;
+      } else if (c == "wait-modal" && w.size() >= 3) {
+        waitFor_ = WaitFor::Modal;
+        waitTitle_ = rest(w, 2);
+        waitUntil_ = nowSeconds() + number(w[1]);
+        return true;
+      } else if ((c == "wait-popup" || c == "wait-seconds") && need(2)) {
+        waitFor_ = c == "wait-popup" ? WaitFor::Popup : WaitFor::Time;
+        waitUntil_ = nowSeconds() + number(w[1]);
+        return true;
       } else if (c == "expect-popup" && need(2)) {
         // Any menu, popup or modal open (ImGui's popup stack, kept between frames).
-        const bool open = ImGui::GetCurrentContext()->OpenPopupStack.Size > 0;
+        const bool open = popupOpen();
         if (open != (w[1] == "on"))
           return fail(std::string("expect-popup ") + w[1] + ": it is " + (open ? "on" : "off"));
       } else if (c == "press" && w.size() >= 2) {
@@ -364,6 +406,17 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         std::string names;
         for (const auto& col : doc.world().colors) names += (names.empty() ? "" : ",") + col.name;
         if (names != w[1]) return fail("the colors are '" + names + "', expected '" + w[1] + "'");
+      } else if (c == "expect-table-colors" && need(2)) {
+        // The Colors table's rows (Workbench::colorRows, what the panel draws).
+        std::string names;
+        for (const auto& r : wb.colorRows()) names += (names.empty() ? "" : ",") + r.name;
+        if (names != w[1]) return fail("the Colors table lists '" + names + "', expected '" + w[1] + "'");
+      } else if (c == "expect-table-count" && need(3)) {
+        // A row's N column (pixels in the color's Gaussian); `-` for a color with no Gaussian.
+        std::string got = "no row";
+        for (const auto& r : wb.colorRows())
+          if (r.name == w[1]) got = r.gaussian ? std::to_string(r.gaussian->samples) : "-";
+        if (got != w[2]) return fail("the Colors table's N of " + w[1] + " is " + got + ", expected " + w[2]);
       } else if (c == "expect-objects" && need(2)) {
         if (static_cast<long>(doc.world().objects.size()) != integer(w[1]))
           return fail("the world has " + std::to_string(doc.world().objects.size()) + " objects, expected " + w[1]);
@@ -402,7 +455,10 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (std::string(wb.exportDirBuffer()) != w[1])
           return fail("the export directory is '" + std::string(wb.exportDirBuffer()) + "'");
       } else if (c == "export-current-frame" && need(2)) {
-        wb.exportCurrentFrame = w[1] == "on";
+        wb.setExportCurrentFrame(w[1] == "on");
+      } else if (c == "expect-export-current-frame" && need(2)) {
+        if (wb.exportCurrentFrame() != (w[1] == "on"))
+          return fail(std::string("\"current frame\" is ") + (wb.exportCurrentFrame() ? "on" : "off"));
       } else if (c == "expect-png" && need(4)) {
         const cv::Mat img = cv::imread(w[1], cv::IMREAD_UNCHANGED);
         if (img.empty()) return fail("no PNG " + w[1]);

@@ -16,13 +16,19 @@
 //   open-image PATH (File > Open image...) | select X Y W H (image pixels, as a click or drag)
 //   correct COLOR|remove (the selection: add to COLOR, or remove from the map; one undo step)
 //   expect-label X Y COLOR|none | expect-label-not X Y COLOR|none (the pixel in the shown map)
-//   expect-corrections N
+//   expect-corrections N | expect-table-colors A,B,... | expect-table-count COLOR N|- (the Colors table)
+//   export-current-frame on|off | expect-export-current-frame on|off (Export's "current frame")
 //   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
 //   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)
 //   colorspace-view 3d|cbcr|ycb|ycr | colorspace-full-cube on|off | colorspace-sigma 1|2|3 on|off
 //   expect-colorspace-box full|fitted (the Color space panel's radio buttons, buttons and toggles)
 //   mark-renders | expect-renders none|some|N (VTK view renders since mark-renders, all views)
 //   render-every-frame on|off (the behaviour before rendering on demand)
+//   signal FILE ACTION... | signal-menu FILE MENU[/ITEM] (for a driver outside the app, e.g.
+//     xdotool: FILE gets "N ACTION..." or "N click X Y" at the centre of that menu item as last
+//     drawn, N counting up; written atomically)
+//   wait-modal SECONDS TITLE... | wait-popup SECONDS (frames pass until the modal / a menu or
+//     popup is open; fails after SECONDS) | wait-seconds SECONDS (frames pass meanwhile)
 //   fail TEXT...
 // Blank lines and lines starting with '#' are ignored. Any failure ends the app with exit code 1.
 #pragma once
@@ -68,6 +74,11 @@ class Script {
   long rendersAtMark_ = 0;
   int wait_ = 0;
   bool waitRun_ = false;
+  // wait-modal / wait-popup / wait-seconds: what is waited for and until when (steady clock, s).
+  enum class WaitFor { None, Modal, Popup, Time } waitFor_ = WaitFor::None;
+  std::string waitTitle_;
+  double waitUntil_ = 0;
+  int signals_ = 0;
   bool failed_ = false, quit_ = false;
   std::string error_;
 };

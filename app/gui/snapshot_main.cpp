@@ -2,9 +2,9 @@
 // server) and writes a PNG atomically. Deterministic: fixed layout, no imgui.ini,
 // fixed frame time, no wall-clock text, and a run is a pure function of (world, seed).
 //
-//   chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]
+//   chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N | --modes]
 //                       [--view all|field|camera|colorspace[-cbcr|-ycb|-ycr]|editor|run|export] [--size WxH]
-//                       [--seed N] [--illumination NAME] [--no-recovery] [--no-run]
+//                       [--seed N] [--illumination NAME] [--no-recovery] [--no-run] [--unknown-start] [--no-modes]
 //                       [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR] [--map-slice V]
 //                       [--full-cube] [--shells 1,2,3] [--mouse X,Y] --out FILE.png
 //
@@ -39,16 +39,19 @@
 namespace {
 
 const char kUsage[] =
-    "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N]\n"
+    "usage: chromaplan-snapshot WORLD|LOG [--at TIME | --after-color C | --learning C | --end | --frame N | --modes]\n"
     "                           [--view all|field|camera|colorspace[-cbcr|-ycb|-ycr]|editor|run|export]\n"
     "                           [--size WxH]"
-    "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run]\n"
+    "                           [--seed N] [--illumination NAME] [--no-recovery] [--no-run] [--unknown-start] "
+    "[--no-modes]\n"
     "                           [--world WORLD] [--top-down] [--select ID] [--select-color C] [--export DIR]\n"
     "                           [--accepted-fill] [--map-slice V] [--correct X,Y,W,H=COLOR|remove] [--inspect X,Y]\n"
     "                           [--full-cube] [--shells 1,2,3] [--no-field-guides] [--no-event-ticks]\n"
     "                           [--mouse X,Y] --out FILE.png\n"
     "  --no-field-guides: Field 3D without its grid and legend; --no-event-ticks: no ticks under the timeline\n"
-    "  --mouse X,Y: the mouse at window pixel X,Y (hover: tick tooltips, the field cursor's x/y, color space)\n";
+    "  --mouse X,Y: the mouse at window pixel X,Y (hover: tick tooltips, the field cursor's x/y, color space)\n"
+    "  --unknown-start: the run as learn --unknown-start; --modes: the middle frame showing its bootstrap pose modes;\n"
+    "  --no-modes: Field 3D without them\n";
 
 struct Options {
   std::string world, view = "all", out, afterColor, select, selectColor, learning, worldOpt, illumination, exportDir,
@@ -67,6 +70,7 @@ struct Options {
   uint64_t seed = 1;
   int mapSlice = -1;
   bool topDown = false, noRun = false, recovery = true, help = false, acceptedFill = false;
+  bool unknownStart = false, modes = false, noModes = false;
   bool noFieldGuides = false, noEventTicks = false;
 };
 
@@ -91,7 +95,8 @@ Options parse(int argc, char** argv) {
       std::vector<std::string>(argv + 1, argv + argc),
       {"view", "out", "frame", "after-color", "select", "select-color", "at", "map-slice", "export", "learning",
        "world", "illumination", "seed", "size", "correct", "inspect", "mouse", "shells"},
-      {"end", "no-recovery", "no-run", "top-down", "full-cube", "accepted-fill", "no-field-guides", "no-event-ticks"});
+      {"end", "no-recovery", "no-run", "top-down", "full-cube", "accepted-fill", "no-field-guides", "no-event-ticks",
+       "unknown-start", "modes", "no-modes"});
   Options o;
   o.help = args.wantsHelp();
   if (o.help) return o;
@@ -114,6 +119,9 @@ Options parse(int argc, char** argv) {
   o.frame = args.getInt("frame", 0);
   if (o.frame < 0) throw UsageError("option --frame expects a frame number >= 0, got '" + *args.get("frame") + "'");
   o.end = args.has("end");
+  o.unknownStart = args.has("unknown-start");
+  o.modes = args.has("modes");
+  o.noModes = args.has("no-modes");
   if (args.has("at")) {
     o.at = args.getDouble("at", 0);
     o.atText = *args.get("at");
@@ -180,6 +188,10 @@ int resolveFrame(const cp::views::Workbench& wb, const Options& a) {
   if (!a.learning.empty()) return t->frameLearning(a.learning);
   if (a.at) return t->frameAtTime(*a.at);
   if (a.end) return t->frameCount() - 1;
+  if (a.modes) {
+    const auto* rr = dynamic_cast<const cp::views::RecordedRun*>(t);
+    return rr ? rr->frameShowingModes() : -1;
+  }
   return static_cast<int>(std::min<long>(a.frame, t->frameCount() - 1));
 }
 
@@ -187,6 +199,7 @@ std::string describeFrame(const Options& a) {
   if (!a.afterColor.empty()) return "after " + a.afterColor;
   if (!a.learning.empty()) return "learning " + a.learning;
   if (a.at) return "at " + a.atText + " s";
+  if (a.modes) return "bootstrap modes";
   return a.end ? "end" : std::to_string(a.frame);
 }
 
@@ -224,6 +237,7 @@ int main(int argc, char** argv) {
         req.seed = a.seed;
         req.illumination = a.illumination;
         req.recovery = a.recovery;
+        req.unknownStart = a.unknownStart;
         wb.player().request() = req;
         wb.player().setTimeline(cp::views::recordLearningRun(wb.world(), req));
       }
@@ -234,6 +248,12 @@ int main(int argc, char** argv) {
                       rr->imageCount(), rr->memoryBytes() / 1e6);
       }
       const int frame = resolveFrame(wb, a);
+      if (frame < 0 && a.modes) {
+        std::fprintf(stderr,
+                     "chromaplan-snapshot: --modes: the run shows no bootstrap pose modes (a known start, "
+                     "or a fix with one mode)\n");
+        return 1;
+      }
       if (frame < 0) {
         std::fprintf(stderr, "chromaplan-snapshot: color '%s' was not %s in the run\n",
                      (a.afterColor.empty() ? a.learning : a.afterColor).c_str(),
@@ -247,6 +267,7 @@ int main(int argc, char** argv) {
         wb.showFieldLegend = false;
       }
       if (a.noEventTicks) wb.showTimelineEvents = false;
+      if (a.noModes) wb.showFieldModes = false;
       wb.cameraOverlay().acceptedFill = a.acceptedFill;  // the Camera panel's "fill" box
       if (a.plane) {
         wb.colorSpacePlane = a.plane;
@@ -272,7 +293,7 @@ int main(int argc, char** argv) {
       if (a.inspect) wb.inspectedPixel = a.inspect;
       // The snapshot exports the chosen frame's models, and shows a relative directory so
       // that the pixels do not depend on where the tree is checked out.
-      wb.exportCurrentFrame = true;
+      wb.setExportCurrentFrame(true);
       std::snprintf(wb.exportDirBuffer(), wb.exportDirBufferSize(), "%s",
                     a.exportDir.empty() ? "export" : a.exportDir.c_str());
       if (!a.exportDir.empty()) {

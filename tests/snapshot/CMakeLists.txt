@@ -130,6 +130,11 @@ chromaplan_add_snapshot_test(NAME field_cursor       WORLD worlds/default.json V
 chromaplan_add_snapshot_test(NAME negative_no_cursor WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_cursor.png EXPECT_DIFFERENT ARGS --top-down --learning blue)
 chromaplan_add_snapshot_test(NAME field_grid_legend  WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_grid_legend.png ARGS --top-down --learning blue)
 chromaplan_add_snapshot_test(NAME negative_no_field_guides WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_grid_legend.png EXPECT_DIFFERENT ARGS --top-down --learning blue --no-field-guides)
+# Issue 13 item 4: an unknown start's bootstrap, top-down, at the middle of the frames that
+# show its pose modes (the chosen one green, the others amber, dropped grey, each labelled,
+# with legend entries); without them (--no-modes) the picture must differ.
+chromaplan_add_snapshot_test(NAME field_bootstrap_modes WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_bootstrap_modes.png ARGS --unknown-start --modes --top-down)
+chromaplan_add_snapshot_test(NAME negative_no_modes  WORLD worlds/default.json VIEW field SIZE 640x480  BASELINE field_bootstrap_modes.png EXPECT_DIFFERENT ARGS --unknown-start --modes --top-down --no-modes)
 
 chromaplan_add_snapshot_test(NAME negative_other_world WORLD worlds/swapped_pink_blue.json VIEW field SIZE 640x480 BASELINE field_default.png EXPECT_DIFFERENT)
 chromaplan_add_snapshot_test(NAME negative_3x3_block   WORLD worlds/default.json VIEW field SIZE 640x480 BASELINE field_default.png PERTURB)
@@ -170,6 +175,7 @@ chromaplan_add_usage_test(snapshot_unknown       chromaplan-snapshot 2 "unknown 
 chromaplan_add_usage_test(snapshot_no_out        chromaplan-snapshot 2 "--out" ${w})
 chromaplan_add_usage_test(snapshot_two_worlds    chromaplan-snapshot 2 "expected one WORLD or LOG" ${w} ${w} --out ${o})
 chromaplan_add_usage_test(snapshot_help          chromaplan-snapshot 0 "usage: chromaplan-snapshot" --help)
+chromaplan_add_usage_test(snapshot_modes_known   chromaplan-snapshot 1 "--modes: the run shows no bootstrap pose modes" ${w} --modes --out ${o})
 chromaplan_add_usage_test(snapshot_correct       chromaplan-snapshot 2 "option --correct expects X,Y,W,H=COLOR" ${w} --correct 1,2,3=pink --out ${o})
 chromaplan_add_usage_test(snapshot_correct_empty chromaplan-snapshot 2 "option --correct expects" ${w} --correct 1,2,0,4=pink --out ${o})
 chromaplan_add_usage_test(snapshot_inspect       chromaplan-snapshot 2 "option --inspect expects X,Y, got '1,x'" ${w} --inspect 1,x --out ${o})
@@ -239,12 +245,24 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_open_log_map none LOG)
   chromaplan_add_gui_test(gui_recent_files recent-ini ARGS --ini @OUTDIR@/gui_recent_files.ini)
   chromaplan_add_gui_test(gui_export_defaults export-final)
+  chromaplan_add_gui_test(gui_export_current_frame export-frame-ini ARGS --no-run --ini @OUTDIR@/gui_export_current_frame.ini)
   chromaplan_add_gui_test(gui_camera_map_only none LOG
                           ARGS --camera @SOURCE_DIR@/assets/samples/static-default/frames
                                --map @OUTDIR@/gui_camera_map_only.cpmap)
+  chromaplan_add_gui_test(gui_map_colors screenshot LOG)
   chromaplan_add_gui_test(gui_layout none)
   chromaplan_add_gui_test(gui_menu_actions none)
   chromaplan_add_gui_test(gui_quit_corrections none)
+  # Issue 11 item 4: Ctrl+R, Run > Run learning... and Ctrl+Q as real X events (xdotool), not
+  # GLFW callbacks. Skipped (not passed) when xdotool is missing.
+  add_test(NAME views.gui_xdotool_keys
+    COMMAND ${CMAKE_COMMAND} -DGUI=$<TARGET_FILE:chromaplan-gui>
+            -DSCRIPT_IN=${CMAKE_CURRENT_SOURCE_DIR}/gui_xdotool_keys.script.in
+            -DDRIVER=${CMAKE_CURRENT_SOURCE_DIR}/xdotool_driver.sh
+            -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DNAME=gui_xdotool_keys
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_xdotool_test.cmake)
+  set_tests_properties(views.gui_xdotool_keys PROPERTIES LABELS views TIMEOUT 180
+                       SKIP_REGULAR_EXPRESSION "SKIP: xdotool is not installed")
   # Issue 11 item 2: the Color space panel's full cube, sigma toggles and projections, rendered on demand.
   chromaplan_add_gui_test(gui_colorspace none)
   # Issue 11 item 3: Home/End go to the first/last frame, [ and ] change the speed (0.25x..4x).

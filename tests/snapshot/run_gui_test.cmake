@@ -1,7 +1,7 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, CHROMAPLAN (the CLI), SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
 #            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections|
-#            recent-ini|export-final),
+#            recent-ini|export-final|export-frame-ini),
 #            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
@@ -126,6 +126,28 @@ elseif(CHECK STREQUAL "ui-scale-ini")
   file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "the second start (scale from the ini file) exited with ${rc}")
+  endif()
+elseif(CHECK STREQUAL "export-frame-ini")
+  # "current frame" ticked is saved; the next start has it ticked, and unticking it is saved too.
+  file(READ "${OUTDIR}/${NAME}.ini" ini)
+  if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\n[^[]*ExportCurrentFrame=1\n")
+    message(FATAL_ERROR "${NAME}.ini has no ExportCurrentFrame=1:\n${ini}")
+  endif()
+  file(WRITE "${OUTDIR}/${NAME}.again.script"
+       "frames 2\nexpect-export-current-frame on\nexport-current-frame off\nframes 2\nquit\n")
+  execute_process(
+    COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
+            sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 800x600
+            --script "${OUTDIR}/${NAME}.again.script" --ini "${OUTDIR}/${NAME}.ini"
+    OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the second start (\"current frame\" from the ini file) exited with ${rc}")
+  endif()
+  file(READ "${OUTDIR}/${NAME}.ini" ini)
+  if(NOT ini MATCHES "ExportCurrentFrame=0\n")
+    message(FATAL_ERROR "${NAME}.ini did not save ExportCurrentFrame=0 after unticking:\n${ini}")
   endif()
 elseif(CHECK STREQUAL "recent-ini")
   # The recent files are saved: the world opened last first, the missing one dropped.

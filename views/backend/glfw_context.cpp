@@ -59,11 +59,23 @@ class GlfwContext final : public RenderContext {
   const char* name() const override { return "glfw"; }
   bool headless() const override { return false; }
   void makeCurrent() override { glfwMakeContextCurrent(win_); }
-  void initImGuiPlatform() override { ImGui_ImplGlfw_InitForOpenGL(win_, true); }
+  void initImGuiPlatform() override {
+    ImGui_ImplGlfw_InitForOpenGL(win_, true);
+    // In front of the backend's key callback (it chains to none: ours was not set before).
+    glfwSetKeyCallback(win_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+      static_cast<GlfwContext*>(glfwGetWindowUserPointer(w))->onKey(key, scancode, action, mods);
+    });
+  }
   void shutdownImGuiPlatform() override { ImGui_ImplGlfw_Shutdown(); }
   void newImGuiFrame() override { ImGui_ImplGlfw_NewFrame(); }
-  void pollEvents() override { glfwPollEvents(); }
-  void waitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
+  void pollEvents() override {
+    releaseDeferredKeys();
+    glfwPollEvents();
+  }
+  void waitEvents(double seconds) override {
+    releaseDeferredKeys();
+    glfwWaitEventsTimeout(seconds);
+  }
   bool takeDamage() override { return std::exchange(damaged_, false); }
   bool shouldClose() const override { return glfwWindowShouldClose(win_); }
   void requestClose() override { glfwSetWindowShouldClose(win_, GLFW_TRUE); }
@@ -105,6 +117,35 @@ class GlfwContext final : public RenderContext {
   }
 
  private:
+  // ImGui 1.86's GLFW backend keeps only whether a key is down (io.KeysDown), no queue of
+  // events: a key pressed and released within one poll, as xdotool and fast typists do
+  // (a few ms apart), was never seen down by a frame, so Ctrl+R opened nothing and Ctrl+Q
+  // did not quit. Releases that follow a press in the same poll wait for the next poll:
+  // one frame sees every key of the chord down.
+  void onKey(int key, int scancode, int action, int mods) {
+    const auto deferred = std::find_if(deferred_.begin(), deferred_.end(), [&](const Key& k) { return k.key == key; });
+    // Every release after a press in the same poll waits, in order: xdotool's Ctrl+R is Ctrl
+    // down, R down, Ctrl up, R up, and the frame that sees R down must see Ctrl down too.
+    if (action == GLFW_RELEASE && (!pressedThisPoll_.empty() || !deferred_.empty())) {
+      if (deferred == deferred_.end()) deferred_.push_back({key, scancode, mods});
+      return;
+    }
+    if (action == GLFW_PRESS) {
+      pressedThisPoll_.insert(key);
+      if (deferred != deferred_.end()) {  // pressed again before its release was delivered: still down
+        deferred_.erase(deferred);
+        return;
+      }
+    }
+    ImGui_ImplGlfw_KeyCallback(win_, key, scancode, action, mods);
+  }
+  void releaseDeferredKeys() {
+    pressedThisPoll_.clear();
+    const std::vector<Key> keys = std::exchange(deferred_, {});
+    for (const Key& k : keys) ImGui_ImplGlfw_KeyCallback(win_, k.key, k.scancode, GLFW_RELEASE, k.mods);
+    if (!keys.empty()) damaged_ = true;  // the next frame must run, to see the release
+  }
+
   // GLFW_SCALE_TO_MONITOR multiplies the requested size by the content scale: 1600x900 at
   // 2x asks for 3200x1800 screen pixels, more than a 1600x900 screen. Fit the window,
   // decorations included, into the primary monitor's work area (without panels and docks).
@@ -146,6 +187,11 @@ class GlfwContext final : public RenderContext {
   }
 
   std::set<int> held_;
+  struct Key {
+    int key, scancode, mods;
+  };
+  std::vector<Key> deferred_;      // releases held back until the next poll (onKey)
+  std::set<int> pressedThisPoll_;  // keys pressed since the last poll began
   GLFWwindow* win_ = nullptr;
   int iconSizes_ = 0;
   bool damaged_ = true;

@@ -150,13 +150,18 @@ void drawColorsTablePanel(Workbench& wb) {
     ImGui::End();
     return;
   }
-  const World& w = wb.world();
-  const auto& gs = wb.runState().gaussians;
-  const auto& prog = wb.runState().progress;
+  // The shown map's colors when a color map is shown, else the world's (Workbench::colorRows).
+  const std::vector<ColorRow> rows = wb.colorRows();
+  const bool mapShown = wb.mapShown();
   ImGui::Text("corrections: %zu", wb.correctionCount());
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("map corrections painted in the Camera panel's pixel inspector (and those of a loaded map)");
-  const float plotH = wb.timeline() ? std::max(110.0f, ImGui::GetContentRegionAvail().y * 0.45f) : 0.0f;
+  if (mapShown) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("colors of the opened color map");
+  }
+  // The plot is the run's history: not the map's.
+  const float plotH = wb.timeline() && !mapShown ? std::max(110.0f, ImGui::GetContentRegionAvail().y * 0.45f) : 0.0f;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_SizingStretchProp;
   if (ImGui::BeginTable("colors", 5, flags, ImVec2(0, ImGui::GetContentRegionAvail().y - plotH))) {
@@ -167,25 +172,23 @@ void drawColorsTablePanel(Workbench& wb) {
     ImGui::TableSetupColumn("N");
     ImGui::TableSetupColumn("State");
     ImGui::TableHeadersRow();
-    for (int ci = 0; ci < static_cast<int>(w.colors.size()); ++ci) {
-      const ColorDef& c = w.colors[ci];
-      const GaussianDisplay* g = nullptr;
-      const ColorProgressView* p = nullptr;
-      for (size_t i = 0; i < gs.size(); ++i)
-        if (gs[i].name == c.name) g = &gs[i];
-      for (const auto& x : prog)
-        if (x.name == c.name) p = &x;
+    for (size_t ri = 0; ri < rows.size(); ++ri) {
+      const ColorRow& c = rows[ri];
+      const GaussianDisplay* g = c.gaussian ? &*c.gaussian : nullptr;
+      const ColorProgressView* p = c.progress ? &*c.progress : nullptr;
       ImGui::TableNextRow();
       if (p && p->active) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(70, 70, 30, 255));
       ImGui::TableNextColumn();
-      ImGui::ColorButton(("##" + c.name).c_str(),
-                         ImVec4(c.display[0] / 255.f, c.display[1] / 255.f, c.display[2] / 255.f, 1),
+      ImGui::ColorButton(("##" + c.name).c_str(), ImVec4(c.rgb[0] / 255.f, c.rgb[1] / 255.f, c.rgb[2] / 255.f, 1),
                          ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
       ImGui::SameLine();
-      // Clicking a row selects the color in every panel (again: deselects).
-      const bool sel = wb.document().selectedColor() == ci;
-      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns))
-        wb.document().selectColor(sel ? -1 : ci);
+      // Clicking a row selects the color in every panel (again: deselects); a map's color
+      // the world does not have cannot be selected.
+      const bool sel = c.worldColor >= 0 && wb.document().selectedColor() == c.worldColor;
+      ImGui::PushID(static_cast<int>(ri));
+      if (ImGui::Selectable(c.name.c_str(), sel, ImGuiSelectableFlags_SpanAllColumns) && c.worldColor >= 0)
+        wb.document().selectColor(sel ? -1 : c.worldColor);
+      ImGui::PopID();
       ImGui::TableNextColumn();
       // Narrow columns cut these off: the whole value is in a tooltip then.
       char cell[96];

@@ -76,11 +76,12 @@ void drawExportPanel(Workbench& wb) {
   if (!have) {
     ImGui::TextDisabled("nothing to export yet: run learning or open a log / color map");
   } else if (wb.timeline()) {
-    ImGui::Checkbox("current frame", &wb.exportCurrentFrame);
+    bool current = wb.exportCurrentFrame();
+    if (ImGui::Checkbox("current frame", &current)) wb.setExportCurrentFrame(current);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("export the models at the shown frame instead of the run's final ones");
     ImGui::SameLine();
-    if (wb.exportCurrentFrame)
+    if (wb.exportCurrentFrame())
       ImGui::TextDisabled("models at frame %d (t %.2f s)", wb.frame(), wb.runState().time);
     else
       ImGui::TextDisabled("the run's final models");

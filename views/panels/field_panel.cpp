@@ -1,6 +1,7 @@
 // Field 3D panel: the Field3D VTK view as an image, a toolbar and object dragging
-// in the top-down view (undoable); over the image a legend of the markers drawn and,
-// while hovered, the field x/y in metres under the cursor.
+// in the top-down view (undoable); over the image a legend of the markers drawn, the
+// labels of an unknown start's pose modes while bootstrapping and, while hovered, the
+// field x/y in metres under the cursor.
 #include <imgui.h>
 
 #include <algorithm>
@@ -81,6 +82,18 @@ void drawCursorReadout(const Field3DView& view, ImVec2 o, ImVec2 size) {
   dl->AddText(p, IM_COL32(235, 235, 235, 255), buf);
 }
 
+// An unknown start's pose modes while bootstrapping: each one's label above its marker.
+void drawModeLabels(const Field3DView& view, ImVec2 o) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (const auto& l : view.modeLabels()) {
+    const ImVec2 ts = ImGui::CalcTextSize(l.text.c_str());
+    const ImVec2 p(o.x + l.at.x - ts.x / 2, o.y + l.at.y - ts.y - 4);
+    dl->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + ts.x + 3, p.y + ts.y + 1), IM_COL32(15, 15, 20, 200),
+                      3.0f);
+    dl->AddText(p, col(l.rgb), l.text.c_str());
+  }
+}
+
 }  // namespace
 
 void drawFieldPanel(Workbench& wb) {
@@ -108,6 +121,7 @@ void drawFieldPanel(Workbench& wb) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const bool hovered = view.drawImGui(avail, true);
   const ImVec2 shown(std::max(avail.x, 8.0f), std::max(avail.y, 8.0f));  // as drawImGui sizes it
+  drawModeLabels(view, origin);
   if (wb.showFieldLegend) drawLegend(view, origin, shown);
   if (hovered) drawCursorReadout(view, origin, shown);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include "chromaplan/perception/model_projection.hpp"
 #include "chromaplan/stream/run_log.hpp"
 #include "chromaplan/util/errors.hpp"
+#include "chromaplan/util/math.hpp"
 #include "chromaplan/views/run/state_views.hpp"
 #include "chromaplan/views/run/timeline_events.hpp"
 #include "chromaplan/world/world_io.hpp"
@@ -39,6 +41,37 @@ bool showsTarget(PlannerPhase p) {
 
 }  // namespace
 
+namespace {
+// The bootstrap's pose hypotheses once the first fix is taken (read, never changed): the
+// chosen mode is where the estimate is; each other one is where the same robot would be
+// under it (ModeHypothesis::toThis applied to the estimate).
+void captureModes(const BootstrapState& b, RecordedFrame& r) {
+  if (b.hypotheses.empty()) return;
+  r.modes.push_back({r.estimate, "chosen mode", true, true});
+  char buf[96];
+  for (size_t i = 0; i < b.hypotheses.size(); ++i) {
+    const ModeHypothesis& h = b.hypotheses[i];
+    if (h.symmetry)
+      std::snprintf(buf, sizeof buf, "mode %zu: %+.0f deg (symmetry)", i + 2, h.toThis.dtheta * 180 / kPi);
+    else
+      std::snprintf(buf, sizeof buf, "mode %zu: %.0f%% of the cloud", i + 2, 100 * h.weightAtFix);
+    std::string label = buf;
+    if (!h.alive) label += ", dropped";
+    r.modes.push_back({h.toThis.apply(r.estimate), label, false, h.alive});
+  }
+}
+}  // namespace
+
+int RecordedRun::frameShowingModes() const {
+  int first = -1, last = -1;
+  for (const RecordedFrame& f : frames_)
+    if (!f.modes.empty()) {
+      if (first < 0) first = f.index;
+      last = f.index;
+    }
+  return first < 0 ? -1 : (first + last) / 2;
+}
+
 RecordedRun::RecordedRun(const World& world, const RecorderOptions& opt)
     : world_(world), opt_(opt), regions_(world.placedRegions()) {
   paletteToSchedule_.assign(world_.colors.size(), -1);
@@ -61,6 +94,7 @@ void RecordedRun::capture(const Frame& f, const Planner& p) {
   const size_t step = std::max<size_t>(1, (parts.size() + opt_.maxParticles - 1) / std::max(1, opt_.maxParticles));
   for (size_t i = 0; i < parts.size(); i += step) r.particles.push_back(parts[i].pose);
   r.phase = s.phase;
+  if (s.phase == PlannerPhase::Bootstrap) captureModes(p.bootstrap(), r);
   r.colorIndex = s.colorIndex;
   r.orderIndex = s.orderIndex;
   r.recoveries = s.recoveries;
@@ -299,6 +333,7 @@ RunState RecordedRun::state(int frame) const {
   }
   o.path = r.path;
   o.particles = r.particles;
+  o.modes = r.modes;
   for (int i = 0; i <= frame; i += 3)
     o.trajectory.push_back(frames_[i].truth ? *frames_[i].truth : frames_[i].estimate);
 
@@ -372,6 +407,7 @@ std::unique_ptr<RecordedRun> recordLearningRun(const World& world, const LiveRun
   opt.sim.seed = req.seed;
   opt.sim.illumination = req.illumination;
   opt.planner.recovery = req.recovery;
+  opt.planner.unknownStart = req.unknownStart;
   opt.maxRobotTime = req.maxRobotTime;
   opt.logPath = req.logPath;
   opt.interrupt = cancel;
@@ -389,9 +425,9 @@ std::unique_ptr<RecordedRun> recordLearningRun(const World& world, const LiveRun
   const std::string illum = world.illumination(req.illumination).name;  // InputError if unknown
   run->result = runLearning(world, opt);
   run->finish();
-  run->setDescription(describeRun(
-      "learning run", world, run->result,
-      "seed " + std::to_string(req.seed) + ", illumination " + illum + ", recovery " + (req.recovery ? "on" : "off")));
+  run->setDescription(describeRun("learning run", world, run->result,
+                                  "seed " + std::to_string(req.seed) + ", illumination " + illum + ", recovery " +
+                                      (req.recovery ? "on" : "off") + (req.unknownStart ? ", unknown start" : "")));
   if (progress) progress(1.0f, "done");
   return run;
 }
@@ -417,7 +453,8 @@ std::unique_ptr<RecordedRun> recordReplay(const World& world, const std::string&
   run->result = replayLearning(world, logPath, opt);
   run->finish();
   std::string extraText = "log " + std::filesystem::path(logPath).filename().string() + ", seed " +
-                          std::to_string(logged.seed) + ", recovery " + (logged.recovery ? "on" : "off");
+                          std::to_string(logged.seed) + ", recovery " + (logged.recovery ? "on" : "off") +
+                          (logged.unknownStart ? ", unknown start" : "");
   if (run->loggedEvents() > 0)
     extraText += run->logMismatches() == 0
                      ? ", matches the logged planner state"

@@ -34,6 +34,7 @@ struct RecordedFrame {
   std::optional<Pose2> truth;
   Pose2 estimate;
   std::vector<Pose2> particles;
+  std::vector<PoseModeView> modes;  // the bootstrap's pose hypotheses (Bootstrap phase only)
   PlannerPhase phase = PlannerPhase::SelectColor;
   int colorIndex = -1;  // palette index
   int orderIndex = 0;
@@ -89,6 +90,8 @@ class RecordedRun final : public RunTimeline {
 
   const World& world() const { return world_; }
   const std::vector<RecordedFrame>& frames() const { return frames_; }
+  // The middle frame of those that show the bootstrap's pose modes (-1: none; a known start).
+  int frameShowingModes() const;
   size_t imageCount() const { return images_.size(); }
   size_t memoryBytes() const;
   int logMismatches() const { return logMismatches_; }
@@ -118,6 +121,7 @@ struct LiveRunRequest {
   uint64_t seed = 1;
   std::string illumination;  // empty = the world's first
   bool recovery = true;
+  bool unknownStart = false;  // learn --unknown-start: the planner is not told the start pose
   double maxRobotTime = 420;
   std::string logPath;  // optional: also record a run log
 };

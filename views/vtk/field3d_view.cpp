@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "chromaplan/util/math.hpp"
 #include "chromaplan/views/vtk/vtk_geometry.hpp"
 
 namespace cp::views {
@@ -26,9 +27,12 @@ constexpr Rgb kTarget{230, 60, 230};
 constexpr Rgb kPath{255, 140, 0};
 constexpr Rgb kTrajectory{120, 200, 255};
 constexpr Rgb kParticle{255, 90, 90};
-constexpr Rgb kGrid{96, 96, 104};         // every 0.5 m
-constexpr Rgb kGridMetre{140, 140, 150};  // every metre, and the axes through the centre
-constexpr double kGridZ = 0.003;          // above the carpet and lines, below footprints (0.004+)
+constexpr Rgb kModeChosen{90, 255, 120};    // bootstrap: the chosen pose mode
+constexpr Rgb kMode{255, 215, 60};          // ... another mode still open
+constexpr Rgb kModeDropped{130, 130, 135};  // ... one that what was seen contradicted
+constexpr Rgb kGrid{96, 96, 104};           // every 0.5 m
+constexpr Rgb kGridMetre{140, 140, 150};    // every metre, and the axes through the centre
+constexpr double kGridZ = 0.003;            // above the carpet and lines, below footprints (0.004+)
 
 Eigen::Vector3d ground(double x, double y, double z = 0) {
   return {x, y, z};
@@ -61,6 +65,14 @@ void poseMarker(ColoredGeometry& g, const Pose2& p, const Rgb& c, double len, do
 bool samePose(const Pose2& a, const Pose2& b) {
   return a.x == b.x && a.y == b.y && a.theta == b.theta;
 }
+bool sameModes(const std::vector<PoseModeView>& a, const std::vector<PoseModeView>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const PoseModeView& x, const PoseModeView& y) {
+    return samePose(x.pose, y.pose) && x.label == y.label && x.chosen == y.chosen && x.alive == y.alive;
+  });
+}
+Rgb modeColor(const PoseModeView& m) {
+  return m.chosen ? kModeChosen : m.alive ? kMode : kModeDropped;
+}
 bool samePoses(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), samePose);
 }
@@ -72,7 +84,7 @@ bool sameOverlay(const FieldOverlay& a, const FieldOverlay& b) {
   return samePose(a.robot, b.robot) && samePose(a.robotTruth, b.robotTruth) && samePose(a.target, b.target) &&
          a.path == b.path && samePoses(a.trajectory, b.trajectory) && samePoses(a.particles, b.particles) &&
          a.highlighted == b.highlighted && a.selected == b.selected && a.selectedColor == b.selectedColor &&
-         a.targetRegion == b.targetRegion;
+         a.targetRegion == b.targetRegion && sameModes(a.modes, b.modes);
 }
 
 Rgb tint(const Rgb& a, const Rgb& b, double t) {
@@ -158,6 +170,18 @@ std::vector<Field3DView::LegendEntry> Field3DView::legend() const {
   if (!overlay_.highlighted.empty()) l.push_back({S::Box, kRed, "constraint violation"});
   if (overlay_.selected >= 0) l.push_back({S::Box, kSelected, "selected object"});
   if (overlay_.selectedColor >= 0) l.push_back({S::Box, kSelectedColor, "selected color's regions"});
+  // Bootstrap of an unknown start: one entry per kind of pose mode drawn.
+  for (const bool chosen : {true, false})
+    for (const bool alive : {true, false}) {
+      bool any = false;
+      for (const auto& m : overlay_.modes) any |= m.chosen == chosen && m.alive == alive;
+      if (!any) continue;
+      const PoseModeView kind{{}, "", chosen, alive};
+      l.push_back({S::Outline, modeColor(kind),
+                   chosen  ? "chosen pose mode"
+                   : alive ? "other pose mode (open)"
+                           : "pose mode dropped"});
+    }
   if (gridVisible()) l.push_back({S::Grid, kGridMetre, "grid 0.5 m"});
   return l;
 }
@@ -312,6 +336,17 @@ void Field3DView::rebuild(const Eigen::Vector3d& eye) {
   if (overlay_.target) poseMarker(ov, *overlay_.target, kTarget, 0.3, 0.2, false);
   if (overlay_.robotTruth) poseMarker(ov, *overlay_.robotTruth, kRobotTruth, 0.3, 0.2, false);
   poseMarker(ov, overlay_.robot.value_or(world_.start), kRobot, 0.3, 0.2, true);
+  // The bootstrap's pose modes: a larger outlined prism in a ring, so the chosen one still
+  // shows around the estimate's solid marker (their labels are drawn by the panel, modeLabels()).
+  for (const auto& m : overlay_.modes) {
+    const Rgb c = modeColor(m);
+    poseMarker(ov, m.pose, c, 0.45, 0.32, false);
+    std::vector<Eigen::Vector3d> ring;
+    for (int k = 0; k < 32; ++k)
+      ring.push_back(
+          ground(m.pose.x + 0.34 * std::cos(k * 2 * kPi / 32), m.pose.y + 0.34 * std::sin(k * 2 * kPi / 32), 0.025));
+    ov.polyline(ring, c, true);
+  }
   for (const auto& p : overlay_.particles) parts.vertex(ground(p.x, p.y, 0.03), kParticle);
   ov.assign(overlayGeom_);
   parts.assign(particles_);
@@ -324,6 +359,22 @@ Eigen::Vector2d Field3DView::imageToGround(ImVec2 p) const {
   ren_->GetWorldPoint(w);
   if (w[3] != 0) return {w[0] / w[3], w[1] / w[3]};
   return {w[0], w[1]};
+}
+
+std::vector<Field3DView::ModeLabel> Field3DView::modeLabels() const {
+  std::vector<ModeLabel> out;
+  if (width() <= 0 || height() <= 0) return out;
+  for (const auto& m : overlay_.modes) {
+    ren_->SetWorldPoint(m.pose.x, m.pose.y, 0.35, 1.0);
+    ren_->WorldToDisplay();
+    double d[3];
+    ren_->GetDisplayPoint(d);
+    if (d[2] < 0 || d[2] > 1) continue;  // behind the camera or clipped
+    const ImVec2 at(static_cast<float>(d[0]), static_cast<float>(height() - d[1]));
+    if (at.x < 0 || at.y < 0 || at.x >= width() || at.y >= height()) continue;
+    out.push_back({at, m.label, modeColor(m)});
+  }
+  return out;
 }
 
 std::optional<Eigen::Vector2d> Field3DView::groundAt(ImVec2 p) const {

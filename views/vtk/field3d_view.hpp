@@ -1,6 +1,7 @@
 // Field3D: the world model as a 3D scene - carpet, lines, walls, goals, beacons and
 // every other object as flat colored quads (World::placedRegions), plus the robot,
-// target pose, planned path, trajectory and particles, over a 0.5 m metric grid.
+// target pose, planned path, trajectory and particles (and an unknown start's pose
+// modes while bootstrapping), over a 0.5 m metric grid.
 // Orbit/pan/zoom with the mouse; top-down toggle (orthographic) in which objects can
 // be dragged. legend() names the markers drawn; groundAt() gives the cursor's field x/y.
 #pragma once
@@ -52,6 +53,15 @@ class Field3DView : public VtkTextureView {
     std::string label;
   };
   std::vector<LegendEntry> legend() const;
+  // Where each of the overlay's pose modes (unknown start's bootstrap) is in the last
+  // render (image pixels, top-left origin, just above the marker), with its label; modes
+  // off the image are left out.
+  struct ModeLabel {
+    ImVec2 at;
+    std::string text;
+    Rgb rgb;
+  };
+  std::vector<ModeLabel> modeLabels() const;
   static constexpr double kGridStep = 0.5;  // metres between grid lines
   bool gridVisible() const;
   void setGridVisible(bool on);
