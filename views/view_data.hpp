@@ -36,7 +36,7 @@ struct ColorSample {
 // estimate is) or another mode the planner keeps until what it sees settles them.
 struct PoseModeView {
   Pose2 pose;
-  std::string label;    // "chosen mode", "mode 2: 31% of the cloud", "half turn (symmetry)"
+  std::string label;    // "chosen mode", "mode 2: likelihood 0.31 x chosen", "mode 3: +180 deg (symmetry)"
   bool chosen = false;  // the mode the planner works under
   bool alive = true;    // false: dropped, contradicted by what was seen
 };

@@ -165,17 +165,29 @@ void Workbench::applyState() {
   const RunState& state = player_.state();
   const World& world = doc_.world();
   const int selectedColor = doc_.selectedColor();
-  // Samples and ellipsoids index state.gaussians: find the selected color there by name.
+  // An opened color map over a run is what is shown: its Gaussians, and the frame's pixels
+  // labelled by it (a stream's frames are segmented by the map already).
+  std::vector<GaussianDisplay> gaussians = state.gaussians;
+  std::vector<ColorSample> samples = state.samples;
+  if (mapShown() && !stream_) {
+    gaussians.clear();
+    for (size_t k = 1; k <= loadedMap_->set.size(); ++k)
+      gaussians.push_back(gaussianDisplay(loadedMap_->set, static_cast<color::Label>(k)));
+    const cv::Mat& img = state.camera.ycbcr;
+    if (const color::ColorMap* m = shownMap(); m && img.type() == CV_8UC3)
+      samples = colorSamples(img, color::segment(*m, img), 4, [](int l) { return l > 0 ? l - 1 : -1; });
+  }
+  // Samples and ellipsoids index `gaussians`: find the selected color there by name.
   int highlight = -1;
   if (selectedColor >= 0 && selectedColor < static_cast<int>(world.colors.size()))
-    for (size_t i = 0; i < state.gaussians.size(); ++i)
-      if (state.gaussians[i].name == world.colors[selectedColor].name) highlight = static_cast<int>(i);
+    for (size_t i = 0; i < gaussians.size(); ++i)
+      if (gaussians[i].name == world.colors[selectedColor].name) highlight = static_cast<int>(i);
   // -2: a color is selected but has no Gaussian (not scheduled): every sample is dimmed.
   colorSpace_->setHighlight(selectedColor < 0 ? -1 : (highlight >= 0 ? highlight : -2));
-  colorSpace_->setGaussians(state.gaussians);
+  colorSpace_->setGaussians(gaussians);
   std::vector<Rgb> palette;
-  for (const auto& g : state.gaussians) palette.push_back(g.rgb);
-  colorSpace_->setSamples(state.samples, palette);
+  for (const auto& g : gaussians) palette.push_back(g.rgb);
+  colorSpace_->setSamples(samples, palette);
 }
 
 void Workbench::syncFieldOverlay() {

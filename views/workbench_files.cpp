@@ -116,7 +116,7 @@ bool Workbench::openColorMap(const std::string& path, std::string* error) {
         auto map = std::make_shared<color::MapBundle>(color::loadCpmap(path));
         setMapBundle(map);
         mapOverRun_ = true;
-        cameraDirty_ = true;
+        applyState();  // the Color space shows the map's Gaussians (and marks the camera dirty)
         // Without a world of its own (or with the map's world only) the colors are the map's.
         if (doc_.path().empty()) showWithoutWorld(map);
         statusMessage = "opened color map " + path + " (" + color::mapSummary(*map) + ")";

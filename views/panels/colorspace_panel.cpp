@@ -52,8 +52,8 @@ void drawColorSpacePanel(Workbench& wb) {
   if (ImGui::Button("Reset view")) view.resetCamera();
   ImGui::SameLine();
   int learnt = 0;
-  for (const auto& g : wb.runState().gaussians) learnt += g.samples > 0;
-  ImGui::TextDisabled("%zu samples, %d Gaussians", wb.runState().samples.size(), learnt);
+  for (const auto& g : view.gaussians()) learnt += g.samples > 0;  // the run's, or an opened map's
+  ImGui::TextDisabled("%zu samples, %d Gaussians", view.sampleCount(), learnt);
   const ImVec2 o = ImGui::GetCursorScreenPos();
   const bool hovered = view.drawImGui(ImGui::GetContentRegionAvail(), true);
   view.drawOverlay(o, hovered);

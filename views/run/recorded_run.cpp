@@ -54,7 +54,8 @@ void captureModes(const BootstrapState& b, RecordedFrame& r) {
     if (h.symmetry)
       std::snprintf(buf, sizeof buf, "mode %zu: %+.0f deg (symmetry)", i + 2, h.toThis.dtheta * 180 / kPi);
     else
-      std::snprintf(buf, sizeof buf, "mode %zu: %.0f%% of the cloud", i + 2, 100 * h.weightAtFix);
+      // weightAtFix: the line likelihood at the fix relative to the chosen mode's (1 = as likely).
+      std::snprintf(buf, sizeof buf, "mode %zu: likelihood %.2f x chosen", i + 2, h.weightAtFix);
     std::string label = buf;
     if (!h.alive) label += ", dropped";
     r.modes.push_back({h.toThis.apply(r.estimate), label, false, h.alive});

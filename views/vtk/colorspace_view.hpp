@@ -27,6 +27,7 @@ class ColorSpaceView : public VtkTextureView {
   void setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette);
   void setGaussians(const std::vector<GaussianDisplay>& g);
   const std::vector<GaussianDisplay>& gaussians() const { return gaussians_; }
+  size_t sampleCount() const { return sampleData_.size(); }
   // Emphasised label (index into the Gaussians / sample palette): its ellipsoid and
   // samples keep their colors, all others are dimmed. -1 = none (default); any other
   // negative value dims everything. Applies to the ellipsoids and the next setSamples.
