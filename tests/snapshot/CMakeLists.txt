@@ -255,14 +255,8 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_quit_corrections none)
   # Issue 11 item 4: Ctrl+R, Run > Run learning... and Ctrl+Q as real X events (xdotool), not
   # GLFW callbacks. Skipped (not passed) when xdotool is missing.
-  add_test(NAME views.gui_xdotool_keys
-    COMMAND ${CMAKE_COMMAND} -DGUI=$<TARGET_FILE:chromaplan-gui>
-            -DSCRIPT_IN=${CMAKE_CURRENT_SOURCE_DIR}/gui_xdotool_keys.script.in
-            -DDRIVER=${CMAKE_CURRENT_SOURCE_DIR}/xdotool_driver.sh
-            -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DNAME=gui_xdotool_keys
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_xdotool_test.cmake)
-  set_tests_properties(views.gui_xdotool_keys PROPERTIES LABELS views TIMEOUT 180
-                       SKIP_REGULAR_EXPRESSION "SKIP: xdotool is not installed")
+  chromaplan_add_gui_test(gui_xdotool_keys xdotool SIZE 1280x720)
+  set_tests_properties(views.gui_xdotool_keys PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: xdotool is not installed")
   # Issue 11 item 2: the Color space panel's full cube, sigma toggles and projections, rendered on demand.
   chromaplan_add_gui_test(gui_colorspace none)
   # Issue 11 item 3: Home/End go to the first/last frame, [ and ] change the speed (0.25x..4x).

@@ -1,7 +1,7 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, CHROMAPLAN (the CLI), SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
 #            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections|
-#            recent-ini|export-final|export-frame-ini),
+#            recent-ini|export-final|export-frame-ini|xdotool: real X events, tests/snapshot/xdotool_driver.sh),
 #            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
@@ -20,8 +20,22 @@ endif()
 string(REPLACE "|" ";" extra "${ARGS}")
 string(CONFIGURE "${extra}" extra @ONLY)
 set(ENV{XDG_CONFIG_HOME} "${OUTDIR}/xdg")
+set(rc_file "${OUTDIR}/${NAME}.exit-code")
+file(REMOVE "${rc_file}")
+# The shell between xvfb-run and the GUI (see below), or for CHECK xdotool the driver that
+# sends real X key and mouse events while the script runs (xdotool_driver.sh).
+set(launch sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}")
 if(CHECK STREQUAL "benchmark")
   set(args --benchmark-frames 60)
+elseif(CHECK STREQUAL "xdotool")
+  find_program(XDOTOOL xdotool)
+  if(NOT XDOTOOL)  # reported as skipped (SKIP_REGULAR_EXPRESSION), never as passed
+    message("SKIP: xdotool is not installed (Debian package xdotool, scripts/install-deps.sh): "
+            "real X key events cannot be sent")
+    return()
+  endif()
+  set(launch sh "${script_dir}/xdotool_driver.sh" "${GUI}" "${script}" "${OUTDIR}/${NAME}.step" "${rc_file}")
+  set(args)
 else()
   set(args --script "${script}")
 endif()
@@ -30,11 +44,8 @@ list(APPEND args ${extra})
 # cleaning up temporary directory") after the GUI has exited cleanly, which made CI fail on a
 # test whose GUI did exactly what was expected. So the GUI's status is written to a file by a
 # shell between xvfb-run and the GUI, and that status is the one the checks below read.
-set(rc_file "${OUTDIR}/${NAME}.exit-code")
-file(REMOVE "${rc_file}")
 execute_process(
-  COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
-          sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size ${SIZE} ${args}
+  COMMAND xvfb-run -a -s "-screen 0 1600x900x24" ${launch} --size ${SIZE} ${args}
   RESULT_VARIABLE xvfb_rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT EXISTS "${rc_file}")
@@ -44,6 +55,20 @@ file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
 if(NOT xvfb_rc EQUAL rc)
   message(STATUS "xvfb-run exited with ${xvfb_rc}; chromaplan-gui exited with ${rc}")
 endif()
+# A second start with SCRIPT_TEXT and the ini file the first one wrote; WHAT names it on failure.
+function(start_again script_text what)
+  file(WRITE "${OUTDIR}/${NAME}.again.script" "${script_text}")
+  execute_process(
+    COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
+            sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 800x600
+            --script "${OUTDIR}/${NAME}.again.script" --ini "${OUTDIR}/${NAME}.ini"
+    OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the second start (${what} from the ini file) exited with ${rc}")
+  endif()
+endfunction()
 if(CHECK STREQUAL "script-error")
   if(NOT rc EQUAL 1 OR NOT err MATCHES "${NAME}.script:3: '2x' is not a number")
     message(FATAL_ERROR "expected exit 1 and the bad number named, got exit ${rc}")
@@ -116,38 +141,24 @@ elseif(CHECK STREQUAL "ui-scale-ini")
   if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\nUiScale=2\\.000")
     message(FATAL_ERROR "${NAME}.ini has no UiScale=2.000:\n${ini}")
   endif()
-  file(WRITE "${OUTDIR}/${NAME}.again.script" "frames 3\nexpect-ui-scale 2\nquit\n")
-  execute_process(
-    COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
-            sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 800x600
-            --script "${OUTDIR}/${NAME}.again.script" --ini "${OUTDIR}/${NAME}.ini"
-    OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message("${out}${err}")
-  file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "the second start (scale from the ini file) exited with ${rc}")
-  endif()
+  start_again("frames 3\nexpect-ui-scale 2\nquit\n" "scale")
 elseif(CHECK STREQUAL "export-frame-ini")
   # "current frame" ticked is saved; the next start has it ticked, and unticking it is saved too.
   file(READ "${OUTDIR}/${NAME}.ini" ini)
   if(NOT ini MATCHES "\\[Chromaplan\\]\\[Settings\\]\n[^[]*ExportCurrentFrame=1\n")
     message(FATAL_ERROR "${NAME}.ini has no ExportCurrentFrame=1:\n${ini}")
   endif()
-  file(WRITE "${OUTDIR}/${NAME}.again.script"
-       "frames 2\nexpect-export-current-frame on\nexport-current-frame off\nframes 2\nquit\n")
-  execute_process(
-    COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
-            sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}" --size 800x600
-            --script "${OUTDIR}/${NAME}.again.script" --ini "${OUTDIR}/${NAME}.ini"
-    OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message("${out}${err}")
-  file(STRINGS "${rc_file}" rc LIMIT_COUNT 1)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "the second start (\"current frame\" from the ini file) exited with ${rc}")
-  endif()
+  start_again("frames 2\nexpect-export-current-frame on\nexport-current-frame off\nframes 2\nquit\n"
+              "\"current frame\"")
   file(READ "${OUTDIR}/${NAME}.ini" ini)
   if(NOT ini MATCHES "ExportCurrentFrame=0\n")
     message(FATAL_ERROR "${NAME}.ini did not save ExportCurrentFrame=0 after unticking:\n${ini}")
+  endif()
+elseif(CHECK STREQUAL "xdotool")
+  # Ctrl+Q ends the script's run (exit 0 checked above): the script fails if the app is still
+  # there after it, and here the driver must have sent it.
+  if(NOT out MATCHES "xdotool_driver: key ctrl\\+q")
+    message(FATAL_ERROR "the script never asked for Ctrl+Q")
   endif()
 elseif(CHECK STREQUAL "recent-ini")
   # The recent files are saved: the world opened last first, the missing one dropped.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs inside xvfb-run (tests/snapshot/run_xdotool_test.cmake):
+# Runs inside xvfb-run (tests/snapshot/run_gui_test.cmake, CHECK xdotool):
 #   xdotool_driver.sh GUI SCRIPT STEP_FILE RC_FILE [more chromaplan-gui arguments...]
 # starts chromaplan-gui with --script SCRIPT and performs each action the script signals in
 # STEP_FILE ("N key CHORD" or "N click X Y", script command `signal` / `signal-menu`) with

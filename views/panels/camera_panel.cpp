@@ -192,7 +192,11 @@ void drawCameraPanel(Workbench& wb) {
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float textH = 5 * ImGui::GetFrameHeightWithSpacing();
-  const float scale = std::max(0.1f, std::min(avail.x / cam.ycbcr.cols, (avail.y - textH) / cam.ycbcr.rows));
+  // Fit the image above the text, but never below its native size while the panel is wide
+  // enough: in a short panel the text scrolls instead (at 1280x720 the tiled Camera panel
+  // showed the 208x160 frame as a 68x52 thumbnail nobody could read).
+  const float fit = std::min(avail.x / cam.ycbcr.cols, (avail.y - textH) / cam.ycbcr.rows);
+  const float scale = std::max({0.1f, fit, std::min(1.0f, avail.x / cam.ycbcr.cols)});
   const ImVec2 size(cam.ycbcr.cols * scale, cam.ycbcr.rows * scale);
   const ImVec2 o = ImGui::GetCursorScreenPos();
   imageOpaque(tex, size, false);
