@@ -61,6 +61,7 @@ void Workbench::setWorld(const World& w, const std::string& path) {
 }
 
 void Workbench::worldReplaced() {
+  noWorldRects_.reset();  // a world: the layout's places again (showWithoutWorld sets its own after this)
   field_->resetCamera();
   player_.reset();
   runRevision_.reset();
@@ -225,14 +226,16 @@ std::vector<ColorRow> Workbench::colorRows() const {
     for (size_t k = 1; k <= loadedMap_->set.size(); ++k) {
       const GaussianDisplay g = gaussianDisplay(loadedMap_->set, static_cast<color::Label>(k));
       const int wi = worldIndex(g.name);
-      rows.push_back({g.name, g.rgb, wi >= 0 && w.colors[wi].background, g, std::nullopt, wi});
+      rows.push_back({g.name, g.rgb, wi >= 0 && w.colors[wi].background, true, g, std::nullopt, wi});
     }
     return rows;
   }
   const RunState& st = player_.state();
   for (size_t i = 0; i < w.colors.size(); ++i) {
     const ColorDef& c = w.colors[i];
-    ColorRow r{c.name, c.display, c.background, std::nullopt, std::nullopt, static_cast<int>(i)};
+    const auto& sched = w.schedule.colors;
+    const bool scheduled = std::find(sched.begin(), sched.end(), c.name) != sched.end();
+    ColorRow r{c.name, c.display, c.background, scheduled, std::nullopt, std::nullopt, static_cast<int>(i)};
     for (const GaussianDisplay& g : st.gaussians)
       if (g.name == c.name) r.gaussian = g;
     for (const ColorProgressView& p : st.progress)

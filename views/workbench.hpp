@@ -71,7 +71,8 @@ struct ColorRow {
   std::string name;
   Rgb rgb{128, 128, 128};
   bool background = false;
-  std::optional<GaussianDisplay> gaussian;    // none: not scheduled
+  bool scheduled = false;                     // in the world's schedule (learnt by a run)
+  std::optional<GaussianDisplay> gaussian;    // none: not scheduled, or no run yet
   std::optional<ColorProgressView> progress;  // a run's turn of this color
   int worldColor = -1;                        // World::colors index of that name (selection), -1: none
 };
@@ -331,6 +332,7 @@ class Workbench {
   std::vector<std::pair<std::string, PanelRect>> menuRects_;  // menuItemRect(): path, rect
   bool tiled_ = true, resetLayout_ = false;
   std::optional<std::array<PanelRect, static_cast<int>(Panel::Count)>> tiledRects_;  // rects_ when last tiled
+  std::optional<PanelRects> noWorldRects_;  // showWithoutWorld(): the four panels fill the window
   bool openPrompt_ = false;
   bool quitConfirmed_ = false;
   std::string shownModal_, modalAnswer_;

@@ -144,6 +144,14 @@ void Workbench::showWithoutWorld(const std::shared_ptr<const color::MapBundle>& 
   setWorld(w, "");
   for (const Panel p : {Panel::Field, Panel::WorldEditor, Panel::RunControl}) visible(p) = false;
   visible(Panel::Camera) = visible(Panel::ColorsTable) = true;
+  // The layout's places of the panels left would leave two thirds of the window empty and the
+  // camera small: the camera and its colors on the left, color space and export on the right.
+  PanelRects r{};
+  r[static_cast<size_t>(Panel::Camera)] = {0.0f, 0.0f, 0.6f, 0.62f};
+  r[static_cast<size_t>(Panel::ColorsTable)] = {0.0f, 0.62f, 0.6f, 0.38f};
+  r[static_cast<size_t>(Panel::ColorSpace)] = {0.6f, 0.0f, 0.4f, 0.62f};
+  r[static_cast<size_t>(Panel::Export)] = {0.6f, 0.62f, 0.4f, 0.38f};
+  noWorldRects_ = r;
 }
 
 void Workbench::addRecent(Kind kind, const std::string& path) {

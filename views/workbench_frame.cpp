@@ -224,9 +224,9 @@ void Workbench::placePanels() {
   // bar yet, and a first-use layout would be saved under it.
   const float mb = opt_.menuBar ? ImGui::GetFrameHeight() : 0.0f;
   const float W = vp->Size.x, H = vp->Size.y - mb, X = vp->Pos.x, Y = vp->Pos.y + mb;
+  const std::optional<PanelRects>& custom = noWorldRects_ ? noWorldRects_ : opt_.rects;
   for (const PanelSpec& s : panelTable()) {
-    const PanelRect& f =
-        opt_.rects ? (*opt_.rects)[static_cast<size_t>(s.panel)] : s.rects[static_cast<size_t>(opt_.layout)];
+    const PanelRect& f = custom ? (*custom)[static_cast<size_t>(s.panel)] : s.rects[static_cast<size_t>(opt_.layout)];
     if (f.shown())
       rects_[static_cast<int>(s.panel)] = {std::floor(X + W * f.x), std::floor(Y + H * f.y), std::floor(W * f.w),
                                            std::floor(H * f.h)};

@@ -24,7 +24,8 @@ set(rc_file "${OUTDIR}/${NAME}.exit-code")
 file(REMOVE "${rc_file}")
 # The shell between xvfb-run and the GUI (see below), or for CHECK xdotool the driver that
 # sends real X key and mouse events while the script runs (xdotool_driver.sh).
-set(launch sh -c "\"$0\" \"$@\"; echo $? > \"${rc_file}\"" "${GUI}")
+# (A newline, not "; ", between the two shell commands: a ";" would split this CMake list.)
+set(launch sh -c "\"$0\" \"$@\"\necho $? > \"${rc_file}\"" "${GUI}")
 if(CHECK STREQUAL "benchmark")
   set(args --benchmark-frames 60)
 elseif(CHECK STREQUAL "xdotool")

@@ -210,8 +210,8 @@ void drawColorsTablePanel(Workbench& wb) {
       ImGui::TableNextColumn();
       if (c.background)
         ImGui::TextDisabled("background");
-      else if (!g)
-        ImGui::TextDisabled("not scheduled");
+      else if (!g)  // before any run every color is without a Gaussian: only some are not scheduled
+        ImGui::TextDisabled(c.scheduled ? "no run yet" : "not scheduled");
       else if (p && p->active)
         ImGui::TextColored(ImVec4(1, 0.9f, 0.4f, 1), "learning");
       else if (p && p->gaveUp)

@@ -111,8 +111,9 @@ void drawRunControlPanel(Workbench& wb) {
   } else {
     if (ImGui::Button("Run learning...")) wb.openRunDialog();
     ImGui::SameLine();
-    ImGui::TextDisabled("seed %llu%s%s", static_cast<unsigned long long>(player.request().seed),
+    ImGui::TextDisabled("seed %llu%s%s%s", static_cast<unsigned long long>(player.request().seed),
                         player.request().recovery ? ", recovery" : "",
+                        player.request().unknownStart ? ", unknown start" : "",
                         player.request().illumination.empty() ? "" : (", " + player.request().illumination).c_str());
   }
   const RunTimeline* t = player.timeline();
