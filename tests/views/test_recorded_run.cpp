@@ -127,5 +127,47 @@ TEST(RecordedRun, ReplayOfACutRunExplainsEveryColorItNeverLearnt) {
   EXPECT_FALSE(replay->result.success);
 }
 
+// Issue 13 item 4: an unknown start's pose modes are recorded on Bootstrap frames only, the
+// chosen one first at the estimate; a replay of the run's log shows the same; a known start
+// has none. Seed 3141 (development seed of this test, not used for any reported figure).
+TEST(RecordedRun, UnknownStartRecordsPoseModesOnlyWhileBootstrapping) {
+  const World w = defaultWorld();
+  auto run = std::make_unique<LoggedRun>();
+  run->dir = std::filesystem::temp_directory_path() / "chromaplan_recorded_modes";
+  std::filesystem::remove_all(run->dir);
+  std::filesystem::create_directories(run->dir);
+  run->req.seed = 3141;
+  run->req.unknownStart = true;
+  run->req.logPath = (run->dir / "run.cplog").string();
+  run->live = recordLearningRun(w, run->req);
+  const RecordedRun& r = *run->live;
+  const int mid = r.frameShowingModes();
+  ASSERT_GE(mid, 0) << "the default field is symmetric: the fix keeps at least its half-turn mode";
+  int withModes = 0;
+  for (const RecordedFrame& f : r.frames()) {
+    if (f.modes.empty()) continue;
+    ++withModes;
+    EXPECT_EQ(f.phase, PlannerPhase::Bootstrap) << "frame " << f.index;
+    ASSERT_GE(f.modes.size(), 2u);
+    EXPECT_TRUE(f.modes[0].chosen);
+    EXPECT_EQ(f.modes[0].pose.x, f.estimate.x);
+    EXPECT_EQ(f.modes[0].pose.y, f.estimate.y);
+    for (size_t i = 1; i < f.modes.size(); ++i) EXPECT_FALSE(f.modes[i].chosen);
+  }
+  EXPECT_GT(withModes, 0);
+  EXPECT_EQ(r.state(mid).field.modes.size(), r.frames()[mid].modes.size());
+  EXPECT_TRUE(r.state(r.frameCount() - 1).field.modes.empty()) << "no modes after the bootstrap";
+  // The replay steps a fresh planner over the log (unknown_start: on): the same modes.
+  const auto replay = recordReplay(w, run->req.logPath);
+  ASSERT_EQ(replay->frameShowingModes(), mid);
+  EXPECT_EQ(replay->frames()[mid].modes.size(), r.frames()[mid].modes.size());
+  EXPECT_EQ(replay->frames()[mid].modes.back().label, r.frames()[mid].modes.back().label);
+
+  LiveRunRequest known;
+  known.seed = 3141;
+  known.maxRobotTime = 5;  // a few seconds are enough to see that none is recorded
+  EXPECT_EQ(recordLearningRun(w, known)->frameShowingModes(), -1);
+}
+
 }  // namespace
 }  // namespace cp::views
