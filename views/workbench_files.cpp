@@ -116,7 +116,7 @@ bool Workbench::openColorMap(const std::string& path, std::string* error) {
         auto map = std::make_shared<color::MapBundle>(color::loadCpmap(path));
         setMapBundle(map);
         mapOverRun_ = true;
-        cameraDirty_ = true;
+        applyState();  // the Color space shows the map's Gaussians (and marks the camera dirty)
         // Without a world of its own (or with the map's world only) the colors are the map's.
         if (doc_.path().empty()) showWithoutWorld(map);
         statusMessage = "opened color map " + path + " (" + color::mapSummary(*map) + ")";
@@ -144,6 +144,14 @@ void Workbench::showWithoutWorld(const std::shared_ptr<const color::MapBundle>& 
   setWorld(w, "");
   for (const Panel p : {Panel::Field, Panel::WorldEditor, Panel::RunControl}) visible(p) = false;
   visible(Panel::Camera) = visible(Panel::ColorsTable) = true;
+  // The layout's places of the panels left would leave two thirds of the window empty and the
+  // camera small: the camera and its colors on the left, color space and export on the right.
+  PanelRects r{};
+  r[static_cast<size_t>(Panel::Camera)] = {0.0f, 0.0f, 0.6f, 0.62f};
+  r[static_cast<size_t>(Panel::ColorsTable)] = {0.0f, 0.62f, 0.6f, 0.38f};
+  r[static_cast<size_t>(Panel::ColorSpace)] = {0.6f, 0.0f, 0.4f, 0.62f};
+  r[static_cast<size_t>(Panel::Export)] = {0.6f, 0.62f, 0.4f, 0.38f};
+  noWorldRects_ = r;
 }
 
 void Workbench::addRecent(Kind kind, const std::string& path) {
@@ -173,6 +181,7 @@ void Workbench::applySettings(const std::vector<std::string>& lines) {
   recent_.clear();
   for (const std::string& l : lines) {
     if (l.rfind("Tiled=", 0) == 0) tiled_ = l.substr(6) != "0";
+    if (l.rfind("ExportCurrentFrame=", 0) == 0) exportCurrentFrame_ = l.substr(19) == "1";
     if (l.rfind("Recent=", 0) != 0 || recent_.size() >= kMaxRecent) continue;
     // Recent=KIND PATH
     const std::string v = l.substr(7);
@@ -184,7 +193,8 @@ void Workbench::applySettings(const std::vector<std::string>& lines) {
 }
 
 std::vector<std::string> Workbench::settingsLines() const {
-  std::vector<std::string> out{std::string("Tiled=") + (tiled_ ? "1" : "0")};
+  std::vector<std::string> out{std::string("Tiled=") + (tiled_ ? "1" : "0"),
+                               std::string("ExportCurrentFrame=") + (exportCurrentFrame_ ? "1" : "0")};
   for (const RecentFile& r : recent_) out.push_back(std::string("Recent=") + kindName(r.kind) + " " + r.path);
   return out;
 }
@@ -198,6 +208,12 @@ void Workbench::settingsChanged() {
 std::string Workbench::exportDirFor(const std::string& file) {
   const fs::path a = absolutePath(file);
   return (a.parent_path() / (a.stem().string() + "_export")).string();
+}
+
+void Workbench::setExportCurrentFrame(bool on) {
+  if (on == exportCurrentFrame_) return;
+  exportCurrentFrame_ = on;
+  settingsChanged();
 }
 
 void Workbench::setExportDir(const std::string& dir) {
