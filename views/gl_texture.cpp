@@ -23,7 +23,7 @@ unsigned int GlTexture::upload(const uint8_t* rgba, int w, int h, bool clampToEd
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
   glBindTexture(GL_TEXTURE_2D, 0);
-  noteTextureChange();
+  noteTextureChange(id_);
   return id_;
 }
 

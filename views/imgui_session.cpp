@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "chromaplan/views/asset_paths.hpp"
+#include "chromaplan/views/frame_damage.hpp"
 #include "chromaplan/views/redraw.hpp"
 
 namespace cp::views {
@@ -103,6 +104,7 @@ void ImGuiSession::setUiScale(float s) {
 }
 
 ImGuiSession::~ImGuiSession() {
+  releaseFramebuffer();
   ImGui_ImplOpenGL2_Shutdown();
   ctx_.shutdownImGuiPlatform();
   ImGui::DestroyContext();
@@ -115,6 +117,7 @@ void ImGuiSession::beginFrame() {
     chosen_ = true;
     applyScale(scale_);
     ImGui_ImplOpenGL2_DestroyFontsTexture();  // NewFrame uploads the new atlas
+    last_.reset();                            // which may come back under the old name: redraw all
     ImGui::MarkIniSettingsDirty();
   }
   ImGui_ImplOpenGL2_NewFrame();
@@ -157,12 +160,16 @@ void drawDataBytes(const ImDrawData& dd, uint64_t textures, std::vector<char>& o
 bool ImGuiSession::endFrame(bool force) {
   ImGui::Render();
   drawDataBytes(*ImGui::GetDrawData(), textureChanges(), next_);
+  const std::vector<unsigned> changedTextures = takeChangedTextures();
   force = ctx_.takeDamage() || force;  // taken either way: it is about this frame
   if (!force && !drawEveryFrame() && next_ == drawn_) return false;
   drawn_.swap(next_);
+  if (partial_ && !drawEveryFrame() && drawPartial(changedTextures)) return true;
+  last_.reset();  // the own framebuffer, if any, is behind now
+  redrawShare_ = 1.0;
   glViewport(0, 0, ctx_.framebufferWidth(), ctx_.framebufferHeight());
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], kClearColor[3]);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
   return true;

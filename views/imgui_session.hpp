@@ -1,6 +1,7 @@
 // ImGui context + OpenGL2 renderer on a RenderContext, shared by both executables.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +9,8 @@
 #include "chromaplan/views/backend/render_context.hpp"
 
 namespace cp::views {
+
+struct FrameRecord;
 
 class ImGuiSession {
  public:
@@ -23,6 +26,13 @@ class ImGuiSession {
   // redraw.hpp) and `force` is false. Returns whether it drew; if not, the window still
   // shows the last frame and the caller need not present it.
   bool endFrame(bool force = false);
+  // Partial redraw (frame_damage.hpp): ImGui draws into a framebuffer of its own that keeps
+  // the last frame, redraws only the rectangles that changed, and copies it to the window.
+  // Off (the default, and always with drawEveryFrame()): every drawn frame is drawn whole.
+  // The pixels are the same either way.
+  void setPartialRedraw(bool on) { partial_ = on; }
+  // The share of the window's pixels the last drawn frame redrew (1: all of it).
+  double lastRedrawShare() const { return redrawShare_; }
 
   // Font size and widget sizes: 1 = the UI font (asset_paths.hpp) at kFontPixels, or ImGui's
   // 13 px bitmap font when it is missing. A chosen scale is applied before
@@ -37,9 +47,14 @@ class ImGuiSession {
   void setAppSettings(std::vector<std::string> lines);
   static constexpr float kMinUiScale = 0.5f, kMaxUiScale = 4.0f;
   static constexpr float kFontPixels = 14.0f;
+  static constexpr float kClearColor[4] = {0.08f, 0.08f, 0.09f, 1.0f};  // the window behind the panels
 
  private:
   void applyScale(float s);  // fonts and style; outside a frame
+  // Renders this frame's draw data into the own framebuffer where it changed and copies it
+  // to the window; false if that framebuffer cannot be made (then nothing was drawn).
+  bool drawPartial(const std::vector<unsigned>& changedTextures);
+  void releaseFramebuffer();
 
   RenderContext& ctx_;
   std::string ini_;
@@ -50,6 +65,11 @@ class ImGuiSession {
   std::optional<float> pending_;   // setUiScale, applied in beginFrame
   std::vector<std::string> appSettings_;
   std::vector<char> drawn_, next_;  // the last drawn frame's draw data, and this one's
+  bool partial_ = false;
+  double redrawShare_ = 1.0;
+  std::unique_ptr<FrameRecord> last_;  // what the own framebuffer holds; null: nothing valid
+  unsigned fbo_ = 0, fboTex_ = 0;
+  int fboW_ = 0, fboH_ = 0;
 };
 
 // $XDG_CONFIG_HOME/chromaplan/imgui.ini (or ~/.config/chromaplan/imgui.ini); creates the directory.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 
 #include "chromaplan/views/redraw.hpp"
 #include "chromaplan/views/run_player.hpp"
@@ -16,10 +17,10 @@ constexpr long kBlock = 20, kSettle = 3, kWarmUp = 10;  // warm-up: shader compi
 }  // namespace
 
 FrameBenchmark::FrameBenchmark(long framesPerMode)
-    : modes_{{"playing, draw every frame (before)", true, true, {}},
-             {"playing, draw on demand", true, false, {}},
-             {"idle, draw every frame (before)", false, true, {}},
-             {"idle, draw on demand", false, false, {}}},
+    : modes_{{"playing, draw every frame (before)", true, true, {}, {}},
+             {"playing, draw on demand", true, false, {}, {}},
+             {"idle, draw every frame (before)", false, true, {}, {}},
+             {"idle, draw on demand", false, false, {}, {}}},
       perMode_(framesPerMode) {}
 
 void FrameBenchmark::beginFrame(views::RunPlayer& player) {
@@ -33,15 +34,23 @@ void FrameBenchmark::beginFrame(views::RunPlayer& player) {
   }
 }
 
-bool FrameBenchmark::endFrame(double ms, long renders, bool drawn) {
+double FrameBenchmark::cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+bool FrameBenchmark::endFrame(double ms, double cpuMs, long renders, bool drawn, double redrawn) {
   const long inBlock = frame_ >= kWarmUp ? (frame_ - kWarmUp) % kBlock : -1;
   ++frame_;
   if (inBlock < 0) return true;
   Mode& m = modes_[mode_];
   if (inBlock >= kSettle && static_cast<long>(m.ms.size()) < perMode_) {
     m.ms.push_back(ms);
+    m.cpu.push_back(cpuMs);
     m.renders += renders;
     m.drawn += drawn;
+    if (drawn) m.redrawn += redrawn;
   }
   if (inBlock == kBlock - 1) {
     // Next mode that still needs frames.
@@ -61,14 +70,16 @@ bool FrameBenchmark::endFrame(double ms, long renders, bool drawn) {
 void FrameBenchmark::print(int width, int height) const {
   for (const Mode& m : modes_) {
     if (m.ms.empty()) continue;
-    std::vector<double> v = m.ms;
+    std::vector<double> v = m.ms, c = m.cpu;
     std::sort(v.begin(), v.end());
+    std::sort(c.begin(), c.end());
     const double med = v[v.size() / 2], p90 = v[std::min(v.size() - 1, v.size() * 9 / 10)];
     std::printf(
         "benchmark: %s: %zu frames at %dx%d (all panels): median %.2f ms (%.1f fps), p90 %.2f ms, "
-        "%.2f VTK renders/frame, %.0f%% of frames drawn\n",
-        m.name, v.size(), width, height, med, 1000.0 / med, p90, static_cast<double>(m.renders) / v.size(),
-        100.0 * static_cast<double>(m.drawn) / v.size());
+        "CPU median %.2f ms, %.2f VTK renders/frame, %.0f%% of frames drawn, %.0f%% of the window redrawn\n",
+        m.name, v.size(), width, height, med, 1000.0 / med, p90, c[c.size() / 2],
+        static_cast<double>(m.renders) / v.size(), 100.0 * static_cast<double>(m.drawn) / v.size(),
+        m.drawn ? 100.0 * m.redrawn / static_cast<double>(m.drawn) : 0.0);
   }
 }
 

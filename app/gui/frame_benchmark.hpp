@@ -18,18 +18,24 @@ class FrameBenchmark {
   // Before a frame: puts the player and the views into the mode this frame measures
   // (a playing run loops at its end).
   void beginFrame(views::RunPlayer& player);
-  // After it: the frame's wall time, the VTK renders it did and whether it was drawn
-  // (ImGuiSession::endFrame). False once done.
-  bool endFrame(double ms, long renders, bool drawn);
-  // One line per mode: median, p90, renders per frame, share of frames drawn.
+  // Process CPU time so far, ms.
+  static double cpuNow();
+  // After it: the frame's wall time, the process's CPU time in it (all threads, llvmpipe's
+  // included: less at the mercy of other processes than wall time), the VTK renders it did,
+  // whether it was drawn (ImGuiSession::endFrame) and the share of the window it redrew.
+  // False once done.
+  bool endFrame(double ms, double cpuMs, long renders, bool drawn, double redrawn);
+  // One line per mode: median and p90 wall time, median CPU time, renders per frame, share
+  // of frames drawn, mean share of the window redrawn per drawn frame.
   void print(int width, int height) const;
 
  private:
   struct Mode {
     const char* name;
     bool playing, everyFrame;
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     long renders = 0, drawn = 0;
+    double redrawn = 0;
   };
   std::vector<Mode> modes_;
   long perMode_;

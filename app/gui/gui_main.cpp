@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
     const std::string ini = !a.ini.empty() ? a.ini : a.noIni || scripted ? "" : cp::views::defaultImGuiIniPath();
     cp::views::ImGuiSession session(*ctx, ini, ctx->contentScale());
     if (a.uiScale > 0) session.setUiScale(static_cast<float>(a.uiScale));
+    session.setPartialRedraw(true);  // only what changed is drawn again (frame_damage.hpp)
     int rc = 0;
     {
       // First-use placement of the panels (imgui.ini, once written, wins): assets/layout.
@@ -188,6 +189,7 @@ int main(int argc, char** argv) {
       bool drew = true;
       while (true) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = bench ? cp::gui::FrameBenchmark::cpuNow() : 0.0;
         // Nothing changed in the last frame: sleep until an event or a 60 Hz tick (a playing
         // run, a finished job) instead of spinning. Scripted and benchmark runs never wait.
         if (drew || scripted)
@@ -233,7 +235,8 @@ int main(int argc, char** argv) {
         if (drew) ctx->swapBuffers();
         if (bench &&
             !bench->endFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
-                             vtkRenders() - rendersBefore, drew))
+                             cp::gui::FrameBenchmark::cpuNow() - cpu0, vtkRenders() - rendersBefore, drew,
+                             session.lastRedrawShare()))
           break;
       }
       if (bench) bench->print(ctx->framebufferWidth(), ctx->framebufferHeight());

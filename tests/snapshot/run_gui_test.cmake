@@ -1,7 +1,7 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, CHROMAPLAN (the CLI), SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
 #            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections|
-#            recent-ini|export-final),
+#            recent-ini|export-final|partial-redraw),
 #            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
@@ -160,6 +160,21 @@ elseif(CHECK STREQUAL "export-final")
   message(STATUS "colors with samples: final ${final_with}, current frame ${current_with}")
   if(final_with LESS 4 OR NOT current_with EQUAL 0)
     message(FATAL_ERROR "expected >= 4 learnt colors in the final export and 0 at frame 0, got ${final_with} and ${current_with}")
+  endif()
+elseif(CHECK STREQUAL "partial-redraw")
+  # Partial redraw is exact: the same bytes as the frame drawn whole into the same
+  # framebuffer; one run frame later the picture differs (so this check can fail).
+  foreach(shot partial full moved)
+    if(NOT EXISTS "${OUTDIR}/${NAME}_${shot}.png")
+      message(FATAL_ERROR "no screenshot ${OUTDIR}/${NAME}_${shot}.png")
+    endif()
+    file(SHA256 "${OUTDIR}/${NAME}_${shot}.png" sha_${shot})
+  endforeach()
+  if(NOT sha_partial STREQUAL sha_full)
+    message(FATAL_ERROR "the partly redrawn frame differs from the frame drawn whole")
+  endif()
+  if(sha_moved STREQUAL sha_full)
+    message(FATAL_ERROR "negative check: the frame one run step later looks the same")
   endif()
 elseif(CHECK STREQUAL "benchmark")
   if(NOT out MATCHES "benchmark: .* median")

@@ -137,7 +137,7 @@ unsigned int VtkTextureView::render(int w, int h) {
     if (auto* to = fbo->GetColorAttachmentAsTextureObject(0)) tex = to->GetHandle();
   tex_ = tex;
   ++renders_;
-  noteTextureChange();
+  noteTextureChange(tex);
   stamp_ = sceneStamp();  // after the render: what it modified itself is not a change
   // Leave a neutral state for ImGui's fixed-function OpenGL2 renderer.
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

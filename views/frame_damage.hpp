@@ -1,0 +1,56 @@
+// Drawing on demand, within a frame: which parts of the window a new ImGui frame changes.
+// A frame that is drawn only because a run moves on (the Field 3D image, the time slider,
+// a table cell) looks like the last one almost everywhere; ImGuiSession redraws only the
+// rectangles found here into its own framebuffer, which keeps the rest of the last frame
+// (llvmpipe fills every pixel in software, so pixels not drawn are time saved).
+// No GL: the frames are compared as ImGui draw data, so this is unit-tested on its own.
+#pragma once
+
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+namespace cp::views {
+
+// A rectangle in framebuffer pixels, top-left origin, [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  long area() const { return empty() ? 0 : static_cast<long>(x1 - x0) * (y1 - y0); }
+  bool operator==(const PixelRect& o) const { return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1; }
+};
+
+// One frame's draw data, copied (ImGui reuses its buffers).
+struct FrameRecord {
+  struct Cmd {
+    ImVec4 clip;
+    ImTextureID texture;
+    unsigned vtxOffset, idxOffset, elemCount;
+    ImDrawCallback callback;
+    void* callbackData;
+  };
+  struct List {
+    std::string owner;
+    std::vector<ImDrawVert> vtx;
+    std::vector<ImDrawIdx> idx;
+    std::vector<Cmd> cmds;
+  };
+  ImVec2 displayPos{0, 0}, displaySize{0, 0}, fbScale{1, 1};
+  std::vector<List> lists;
+
+  static FrameRecord of(const ImDrawData& d);
+  int fbWidth() const { return static_cast<int>(displaySize.x * fbScale.x); }
+  int fbHeight() const { return static_cast<int>(displaySize.y * fbScale.y); }
+};
+
+// The rectangles where `next` can differ from `last` on screen: every triangle that moved,
+// changed color or texture coordinates, or samples a texture in `changedTextures` (new
+// pixels under the same name), in both frames; a window whose commands changed in any
+// other way, as a whole. The whole window when the frames cannot be matched (size, scale,
+// windows opened, closed or reordered). Overlapping rectangles are merged; many small ones
+// become their bounding box.
+std::vector<PixelRect> frameDamage(const FrameRecord& last, const FrameRecord& next,
+                                   const std::vector<ImTextureID>& changedTextures);
+
+}  // namespace cp::views
