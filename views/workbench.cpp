@@ -153,10 +153,18 @@ bool Workbench::pollJob() {
 }
 
 void Workbench::applyState() {
-  cameraDirty_ = true;
   const RunState& state = player_.state();
   const World& world = doc_.world();
   const int selectedColor = doc_.selectedColor();
+  const CameraFrameView& cam = state.camera;
+  CameraSource src{cam.ycbcr, cam.segmentation, cam.groundTruth, cam.accepted, currentModels(), selectedColor};
+  const CameraSource& old = cameraSource_;
+  if (src.ycbcr.data != old.ycbcr.data || src.segmentation.data != old.segmentation.data ||
+      src.groundTruth.data != old.groundTruth.data || src.accepted.data != old.accepted.data ||
+      src.models != old.models || src.selectedColor != old.selectedColor) {
+    cameraSource_ = std::move(src);
+    cameraDirty_ = true;
+  }
   // Samples and ellipsoids index state.gaussians: find the selected color there by name.
   int highlight = -1;
   if (selectedColor >= 0 && selectedColor < static_cast<int>(world.colors.size()))

@@ -278,6 +278,14 @@ class Workbench {
   CameraOverlayOptions cameraOverlay_;
   std::unique_ptr<GlTexture> cameraTex_, sliceTex_;
   bool cameraDirty_ = true;
+  // What the camera texture shows, held so that no buffer is freed and reused at the same
+  // address: a new run frame that shows the same kept image composes and uploads nothing.
+  struct CameraSource {
+    cv::Mat ycbcr, segmentation, groundTruth, accepted;
+    std::shared_ptr<const color::ColorModelSet> models;
+    int selectedColor = -1;
+  };
+  CameraSource cameraSource_;
   const void* sliceModels_ = nullptr;
   int sliceValue_ = -1;
   Projection sliceProjection_ = Projection::CbCr;

@@ -188,7 +188,7 @@ chromaplan_add_usage_test(gui_ini_and_no_ini     chromaplan-gui 2 "--no-ini and 
 # The panel table pulls in the draw functions and so the Workbench's GL calls: link a GL
 # (the executables get theirs from the GLFW / OSMesa backends). No context is created.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
-add_executable(test_workbench_parts test_workbench_parts.cpp)
+add_executable(test_workbench_parts test_workbench_parts.cpp test_frame_damage.cpp)
 target_link_libraries(test_workbench_parts PRIVATE chromaplan_views OpenGL::GL GTest::gtest_main chromaplan_warnings)
 gtest_discover_tests(test_workbench_parts PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
 

@@ -144,6 +144,13 @@ void ColorSpaceView::setFullCube(bool on) {
 }
 
 void ColorSpaceView::setSamples(const std::vector<ColorSample>& samples, const std::vector<Rgb>& palette) {
+  auto same = [](const ColorSample& a, const ColorSample& b) { return a.ycbcr == b.ycbcr && a.label == b.label; };
+  if (samplesBuilt_ && highlight_ == sampleHighlight_ && palette == samplePalette_ &&
+      std::equal(samples.begin(), samples.end(), sampleData_.begin(), sampleData_.end(), same))
+    return;  // the same points in the same colors: no new geometry, so no new render
+  samplesBuilt_ = true;
+  samplePalette_ = palette;
+  sampleHighlight_ = highlight_;
   ColoredGeometry g;
   for (const ColorSample& s : samples) {
     Rgb c = (s.label >= 0 && s.label < static_cast<int>(palette.size())) ? palette[s.label] : Rgb{150, 150, 150};

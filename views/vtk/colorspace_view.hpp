@@ -74,6 +74,11 @@ class ColorSpaceView : public VtkTextureView {
   color::ChannelBox data_, shown_;  // both the whole cube until data arrive
   std::vector<GaussianDisplay> gaussians_;
   std::vector<ColorSample> sampleData_;
+  // What the samples' geometry was built from: the workbench hands the samples over at every
+  // new run frame, and most run frames show the same kept image (recorded_run.hpp).
+  std::vector<Rgb> samplePalette_;
+  int sampleHighlight_ = -1;
+  bool samplesBuilt_ = false;
   vtkSmartPointer<vtkPolyData> samples_, box_;
   vtkSmartPointer<vtkActor> boxActor_, samplesActor_;
   std::vector<vtkSmartPointer<vtkActor>> ellipsoids_;
