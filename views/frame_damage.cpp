@@ -170,4 +170,45 @@ std::vector<PixelRect> frameDamage(const FrameRecord& last, const FrameRecord& n
   return merged(std::move(rects), full);
 }
 
+std::optional<OpaqueCover> opaqueCover(const FrameRecord& f, const PixelRect& r, ImDrawCallback opaqueStart) {
+  std::optional<OpaqueCover> best;
+  for (size_t li = 0; li < f.lists.size(); ++li) {
+    const FrameRecord::List& l = f.lists[li];
+    for (size_t ci = 1; ci < l.cmds.size(); ++ci) {
+      const FrameRecord::Cmd& c = l.cmds[ci];
+      if (l.cmds[ci - 1].callback != opaqueStart || c.callback || c.elemCount != 6) continue;
+      if (c.idxOffset + 6 > l.idx.size()) continue;
+      // Axis-aligned: every corner is one of its bounding box's.
+      Box whole;
+      for (unsigned k = c.idxOffset; k < c.idxOffset + 6; ++k)
+        if (c.vtxOffset + l.idx[k] < l.vtx.size()) whole.add(l.vtx[c.vtxOffset + l.idx[k]].pos);
+      bool aligned = true;
+      for (unsigned k = c.idxOffset; aligned && k < c.idxOffset + 6; ++k) {
+        const size_t v = c.vtxOffset + l.idx[k];
+        aligned = v < l.vtx.size() && (l.vtx[v].pos.x == whole.x0 || l.vtx[v].pos.x == whole.x1) &&
+                  (l.vtx[v].pos.y == whole.y0 || l.vtx[v].pos.y == whole.y1);
+      }
+      const Box b = whole.clipped(c.clip);
+      if (!aligned || b.x0 > b.x1) continue;
+      // The pixels whose centers are inside, rounded inwards.
+      PixelRect in{static_cast<int>(std::ceil((b.x0 - f.displayPos.x) * f.fbScale.x)),
+                   static_cast<int>(std::ceil((b.y0 - f.displayPos.y) * f.fbScale.y)),
+                   static_cast<int>(std::floor((b.x1 - f.displayPos.x) * f.fbScale.x)),
+                   static_cast<int>(std::floor((b.y1 - f.displayPos.y) * f.fbScale.y))};
+      in = {std::max(in.x0, r.x0), std::max(in.y0, r.y0), std::min(in.x1, r.x1), std::min(in.y1, r.y1)};
+      if (!in.empty() && (!best || in.area() > best->covered.area())) best = OpaqueCover{li, ci, in};
+    }
+  }
+  return best;
+}
+
+std::vector<PixelRect> around(const PixelRect& r, const PixelRect& hole) {
+  std::vector<PixelRect> out{{r.x0, r.y0, r.x1, hole.y0},
+                             {r.x0, hole.y1, r.x1, r.y1},
+                             {r.x0, hole.y0, hole.x0, hole.y1},
+                             {hole.x1, hole.y0, r.x1, hole.y1}};
+  out.erase(std::remove_if(out.begin(), out.end(), [](const PixelRect& p) { return p.empty(); }), out.end());
+  return out;
+}
+
 }  // namespace cp::views

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,5 +53,17 @@ struct FrameRecord {
 // become their bounding box.
 std::vector<PixelRect> frameDamage(const FrameRecord& last, const FrameRecord& next,
                                    const std::vector<ImTextureID>& changedTextures);
+
+// The command that paints the most of `r` with an opaque, axis-aligned image over part of
+// `r` of all that paint (a single quad right after the callback `opaqueStart`, which turns blending off: the
+// VTK views and the camera image), and the pixels of `r` it covers whole. Nothing drawn
+// before it can show there, so a redraw of those pixels may start at it.
+struct OpaqueCover {
+  size_t list = 0, cmd = 0;
+  PixelRect covered;
+};
+std::optional<OpaqueCover> opaqueCover(const FrameRecord& f, const PixelRect& r, ImDrawCallback opaqueStart);
+// `r` without `hole` (inside it): up to four rectangles.
+std::vector<PixelRect> around(const PixelRect& r, const PixelRect& hole);
 
 }  // namespace cp::views

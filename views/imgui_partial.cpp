@@ -12,6 +12,7 @@
 
 #include "chromaplan/views/frame_damage.hpp"
 #include "chromaplan/views/imgui_session.hpp"
+#include "chromaplan/views/vtk/vtk_texture_view.hpp"
 
 namespace cp::views {
 
@@ -70,27 +71,39 @@ bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, w, h);
   glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], kClearColor[3]);
-  for (const PixelRect& r : rects) {
-    area += r.area();
+  // Clears `r` (unless an opaque image covers it) and draws it from command `cmd` of list `list` on.
+  auto pass = [&](const PixelRect& r, size_t list, size_t cmd, bool clear) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(r.x0, h - r.y1, r.x1 - r.x0, r.y1 - r.y0);
-    glClear(GL_COLOR_BUFFER_BIT);
+    if (clear) glClear(GL_COLOR_BUFFER_BIT);
     // Every command clipped to the rectangle, in ImGui's coordinates; an empty clip
     // rectangle is skipped by the renderer.
     const float x0 = dd->DisplayPos.x + r.x0 / dd->FramebufferScale.x,
                 y0 = dd->DisplayPos.y + r.y0 / dd->FramebufferScale.y;
     const float x1 = dd->DisplayPos.x + r.x1 / dd->FramebufferScale.x,
                 y1 = dd->DisplayPos.y + r.y1 / dd->FramebufferScale.y;
-    for (int li = 0; li < dd->CmdListsCount; ++li) {
+    for (size_t li = 0; li < static_cast<size_t>(dd->CmdListsCount); ++li) {
       ImDrawList& l = *dd->CmdLists[li];
-      for (int ci = 0; ci < l.CmdBuffer.Size; ++ci) {
-        const ImVec4& c = next->lists[static_cast<size_t>(li)].cmds[static_cast<size_t>(ci)].clip;
+      for (size_t ci = 0; ci < static_cast<size_t>(l.CmdBuffer.Size); ++ci) {
+        const ImVec4& c = next->lists[li].cmds[ci].clip;
         ImVec4 k(std::max(c.x, x0), std::max(c.y, y0), std::min(c.z, x1), std::min(c.w, y1));
-        if (k.z <= k.x || k.w <= k.y) k = ImVec4(x0, y0, x0, y0);
-        l.CmdBuffer[ci].ClipRect = k;
+        const bool before = li < list || (li == list && ci < cmd);
+        if (before || k.z <= k.x || k.w <= k.y) k = ImVec4(x0, y0, x0, y0);
+        l.CmdBuffer[static_cast<int>(ci)].ClipRect = k;
       }
     }
     ImGui_ImplOpenGL2_RenderDrawData(dd);
+  };
+  for (const PixelRect& r : rects) {
+    area += r.area();
+    // Under an opaque image (a VTK view) nothing drawn before it shows: start there.
+    const auto cover = opaqueCover(*next, r, opaqueImageStart());
+    if (!cover) {
+      pass(r, 0, 0, true);
+      continue;
+    }
+    pass(cover->covered, cover->list, cover->cmd, false);
+    for (const PixelRect& rest : around(r, cover->covered)) pass(rest, 0, 0, true);
   }
   // The draw data as ImGui made it (a screenshot of a panel reads nothing from it, but keep it true).
   for (int li = 0; li < dd->CmdListsCount; ++li)

@@ -93,5 +93,23 @@ TEST(FrameDamage, TouchingRectanglesMerge) {
   EXPECT_EQ(frameDamage(a, b, {}), std::vector<PixelRect>{(PixelRect{9, 9, 31, 21})});
 }
 
+void opaqueStart(const ImDrawList*, const ImDrawCmd*) {}
+
+TEST(FrameDamage, OpaqueImageCoversWhatIsBehindIt) {
+  FrameRecord f = frame({{0, 0, 200, 100}, {50, 20, 150, 80, 0xffffffff, tex(7)}});
+  FrameRecord::List& l = f.lists[0];
+  // The image's command follows the callback that turns blending off.
+  l.cmds.insert(l.cmds.begin() + 1, {ImVec4(0, 0, 200, 100), nullptr, 0, 6, 0, opaqueStart, nullptr});
+  const auto c = opaqueCover(f, PixelRect{40, 10, 160, 90}, opaqueStart);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->cmd, 2u);
+  EXPECT_EQ(c->covered, (PixelRect{50, 20, 150, 80}));
+  EXPECT_FALSE(opaqueCover(f, PixelRect{40, 10, 160, 90}, nullptr).has_value());  // another callback
+  const auto rest = around(PixelRect{40, 10, 160, 90}, c->covered);
+  long area = 0;
+  for (const auto& r : rest) area += r.area();
+  EXPECT_EQ(area + c->covered.area(), (PixelRect{40, 10, 160, 90}).area());
+}
+
 }  // namespace
 }  // namespace cp::views

@@ -237,6 +237,10 @@ bool VtkTextureView::drawImGui(ImVec2 size, bool interactive) {
   return hovered;
 }
 
+ImDrawCallback opaqueImageStart() {
+  return disableBlend;
+}
+
 void imageOpaque(unsigned int texture, ImVec2 size, bool flipY) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddCallback(disableBlend, nullptr);

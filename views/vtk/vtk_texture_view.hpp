@@ -74,5 +74,8 @@ class VtkTextureView {
 // Draws a GL texture with ImGui with blending disabled (VTK's alpha channel is not
 // meaningful for compositing). uv flipped: GL textures are bottom-up.
 void imageOpaque(unsigned int texture, ImVec2 size, bool flipY = true);
+// The draw callback that precedes every such image (it turns blending off): the partial
+// redraw knows by it that nothing drawn earlier shows through the image.
+ImDrawCallback opaqueImageStart();
 
 }  // namespace cp::views
