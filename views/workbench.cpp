@@ -162,10 +162,18 @@ bool Workbench::pollJob() {
 }
 
 void Workbench::applyState() {
-  cameraDirty_ = true;
   const RunState& state = player_.state();
   const World& world = doc_.world();
   const int selectedColor = doc_.selectedColor();
+  const CameraFrameView& cam = state.camera;
+  CameraSource src{cam.ycbcr, cam.segmentation, cam.groundTruth, cam.accepted, currentModels(), selectedColor};
+  const CameraSource& old = cameraSource_;
+  if (src.ycbcr.data != old.ycbcr.data || src.segmentation.data != old.segmentation.data ||
+      src.groundTruth.data != old.groundTruth.data || src.accepted.data != old.accepted.data ||
+      src.models != old.models || src.selectedColor != old.selectedColor) {
+    cameraSource_ = std::move(src);
+    cameraDirty_ = true;
+  }
   // An opened color map over a run is what is shown: its Gaussians, and the frame's pixels
   // labelled by it (a stream's frames are segmented by the map already).
   std::vector<GaussianDisplay> gaussians = state.gaussians;

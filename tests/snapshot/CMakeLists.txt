@@ -194,7 +194,7 @@ chromaplan_add_usage_test(gui_ini_and_no_ini     chromaplan-gui 2 "--no-ini and 
 # The panel table pulls in the draw functions and so the Workbench's GL calls: link a GL
 # (the executables get theirs from the GLFW / OSMesa backends). No context is created.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
-add_executable(test_workbench_parts test_workbench_parts.cpp)
+add_executable(test_workbench_parts test_workbench_parts.cpp test_frame_damage.cpp)
 target_link_libraries(test_workbench_parts PRIVATE chromaplan_views OpenGL::GL GTest::gtest_main chromaplan_warnings)
 gtest_discover_tests(test_workbench_parts PROPERTIES LABELS views DISCOVERY_TIMEOUT 60)
 
@@ -226,6 +226,8 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_benchmark benchmark)
   # Issue 11 item 5: idle frames re-render no VTK view; camera, run state and the old mode do.
   chromaplan_add_gui_test(gui_render_on_demand none)
+  # ... and a drawn frame redraws only what changed, to the same pixels as a whole redraw.
+  chromaplan_add_gui_test(gui_partial_redraw partial-redraw)
   chromaplan_add_gui_test(gui_bad_number script-error)
   # Issue 11 fixes: Ctrl+Q, shortcuts vs. dialogs, a missing world, stale runs, window size
   # and UI scale. Arguments with @OUTDIR@ are substituted by run_gui_test.cmake.
