@@ -132,6 +132,7 @@ double Planner::clearance() const {
 }
 
 bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& known) const {
+  if (invariantOnly_ && !regionModeInvariant(ri)) return false;
   return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
 }
 
@@ -627,11 +628,19 @@ void Planner::endOfTurnTest(double now) {
 bool Planner::selectColor(const Tick& t) {
   const double now = t.now;
   if (state_.queue.empty()) {
+    invariantOnly_ = false;
     endOfQueue(now);
     return false;
   }
   TargetChoice choice;
+  // Unknown start: while the modes are unsettled, a color is learnt where every mode agrees on
+  // it, if any such region is learnable; else under the chosen mode (relabelled on a switch).
+  invariantOnly_ = modesUnsettled();
   int c = bestColorToLearn(state_.queue, t.est, t.known, &choice);
+  if (c < 0 && invariantOnly_) {
+    invariantOnly_ = false;
+    c = bestColorToLearn(state_.queue, t.est, t.known, &choice);
+  }
   if (c < 0) {
     // Nothing learnable right now: the first queued color takes its turn and fails with a reason.
     state_.colorIndex = state_.queue.front();

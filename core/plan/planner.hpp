@@ -229,7 +229,8 @@ struct BootstrapState {
   int stageFrames = 0;
   int attempts = 0;
   double stageStart = 0;
-  double fixAt = -1;  // robot time of the first confident fix (-1: none)
+  double fixAt = -1;      // robot time of the first confident fix (-1: none)
+  double settledAt = -1;  // robot time from which no other hypothesis was alive (-1: never)
   int goodImages = 0;
   int modesAtFix = 0;
   bool symmetric = false;  // the lines and walls look the same under another pose
@@ -342,6 +343,12 @@ class Planner {
   void bootstrapFailed(const std::string& why, double now);
   void takeFix(const Tick& t, const std::vector<PoseMode>& modes);
   void hypothesesAfterLearning(int colorIndex, int region);
+  // Unknown start: whether a hypothesis other than the chosen mode is still alive, and whether
+  // every alive one puts a region of the same color where it maps region `ri` (a color learnt
+  // there is right whichever mode is the truth).
+  bool modesUnsettled() const;
+  bool regionModeInvariant(int ri) const;
+  void noteSettled(double now);  // records settledAt once no other hypothesis is alive
   void scoreHypotheses(const Tick& t);
   void switchHypothesis(size_t h, double now, const std::string& why);
   bool learnPixels(int colorIndex, const std::vector<std::pair<cv::Mat, cv::Mat>>& views, double now, int64_t* pixels);
@@ -406,6 +413,8 @@ class Planner {
   std::vector<std::array<double, 6>> floorStats_;            // per floor view: mean Y Cb Cr, sd Y Cb Cr
   std::vector<std::pair<Pose2, HeadAngles>> lineViewPoses_;  // per line-scan view: robot in the scan frame, head
   std::vector<int> learntRegion_;                            // per palette color: region learnt from after the fix
+  // While the modes are unsettled, targets are chosen among mode-invariant regions first.
+  bool invariantOnly_ = false;
 };
 
 }  // namespace cp

@@ -583,6 +583,7 @@ void Planner::takeFix(const Tick& t, const std::vector<PoseMode>& modes) {
                       std::clamp(chosen.sdTheta, 0.03, 0.2));
   boot_.stage = 3;
   boot_.stageStart = t.now;
+  noteSettled(t.now);
   char buf[160];
   std::snprintf(buf, sizeof buf, "unknown start: %s fix at (%.2f, %.2f, %.0f deg), %d mode(s), %zu hypothesis(es)",
                 boot_.fixAt >= 0 ? "first confident" : "unconfident", chosen.pose.x, chosen.pose.y,
@@ -634,6 +635,23 @@ int mapRegion(const World& w, const std::vector<PlacedRegion>& regions, int ri, 
 }
 }  // namespace
 
+bool Planner::modesUnsettled() const {
+  return std::any_of(boot_.hypotheses.begin(), boot_.hypotheses.end(), [](const auto& h) { return h.alive; });
+}
+
+void Planner::noteSettled(double now) {
+  if (boot_.settledAt < 0 && !modesUnsettled()) boot_.settledAt = now;
+}
+
+bool Planner::regionModeInvariant(int ri) const {
+  for (const auto& h : boot_.hypotheses) {
+    if (!h.alive) continue;
+    const int m = mapRegion(world_, regions_, ri, h.toThis);
+    if (m < 0 || regions_[m].colorIndex != regions_[ri].colorIndex) return false;
+  }
+  return true;
+}
+
 void Planner::hypothesesAfterLearning(int c, int region) {
   if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;
@@ -651,6 +669,7 @@ void Planner::hypothesesAfterLearning(int c, int region) {
                     world_.colors[h.relabel[c]].name;
       }
   }
+  noteSettled(lastTime_);
 }
 
 void Planner::scoreHypotheses(const Tick& t) {
@@ -754,6 +773,7 @@ void Planner::scoreHypotheses(const Tick& t) {
       h.dropped = why;
     }
   }
+  noteSettled(t.now);
 }
 
 void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
@@ -861,6 +881,8 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   boot_.hypotheses = hyps;
   boot_.chosenAgree = boot_.chosenDisagree = 0;
   boot_.switches.push_back(sw);
+  boot_.settledAt = -1;
+  noteSettled(now);
   rebuildMap(now);
   if (boot_.stage == 3) {
     state_.lastEvent = "unknown start: switched mode: " + why;

@@ -70,6 +70,9 @@ nlohmann::json unknownStartJson(const LearnRunResult& r) {
                       {"modes_at_fix", b.modesAtFix},
                       {"geometry_symmetric", b.symmetric},
                       {"ambiguous_at_end", o.ambiguous},
+                      // A single pose is claimed only when no other hypothesis survived.
+                      {"pose_claimed", o.fixed && !o.ambiguous},
+                      {"settled_at_s", b.settledAt >= 0 ? nlohmann::json(b.settledAt) : nlohmann::json(nullptr)},
                       {"fix_error_m", o.errorXY},
                       {"fix_error_deg", o.errorTheta < 0 ? -1.0 : o.errorTheta * 180 / kPi},
                       {"fix_wrong_mode", o.wrongMode},
@@ -134,8 +137,10 @@ std::string unknownStartSection(const LearnRunResult& r) {
     md << "\n";
   }
   if (o.ambiguous)
-    md << "- **ambiguous**: at the end another pose still explains everything learnt; the colors are reported "
-          "under the chosen mode\n";
+    md << "- **ambiguous**: at the end another pose still explains everything learnt, so no single pose is "
+          "claimed; the estimate is the chosen mode's, and the colors are reported under it\n";
+  else if (b.settledAt >= 0)
+    md << std::setprecision(1) << "- the mode was settled at " << b.settledAt << " s (no other hypothesis left)\n";
   return md.str();
 }
 

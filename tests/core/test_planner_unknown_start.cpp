@@ -218,3 +218,36 @@ TEST(UnknownStart, ReplayOfAnUnknownStartLogReproducesTheRun) {
   }
   EXPECT_NE(slurp(opt.logPath).find("\"unknown_start\""), std::string::npos);
 }
+
+TEST(UnknownStart, TrulySymmetricWorldIsReportedAmbiguousAndItsColorsAreRight) {
+  // Geometry and colors the same under a half turn (both goals yellow, beacons mirrored, no
+  // clutter): nothing can tell the pose from its mirror. The run must say so, keep the mirror
+  // alive, and learn every color only where both poses agree on it.
+  cp::World w = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/tests/data/symmetric_field.json");
+  w.start = cp::randomLegalStart(w, 31);
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 12;
+  opt.planner.unknownStart = true;
+  opt.maxRobotTime = 200;
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  ASSERT_TRUE(r.unknownStart);
+  EXPECT_TRUE(r.bootstrap.symmetric);
+  const cp::FixOutcome o = cp::fixOutcome(r);
+  ASSERT_TRUE(o.fixed) << r.bootstrap.note;
+  EXPECT_TRUE(o.ambiguous);
+  EXPECT_TRUE(r.bootstrap.switches.empty());
+  // Every alive hypothesis reads each learnt color as itself: nothing was learnt where the modes disagree.
+  for (const auto& h : r.bootstrap.hypotheses) {
+    if (!h.alive) continue;
+    for (const auto& c : r.colors)
+      if (c.learnt) EXPECT_EQ(h.relabel[c.colorIndex], c.colorIndex) << c.name;
+  }
+  int learnt = 0;
+  for (const auto& c : r.colors) learnt += c.learnt;
+  EXPECT_GE(learnt, 3);
+  // The report says the world is ambiguous and claims no single pose.
+  const nlohmann::json j = cp::unknownStartJson(r);
+  EXPECT_TRUE(j.at("ambiguous_at_end").get<bool>());
+  EXPECT_FALSE(j.at("pose_claimed").get<bool>());
+  EXPECT_NE(cp::unknownStartSection(r).find("ambiguous"), std::string::npos);
+}
