@@ -242,7 +242,11 @@ struct BootstrapState {
   int64_t learntFloorPixels = 0, learntLinePixels = 0;
   int64_t chosenAgree = 0, chosenDisagree = 0;  // the chosen mode's pixel evidence since the fix or last switch
   // Global localization: line and wall points of the scan, in the robot frame where it began.
-  Pose2 scanPose;  // the robot in that frame (odometry)
+  Pose2 scanPose;  // the robot in that frame (odometry); from the fix on, the odometry since the fix
+  // The chosen mode's pose at the fix (after a switch, the new one's). While settling, every
+  // mode is judged at its pose at the fix moved by the odometry since: the filter tracks the
+  // chosen mode alone and pulls its estimate onto that mode's lines, which would favour it.
+  Pose2 chosenAtFix;
   std::vector<Eigen::Vector2d> scanPoints;
   std::vector<double> scanSigmas;
   int scans = 0;          // full turns scanned

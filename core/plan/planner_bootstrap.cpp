@@ -40,7 +40,8 @@ constexpr int kLineAttempts = 4;         // line scans (walking on between them)
 // often as the other, plus half that many pixels.
 constexpr int64_t kHypothesisPixels = 4000;
 constexpr int64_t kHypothesisRatio = 2;
-constexpr double kSettleTime = 25;  // robot seconds at most turning in place to settle the modes
+constexpr double kSettleTime =
+    12;  // robot seconds at most turning in place to settle the modes (then settled while learning)
 
 int firstColorOf(const World& w, ObjectKind kind) {
   for (const auto& o : w.objects)
@@ -54,6 +55,11 @@ double lineWidth(const World& w) {
     if (o.kind == ObjectKind::Line)
       for (const auto& r : o.regions) best = std::min(best, std::min(r.width, r.height));
   return best;
+}
+
+// `atFix` moved by the odometry since the fix (`odometry`: the robot in the frame of the fix).
+Pose2 sinceFix(const Pose2& atFix, const Pose2& odometry) {
+  return compose(atFix, OdometryDelta{odometry.x, odometry.y, odometry.theta});
 }
 
 color::Label labelOf(int c) {
@@ -541,6 +547,7 @@ WalkCommand Planner::bootstrapLocalize(const Tick& t) {
 void Planner::takeFix(const Tick& t, const std::vector<PoseMode>& modes) {
   const PoseMode chosen = modes.empty() ? PoseMode{t.est, 1, 0.3, 0.3} : modes.front();
   boot_.fixPose = chosen.pose;
+  boot_.chosenAtFix = chosen.pose;
   std::vector<Pose2> alternatives;
   std::vector<double> weights;
   std::vector<bool> fromSymmetry;
@@ -583,6 +590,7 @@ void Planner::takeFix(const Tick& t, const std::vector<PoseMode>& modes) {
                       std::clamp(chosen.sdTheta, 0.03, 0.2));
   boot_.stage = 3;
   boot_.stageStart = t.now;
+  boot_.scanPose = Pose2{};  // odometry since the fix
   noteSettled(t.now);
   char buf[160];
   std::snprintf(buf, sizeof buf, "unknown start: %s fix at (%.2f, %.2f, %.0f deg), %d mode(s), %zu hypothesis(es)",
@@ -652,14 +660,45 @@ bool Planner::regionModeInvariant(int ri) const {
   return true;
 }
 
+namespace {
+// What the pixels of region `ri` seen by `at` show when the camera really is `other`: the
+// standing region covering most of them (-1: mostly floor, lines, clutter or nothing modelled,
+// -2: `ri` is not in view from `at`). Generated worlds do not mirror sizes and places exactly,
+// so the region where a hypothesis' transform puts `ri` need not be of its size.
+int regionUnder(const World& w, const Camera& at, const Camera& other, int ri) {
+  const ModelProjection here = projectModel(w, at, /*includeClutter=*/true);
+  const cv::Mat mask = here.maskOfRegion(ri);
+  const int n = cv::countNonZero(mask);
+  if (n < 50) return -2;
+  const ModelProjection there = projectModel(w, other, /*includeClutter=*/true);
+  std::vector<int> votes(there.regions.size() + 1, 0);
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x)
+      if (mask.at<uint8_t>(y, x)) ++votes[there.regionIds.at<uint16_t>(y, x)];
+  int best = -1, bestVotes = 0;
+  for (size_t id = 1; id < votes.size(); ++id) {
+    const WorldObject& o = w.objects[there.regions[id - 1].objectIndex];
+    if (o.kind == ObjectKind::Carpet || o.kind == ObjectKind::Line || !o.labelled()) continue;
+    if (votes[id] > bestVotes) best = static_cast<int>(id) - 1, bestVotes = votes[id];
+  }
+  return 2 * bestVotes >= n ? best : -1;
+}
+}  // namespace
+
 void Planner::hypothesesAfterLearning(int c, int region) {
   if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;
+  const auto& rc = opt_.robot;
+  const Pose2 est = loc_.estimate();
+  const Camera at(rc.camera, CameraPose::fromRobot(est, state_.targetHead, rc.head));
   for (auto& h : boot_.hypotheses) {
     if (!h.alive) continue;
-    // Under this hypothesis the color came from whatever stands where the region maps to; -1:
-    // nothing of that shape (the image test then judges it).
-    const int mapped = mapRegion(world_, regions_, region, h.toThis);
+    // Under this hypothesis the color came from whatever its projection shows where the
+    // region was seen (else where its transform puts the region); -1: nothing that stands
+    // there (the image test then judges it).
+    const Camera other(rc.camera, CameraPose::fromRobot(h.toThis.apply(est), state_.targetHead, rc.head));
+    int mapped = regionUnder(world_, at, other, region);
+    if (mapped == -2) mapped = mapRegion(world_, regions_, region, h.toThis);
     h.relabel[c] = mapped < 0 ? -1 : regions_[mapped].colorIndex;
     if (mapped < 0) continue;
     for (size_t o = 0; o < h.relabel.size(); ++o)
@@ -674,7 +713,8 @@ void Planner::hypothesesAfterLearning(int c, int region) {
 
 void Planner::scoreHypotheses(const Tick& t) {
   if (state_.phase == PlannerPhase::Learn || state_.phase == PlannerPhase::Validate) return;
-  if (!localizedWell(1.5) || loc_.lastSegmentation().empty()) return;
+  const bool settling = boot_.stage == 3;
+  if ((!settling && !localizedWell(1.5)) || loc_.lastSegmentation().empty()) return;
   bool open = false;
   for (const auto& h : boot_.hypotheses) open |= h.alive;
   if (!open) return;
@@ -724,7 +764,7 @@ void Planner::scoreHypotheses(const Tick& t) {
     return 0;
   };
   // Only the pixels where the two poses predict differently tell them apart.
-  const View chosen = project(t.est);
+  const View chosen = project(settling ? sinceFix(boot_.chosenAtFix, boot_.scanPose) : t.est);
   const auto compare = [&](const View& other, const std::vector<int>& relabel, int64_t* ca, int64_t* cd, int64_t* ha,
                            int64_t* hd) {
     for (int y = 0; y < seg.rows; ++y)
@@ -746,7 +786,8 @@ void Planner::scoreHypotheses(const Tick& t) {
     if (!h.alive) continue;
     // The chosen mode's evidence against this hypothesis is kept with it (hAgree/hDisagree pairs).
     int64_t ca = 0, cd = 0;
-    compare(project(h.toThis.apply(t.est)), h.relabel, &ca, &cd, &h.agree, &h.disagree);
+    const Pose2 pose = settling ? sinceFix(h.poseAtFix, boot_.scanPose) : h.toThis.apply(t.est);
+    compare(project(pose), h.relabel, &ca, &cd, &h.agree, &h.disagree);
     h.chosenAgree += ca;
     h.chosenDisagree += cd;
     boot_.chosenAgree += ca;
@@ -840,13 +881,14 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   for (size_t c = 0; c < learntRegion_.size(); ++c)
     if (learntRegion_[c] >= 0 || newRegion[c] >= 0) learntRegion_[c] = newRegion[c];
   // The robot is where the hypothesis said; the chosen mode becomes a hypothesis.
-  const Pose2 est = h.toThis.apply(loc_.estimate());
+  const Pose2 est = boot_.stage == 3 ? sinceFix(h.poseAtFix, boot_.scanPose) : h.toThis.apply(loc_.estimate());
   loc_.filter().reset(est, 0.05, 0.05);
   const PlaneTransform back = h.toThis.inverse();
   std::vector<ModeHypothesis> hyps;
   ModeHypothesis was;
   was.toThis = back;
-  was.poseAtFix = boot_.fixPose;
+  was.poseAtFix = boot_.chosenAtFix;
+  boot_.chosenAtFix = h.poseAtFix;
   was.symmetry = h.symmetry;
   was.wasChosen = true;
   hyps.push_back(was);
