@@ -45,8 +45,8 @@ overlapping something solid).
 well-localized pose (beyond the paper; see `chromaplan learn --help`).
 --unknown-start: the planner is not told the start (beyond the paper, see
 `chromaplan learn --help`); each trial's robot is put at a legal pose drawn
-uniformly over the carpet from the trial's seed. Every world needs a green carpet
-and white field lines (checked before the first trial, else exit 2). The report
+uniformly over the carpet from the trial's seed. Every world needs a carpet and
+field lines, of any colors (checked before the first trial, else exit 2). The report
 gets an "Unknown start" section: time to the first confident fix, wrong-mode
 rates, mode switches and wrong colors kept.
 --illumination-change T:NAME[:RAMP] (repeatable, in time order) changes the light

@@ -72,8 +72,8 @@ Options:
                        and settles symmetric modes with the colors it learns;
                        summary.json's "unknown_start" and the report give the
                        time to the first confident fix and the mode chosen. The
-                       world needs a green carpet and white field lines (else
-                       exit 2); not with --camera
+                       world needs a carpet and field lines, of any colors
+                       (else exit 2); not with --camera
   --color-refinement   beyond the paper: refine learnt colors from known regions
                        seen later at a well-localized pose (geometry-gated, with
                        forgetting; with --watch, the robot also visits the

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "chromaplan/perception/field_colors.hpp"
 #include "chromaplan/perception/recognition.hpp"
 #include "chromaplan/util/math.hpp"
 
@@ -37,7 +38,7 @@ ParticleFilter::ParticleFilter(const World& world, const ParticleFilterOptions& 
 }
 
 void ParticleFilter::buildDistanceField(const World& world) {
-  const int white = world.colorIndex("white");
+  const int white = fieldColors(world).line;  // the lines' color (field_colors.hpp)
   Segments lineSegs, edgeSegs;
   halfX_ = world.field.length / 2 + world.field.border;
   halfY_ = world.field.width / 2 + world.field.border;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "chromaplan/color/regions.hpp"
+#include "chromaplan/perception/field_colors.hpp"
 
 namespace cp {
 
@@ -340,7 +341,9 @@ Observations recognizeObjects(const World& world, const std::vector<bool>& color
   }
 
   // --- lines and wall bases: white runs next to green in sampled columns ---
-  const int white = world.colorIndex("white"), green = world.colorIndex("green");
+  // ("white" and "green": the line and floor colors of the world model, field_colors.hpp)
+  const FieldColors field = fieldColors(world);
+  const int white = field.line, green = field.floor;
   out.lines.sigmaFloor = 0.02;
   out.lines.sigmaPerMetre = 0.02;
   out.lines.sigmaPerMetre2 = opt.pitchSigma / std::max(0.05, camZ);

@@ -88,12 +88,10 @@ std::string Planner::unknownStartProblem(const World& world) {
     return "the world has no carpet region: an unknown start is bootstrapped from the floor's color, and there is "
            "none";
   if (line < 0)
-    return "the world has no field lines: an unknown start is localized from lines of a known width, and there are "
-           "none";
-  // Recognition finds line points as white runs on green (recognition.cpp).
-  if (world.colors[floor].name != "green" || world.colors[line].name != "white")
-    return "line points are found as 'white' lines on a 'green' carpet, but this world's carpet is '" +
-           world.colors[floor].name + "' and its lines '" + world.colors[line].name + "'";
+    return "the world has no field lines: an unknown start learns the line color from thin structures of the "
+           "lines' known width and localizes from them, and there are none (walls alone are not used to fix the pose)";
+  // Line detection uses the world model's carpet and line colors, whatever their names
+  // (field_colors.hpp): a carpet and lines of a known width are all the bootstrap needs.
   return "";
 }
 
@@ -685,6 +683,39 @@ int regionUnder(const World& w, const Camera& at, const Camera& other, int ri) {
 }
 }  // namespace
 
+namespace {
+// Whether colors a and b were learnt alike: one surface seen in two views under the same light
+// (chroma within the bootstrap's tolerance).
+bool sameLearntColor(const color::ColorModelSet& models, int a, int b) {
+  const color::GaussStats& x = models.at(labelOf(a)).stats;
+  const color::GaussStats& y = models.at(labelOf(b)).stats;
+  return std::hypot(x.mean(1) - y.mean(1), x.mean(2) - y.mean(2)) <= kChromaTolerance &&
+         std::abs(x.mean(0) - y.mean(0)) <= 40;
+}
+
+// A hypothesis under which two colors learnt since the fix came from one surface color while
+// their models look alike: the chosen mode says they are two colors, so it is contradicted.
+int hypothesisJoiningLearntColors(const World& w, const color::ColorModelSet& models,
+                                  const std::vector<ModeHypothesis>& hyps, const std::vector<int>& learntRegion,
+                                  std::string* why) {
+  for (size_t i = 0; i < hyps.size(); ++i) {
+    const ModeHypothesis& h = hyps[i];
+    if (!h.alive) continue;
+    for (size_t a = 0; a < learntRegion.size(); ++a)
+      for (size_t b = a + 1; b < learntRegion.size(); ++b) {
+        if (learntRegion[a] < 0 || learntRegion[b] < 0 || h.relabel[a] < 0 || h.relabel[a] != h.relabel[b]) continue;
+        if (!sameLearntColor(models, static_cast<int>(a), static_cast<int>(b))) continue;
+        *why = w.colors[a].name + " and " + w.colors[b].name +
+               " were learnt as one color (their models agree), which the chosen mode cannot explain; under another "
+               "mode both are " +
+               w.colors[h.relabel[a]].name;
+        return static_cast<int>(i);
+      }
+  }
+  return -1;
+}
+}  // namespace
+
 void Planner::hypothesesAfterLearning(int c, int region) {
   if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;
@@ -693,19 +724,26 @@ void Planner::hypothesesAfterLearning(int c, int region) {
   const Camera at(rc.camera, CameraPose::fromRobot(est, state_.targetHead, rc.head));
   for (auto& h : boot_.hypotheses) {
     if (!h.alive) continue;
-    // Under this hypothesis the color came from whatever its projection shows where the
-    // region was seen (else where its transform puts the region); -1: nothing that stands
-    // there (the image test then judges it).
-    const Camera other(rc.camera, CameraPose::fromRobot(h.toThis.apply(est), state_.targetHead, rc.head));
-    int mapped = regionUnder(world_, at, other, region);
-    if (mapped == -2) mapped = mapRegion(world_, regions_, region, h.toThis);
+    // Under this hypothesis the color came from the region of the same kind and size where its
+    // transform puts the learnt one; where there is none (generated worlds do not mirror sizes
+    // and places exactly), from what the hypothesis' projection of the planned view shows there
+    // (the view the search ended at may differ a little). -1: nothing that stands there (the
+    // image test then judges it).
+    int mapped = mapRegion(world_, regions_, region, h.toThis);
+    if (mapped < 0) {
+      const Camera other(rc.camera, CameraPose::fromRobot(h.toThis.apply(est), state_.targetHead, rc.head));
+      mapped = std::max(-1, regionUnder(world_, at, other, region));
+    }
     h.relabel[c] = mapped < 0 ? -1 : regions_[mapped].colorIndex;
     if (mapped < 0) continue;
     for (size_t o = 0; o < h.relabel.size(); ++o)
-      if (static_cast<int>(o) != c && h.relabel[o] >= 0 && h.relabel[o] == h.relabel[c]) {
+      if (static_cast<int>(o) != c && h.relabel[o] >= 0 && h.relabel[o] == h.relabel[c] &&
+          !sameLearntColor(models_, c, static_cast<int>(o))) {
+        // Two different-looking colors cannot both be one surface color: not this mode. (Two
+        // that look the same support it; scoreHypotheses() switches to it.)
         h.alive = false;
         h.dropped = "under this mode " + world_.colors[c].name + " and " + world_.colors[o].name + " would both be " +
-                    world_.colors[h.relabel[c]].name;
+                    world_.colors[h.relabel[c]].name + ", but they were learnt as different colors";
       }
   }
   noteSettled(lastTime_);
@@ -718,6 +756,12 @@ void Planner::scoreHypotheses(const Tick& t) {
   bool open = false;
   for (const auto& h : boot_.hypotheses) open |= h.alive;
   if (!open) return;
+  std::string joined;
+  const int joining = hypothesisJoiningLearntColors(world_, models_, boot_.hypotheses, learntRegion_, &joined);
+  if (joining >= 0) {
+    switchHypothesis(static_cast<size_t>(joining), t.now, joined);
+    return;
+  }
   const cv::Mat& seg = loc_.lastSegmentation();
   const auto& rc = opt_.robot;
   const int floor = firstColorOf(world_, ObjectKind::Carpet);

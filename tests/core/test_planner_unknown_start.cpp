@@ -251,3 +251,19 @@ TEST(UnknownStart, TrulySymmetricWorldIsReportedAmbiguousAndItsColorsAreRight) {
   EXPECT_FALSE(j.at("pose_claimed").get<bool>());
   EXPECT_NE(cp::unknownStartSection(r).find("ambiguous"), std::string::npos);
 }
+
+TEST(UnknownStart, FloorAndLineColorsComeFromTheWorldModelNotTheirNames) {
+  // The default field with its carpet and line colors renamed: still a field to bootstrap
+  // from, and the line distance field is the one of the original names.
+  const cp::World w = defaultWorld();
+  cp::World renamed = w;
+  renamed.colors[static_cast<size_t>(w.colorIndex("green"))].name = "turf";
+  renamed.colors[static_cast<size_t>(w.colorIndex("white"))].name = "chalk";
+  EXPECT_EQ(cp::Planner::unknownStartProblem(renamed), "");
+  const cp::ParticleFilter a(w, cp::ParticleFilterOptions{}, 1), b(renamed, cp::ParticleFilterOptions{}, 1);
+  for (double x = -2.0; x <= 2.0; x += 0.37)
+    for (double y = -1.5; y <= 1.5; y += 0.41) EXPECT_EQ(a.lineDistance(x, y), b.lineDistance(x, y)) << x << ", " << y;
+  // A room without lines (home_room) is refused with the reason.
+  const cp::World home = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/home_room.json");
+  EXPECT_NE(cp::Planner::unknownStartProblem(home).find("no field lines"), std::string::npos);
+}
