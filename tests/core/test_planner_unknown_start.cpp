@@ -52,6 +52,16 @@ bool sameParticles(const cp::Planner& a, const cp::Planner& b) {
   return true;
 }
 
+// A learning run from an unknown start: the robot put at a random legal pose of `w`.
+cp::LearnRunResult unknownStartRun(cp::World w, uint64_t startSeed, uint64_t simSeed, double maxRobotTime) {
+  w.start = cp::randomLegalStart(w, startSeed);
+  cp::LearnRunOptions opt;
+  opt.sim.seed = simSeed;
+  opt.planner.unknownStart = true;
+  opt.maxRobotTime = maxRobotTime;
+  return cp::runLearning(w, opt);
+}
+
 }  // namespace
 
 TEST(UnknownStart, PlannerInitialBeliefDoesNotDependOnTheWorldStart) {
@@ -150,13 +160,7 @@ TEST(UnknownStart, KnownStartLogIsTheOneWithoutTheOption) {
 
 TEST(UnknownStart, BootstrapLearnsFloorAndLinesAndTakesAFixOnAGeneratedWorld) {
   // A generated world (not a bundled one), the robot put at a random legal pose.
-  cp::World w = cp::generateWorld(424242, 0).world;
-  w.start = cp::randomLegalStart(w, 99);
-  cp::LearnRunOptions opt;
-  opt.sim.seed = 5;
-  opt.planner.unknownStart = true;
-  opt.maxRobotTime = 60;
-  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  const cp::LearnRunResult r = unknownStartRun(cp::generateWorld(424242, 0).world, 99, 5, 60);
   ASSERT_TRUE(r.unknownStart);
   for (const auto& c : r.colors)
     if (c.name == "green" || c.name == "white") {
@@ -223,13 +227,8 @@ TEST(UnknownStart, TrulySymmetricWorldIsReportedAmbiguousAndItsColorsAreRight) {
   // Geometry and colors the same under a half turn (both goals yellow, beacons mirrored, no
   // clutter): nothing can tell the pose from its mirror. The run must say so, keep the mirror
   // alive, and learn every color only where both poses agree on it.
-  cp::World w = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/tests/data/symmetric_field.json");
-  w.start = cp::randomLegalStart(w, 31);
-  cp::LearnRunOptions opt;
-  opt.sim.seed = 12;
-  opt.planner.unknownStart = true;
-  opt.maxRobotTime = 200;
-  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  const cp::LearnRunResult r = unknownStartRun(
+      cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/tests/data/symmetric_field.json"), 31, 12, 200);
   ASSERT_TRUE(r.unknownStart);
   EXPECT_TRUE(r.bootstrap.symmetric);
   const cp::FixOutcome o = cp::fixOutcome(r);
@@ -239,8 +238,11 @@ TEST(UnknownStart, TrulySymmetricWorldIsReportedAmbiguousAndItsColorsAreRight) {
   // Every alive hypothesis reads each learnt color as itself: nothing was learnt where the modes disagree.
   for (const auto& h : r.bootstrap.hypotheses) {
     if (!h.alive) continue;
-    for (const auto& c : r.colors)
-      if (c.learnt) EXPECT_EQ(h.relabel[c.colorIndex], c.colorIndex) << c.name;
+    for (const auto& c : r.colors) {
+      if (c.learnt) {
+        EXPECT_EQ(h.relabel[c.colorIndex], c.colorIndex) << c.name;
+      }
+    }
   }
   int learnt = 0;
   for (const auto& c : r.colors) learnt += c.learnt;
