@@ -40,7 +40,8 @@ constexpr int kLineAttempts = 4;         // line scans (walking on between them)
 // often as the other, plus half that many pixels.
 constexpr int64_t kHypothesisPixels = 4000;
 constexpr int64_t kHypothesisRatio = 2;
-constexpr double kSettleTime = 25;  // robot seconds at most turning in place to settle the modes
+constexpr double kSettleTime =
+    12;  // robot seconds at most turning in place to settle the modes (then settled while learning)
 
 int firstColorOf(const World& w, ObjectKind kind) {
   for (const auto& o : w.objects)
@@ -54,6 +55,11 @@ double lineWidth(const World& w) {
     if (o.kind == ObjectKind::Line)
       for (const auto& r : o.regions) best = std::min(best, std::min(r.width, r.height));
   return best;
+}
+
+// `atFix` moved by the odometry since the fix (`odometry`: the robot in the frame of the fix).
+Pose2 sinceFix(const Pose2& atFix, const Pose2& odometry) {
+  return compose(atFix, OdometryDelta{odometry.x, odometry.y, odometry.theta});
 }
 
 color::Label labelOf(int c) {
@@ -82,12 +88,10 @@ std::string Planner::unknownStartProblem(const World& world) {
     return "the world has no carpet region: an unknown start is bootstrapped from the floor's color, and there is "
            "none";
   if (line < 0)
-    return "the world has no field lines: an unknown start is localized from lines of a known width, and there are "
-           "none";
-  // Recognition finds line points as white runs on green (recognition.cpp).
-  if (world.colors[floor].name != "green" || world.colors[line].name != "white")
-    return "line points are found as 'white' lines on a 'green' carpet, but this world's carpet is '" +
-           world.colors[floor].name + "' and its lines '" + world.colors[line].name + "'";
+    return "the world has no field lines: an unknown start learns the line color from thin structures of the "
+           "lines' known width and localizes from them, and there are none (walls alone are not used to fix the pose)";
+  // Line detection uses the world model's carpet and line colors, whatever their names
+  // (field_colors.hpp): a carpet and lines of a known width are all the bootstrap needs.
   return "";
 }
 
@@ -541,6 +545,7 @@ WalkCommand Planner::bootstrapLocalize(const Tick& t) {
 void Planner::takeFix(const Tick& t, const std::vector<PoseMode>& modes) {
   const PoseMode chosen = modes.empty() ? PoseMode{t.est, 1, 0.3, 0.3} : modes.front();
   boot_.fixPose = chosen.pose;
+  boot_.chosenAtFix = chosen.pose;
   std::vector<Pose2> alternatives;
   std::vector<double> weights;
   std::vector<bool> fromSymmetry;
@@ -583,6 +588,8 @@ void Planner::takeFix(const Tick& t, const std::vector<PoseMode>& modes) {
                       std::clamp(chosen.sdTheta, 0.03, 0.2));
   boot_.stage = 3;
   boot_.stageStart = t.now;
+  boot_.scanPose = Pose2{};  // odometry since the fix
+  noteSettled(t.now);
   char buf[160];
   std::snprintf(buf, sizeof buf, "unknown start: %s fix at (%.2f, %.2f, %.0f deg), %d mode(s), %zu hypothesis(es)",
                 boot_.fixAt >= 0 ? "first confident" : "unconfident", chosen.pose.x, chosen.pose.y,
@@ -634,31 +641,127 @@ int mapRegion(const World& w, const std::vector<PlacedRegion>& regions, int ri, 
 }
 }  // namespace
 
+bool Planner::modesUnsettled() const {
+  return std::any_of(boot_.hypotheses.begin(), boot_.hypotheses.end(), [](const auto& h) { return h.alive; });
+}
+
+void Planner::noteSettled(double now) {
+  if (boot_.settledAt < 0 && !modesUnsettled()) boot_.settledAt = now;
+}
+
+bool Planner::regionModeInvariant(int ri) const {
+  for (const auto& h : boot_.hypotheses) {
+    if (!h.alive) continue;
+    const int m = mapRegion(world_, regions_, ri, h.toThis);
+    if (m < 0 || regions_[m].colorIndex != regions_[ri].colorIndex) return false;
+  }
+  return true;
+}
+
+namespace {
+// What the pixels of region `ri` seen by `at` show when the camera really is `other`: the
+// standing region covering most of them (-1: mostly floor, lines, clutter or nothing modelled,
+// -2: `ri` is not in view from `at`). Generated worlds do not mirror sizes and places exactly,
+// so the region where a hypothesis' transform puts `ri` need not be of its size.
+int regionUnder(const World& w, const Camera& at, const Camera& other, int ri) {
+  const ModelProjection here = projectModel(w, at, /*includeClutter=*/true);
+  const cv::Mat mask = here.maskOfRegion(ri);
+  const int n = cv::countNonZero(mask);
+  if (n < 50) return -2;
+  const ModelProjection there = projectModel(w, other, /*includeClutter=*/true);
+  std::vector<int> votes(there.regions.size() + 1, 0);
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x)
+      if (mask.at<uint8_t>(y, x)) ++votes[there.regionIds.at<uint16_t>(y, x)];
+  int best = -1, bestVotes = 0;
+  for (size_t id = 1; id < votes.size(); ++id) {
+    const WorldObject& o = w.objects[there.regions[id - 1].objectIndex];
+    if (o.kind == ObjectKind::Carpet || o.kind == ObjectKind::Line || !o.labelled()) continue;
+    if (votes[id] > bestVotes) best = static_cast<int>(id) - 1, bestVotes = votes[id];
+  }
+  return 2 * bestVotes >= n ? best : -1;
+}
+}  // namespace
+
+namespace {
+// Whether colors a and b were learnt alike: one surface seen in two views under the same light
+// (chroma within the bootstrap's tolerance).
+bool sameLearntColor(const color::ColorModelSet& models, int a, int b) {
+  const color::GaussStats& x = models.at(labelOf(a)).stats;
+  const color::GaussStats& y = models.at(labelOf(b)).stats;
+  return std::hypot(x.mean(1) - y.mean(1), x.mean(2) - y.mean(2)) <= kChromaTolerance &&
+         std::abs(x.mean(0) - y.mean(0)) <= 40;
+}
+
+// A hypothesis under which two colors learnt since the fix came from one surface color while
+// their models look alike: the chosen mode says they are two colors, so it is contradicted.
+int hypothesisJoiningLearntColors(const World& w, const color::ColorModelSet& models,
+                                  const std::vector<ModeHypothesis>& hyps, const std::vector<int>& learntRegion,
+                                  std::string* why) {
+  for (size_t i = 0; i < hyps.size(); ++i) {
+    const ModeHypothesis& h = hyps[i];
+    if (!h.alive) continue;
+    for (size_t a = 0; a < learntRegion.size(); ++a)
+      for (size_t b = a + 1; b < learntRegion.size(); ++b) {
+        if (learntRegion[a] < 0 || learntRegion[b] < 0 || h.relabel[a] < 0 || h.relabel[a] != h.relabel[b]) continue;
+        if (!sameLearntColor(models, static_cast<int>(a), static_cast<int>(b))) continue;
+        *why = w.colors[a].name + " and " + w.colors[b].name +
+               " were learnt as one color (their models agree), which the chosen mode cannot explain; under another "
+               "mode both are " +
+               w.colors[h.relabel[a]].name;
+        return static_cast<int>(i);
+      }
+  }
+  return -1;
+}
+}  // namespace
+
 void Planner::hypothesesAfterLearning(int c, int region) {
   if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;
+  const auto& rc = opt_.robot;
+  const Pose2 est = loc_.estimate();
+  const Camera at(rc.camera, CameraPose::fromRobot(est, state_.targetHead, rc.head));
   for (auto& h : boot_.hypotheses) {
     if (!h.alive) continue;
-    // Under this hypothesis the color came from whatever stands where the region maps to; -1:
-    // nothing of that shape (the image test then judges it).
-    const int mapped = mapRegion(world_, regions_, region, h.toThis);
+    // Under this hypothesis the color came from the region of the same kind and size where its
+    // transform puts the learnt one; where there is none (generated worlds do not mirror sizes
+    // and places exactly), from what the hypothesis' projection of the planned view shows there
+    // (the view the search ended at may differ a little). -1: nothing that stands there (the
+    // image test then judges it).
+    int mapped = mapRegion(world_, regions_, region, h.toThis);
+    if (mapped < 0) {
+      const Camera other(rc.camera, CameraPose::fromRobot(h.toThis.apply(est), state_.targetHead, rc.head));
+      mapped = std::max(-1, regionUnder(world_, at, other, region));
+    }
     h.relabel[c] = mapped < 0 ? -1 : regions_[mapped].colorIndex;
     if (mapped < 0) continue;
     for (size_t o = 0; o < h.relabel.size(); ++o)
-      if (static_cast<int>(o) != c && h.relabel[o] >= 0 && h.relabel[o] == h.relabel[c]) {
+      if (static_cast<int>(o) != c && h.relabel[o] >= 0 && h.relabel[o] == h.relabel[c] &&
+          !sameLearntColor(models_, c, static_cast<int>(o))) {
+        // Two different-looking colors cannot both be one surface color: not this mode. (Two
+        // that look the same support it; scoreHypotheses() switches to it.)
         h.alive = false;
         h.dropped = "under this mode " + world_.colors[c].name + " and " + world_.colors[o].name + " would both be " +
-                    world_.colors[h.relabel[c]].name;
+                    world_.colors[h.relabel[c]].name + ", but they were learnt as different colors";
       }
   }
+  noteSettled(lastTime_);
 }
 
 void Planner::scoreHypotheses(const Tick& t) {
   if (state_.phase == PlannerPhase::Learn || state_.phase == PlannerPhase::Validate) return;
-  if (!localizedWell(1.5) || loc_.lastSegmentation().empty()) return;
+  const bool settling = boot_.stage == 3;
+  if ((!settling && !localizedWell(1.5)) || loc_.lastSegmentation().empty()) return;
   bool open = false;
   for (const auto& h : boot_.hypotheses) open |= h.alive;
   if (!open) return;
+  std::string joined;
+  const int joining = hypothesisJoiningLearntColors(world_, models_, boot_.hypotheses, learntRegion_, &joined);
+  if (joining >= 0) {
+    switchHypothesis(static_cast<size_t>(joining), t.now, joined);
+    return;
+  }
   const cv::Mat& seg = loc_.lastSegmentation();
   const auto& rc = opt_.robot;
   const int floor = firstColorOf(world_, ObjectKind::Carpet);
@@ -705,7 +808,7 @@ void Planner::scoreHypotheses(const Tick& t) {
     return 0;
   };
   // Only the pixels where the two poses predict differently tell them apart.
-  const View chosen = project(t.est);
+  const View chosen = project(settling ? sinceFix(boot_.chosenAtFix, boot_.scanPose) : t.est);
   const auto compare = [&](const View& other, const std::vector<int>& relabel, int64_t* ca, int64_t* cd, int64_t* ha,
                            int64_t* hd) {
     for (int y = 0; y < seg.rows; ++y)
@@ -727,7 +830,8 @@ void Planner::scoreHypotheses(const Tick& t) {
     if (!h.alive) continue;
     // The chosen mode's evidence against this hypothesis is kept with it (hAgree/hDisagree pairs).
     int64_t ca = 0, cd = 0;
-    compare(project(h.toThis.apply(t.est)), h.relabel, &ca, &cd, &h.agree, &h.disagree);
+    const Pose2 pose = settling ? sinceFix(h.poseAtFix, boot_.scanPose) : h.toThis.apply(t.est);
+    compare(project(pose), h.relabel, &ca, &cd, &h.agree, &h.disagree);
     h.chosenAgree += ca;
     h.chosenDisagree += cd;
     boot_.chosenAgree += ca;
@@ -754,6 +858,7 @@ void Planner::scoreHypotheses(const Tick& t) {
       h.dropped = why;
     }
   }
+  noteSettled(t.now);
 }
 
 void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
@@ -820,13 +925,14 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   for (size_t c = 0; c < learntRegion_.size(); ++c)
     if (learntRegion_[c] >= 0 || newRegion[c] >= 0) learntRegion_[c] = newRegion[c];
   // The robot is where the hypothesis said; the chosen mode becomes a hypothesis.
-  const Pose2 est = h.toThis.apply(loc_.estimate());
+  const Pose2 est = boot_.stage == 3 ? sinceFix(h.poseAtFix, boot_.scanPose) : h.toThis.apply(loc_.estimate());
   loc_.filter().reset(est, 0.05, 0.05);
   const PlaneTransform back = h.toThis.inverse();
   std::vector<ModeHypothesis> hyps;
   ModeHypothesis was;
   was.toThis = back;
-  was.poseAtFix = boot_.fixPose;
+  was.poseAtFix = boot_.chosenAtFix;
+  boot_.chosenAtFix = h.poseAtFix;
   was.symmetry = h.symmetry;
   was.wasChosen = true;
   hyps.push_back(was);
@@ -861,6 +967,8 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
   boot_.hypotheses = hyps;
   boot_.chosenAgree = boot_.chosenDisagree = 0;
   boot_.switches.push_back(sw);
+  boot_.settledAt = -1;
+  noteSettled(now);
   rebuildMap(now);
   if (boot_.stage == 3) {
     state_.lastEvent = "unknown start: switched mode: " + why;

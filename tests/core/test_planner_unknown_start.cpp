@@ -52,6 +52,16 @@ bool sameParticles(const cp::Planner& a, const cp::Planner& b) {
   return true;
 }
 
+// A learning run from an unknown start: the robot put at a random legal pose of `w`.
+cp::LearnRunResult unknownStartRun(cp::World w, uint64_t startSeed, uint64_t simSeed, double maxRobotTime) {
+  w.start = cp::randomLegalStart(w, startSeed);
+  cp::LearnRunOptions opt;
+  opt.sim.seed = simSeed;
+  opt.planner.unknownStart = true;
+  opt.maxRobotTime = maxRobotTime;
+  return cp::runLearning(w, opt);
+}
+
 }  // namespace
 
 TEST(UnknownStart, PlannerInitialBeliefDoesNotDependOnTheWorldStart) {
@@ -150,13 +160,7 @@ TEST(UnknownStart, KnownStartLogIsTheOneWithoutTheOption) {
 
 TEST(UnknownStart, BootstrapLearnsFloorAndLinesAndTakesAFixOnAGeneratedWorld) {
   // A generated world (not a bundled one), the robot put at a random legal pose.
-  cp::World w = cp::generateWorld(424242, 0).world;
-  w.start = cp::randomLegalStart(w, 99);
-  cp::LearnRunOptions opt;
-  opt.sim.seed = 5;
-  opt.planner.unknownStart = true;
-  opt.maxRobotTime = 60;
-  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  const cp::LearnRunResult r = unknownStartRun(cp::generateWorld(424242, 0).world, 99, 5, 60);
   ASSERT_TRUE(r.unknownStart);
   for (const auto& c : r.colors)
     if (c.name == "green" || c.name == "white") {
@@ -217,4 +221,51 @@ TEST(UnknownStart, ReplayOfAnUnknownStartLogReproducesTheRun) {
     EXPECT_EQ(again.colors[i].pixelsAccepted, live.colors[i].pixelsAccepted) << live.colors[i].name;
   }
   EXPECT_NE(slurp(opt.logPath).find("\"unknown_start\""), std::string::npos);
+}
+
+TEST(UnknownStart, TrulySymmetricWorldIsReportedAmbiguousAndItsColorsAreRight) {
+  // Geometry and colors the same under a half turn (both goals yellow, beacons mirrored, no
+  // clutter): nothing can tell the pose from its mirror. The run must say so, keep the mirror
+  // alive, and learn every color only where both poses agree on it.
+  const cp::LearnRunResult r = unknownStartRun(
+      cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/tests/data/symmetric_field.json"), 31, 12, 200);
+  ASSERT_TRUE(r.unknownStart);
+  EXPECT_TRUE(r.bootstrap.symmetric);
+  const cp::FixOutcome o = cp::fixOutcome(r);
+  ASSERT_TRUE(o.fixed) << r.bootstrap.note;
+  EXPECT_TRUE(o.ambiguous);
+  EXPECT_TRUE(r.bootstrap.switches.empty());
+  // Every alive hypothesis reads each learnt color as itself: nothing was learnt where the modes disagree.
+  for (const auto& h : r.bootstrap.hypotheses) {
+    if (!h.alive) continue;
+    for (const auto& c : r.colors) {
+      if (c.learnt) {
+        EXPECT_EQ(h.relabel[c.colorIndex], c.colorIndex) << c.name;
+      }
+    }
+  }
+  int learnt = 0;
+  for (const auto& c : r.colors) learnt += c.learnt;
+  EXPECT_GE(learnt, 3);
+  // The report says the world is ambiguous and claims no single pose.
+  const nlohmann::json j = cp::unknownStartJson(r);
+  EXPECT_TRUE(j.at("ambiguous_at_end").get<bool>());
+  EXPECT_FALSE(j.at("pose_claimed").get<bool>());
+  EXPECT_NE(cp::unknownStartSection(r).find("ambiguous"), std::string::npos);
+}
+
+TEST(UnknownStart, FloorAndLineColorsComeFromTheWorldModelNotTheirNames) {
+  // The default field with its carpet and line colors renamed: still a field to bootstrap
+  // from, and the line distance field is the one of the original names.
+  const cp::World w = defaultWorld();
+  cp::World renamed = w;
+  renamed.colors[static_cast<size_t>(w.colorIndex("green"))].name = "turf";
+  renamed.colors[static_cast<size_t>(w.colorIndex("white"))].name = "chalk";
+  EXPECT_EQ(cp::Planner::unknownStartProblem(renamed), "");
+  const cp::ParticleFilter a(w, cp::ParticleFilterOptions{}, 1), b(renamed, cp::ParticleFilterOptions{}, 1);
+  for (double x = -2.0; x <= 2.0; x += 0.37)
+    for (double y = -1.5; y <= 1.5; y += 0.41) EXPECT_EQ(a.lineDistance(x, y), b.lineDistance(x, y)) << x << ", " << y;
+  // A room without lines (home_room) is refused with the reason.
+  const cp::World home = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/home_room.json");
+  EXPECT_NE(cp::Planner::unknownStartProblem(home).find("no field lines"), std::string::npos);
 }
