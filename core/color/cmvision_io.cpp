@@ -174,7 +174,7 @@ YuvBox boxForColor(const MapBundle& b, Label label, double k) {
   const ColorModel& c = b.set.at(label);
   CellBox cells{};
   for (int ch = 0; ch < 3; ++ch) {
-    const double s = std::sqrt(b.set.variance(label, ch)), m = c.stats.mean(ch);
+    const double s = std::sqrt(b.set.marginalVariance(label, ch)), m = c.stats.mean(ch);
     cells.lo[ch] = std::clamp(static_cast<int>(std::lround(m - k * s)), 0, 255) >> 1;
     cells.hi[ch] = std::clamp(static_cast<int>(std::lround(m + k * s)), 0, 255) >> 1;
   }

@@ -15,13 +15,45 @@ double unknownBound2(const ModelParams& p) {
 
 namespace {
 
-// Per-color axis tables. q[ch][i] = (centre(i) - mean)^2 / var, computed with the
-// same operations as ReferenceEvaluator so d2 is bit-identical in both paths.
+// A color's Gaussian for map building: covariance D + v v^T (see ModelParams::intensitySpread).
+// d2 = sum_c q_c - gamma (sum_c l_c)^2 with q_c = d_c^2 / D_c, l_c = d_c v_c / D_c and
+// gamma = 1 / (1 + v'D^-1 v) (Sherman-Morrison); the sums run over Y, Cb, Cr in that order in
+// both paths so d2 is bit-identical. With v = 0, l = 0 and gamma = 1: the diagonal model.
+struct ColorGauss {
+  double mean[3], var[3], ray[3];
+  double gamma, gammaYCb;  // the latter for the (Y, Cb) marginal
+  double logScore;         // -log sqrt(det(D + v v^T))
+};
+
+ColorGauss colorGauss(const ColorModelSet& set, Label label) {
+  ColorGauss g;
+  const std::array<double, 3> v = set.intensityRay(label);
+  double vv[3];
+  g.logScore = 0;
+  for (int c = 0; c < 3; ++c) {
+    g.mean[c] = set.at(label).stats.mean(c);
+    g.var[c] = set.variance(label, c);
+    g.ray[c] = v[c];
+    vv[c] = v[c] * v[c] / g.var[c];
+    g.logScore -= 0.5 * std::log(g.var[c]);
+  }
+  g.gamma = 1.0 / (1.0 + (vv[0] + vv[1] + vv[2]));
+  g.gammaYCb = 1.0 / (1.0 + (vv[0] + vv[1]));
+  g.logScore -= 0.5 * std::log1p(vv[0] + vv[1] + vv[2]);
+  return g;
+}
+
+// Rounding slack for the pruning tests only (never for the labelling test itself).
+constexpr double kPruneSlack = 1e-9;
+
+// Per-color axis tables. q[ch][i] = (centre(i) - mean)^2 / var and l[ch][i] =
+// (centre(i) - mean) * ray / var, computed with the same operations as
+// ReferenceEvaluator so d2 is bit-identical in both paths.
 struct AxisTables {
   Label label;
-  double logScore;
-  std::array<std::array<double, ColorMap::kSide>, 3> q;
-  int lo[3], hi[3];  // cells with q <= bound2 on each axis (lo > hi: none)
+  ColorGauss g;
+  std::array<std::array<double, ColorMap::kSide>, 3> q, l;
+  int lo[3], hi[3];  // cells whose marginal distance on each axis is within the bound (lo > hi: none)
 };
 
 std::vector<AxisTables> makeTables(const ColorModelSet& set, double bound2) {
@@ -31,16 +63,17 @@ std::vector<AxisTables> makeTables(const ColorModelSet& set, double bound2) {
     if (!set.inMap(label)) continue;
     AxisTables t;
     t.label = label;
-    t.logScore = 0;
+    t.g = colorGauss(set, label);
     for (int c = 0; c < 3; ++c) {
-      const double mean = set.at(label).stats.mean(c), var = set.variance(label, c);
-      t.logScore -= 0.5 * std::log(var);
+      const double mean = t.g.mean[c], var = t.g.var[c], marginal = var + t.g.ray[c] * t.g.ray[c];
       t.lo[c] = ColorMap::kSide;
       t.hi[c] = -1;
       for (int i = 0; i < ColorMap::kSide; ++i) {
         const double d = ColorMap::cellCentre(i) - mean;
         t.q[c][i] = d * d / var;
-        if (t.q[c][i] <= bound2) {
+        t.l[c][i] = d * t.g.ray[c] / var;
+        // A point within the ellipsoid lies within the bound of every marginal.
+        if (d * d / marginal <= bound2 * (1 + kPruneSlack)) {
           t.lo[c] = std::min(t.lo[c], i);
           t.hi[c] = std::max(t.hi[c], i);
         }
@@ -63,20 +96,21 @@ void buildColorMap(const ColorModelSet& set, ColorMap& map) {
   std::array<double, N> best;
   std::array<Label, N> lab;
   std::array<int, kMaxColors> cand;
-  std::array<double, kMaxColors> partial;
+  std::array<double, kMaxColors> partial, partialRay;
   uint8_t* out = map.data();
 
   for (int iy = 0; iy < N; ++iy) {
     for (int icb = 0; icb < N; ++icb) {
-      // Colors whose (y, cb) partial distance already exceeds the bound cannot
-      // win anywhere in this row: d2 only grows with the cr term.
+      // Colors whose (y, cb) marginal distance already exceeds the bound cannot
+      // win anywhere in this row: d2 over the row is at least that distance.
       int nc = 0, rowLo = N, rowHi = -1;
       for (int k = 0; k < static_cast<int>(tables.size()); ++k) {
         const AxisTables& t = tables[k];
         if (iy < t.lo[0] || iy > t.hi[0] || icb < t.lo[1] || icb > t.hi[1]) continue;
-        const double s = t.q[0][iy] + t.q[1][icb];
-        if (!(s <= bound2)) continue;
+        const double s = t.q[0][iy] + t.q[1][icb], lp = t.l[0][iy] + t.l[1][icb];
+        if (!(s - t.g.gammaYCb * (lp * lp) <= bound2 * (1 + kPruneSlack) + kPruneSlack)) continue;
         cand[nc] = k;
+        partialRay[nc] = lp;
         partial[nc++] = s;
         rowLo = std::min(rowLo, t.lo[2]);
         rowHi = std::max(rowHi, t.hi[2]);
@@ -89,11 +123,13 @@ void buildColorMap(const ColorModelSet& set, ColorMap& map) {
       // Colors are visited in label order with a strict '>' so exact ties keep the lowest label.
       for (int j = 0; j < nc; ++j) {
         const AxisTables& t = tables[cand[j]];
-        const double s = partial[j];
+        const double s = partial[j], lp = partialRay[j], gamma = t.g.gamma;
         const double* q = t.q[2].data();
+        const double* l = t.l[2].data();
         for (int i = t.lo[2]; i <= t.hi[2]; ++i) {
-          const double d2 = s + q[i];
-          const double score = t.logScore - 0.5 * d2;
+          const double L = lp + l[i];
+          const double d2 = (s + q[i]) - gamma * (L * L);
+          const double score = t.g.logScore - 0.5 * d2;
           const bool take = (d2 <= bound2) & (score > best[i]);
           best[i] = take ? score : best[i];
           lab[i] = take ? t.label : lab[i];
@@ -110,17 +146,19 @@ ReferenceEvaluator::ReferenceEvaluator(const ColorModelSet& set) : bound2_(unkno
   for (size_t k = 1; k <= set.size(); ++k) {
     const Label label = static_cast<Label>(k);
     if (!set.inMap(label)) continue;
+    const ColorGauss cg = colorGauss(set, label);
     Gauss g;
     g.label = label;
     double sigmaProd = 1.0;
-    g.logScore = 0;
     for (int c = 0; c < 3; ++c) {
-      g.mean[c] = set.at(label).stats.mean(c);
-      g.var[c] = set.variance(label, c);
+      g.mean[c] = cg.mean[c];
+      g.var[c] = cg.var[c];
+      g.ray[c] = cg.ray[c];
       sigmaProd *= std::sqrt(g.var[c]);
-      g.logScore -= 0.5 * std::log(g.var[c]);
     }
-    g.norm = 1.0 / (twoPi15 * sigmaProd);
+    g.gamma = cg.gamma;
+    g.logScore = cg.logScore;
+    g.norm = std::sqrt(g.gamma) / (twoPi15 * sigmaProd);  // det = prod var / gamma
     colors_.push_back(g);
   }
 }
@@ -134,11 +172,14 @@ Label ReferenceEvaluator::label(int iy, int icb, int icr, double* margin) const 
   Label bestLogLabel = 0;
   int qualified = 0;
   for (const Gauss& g : colors_) {
-    double d2 = 0;
+    double q[3], l[3];
     for (int c = 0; c < 3; ++c) {
       const double d = x[c] - g.mean[c];
-      d2 += d * d / g.var[c];
+      q[c] = d * d / g.var[c];
+      l[c] = d * g.ray[c] / g.var[c];
     }
+    const double L = (l[0] + l[1]) + l[2];
+    const double d2 = ((q[0] + q[1]) + q[2]) - g.gamma * (L * L);
     if (!(d2 <= bound2_)) continue;
     ++qualified;
     const double p = g.norm * std::exp(-0.5 * d2);  // Eq. 2

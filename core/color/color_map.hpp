@@ -46,7 +46,9 @@ class ColorMap {
 };
 
 // Fast rebuild (UpdateColorMap): separable per-axis tables
-//   d2_k = qY_k[iy] + qCb_k[icb] + qCr_k[icr],  score_k = -sum(log sigma) - d2_k / 2,
+//   d2_k = qY_k[iy] + qCb_k[icb] + qCr_k[icr] - gamma_k (lY_k[iy] + lCb_k[icb] + lCr_k[icr])^2,
+//   score_k = -log sqrt(det Sigma_k) - d2_k / 2,
+// (the l terms are the intensity ray's, ModelParams::intensitySpread; zero without it),
 // visiting only cells inside each color's unknown-bound box. Labels are
 // identical to ReferenceEvaluator except where two colors' log-likelihoods differ
 // by rounding noise (see docs/color-maps.md, "Ties").
@@ -66,8 +68,10 @@ class ReferenceEvaluator {
  private:
   struct Gauss {
     Label label;
-    double mean[3], var[3], norm;  // norm = 1 / ((2 pi)^1.5 * sigma_y sigma_cb sigma_cr)
-    double logScore;               // -sum log sigma: fallback when exp() underflows
+    double mean[3], var[3], ray[3];  // covariance diag(var) + ray ray^T
+    double gamma;                    // 1 / (1 + ray' diag(var)^-1 ray)
+    double norm;                     // 1 / ((2 pi)^1.5 sqrt(det))
+    double logScore;                 // -log sqrt(det): fallback when exp() underflows
   };
   std::vector<Gauss> colors_;
   double bound2_;

@@ -88,15 +88,32 @@ double ColorModelSet::variance(Label label, int ch) const {
   return std::max(at(label).stats.variance(ch), floor);
 }
 
+std::array<double, 3> ColorModelSet::intensityRay(Label label) const {
+  const ColorModel& m = at(label);
+  const double black[3] = {convention == YcbcrConvention::kBt601Limited ? 16.0 : 0.0, 128.0, 128.0};
+  std::array<double, 3> v{};
+  for (int c = 0; c < 3; ++c)
+    v[c] = params.intensitySpread > 0 ? params.intensitySpread * (m.stats.mean(c) - black[c]) : 0.0;
+  return v;
+}
+
+double ColorModelSet::marginalVariance(Label label, int ch) const {
+  const double v = intensityRay(label)[ch];
+  return variance(label, ch) + v * v;
+}
+
 double ColorModelSet::mahalanobis2(Label label, double y, double cb, double cr) const {
   const ColorModel& m = at(label);
-  const double v[3] = {y, cb, cr};
-  double d2 = 0;
+  const double x[3] = {y, cb, cr};
+  const std::array<double, 3> v = intensityRay(label);
+  double q = 0, l = 0, vv = 0;
   for (int c = 0; c < 3; ++c) {
-    const double d = v[c] - m.stats.mean(c);
-    d2 += d * d / variance(label, c);
+    const double d = x[c] - m.stats.mean(c), var = variance(label, c);
+    q += d * d / var;
+    l += d * v[c] / var;
+    vv += v[c] * v[c] / var;
   }
-  return d2;
+  return q - l * l / (1 + vv);
 }
 
 Rgb defaultDisplayColor(const std::string& name) {

@@ -42,6 +42,13 @@ struct ModelParams {
   // viewing angle far more than chroma, so a Gaussian learnt from one view needs a
   // wider Y spread to label the same surface elsewhere; the planner sets this.
   double lumaVarianceFloor = 0;
+  // Relative sd of the light's intensity between the views a color is learnt from and
+  // the views it is labelled in (0 = none; the planner sets it). Scaling the light by s
+  // moves a pixel along the ray from the black point: Y - Y0, Cb - 128 and Cr - 128 all
+  // scale by s. So the model's covariance is D + v v^T, with D the (floored) diagonal
+  // variances and v = intensitySpread * (mean - black): a saturated pink seen darker
+  // is darker AND less saturated, and nothing else. See docs/color-maps.md.
+  double intensitySpread = 0;
 };
 
 class ColorModelSet {
@@ -60,7 +67,12 @@ class ColorModelSet {
   bool inMap(Label label) const;
   // Floored variance used everywhere the Gaussian is evaluated.
   double variance(Label label, int ch) const;
-  // Squared Mahalanobis distance of (y,cb,cr) to a color (floored variances).
+  // The intensity ray v of a color's covariance D + v v^T (zero if intensitySpread is 0).
+  std::array<double, 3> intensityRay(Label label) const;
+  // Variance of one channel's marginal: the floored variance plus the ray's part.
+  double marginalVariance(Label label, int ch) const;
+  // Squared Mahalanobis distance of (y,cb,cr) to a color under D + v v^T (Sherman-Morrison:
+  // x'D^-1 x - (x'D^-1 v)^2 / (1 + v'D^-1 v); the diagonal distance when v = 0).
   double mahalanobis2(Label label, double y, double cb, double cr) const;
 
   ModelParams params;

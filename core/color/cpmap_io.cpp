@@ -50,6 +50,7 @@ void encodeCpmap(const MapBundle& b, std::vector<uint8_t>& out) {
   w.u32(0);  // table offset, patched below
   w.u32(static_cast<uint32_t>(ColorMap::kCells));
   w.f64(b.set.params.lumaVarianceFloor);  // version 2
+  w.f64(b.set.params.intensitySpread);    // version 3
   for (const ColorModel& c : b.set.colors()) {
     if (c.name.size() > kMaxName) throw InputError("color name '" + c.name + "' longer than 64 bytes");
     w.u8(static_cast<uint8_t>(c.name.size()));
@@ -102,8 +103,8 @@ namespace {
 void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string& source, MapBundle& b) {
   LeReader r(in.data(), body, 8);
   const uint16_t version = r.u16("version");
-  if (version != 1 && version != kCpmapVersion)
-    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 and 2)");
+  if (version < 1 || version > kCpmapVersion)
+    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 to 3)");
   b.set = ColorModelSet{};
   const uint8_t space = r.u8("color space");
   if (space > 1) throw InputError(source + ": unknown color space " + std::to_string(space));
@@ -125,6 +126,11 @@ void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string
     b.set.params.lumaVarianceFloor = r.f64("luma variance floor");
     if (!(b.set.params.lumaVarianceFloor >= 0) || !std::isfinite(b.set.params.lumaVarianceFloor))
       throw InputError(source + ": luma variance floor must be non-negative");
+  }
+  if (version >= 3) {
+    b.set.params.intensitySpread = r.f64("intensity spread");
+    if (!(b.set.params.intensitySpread >= 0) || !std::isfinite(b.set.params.intensitySpread))
+      throw InputError(source + ": intensity spread must be non-negative");
   }
   if (tableSize != ColorMap::kCells)
     throw InputError(source + ": table size " + std::to_string(tableSize) + " (expected 2097152)");

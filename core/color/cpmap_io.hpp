@@ -12,7 +12,8 @@
 
 namespace cp::color {
 
-constexpr uint16_t kCpmapVersion = 2;  // 2 adds the luma variance floor; 1 is still read
+// 2 adds the luma variance floor, 3 the intensity spread; 1 and 2 are still read
+constexpr uint16_t kCpmapVersion = 3;
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& bundle);
 MapBundle decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source);

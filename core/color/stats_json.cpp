@@ -37,6 +37,7 @@ json statsToJson(const ColorModelSet& set, bool includeUnlearnt) {
           {"unknown_bound", set.params.unknownBound},
           {"variance_floor", set.params.varianceFloor},
           {"luma_variance_floor", set.params.lumaVarianceFloor},
+          {"intensity_spread", set.params.intensitySpread},
           {"colors", colors}};
 }
 
@@ -87,6 +88,10 @@ ColorModelSet statsFromJson(const json& j, const std::string& source) {
   if (j.contains("luma_variance_floor")) {
     set.params.lumaVarianceFloor = number(j["luma_variance_floor"], root + ".luma_variance_floor");
     if (!(set.params.lumaVarianceFloor >= 0)) throw InputError(root + ".luma_variance_floor: must be non-negative");
+  }
+  if (j.contains("intensity_spread")) {
+    set.params.intensitySpread = number(j["intensity_spread"], root + ".intensity_spread");
+    if (!(set.params.intensitySpread >= 0)) throw InputError(root + ".intensity_spread: must be non-negative");
   }
   const json& colors = field(j, "colors", root);
   if (!colors.is_array()) throw InputError(root + ".colors: expected an array");

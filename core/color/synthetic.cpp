@@ -1,5 +1,6 @@
 #include "chromaplan/color/synthetic.hpp"
 
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -43,8 +44,10 @@ ColorModelSet randomModelSet(int n, uint32_t seed) {
 
 cv::Vec3b samplePixel(const ColorModelSet& set, Label label, cv::RNG& rng) {
   cv::Vec3b px;
+  const std::array<double, 3> ray = set.intensityRay(label);
+  const double z = set.params.intensitySpread > 0 ? rng.gaussian(1.0) : 0.0;  // the light's intensity deviation
   for (int c = 0; c < 3; ++c) {
-    const double v = set.at(label).stats.mean(c) + rng.gaussian(std::sqrt(set.variance(label, c)));
+    const double v = set.at(label).stats.mean(c) + rng.gaussian(std::sqrt(set.variance(label, c))) + z * ray[c];
     px[c] = cv::saturate_cast<uint8_t>(v);
   }
   return px;

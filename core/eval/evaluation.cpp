@@ -221,7 +221,11 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
     const std::vector<DriveFrame> training = referenceTrainingViews(world, sim, rc, seed);
     color::ColorMap hlabel, gauss;
     buildHLabelMap(world, training, hlabel);
-    const color::ColorModelSet sup = supervisedModels(world, training, res.models.params);
+    // The reference's pixels come from many views: their variance already holds the
+    // between-view spread the learner models with its intensity ray.
+    color::ModelParams refParams = res.models.params;
+    refParams.intensitySpread = 0;
+    const color::ColorModelSet sup = supervisedModels(world, training, refParams);
     color::buildColorMap(sup, gauss);
     tr.segHLabel = scoreMap(world, hlabel, scored);
     tr.segSupervised = scoreMap(world, gauss, scored);

@@ -65,6 +65,7 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
   models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
   models_.params.unknownBound = opt_.unknownBound;
+  models_.params.intensitySpread = opt_.intensitySpread;
   loc_.filter().reset(world_.start, 0.02, 0.02);
   for (size_t i = 0; i < world_.schedule.colors.size(); ++i) {
     ColorProgress p;

@@ -68,6 +68,10 @@ struct PlannerOptions {
   double viewBonus = 0.3;
   // Y variance floor of learnt colors (see color::ModelParams::lumaVarianceFloor).
   double lumaVarianceFloor = 64;
+  // Relative sd of the light's intensity between the view a color is learnt from and the
+  // views it is labelled in (see color::ModelParams::intensitySpread). A color learnt from
+  // one standing view sees one light; 0 keeps the single-view Gaussian.
+  double intensitySpread = 0.15;
   // Mahalanobis bound of the learnt map (see color::ModelParams::unknownBound).
   double unknownBound = 3.5;
   // Bound of the stricter map whose labels block the target search (see rebuildMap).

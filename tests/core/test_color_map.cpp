@@ -80,6 +80,26 @@ TEST(ColorMap, EqualsReferenceWithBoundDisabledAndWideFloor) {
   EXPECT_LE(c.nearTies, 64u);
 }
 
+TEST(ColorMap, EqualsReferenceWithIntensityRay) {
+  // Covariance D + v v^T: the rank-one term's Sherman-Morrison distance and determinant.
+  for (uint32_t seed : {21u, 22u}) {
+    ColorModelSet set = randomModelSet(6, seed);
+    set.params.intensitySpread = 0.15;
+    const Comparison c = compareAllCells(set);
+    SCOPED_TRACE("seed=" + std::to_string(seed));
+    EXPECT_EQ(c.mismatches, 0u);
+    EXPECT_GT(c.labelled, 1000u);
+    EXPECT_LE(c.nearTies, 16u);
+    // The ray changes the map: it is not the diagonal model.
+    ColorModelSet diag = set;
+    diag.params.intensitySpread = 0;
+    ColorMap a, b;
+    buildColorMap(set, a);
+    buildColorMap(diag, b);
+    EXPECT_NE(a, b);
+  }
+}
+
 TEST(ColorMap, SoccerSetEqualsReference) {
   const Comparison c = compareAllCells(soccerModelSet());
   EXPECT_EQ(c.mismatches, 0u);

@@ -4,6 +4,7 @@
 // and RemoveFromMap.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "chromaplan/color/learn.hpp"
@@ -135,4 +136,68 @@ TEST(Valid, CorrectlyLearntColorIsValidWrongOneIsRemoved) {
   EXPECT_FALSE(s.at(4).valid);
   for (size_t i = 0; i < ColorMap::kCells; ++i) ASSERT_NE(map.data()[i], 4);
   EXPECT_TRUE(isValid(map, frame2, white2, 2));  // the others survive the rebuild
+}
+
+namespace {
+// Pixels of one surface (mean m, sd 2.5 per channel) under light of relative intensity s:
+// Y and the chroma offsets from 128 scale by s.
+cv::Mat litSurface(const double m[3], double s, uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat img(60, 60, CV_8UC3);
+  const double black[3] = {0, 128, 128};
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x)
+      for (int c = 0; c < 3; ++c)
+        img.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uint8_t>(black[c] + s * (m[c] - black[c]) + rng.gaussian(2.5));
+  return img;
+}
+}  // namespace
+
+TEST(IntensitySpread, RayAndDistanceFollowTheLightsIntensity) {
+  ColorModelSet set;
+  set.add("pink", {});
+  set.at(1).stats = GaussStats::fromMoments(100, {120, 100, 190}, {9, 4, 4});
+  set.params.intensitySpread = 0.2;
+  const std::array<double, 3> v = set.intensityRay(1);
+  EXPECT_DOUBLE_EQ(v[0], 24.0);  // 0.2 * (120 - 0)
+  EXPECT_DOUBLE_EQ(v[1], -5.6);  // 0.2 * (100 - 128)
+  EXPECT_DOUBLE_EQ(v[2], 12.4);  // 0.2 * (190 - 128)
+  EXPECT_DOUBLE_EQ(set.marginalVariance(1, 0), 9 + 24.0 * 24.0);
+  // Along the ray (the same surface 20% brighter: mean + v) the distance is that of one
+  // sd of the light; across it (the same offset with the chroma shift reversed) it is huge.
+  EXPECT_NEAR(
+      set.mahalanobis2(1, 144, 94.4, 202.4),
+      1.0 / (1 + 24.0 * 24 / 9 + 5.6 * 5.6 / 4 + 12.4 * 12.4 / 4) * (24.0 * 24 / 9 + 5.6 * 5.6 / 4 + 12.4 * 12.4 / 4),
+      1e-9);
+  EXPECT_LT(set.mahalanobis2(1, 144, 94.4, 202.4), 1.0);
+  EXPECT_GT(set.mahalanobis2(1, 144, 105.6, 177.6), 50.0);
+  // Limited range: black is Y 16. Without the spread the distance is the diagonal one.
+  set.convention = cp::color::YcbcrConvention::kBt601Limited;
+  EXPECT_DOUBLE_EQ(set.intensityRay(1)[0], 0.2 * (120 - 16));
+  set.params.intensitySpread = 0;
+  EXPECT_DOUBLE_EQ(set.mahalanobis2(1, 123, 102, 190), 1.0 + 1.0);
+  EXPECT_DOUBLE_EQ(set.intensityRay(1)[2], 0.0);
+}
+
+TEST(IntensitySpread, LabelsTheSurfaceUnderDimmerAndBrighterLightOnly) {
+  // A saturated pink learnt from one view; the same surface 25% dimmer or 20% brighter
+  // falls outside the single-view Gaussian but inside the one with the intensity ray,
+  // while a grey as bright as the dimmer pink (what the diagonal widening would take) stays out.
+  const double pink[3] = {140, 105, 185}, grey[3] = {105, 122, 150};
+  const cv::Mat learnt = litSurface(pink, 1.0, 1), all(60, 60, CV_8UC1, cv::Scalar(255));
+  auto fractionLabelled = [&](double spread, const double* m, double s) {
+    ColorModelSet set;
+    set.add("pink", {255, 105, 180});
+    set.params.intensitySpread = spread;
+    learnGaussParams(set, 1, learnt, all);
+    ColorMap map;
+    buildColorMap(set, map);
+    return labelledFraction(map, litSurface(m, s, 7), all, 1);
+  };
+  for (double s : {0.75, 1.2}) {
+    EXPECT_LT(fractionLabelled(0, pink, s), 0.05) << s;
+    EXPECT_GT(fractionLabelled(0.15, pink, s), 0.9) << s;
+  }
+  EXPECT_GT(fractionLabelled(0.15, pink, 1.0), 0.99);  // the learning view itself
+  EXPECT_LT(fractionLabelled(0.15, grey, 1.0), 0.05);
 }
