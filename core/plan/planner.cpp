@@ -309,8 +309,11 @@ void Planner::rebuildMap(double now) {
   // A stricter map marks the pixels the target search must not enter: the
   // learnt map's wider bound would otherwise let known colors claim the edges of
   // a still-unknown region and fragment it.
+  // It keeps the single-view Gaussians (no intensity ray): the ray generalises a known
+  // color to other light, and would let it claim a differently lit unknown region too.
   color::ColorModelSet strict = models_;
   strict.params.unknownBound = std::min(opt_.searchBlockBound, models_.params.unknownBound);
+  strict.params.intensitySpread = 0;
   color::buildColorMap(strict, blockMap_);
   state_.lastMapUpdate = now;
   mapBuilt_ = true;

@@ -234,7 +234,7 @@ TEST_F(CliColor, ForceNeverReplacesSpecialFiles) {
 TEST_F(CliColor, InvalidUtf8NameIsRefusedOnLoad) {
   ASSERT_EQ(run(learnArgs() + " --out " + p("map.cpmap")), 0);
   auto bytes = cp::readFileBytes(p("map.cpmap"));
-  bytes[49] = 0xFF;  // first byte of the first color's name
+  bytes[57] = 0xFF;  // first byte of the first color's name
   const uint32_t c = cp::crc32(bytes.data(), bytes.size() - 4);
   for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<uint8_t>(c >> (8 * i));
   cp::writeFileAtomic(p("bad.cpmap"), bytes.data(), bytes.size());

@@ -27,6 +27,7 @@ MapBundle sampleBundle() {
   s.at(3).valid = false;
   s.at(5).enabled = false;
   s.params.unknownBound = 3.25;
+  s.params.intensitySpread = 0.15;
   s.convention = YcbcrConvention::kBt601Limited;
   s.at(1).stats.add(1.0 / 3, 2.0 / 7, 1e-3);  // non-round moments
   return bundleFromSet(s);
@@ -62,6 +63,7 @@ TEST(Cpmap, RoundTripIsExact) {
   ASSERT_EQ(a.set.size(), b.set.size());
   EXPECT_EQ(b.set.params.unknownBound, 3.25);
   EXPECT_EQ(b.set.params.varianceFloor, a.set.params.varianceFloor);
+  EXPECT_EQ(b.set.params.intensitySpread, 0.15);
   EXPECT_EQ(b.set.convention, YcbcrConvention::kBt601Limited);
   for (size_t k = 1; k <= a.set.size(); ++k) {
     const ColorModel &x = a.set.at(static_cast<Label>(k)), &y = b.set.at(static_cast<Label>(k));
@@ -76,6 +78,23 @@ TEST(Cpmap, RoundTripIsExact) {
     }
   }
   EXPECT_EQ(encodeCpmap(b), bytes);  // stable re-encoding
+}
+
+TEST(Cpmap, VersionTwoFilesAreReadWithoutIntensitySpread) {
+  // A version 2 file: no intensity spread field, the records 8 bytes earlier.
+  const MapBundle a = sampleBundle();
+  std::vector<uint8_t> v2 = encodeCpmap(a);
+  v2[8] = 2;
+  v2.erase(v2.begin() + 48, v2.begin() + 56);
+  const uint32_t t = static_cast<uint32_t>(v2[32] | v2[33] << 8 | v2[34] << 16 | v2[35] << 24) - 8;
+  for (int i = 0; i < 4; ++i) v2[32 + i] = static_cast<uint8_t>(t >> (8 * i));
+  rewriteCrc(v2);
+  const MapBundle b = decodeCpmap(v2, "v2.cpmap");
+  EXPECT_EQ(b.set.params.intensitySpread, 0.0);
+  EXPECT_EQ(b.set.params.unknownBound, 3.25);
+  ASSERT_EQ(b.set.size(), a.set.size());
+  EXPECT_EQ(b.set.at(1).stats.count(), a.set.at(1).stats.count());
+  EXPECT_TRUE(a.map == b.map);  // the table is authoritative
 }
 
 TEST(Cpmap, FileRoundTripAndRejections) {
@@ -261,6 +280,7 @@ TEST(StatsJson, RoundTripAndErrors) {
   ASSERT_EQ(b.size(), a.set.size());
   EXPECT_EQ(b.convention, a.set.convention);
   EXPECT_EQ(b.params.unknownBound, a.set.params.unknownBound);
+  EXPECT_EQ(b.params.intensitySpread, 0.15);
   for (size_t k = 1; k <= b.size(); ++k) {
     const ColorModel &x = a.set.at(static_cast<Label>(k)), &y = b.at(static_cast<Label>(k));
     EXPECT_EQ(x.name, y.name);
@@ -281,6 +301,12 @@ TEST(StatsJson, RoundTripAndErrors) {
   bad = j;
   bad.erase("unknown_bound");
   EXPECT_NE(inputErrorOf([&] { statsFromJson(bad, "s.json"); }).find("unknown_bound: missing"), std::string::npos);
+  bad = j;
+  bad["intensity_spread"] = -1;
+  EXPECT_NE(inputErrorOf([&] { statsFromJson(bad, "s.json"); }).find("intensity_spread: must be non-negative"),
+            std::string::npos);
+  bad.erase("intensity_spread");  // files written before the spread existed: none
+  EXPECT_EQ(statsFromJson(bad, "s.json").params.intensitySpread, 0.0);
 }
 
 TEST(Atlas, ShowsDisplayColors) {
@@ -308,18 +334,21 @@ TEST(Cpmap, RejectsCraftedFieldsByName) {
   EXPECT_NE(crafted(16, &nan, 8).find("unknown bound is NaN"), std::string::npos);
   const uint8_t one = 1;
   EXPECT_NE(crafted(14, &one, 1).find("reserved bytes"), std::string::npos);
-  // Color 1 ("green", 5 bytes) starts at 48: len, name, r g b, flags at 48+1+5+3.
+  const double negative = -0.1;
+  EXPECT_NE(crafted(48, &negative, 8).find("intensity spread must be non-negative"), std::string::npos);
+  EXPECT_NE(crafted(48, &nan, 8).find("intensity spread must be non-negative"), std::string::npos);
+  // Color 1 ("green", 5 bytes) starts at 56: len, name, r g b, flags at 56+1+5+3.
   const uint8_t flags = 0x83;
-  EXPECT_NE(crafted(57, &flags, 1).find("color 1: flags 0x83 has undefined bits"), std::string::npos);
-  EXPECT_NE(crafted(58 + 8, &huge, 8).find("color 1: mean Y = "), std::string::npos);
+  EXPECT_NE(crafted(65, &flags, 1).find("color 1: flags 0x83 has undefined bits"), std::string::npos);
+  EXPECT_NE(crafted(66 + 8, &huge, 8).find("color 1: mean Y = "), std::string::npos);
   const double bigVar = 2e4;
-  EXPECT_NE(crafted(58 + 8 + 24 + 8, &bigVar, 8).find("variance Cb"), std::string::npos);
+  EXPECT_NE(crafted(66 + 8 + 24 + 8, &bigVar, 8).find("variance Cb"), std::string::npos);
   const uint64_t zero = 0;
-  EXPECT_NE(crafted(58, &zero, 8).find("color 1: pixel count is 0 but the statistics are not"), std::string::npos);
+  EXPECT_NE(crafted(66, &zero, 8).find("color 1: pixel count is 0 but the statistics are not"), std::string::npos);
   const uint8_t bad[2] = {0xC3, 0x28};  // invalid UTF-8 in the name
-  EXPECT_NE(crafted(49, bad, 2).find("not valid UTF-8"), std::string::npos);
+  EXPECT_NE(crafted(57, bad, 2).find("not valid UTF-8"), std::string::npos);
   const uint8_t nul = 0;
-  EXPECT_NE(crafted(50, &nul, 1).find("control character"), std::string::npos);
+  EXPECT_NE(crafted(58, &nul, 1).find("control character"), std::string::npos);
 }
 
 TEST(StatsJson, RejectsBadLabelsCountsVersionsAndMeans) {

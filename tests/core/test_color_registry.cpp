@@ -338,13 +338,16 @@ TEST(ColorRegistry, CpmapReadByItsLayoutTable) {
   const MapBundle a = learntBundle();
   const std::vector<uint8_t> f = findColorFormat("cpmap")->encode(a, {}).bytes;
   ASSERT_EQ(std::memcmp(f.data(), "CPMAP\x1a\n\0", 8), 0);
-  EXPECT_EQ(le(f, 8, 2), 2u);
+  EXPECT_EQ(le(f, 8, 2), 3u);
   EXPECT_EQ(f[12], a.set.size());
   const size_t t = le(f, 32, 4);
   EXPECT_EQ(le(f, 36, 4), 2097152u);
   ASSERT_EQ(f.size(), t + 2097152 + 4);
   EXPECT_EQ(le(f, f.size() - 4, 4), cp::crc32(f.data(), f.size() - 4));
-  size_t p = 48;
+  double spread = 0;
+  std::memcpy(&spread, &f[48], 8);
+  EXPECT_EQ(spread, a.set.params.intensitySpread);
+  size_t p = 56;
   for (Label l = 1; l <= a.set.size(); ++l) {
     const size_t len = f[p];
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(&f[p + 1]), len), a.set.at(l).name);
