@@ -502,13 +502,16 @@ bool Planner::checkLost(const Tick& t) {
   // A contact soon after an episode (pinned at an object while turning away) starts no new one.
   const bool contact = blocked && landmarksKnown(t.known) && t.now >= state_.relocalizeEnd + opt_.relocalizeCooldown;
   if (!lost && !contact) return false;
-  state_.relocalizeStart = t.now;
-  ++state_.relocalizations;
   ++state_.recoveries;
-  state_.path.clear();
-  enter(PlannerPhase::Relocalize, std::string(lost ? "lost (" + pf.lostReason() + ")" : "blocked by something solid") +
-                                      ": re-localizing before re-planning");
+  startRelocalize(t.now, lost ? "lost (" + pf.lostReason() + ")" : "blocked by something solid");
   return true;
+}
+
+void Planner::startRelocalize(double now, const std::string& why) {
+  state_.relocalizeStart = now;
+  ++state_.relocalizations;
+  state_.path.clear();
+  enter(PlannerPhase::Relocalize, why + ": re-localizing before re-planning");
 }
 
 WalkCommand Planner::relocalize(const Tick& t) {
@@ -693,6 +696,14 @@ WalkCommand Planner::search(const Tick& t) {
       loc_.filter().reset(loc_.estimate(), 0.30, 0.40);
       loc_.filter().notifySuspect();  // the next landmarks that disagree make it lost at once
       ++state_.recoveries;
+      // Failed searches are a divergence signal of their own: a robot moved to where it
+      // faces no known landmark sees nothing that could make the filter lost, and its
+      // search-rotate-turn-back loop keeps it facing that way. Scan for known landmarks
+      // (Relocalize) until they confirm or correct the estimate, then re-plan.
+      if (landmarksKnown(t.known) && t.now >= state_.relocalizeBlockedUntil) {
+        startRelocalize(t.now, "two searches failed");
+        return t.look(state_.targetHead);
+      }
     }
     state_.rotateTarget = state_.rotation + opt_.rotateStep;
     enter(PlannerPhase::Rotate, "target region not found: " + state_.candidate.reason);

@@ -199,6 +199,7 @@ class Planner {
   WalkCommand relocalize(const Tick& t);
   // Enters Relocalize when localization is lost or a contact was reported; true if it did.
   bool checkLost(const Tick& t);
+  void startRelocalize(double now, const std::string& why);
   bool landmarksKnown(const std::vector<bool>& known) const;
   double clearance() const;  // for paths and view poses, from the estimate's uncertainty
   std::vector<Eigen::Vector2d> planPath(const Pose2& est) const;  // to the target pose
