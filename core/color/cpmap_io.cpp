@@ -52,6 +52,7 @@ void encodeCpmap(const MapBundle& b, std::vector<uint8_t>& out) {
   w.u32(0);  // table offset, patched below
   w.u32(static_cast<uint32_t>(ColorMap::kCells));
   w.f64(b.set.params.lumaVarianceFloor);  // version 2
+  w.f64(b.set.params.intensitySpread);    // version 4
   for (const ColorModel& c : b.set.colors()) {
     if (c.name.size() > kMaxName) throw InputError("color name '" + c.name + "' longer than 64 bytes");
     w.u8(static_cast<uint8_t>(c.name.size()));
@@ -64,8 +65,8 @@ void encodeCpmap(const MapBundle& b, std::vector<uint8_t>& out) {
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.mean(ch));
     for (int ch = 0; ch < 3; ++ch) w.f64(c.stats.variance(ch));
   }
-  // Version 3: the corrections sit between the color records and the table, so
-  // the table offset and the size check of versions 1 and 2 are unchanged.
+  // Version 3 and later: the corrections sit between the color records and the
+  // table, so the table offset and the size check of versions 1 and 2 are unchanged.
   w.u32(static_cast<uint32_t>(b.corrections.size()));
   for (const MapCorrection& c : b.corrections) {
     w.u8(c.label);
@@ -115,7 +116,7 @@ void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string
   LeReader r(in.data(), body, 8);
   const uint16_t version = r.u16("version");
   if (version < 1 || version > kCpmapVersion)
-    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 to 3)");
+    throw InputError(source + ": unsupported version " + std::to_string(version) + " (this build reads 1 to 4)");
   b.set = ColorModelSet{};
   const uint8_t space = r.u8("color space");
   if (space > 1) throw InputError(source + ": unknown color space " + std::to_string(space));
@@ -137,6 +138,11 @@ void decodeFields(const std::vector<uint8_t>& in, size_t body, const std::string
     b.set.params.lumaVarianceFloor = r.f64("luma variance floor");
     if (!(b.set.params.lumaVarianceFloor >= 0) || !std::isfinite(b.set.params.lumaVarianceFloor))
       throw InputError(source + ": luma variance floor must be non-negative");
+  }
+  if (version >= 4) {
+    b.set.params.intensitySpread = r.f64("intensity spread");
+    if (!(b.set.params.intensitySpread >= 0) || !std::isfinite(b.set.params.intensitySpread))
+      throw InputError(source + ": intensity spread must be non-negative");
   }
   if (tableSize != ColorMap::kCells)
     throw InputError(source + ": table size " + std::to_string(tableSize) + " (expected 2097152)");

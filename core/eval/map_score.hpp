@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ struct ColorScore {
   int64_t truth = 0;      // scored pixels whose ground truth is this color
   int64_t predicted = 0;  // scored pixels the map labels with this color
   int64_t correct = 0;    // both
+  // The predicted pixels that are not this color, by what they truly are (a palette
+  // color's name, or "background"): what a precision below the check consists of.
+  std::map<std::string, int64_t> falseFrom;
   double recall() const { return truth ? static_cast<double>(correct) / truth : 0.0; }
   double precision() const { return predicted ? static_cast<double>(correct) / predicted : 0.0; }
 };

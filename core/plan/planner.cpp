@@ -85,6 +85,7 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
   models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
   models_.params.unknownBound = opt_.unknownBound;
+  models_.params.intensitySpread = opt_.intensitySpread;
   if (opt_.unknownStart) {
     loc_.filter().relocalize();  // no belief: particles over the whole carpet
     state_.phase = PlannerPhase::Bootstrap;
@@ -357,8 +358,11 @@ void Planner::rebuildMap(double now) {
   // A stricter map marks the pixels the target search must not enter: the
   // learnt map's wider bound would otherwise let known colors claim the edges of
   // a still-unknown region and fragment it.
+  // It keeps the single-view Gaussians (no intensity ray): the ray generalises a known
+  // color to other light, and would let it claim a differently lit unknown region too.
   color::ColorModelSet strict = models_;
   strict.params.unknownBound = std::min(opt_.searchBlockBound, models_.params.unknownBound);
+  strict.params.intensitySpread = 0;
   color::buildColorMap(strict, blockMap_);
   state_.lastMapUpdate = now;
   mapBuilt_ = true;
@@ -559,13 +563,16 @@ bool Planner::checkLost(const Tick& t) {
   // A contact soon after an episode (pinned at an object while turning away) starts no new one.
   const bool contact = blocked && landmarksKnown(t.known) && t.now >= state_.relocalizeEnd + opt_.relocalizeCooldown;
   if (!lost && !contact) return false;
-  state_.relocalizeStart = t.now;
-  ++state_.relocalizations;
   ++state_.recoveries;
-  state_.path.clear();
-  enter(PlannerPhase::Relocalize, std::string(lost ? "lost (" + pf.lostReason() + ")" : "blocked by something solid") +
-                                      ": re-localizing before re-planning");
+  startRelocalize(t.now, lost ? "lost (" + pf.lostReason() + ")" : "blocked by something solid");
   return true;
+}
+
+void Planner::startRelocalize(double now, const std::string& why) {
+  state_.relocalizeStart = now;
+  ++state_.relocalizations;
+  state_.path.clear();
+  enter(PlannerPhase::Relocalize, why + ": re-localizing before re-planning");
 }
 
 WalkCommand Planner::relocalize(const Tick& t) {
@@ -578,7 +585,10 @@ WalkCommand Planner::relocalize(const Tick& t) {
     if (!done) state_.relocalizeBlockedUntil = t.now + opt_.relocalizeCooldown;
     state_.relocalizeEnd = t.now;
     if (state_.colorIndex >= 0) {
-      state_.colorStartTime += elapsed;  // the turn's clock stood still
+      // The turn's clock stood still, up to the turn's own limit in all.
+      const double credit = std::min(elapsed, std::max(0.0, state_.timeLimit - state_.relocalizeCredit));
+      state_.colorStartTime += credit;
+      state_.relocalizeCredit += credit;
       enter(PlannerPhase::PlanTarget, std::string(done ? "re-localized" : "re-localization gave up") + " after " +
                                           std::to_string(elapsed).substr(0, 4) + " s: re-planning");
       state_.phaseFrames = 2;  // a fresh target choice from the new estimate
@@ -647,6 +657,7 @@ bool Planner::selectColor(const Tick& t) {
   ++p.attempts;
   if (p.startTime < 0) p.startTime = now;
   state_.colorStartTime = now;
+  state_.relocalizeCredit = 0;
   for (size_t i = 0; i < world_.schedule.colors.size(); ++i)
     if (world_.colorIndex(world_.schedule.colors[i]) == c) state_.timeLimit = world_.schedule.timeLimit[i];
   state_.rotation = 0;
@@ -749,6 +760,14 @@ WalkCommand Planner::search(const Tick& t) {
       loc_.filter().reset(loc_.estimate(), 0.30, 0.40);
       loc_.filter().notifySuspect();  // the next landmarks that disagree make it lost at once
       ++state_.recoveries;
+      // Failed searches are a divergence signal of their own: a robot moved to where it
+      // faces no known landmark sees nothing that could make the filter lost, and its
+      // search-rotate-turn-back loop keeps it facing that way. Scan for known landmarks
+      // (Relocalize) until they confirm or correct the estimate, then re-plan.
+      if (landmarksKnown(t.known) && t.now >= state_.relocalizeBlockedUntil) {
+        startRelocalize(t.now, "two searches failed");
+        return t.look(state_.targetHead);
+      }
     }
     state_.rotateTarget = state_.rotation + opt_.rotateStep;
     enter(PlannerPhase::Rotate, "target region not found: " + state_.candidate.reason);

@@ -86,6 +86,10 @@ struct PlannerOptions {
   double viewBonus = 0.3;
   // Y variance floor of learnt colors (see color::ModelParams::lumaVarianceFloor).
   double lumaVarianceFloor = 64;
+  // Relative sd of the light's intensity between the view a color is learnt from and the
+  // views it is labelled in (see color::ModelParams::intensitySpread). A color learnt from
+  // one standing view sees one light; 0 keeps the single-view Gaussian.
+  double intensitySpread = 0.15;
   // Mahalanobis bound of the learnt map (see color::ModelParams::unknownBound).
   double unknownBound = 3.5;
   // Bound of the stricter map whose labels block the target search (see rebuildMap).
@@ -169,10 +173,13 @@ struct PlannerState {
   std::vector<Eigen::Vector2d> path;
   size_t waypoint = 0;
   double colorStartTime = 0;  // Time_st
-  double timeLimit = 0;       // Time[Color]
-  double rotation = 0;        // RotationAngle since the color's turn began
-  double rotateTarget = 0;    // rotation at which the current rotate step ends
-  int phaseFrames = 0;        // frames spent in the current phase
+  // Re-localization time given back to this turn's clock so far: at most the turn's
+  // time limit, so that episode after episode cannot keep the turn alive forever.
+  double relocalizeCredit = 0;
+  double timeLimit = 0;     // Time[Color]
+  double rotation = 0;      // RotationAngle since the color's turn began
+  double rotateTarget = 0;  // rotation at which the current rotate step ends
+  int phaseFrames = 0;      // frames spent in the current phase
   int searchFailures = 0;
   int learnCount = 0;
   int validationRetries = 0;
@@ -328,6 +335,7 @@ class Planner {
   WalkCommand relocalize(const Tick& t);
   // Enters Relocalize when localization is lost or a contact was reported; true if it did.
   bool checkLost(const Tick& t);
+  void startRelocalize(double now, const std::string& why);
   bool landmarksKnown(const std::vector<bool>& known) const;
   double clearance() const;  // for paths and view poses, from the estimate's uncertainty
   std::vector<Eigen::Vector2d> planPath(const Pose2& est) const;  // to the target pose
