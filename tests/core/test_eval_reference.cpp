@@ -70,15 +70,15 @@ TEST(EvalMapScore, KnownLutGivesKnownRecallAndPrecision) {
 TEST(EvalMapScore, CheckNeedsEightyPercentOverFiveHundredPixels) {
   MapScore s;
   s.pixels = 5000;
-  s.colors = {{"green", 1000, 1000, 900}, {"white", 500, 500, 400}, {"pink", 499, 499, 499}};
+  s.colors = {{"green", 1000, 1000, 900, {}}, {"white", 500, 500, 400, {}}, {"pink", 499, 499, 499, {}}};
   const auto k = checkColors(s);
   EXPECT_EQ(k[0].verdict, ColorCheck::Verdict::Pass);
   EXPECT_EQ(k[1].verdict, ColorCheck::Verdict::Pass);  // exactly 80% over exactly 500
   EXPECT_EQ(k[2].verdict, ColorCheck::Verdict::Unchecked);
   EXPECT_EQ(checkOutcome(s), CheckOutcome::Unchecked) << "too few pixels never passes silently";
-  s.colors[2] = {"pink", 600, 1000, 590};  // recall 98%, precision 59%
+  s.colors[2] = {"pink", 600, 1000, 590, {}};  // recall 98%, precision 59%
   EXPECT_EQ(checkOutcome(s), CheckOutcome::NotVerified);
-  s.colors[2] = {"pink", 600, 600, 590};
+  s.colors[2] = {"pink", 600, 600, 590, {}};
   EXPECT_EQ(checkOutcome(s), CheckOutcome::Verified);
   EXPECT_EQ(checkOutcome(MapScore{}), CheckOutcome::NotScored);
 }
@@ -259,7 +259,7 @@ TEST(EvalResultsFile, RoundTripsAndRefusesVersionOne) {
   t.honesty = {100, 0, 2};
   t.locHLabel.ex = {0.01, 0.02};
   t.segHLabel.pixels = 10;
-  t.segHLabel.colors = {{"pink", 3, 4, 2}};
+  t.segHLabel.colors = {{"pink", 3, 4, 2, {}}};
   EvalOptions opt;
   const nlohmann::json j = trialsToJson({t}, opt);
   EXPECT_EQ(trialsToJson(trialsFromJson(j, "x.json"), opt), j);
