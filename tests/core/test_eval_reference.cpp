@@ -3,6 +3,8 @@
 // categories, honesty checks and the results file.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/eval/eval_views.hpp"
 #include "chromaplan/eval/evaluation.hpp"
@@ -65,6 +67,10 @@ TEST(EvalMapScore, KnownLutGivesKnownRecallAndPrecision) {
   EXPECT_DOUBLE_EQ(scoreOf(s, "yellow").precision(), 0.0);
   // Mean over the colors with true pixels: green 1, white 1, yellow 0.
   EXPECT_DOUBLE_EQ(s.meanRecall(), 2.0 / 3);
+  // What the false positives truly are: white's 10 are yellow, yellow's 100 background.
+  EXPECT_EQ(scoreOf(s, "white").falseFrom, (std::map<std::string, int64_t>{{"yellow", 10}}));
+  EXPECT_EQ(scoreOf(s, "yellow").falseFrom, (std::map<std::string, int64_t>{{"background", 100}}));
+  EXPECT_TRUE(scoreOf(s, "green").falseFrom.empty());
 }
 
 TEST(EvalMapScore, CheckNeedsEightyPercentOverFiveHundredPixels) {
