@@ -135,7 +135,9 @@ TEST(MapCorrections, OlderCpmapVersionsStillLoad) {
   for (uint16_t v : {1, 2, 3}) {
     const MapBundle b = decodeCpmap(olderCpmap(a, v), "old.cpmap");
     EXPECT_EQ(b.corrections.empty(), v < 3) << v;
-    if (v == 3) EXPECT_TRUE(b.corrections == a.corrections);
+    if (v == 3) {
+      EXPECT_TRUE(b.corrections == a.corrections);
+    }
     EXPECT_TRUE(b.map == a.map) << v;  // the corrections are in its table, as an older writer stored it
     EXPECT_EQ(b.set.params.intensitySpread, 0.0) << v;  // no spread before version 4
     ASSERT_EQ(b.set.size(), a.set.size());
