@@ -12,8 +12,9 @@
 
 namespace cp::color {
 
-// 3 adds the corrections section, 2 the luma variance floor; 1 and 2 are still read.
-constexpr uint16_t kCpmapVersion = 3;
+// 4 adds the intensity spread, 3 the corrections section, 2 the luma variance floor;
+// 1 to 3 are still read (their spread is 0).
+constexpr uint16_t kCpmapVersion = 4;
 
 std::vector<uint8_t> encodeCpmap(const MapBundle& bundle);
 MapBundle decodeCpmap(const std::vector<uint8_t>& bytes, const std::string& source);

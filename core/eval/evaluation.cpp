@@ -258,7 +258,11 @@ TrialResult runTrial(const World& world, const std::string& worldPath, int trial
     const std::vector<DriveFrame> training = referenceTrainingViews(world, sim, rc, seed);
     color::ColorMap hlabel, gauss;
     buildHLabelMap(world, training, hlabel);
-    const color::ColorModelSet sup = supervisedModels(world, training, res.models.params);
+    // The reference's pixels come from many views: their variance already holds the
+    // between-view spread the learner models with its intensity ray.
+    color::ModelParams refParams = res.models.params;
+    refParams.intensitySpread = 0;
+    const color::ColorModelSet sup = supervisedModels(world, training, refParams);
     color::buildColorMap(sup, gauss);
     tr.segHLabel = scoreMap(world, hlabel, scored);
     tr.segSupervised = scoreMap(world, gauss, scored);
@@ -343,16 +347,26 @@ void locFromJson(const nlohmann::json& l, PoseErrorStats& s) {
 nlohmann::json scoreJson(const MapScore& m) {
   nlohmann::json colors = nlohmann::json::array();
   for (const auto& c : m.colors)
-    colors.push_back({{"color", c.color}, {"truth", c.truth}, {"predicted", c.predicted}, {"correct", c.correct}});
+    colors.push_back({{"color", c.color},
+                      {"truth", c.truth},
+                      {"predicted", c.predicted},
+                      {"correct", c.correct},
+                      {"false_from", c.falseFrom}});
   return {{"pixels", m.pixels}, {"correct", m.correct}, {"colors", colors}};
 }
 MapScore scoreFromJson(const nlohmann::json& j) {
   MapScore m;
   m.pixels = j.at("pixels").get<int64_t>();
   m.correct = j.at("correct").get<int64_t>();
-  for (const auto& c : j.at("colors"))
-    m.colors.push_back(ColorScore{c.at("color").get<std::string>(), c.at("truth").get<int64_t>(),
-                                  c.at("predicted").get<int64_t>(), c.at("correct").get<int64_t>()});
+  for (const auto& c : j.at("colors")) {
+    ColorScore& s = m.colors.emplace_back();
+    s.color = c.at("color").get<std::string>();
+    s.truth = c.at("truth").get<int64_t>();
+    s.predicted = c.at("predicted").get<int64_t>();
+    s.correct = c.at("correct").get<int64_t>();
+    if (c.contains("false_from"))  // absent in files written before it existed
+      s.falseFrom = c.at("false_from").get<std::map<std::string, int64_t>>();
+  }
   return m;
 }
 

@@ -33,6 +33,7 @@ void MapScore::add(const MapScore& o) {
     it->truth += c.truth;
     it->predicted += c.predicted;
     it->correct += c.correct;
+    for (const auto& [truth, n] : c.falseFrom) it->falseFrom[truth] += n;
   }
   pixels += o.pixels;
   correct += o.correct;
@@ -44,8 +45,10 @@ MapScore scoreMap(const World& world, const color::ColorMap& map, const std::vec
   std::vector<int> slot(world.colors.size() + 1, -1);
   for (const auto& name : world.schedule.colors) {
     slot[world.colorIndex(name) + 1] = static_cast<int>(s.colors.size());
-    s.colors.push_back(ColorScore{name});
+    s.colors.emplace_back().color = name;
   }
+  // falseBy[slot][true label]: counted per label, named once at the end.
+  std::vector<std::vector<int64_t>> falseBy(s.colors.size(), std::vector<int64_t>(256, 0));
   cv::Mat pred;
   for (const auto& f : frames) {
     color::segment(map, f.image, pred);
@@ -60,10 +63,15 @@ MapScore scoreMap(const World& world, const color::ColorMap& map, const std::vec
         s.correct += same;
         const int sg = g[x] < slot.size() ? slot[g[x]] : -1, sp = p[x] < slot.size() ? slot[p[x]] : -1;
         if (sg >= 0) ++s.colors[sg].truth, s.colors[sg].correct += same;
-        if (sp >= 0) ++s.colors[sp].predicted;
+        if (sp >= 0) ++s.colors[sp].predicted, falseBy[sp][g[x]] += !same;
       }
     }
   }
+  for (size_t k = 0; k < s.colors.size(); ++k)
+    for (size_t l = 0; l < 256; ++l)
+      if (falseBy[k][l])
+        s.colors[k].falseFrom[l == 0 || l > world.colors.size() ? "background" : world.colors[l - 1].name] +=
+            falseBy[k][l];
   return s;
 }
 

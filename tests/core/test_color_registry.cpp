@@ -340,13 +340,16 @@ TEST(ColorRegistry, CpmapReadByItsLayoutTable) {
   applyCorrections(a.corrections, a.map);
   const std::vector<uint8_t> f = findColorFormat("cpmap")->encode(a, {}).bytes;
   ASSERT_EQ(std::memcmp(f.data(), "CPMAP\x1a\n\0", 8), 0);
-  EXPECT_EQ(le(f, 8, 2), 3u);
+  EXPECT_EQ(le(f, 8, 2), 4u);
   EXPECT_EQ(f[12], a.set.size());
   const size_t t = le(f, 32, 4);
   EXPECT_EQ(le(f, 36, 4), 2097152u);
   ASSERT_EQ(f.size(), t + 2097152 + 4);
   EXPECT_EQ(le(f, f.size() - 4, 4), cp::crc32(f.data(), f.size() - 4));
-  size_t p = 48;
+  double spread = 0;
+  std::memcpy(&spread, &f[48], 8);
+  EXPECT_EQ(spread, a.set.params.intensitySpread);
+  size_t p = 56;
   for (Label l = 1; l <= a.set.size(); ++l) {
     const size_t len = f[p];
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(&f[p + 1]), len), a.set.at(l).name);
@@ -354,7 +357,7 @@ TEST(ColorRegistry, CpmapReadByItsLayoutTable) {
     EXPECT_EQ(le(f, p, 8), a.set.at(l).stats.count());
     p += 8 + 48;
   }
-  // Version 3: u32 count, then per correction u8 label, 3 reserved bytes, u32 n, n u32 cells.
+  // Version 3 and later: u32 count, then per correction u8 label, 3 reserved bytes, u32 n, n u32 cells.
   ASSERT_EQ(le(f, p, 4), 2u);
   p += 4;
   for (const MapCorrection& c : a.corrections) {

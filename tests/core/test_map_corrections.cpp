@@ -1,5 +1,5 @@
-// The map corrections layer: applying, rebuilding, the .cpmap version 3
-// section (and reading versions 1 and 2), and every export format.
+// The map corrections layer: applying, rebuilding, the .cpmap corrections
+// section (version 3 and later; reading versions 1 to 3), and every export format.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -63,14 +63,21 @@ void rewriteCrc(std::vector<uint8_t>& b) {
 
 // A version 2 (or 1) file as those versions' writers laid it out (docs/color-maps.md):
 // no corrections section, and version 1 has no luma floor at offset 40.
+// The bytes an older writer stored: version 3 has no intensity spread (bytes
+// 48..56), version 2 no corrections section either, version 1 no luma floor.
 std::vector<uint8_t> olderCpmap(const MapBundle& b, uint16_t version) {
   MapBundle plain = b;
-  plain.corrections.clear();
+  if (version < 3) plain.corrections.clear();
+  plain.set.params.intensitySpread = 0;
   std::vector<uint8_t> f = encodeCpmap(plain);
-  const uint32_t t = le32(f, 32);
-  EXPECT_EQ(le32(f, t - 4), 0u);  // the empty corrections section: its count
-  f.erase(f.begin() + t - 4, f.begin() + t);
-  uint32_t offset = t - 4;
+  uint32_t offset = le32(f, 32);
+  if (version < 3) {
+    EXPECT_EQ(le32(f, offset - 4), 0u);  // the empty corrections section: its count
+    f.erase(f.begin() + offset - 4, f.begin() + offset);
+    offset -= 4;
+  }
+  f.erase(f.begin() + 48, f.begin() + 56);
+  offset -= 8;
   if (version == 1) {
     f.erase(f.begin() + 40, f.begin() + 48);
     offset -= 8;
@@ -115,7 +122,7 @@ TEST(MapCorrections, LaterEditsWinAndARebuildKeepsThem) {
 TEST(MapCorrections, CpmapRoundTripIsExact) {
   const MapBundle a = correctedBundle();
   const std::vector<uint8_t> bytes = encodeCpmap(a);
-  EXPECT_EQ(le32(bytes, 8) & 0xffff, 3u);
+  EXPECT_EQ(le32(bytes, 8) & 0xffff, 4u);
   const MapBundle b = decodeCpmap(bytes, "c.cpmap");
   EXPECT_TRUE(b.corrections == a.corrections);
   EXPECT_TRUE(b.map == a.map);
@@ -123,28 +130,35 @@ TEST(MapCorrections, CpmapRoundTripIsExact) {
 }
 
 TEST(MapCorrections, OlderCpmapVersionsStillLoad) {
-  const MapBundle a = correctedBundle();
-  for (uint16_t v : {1, 2}) {
+  MapBundle a = correctedBundle();
+  a.set.params.intensitySpread = 0.15;
+  for (uint16_t v : {1, 2, 3}) {
     const MapBundle b = decodeCpmap(olderCpmap(a, v), "old.cpmap");
-    EXPECT_TRUE(b.corrections.empty()) << v;
-    EXPECT_TRUE(b.map == a.map) << v;  // the corrections are in its table, as a v2 writer stored it
+    EXPECT_EQ(b.corrections.empty(), v < 3) << v;
+    if (v == 3) {
+      EXPECT_TRUE(b.corrections == a.corrections);
+    }
+    EXPECT_TRUE(b.map == a.map) << v;  // the corrections are in its table, as an older writer stored it
+    EXPECT_EQ(b.set.params.intensitySpread, 0.0) << v;  // no spread before version 4
     ASSERT_EQ(b.set.size(), a.set.size());
     for (Label l = 1; l <= a.set.size(); ++l) EXPECT_EQ(b.set.at(l).name, a.set.at(l).name);
-    // Saving it again writes version 3 with an empty corrections section.
-    EXPECT_EQ(encodeCpmap(b)[8], 3);
+    // Saving it again writes version 4.
+    EXPECT_EQ(encodeCpmap(b)[8], 4);
   }
-  // The fixture is really the old layout: a version 3 reader of it with version 3 stamped on fails.
-  std::vector<uint8_t> lie = olderCpmap(a, 2);
-  lie[8] = 3;
-  rewriteCrc(lie);
-  EXPECT_NE(inputErrorOf([&] { decodeCpmap(lie, "lie.cpmap"); }), "<no InputError>");
+  // The fixtures are really the old layouts: a newer version stamped on fails.
+  for (uint16_t v : {2, 3}) {
+    std::vector<uint8_t> lie = olderCpmap(a, v);
+    lie[8] = static_cast<uint8_t>(v + 1);
+    rewriteCrc(lie);
+    EXPECT_NE(inputErrorOf([&] { decodeCpmap(lie, "lie.cpmap"); }), "<no InputError>") << v;
+  }
 }
 
 TEST(MapCorrections, BadCorrectionsSectionsNameTheFileAndRecord) {
   const MapBundle a = correctedBundle();
   const std::vector<uint8_t> good = encodeCpmap(a);
   // Section layout: u32 count, then per correction u8 label, 3 reserved, u32 cells, cells.
-  size_t p = 48;
+  size_t p = 56;
   for (Label l = 1; l <= a.set.size(); ++l) p += 1 + good[p] + 4 + 8 + 48;
   ASSERT_EQ(le32(good, p), 3u);
   const size_t first = p + 4, second = first + 8 + 4 * a.corrections[0].cells.size();

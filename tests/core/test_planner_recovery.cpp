@@ -75,6 +75,43 @@ TEST(PlannerRecovery, MidRunKidnapOnAGeneratedWorld) {
   expectLearnsDespiteKidnap(cp::generateWorld(880017, 2).world, 3, 20.0);
 }
 
+// Kidnapped again and again: every `period` s from `from` s on, 1 m and 60 degrees
+// away as kidnapAt does, so the filter is lost nearly all the time.
+std::function<std::optional<cp::Pose2>(const cp::Frame&)> kidnapEvery(const cp::World& w, double from, double period,
+                                                                      int* count) {
+  auto next = std::make_shared<double>(from);
+  return [=](const cp::Frame& f) -> std::optional<cp::Pose2> {
+    if (f.timestamp < *next) return std::nullopt;
+    bool done = false;
+    const std::optional<cp::Pose2> p = kidnapAt(w, 0.0, &done)(f);
+    if (p) ++*count, *next = f.timestamp + period;
+    return p;
+  };
+}
+
+TEST(PlannerRecovery, RepeatedRelocalizationsCannotKeepATurnAlive) {
+  // Each re-localization gives its time back to the color's clock (the robot did not
+  // search while it stood and scanned). Uncapped, a robot that is lost again as soon as
+  // it has re-localized never reached its time limit, and the run went on to the
+  // robot-time budget. The credit is now at most the turn's own limit: a turn lasts
+  // at most twice its limit.
+  cp::World w = defaultWorld();
+  for (double& limit : w.schedule.timeLimit) limit = 10;
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 2;
+  int kidnaps = 0;
+  opt.kidnap = kidnapEvery(w, 3.0, 4.0, &kidnaps);
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  printRun(r);
+  std::printf("  %d kidnaps\n", kidnaps);
+  ASSERT_GE(r.relocalizations, 3) << "the kidnaps did not make the planner re-localize";
+  double budget = 0;
+  for (const auto& c : r.colors) budget += c.attempts * 2 * 10.0;
+  EXPECT_LT(r.robotTime, opt.maxRobotTime) << "a turn ran to the run's budget";
+  EXPECT_LE(r.robotTime, budget + 5.0) << "the turns took longer than twice their limits";
+  for (const auto& c : r.colors) EXPECT_GE(c.endTime, 0.0) << c.name << ": its turn never ended";
+}
+
 // A generated world with a ball (orange); four panels box the ball in, so no pose the
 // robot can walk to sees it.
 cp::World boxedBallWorld() {
