@@ -12,15 +12,9 @@
 #include <string>
 #include <vector>
 
-namespace cp::views {
+#include "chromaplan/views/backend/render_context.hpp"  // PixelRect
 
-// A rectangle in framebuffer pixels, top-left origin, [x0, x1) x [y0, y1).
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  long area() const { return empty() ? 0 : static_cast<long>(x1 - x0) * (y1 - y0); }
-  bool operator==(const PixelRect& o) const { return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1; }
-};
+namespace cp::views {
 
 // One frame's draw data, copied (ImGui reuses its buffers).
 struct FrameRecord {

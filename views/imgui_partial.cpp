@@ -1,7 +1,9 @@
 // ImGuiSession's partial redraw (frame_damage.hpp): the frame lives in a framebuffer of
 // the session's own, where only the damaged rectangles are cleared and drawn again (every
-// draw command clipped to the rectangle), then the whole of it is copied to the window's
-// back buffer, whose contents after a swap are undefined.
+// draw command clipped to the rectangle), then copied to the window's back buffer: only
+// those rectangles where the context can present them without a swap (the back buffer
+// then keeps the rest of the last frame), else the whole of it (after a swap the back
+// buffer's contents are undefined).
 // vtk_glew.h: the GLEW that VTK links (vtk_texture_view.cpp uses it the same way).
 #include <vtk_glew.h>
 
@@ -36,7 +38,7 @@ void ImGuiSession::releaseFramebuffer() {
   last_.reset();
 }
 
-bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures) {
+bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures, bool whole) {
   ImDrawData* dd = ImGui::GetDrawData();
   const int w = ctx_.framebufferWidth(), h = ctx_.framebufferHeight();
   if (w <= 0 || h <= 0 || !haveFramebuffers()) return false;
@@ -64,9 +66,9 @@ bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures) {
   auto next = std::make_unique<FrameRecord>(FrameRecord::of(*dd));
   std::vector<ImTextureID> changed;
   for (unsigned t : changedTextures) changed.push_back(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(t)));
-  const std::vector<PixelRect> rects = last_ && next->fbWidth() == w && next->fbHeight() == h
-                                           ? frameDamage(*last_, *next, changed)
-                                           : std::vector<PixelRect>{{0, 0, w, h}};
+  const bool keep = last_ && next->fbWidth() == w && next->fbHeight() == h;
+  const std::vector<PixelRect> rects =
+      keep ? frameDamage(*last_, *next, changed) : std::vector<PixelRect>{{0, 0, w, h}};
   long area = 0;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, w, h);
@@ -113,8 +115,14 @@ bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures) {
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // The last frame presented this way left the back buffer equal to the own framebuffer
+  // outside `rects`; `keep` is false after anything else (a swapped frame, a new size).
+  const bool onlyRects = keep && !whole && ctx_.canPresentRegions();
+  const std::vector<PixelRect> copied = onlyRects ? rects : std::vector<PixelRect>{{0, 0, w, h}};
+  for (const PixelRect& r : copied)
+    glBlitFramebuffer(r.x0, h - r.y1, r.x1, h - r.y0, r.x0, h - r.y1, r.x1, h - r.y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (ctx_.canPresentRegions()) presentRects_ = copied;
   redrawShare_ = static_cast<double>(area) / (static_cast<double>(w) * h);
   last_ = std::move(next);
   return true;

@@ -164,7 +164,8 @@ bool ImGuiSession::endFrame(bool force) {
   force = ctx_.takeDamage() || force;  // taken either way: it is about this frame
   if (!force && !drawEveryFrame() && next_ == drawn_) return false;
   drawn_.swap(next_);
-  if (partial_ && !drawEveryFrame() && drawPartial(changedTextures)) return true;
+  presentRects_.reset();
+  if (partial_ && !drawEveryFrame() && drawPartial(changedTextures, force)) return true;
   last_.reset();  // the own framebuffer, if any, is behind now
   redrawShare_ = 1.0;
   glViewport(0, 0, ctx_.framebufferWidth(), ctx_.framebufferHeight());
@@ -173,6 +174,13 @@ bool ImGuiSession::endFrame(bool force) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
   return true;
+}
+
+void ImGuiSession::present() {
+  if (presentRects_)
+    ctx_.presentRegions(*presentRects_);
+  else
+    ctx_.swapBuffers();
 }
 
 std::string defaultImGuiIniPath() {

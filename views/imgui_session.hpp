@@ -26,6 +26,9 @@ class ImGuiSession {
   // redraw.hpp) and `force` is false. Returns whether it drew; if not, the window still
   // shows the last frame and the caller need not present it.
   bool endFrame(bool force = false);
+  // Shows the frame endFrame drew: a partial frame's rectangles only, where the context can
+  // (RenderContext::presentRegions), else the whole back buffer (swap).
+  void present();
   // Partial redraw (frame_damage.hpp): ImGui draws into a framebuffer of its own that keeps
   // the last frame, redraws only the rectangles that changed, and copies it to the window.
   // Off (the default, and always with drawEveryFrame()): every drawn frame is drawn whole.
@@ -53,7 +56,8 @@ class ImGuiSession {
   void applyScale(float s);  // fonts and style; outside a frame
   // Renders this frame's draw data into the own framebuffer where it changed and copies it
   // to the window; false if that framebuffer cannot be made (then nothing was drawn).
-  bool drawPartial(const std::vector<unsigned>& changedTextures);
+  // `whole`: copy all of it to the window (it was damaged, or a screenshot reads it).
+  bool drawPartial(const std::vector<unsigned>& changedTextures, bool whole);
   void releaseFramebuffer();
 
   RenderContext& ctx_;
@@ -67,6 +71,10 @@ class ImGuiSession {
   std::vector<char> drawn_, next_;  // the last drawn frame's draw data, and this one's
   bool partial_ = false;
   double redrawShare_ = 1.0;
+  // What present() copies to the window without a swap; none: swap. The back buffer then
+  // always holds the own framebuffer's frame: every partial frame copies into it what it
+  // redrew, and a frame drawn into the window directly (swapped) is followed by a whole one.
+  std::optional<std::vector<PixelRect>> presentRects_;
   std::unique_ptr<FrameRecord> last_;  // what the own framebuffer holds; null: nothing valid
   unsigned fbo_ = 0, fboTex_ = 0;
   int fboW_ = 0, fboH_ = 0;

@@ -8,14 +8,24 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "chromaplan/views/asset_paths.hpp"
 #include "chromaplan/views/backend/render_context.hpp"
+
+// Last: Xlib's macros (None, Status, Bool, ...) must not meet the headers above.
+#include <GL/glx.h>
+// From glfw3native.h, which needs the Xrandr headers for nothing used here.
+extern "C" {
+Display* glfwGetX11Display(void);
+GLXWindow glfwGetGLXWindow(GLFWwindow* window);
+}
 
 namespace cp::views {
 namespace {
@@ -51,6 +61,11 @@ class GlfwContext final : public RenderContext {
     if (opt.visible) glfwShowWindow(win_);
     glfwMakeContextCurrent(win_);
     glfwSwapInterval(opt.vsync ? 1 : 0);
+    vsync_ = opt.vsync;
+    // GLX_MESA_copy_sub_buffer (Mesa's drivers, llvmpipe included): present a frame's
+    // changed rectangles only. glfwExtensionSupported also searches the GLX extensions.
+    if (glfwExtensionSupported("GLX_MESA_copy_sub_buffer") && glfwGetX11Display() && glfwGetGLXWindow(win_))
+      copySubBuffer_ = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
   }
   ~GlfwContext() override {
     if (win_) glfwDestroyWindow(win_);
@@ -80,6 +95,20 @@ class GlfwContext final : public RenderContext {
   bool shouldClose() const override { return glfwWindowShouldClose(win_); }
   void requestClose() override { glfwSetWindowShouldClose(win_, GLFW_TRUE); }
   void swapBuffers() override { glfwSwapBuffers(win_); }
+  bool canPresentRegions() const override { return copySubBuffer_ != nullptr; }
+  void presentRegions(const std::vector<PixelRect>& rects) override {
+    Display* d = glfwGetX11Display();
+    const GLXWindow w = glfwGetGLXWindow(win_);
+    const int h = framebufferHeight();
+    for (const PixelRect& r : rects)
+      if (!r.empty()) copySubBuffer_(d, w, r.x0, h - r.y1, r.x1 - r.x0, r.y1 - r.y0);  // GL's bottom-left origin
+    // No swap, so no wait for the display's refresh: pace it here as the swap interval would.
+    if (vsync_) {
+      const auto next = lastPresent_ + std::chrono::microseconds(16667);
+      if (std::chrono::steady_clock::now() < next) std::this_thread::sleep_until(next);
+      lastPresent_ = std::chrono::steady_clock::now();
+    }
+  }
   int framebufferWidth() const override {
     int w, h;
     glfwGetFramebufferSize(win_, &w, &h);
@@ -117,6 +146,10 @@ class GlfwContext final : public RenderContext {
   }
 
  private:
+  using CopySubBuffer = void (*)(Display*, GLXDrawable, int, int, int, int);
+  CopySubBuffer copySubBuffer_ = nullptr;
+  bool vsync_ = true;
+  std::chrono::steady_clock::time_point lastPresent_{};
   // ImGui 1.86's GLFW backend keeps only whether a key is down (io.KeysDown), no queue of
   // events: a key pressed and released within one poll, as xdotool and fast typists do
   // (a few ms apart), was never seen down by a frame, so Ctrl+R opened nothing and Ctrl+Q

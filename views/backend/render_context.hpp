@@ -23,6 +23,14 @@ struct ContextOptions {
   bool vsync = true;    // GLFW only
 };
 
+// A rectangle in framebuffer pixels, top-left origin, [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  long area() const { return empty() ? 0 : static_cast<long>(x1 - x0) * (y1 - y0); }
+  bool operator==(const PixelRect& o) const { return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1; }
+};
+
 // An RGBA8 image, rows top to bottom.
 struct RgbaImage {
   int width = 0, height = 0;
@@ -49,6 +57,13 @@ class RenderContext {
   virtual bool shouldClose() const = 0;
   virtual void requestClose() = 0;
   virtual void swapBuffers() = 0;  // no-op off-screen (glFinish)
+  // Whether presentRegions can show parts of the back buffer in the window without a swap.
+  virtual bool canPresentRegions() const { return false; }
+  // Copies these rectangles of the back buffer to the window and leaves the back buffer as
+  // it is (GLX_MESA_copy_sub_buffer), so a frame that changed a third of the window costs a
+  // third of the copy; with vsync asked for, at most one call per refresh interval.
+  // Only where canPresentRegions().
+  virtual void presentRegions(const std::vector<PixelRect>& /*rects*/) {}
   virtual int framebufferWidth() const = 0;
   virtual int framebufferHeight() const = 0;
   // Monitor content scale (HiDPI); 1 off-screen.

@@ -80,11 +80,15 @@ bool samePose(const std::optional<Pose2>& a, const std::optional<Pose2>& b) {
   return a.has_value() == b.has_value() && (!a || samePose(*a, *b));
 }
 // The workbench hands over the overlay every frame; only a different one is a change.
-bool sameOverlay(const FieldOverlay& a, const FieldOverlay& b) {
+// What the regions and their outlines are drawn from (the rest moves at every run step).
+bool sameRegionMarks(const FieldOverlay& a, const FieldOverlay& b) {
+  return a.highlighted == b.highlighted && a.selected == b.selected && a.selectedColor == b.selectedColor &&
+         a.targetRegion == b.targetRegion;
+}
+bool sameMarkers(const FieldOverlay& a, const FieldOverlay& b) {
   return samePose(a.robot, b.robot) && samePose(a.robotTruth, b.robotTruth) && samePose(a.target, b.target) &&
          a.path == b.path && samePoses(a.trajectory, b.trajectory) && samePoses(a.particles, b.particles) &&
-         a.highlighted == b.highlighted && a.selected == b.selected && a.selectedColor == b.selectedColor &&
-         a.targetRegion == b.targetRegion && sameModes(a.modes, b.modes);
+         sameModes(a.modes, b.modes);
 }
 
 Rgb tint(const Rgb& a, const Rgb& b, double t) {
@@ -128,7 +132,7 @@ void Field3DView::setWorld(const World& w) {
   const bool sameField = w.field.length == world_.field.length && w.field.width == world_.field.width &&
                          w.field.border == world_.field.border;
   world_ = w;
-  dirty_ = true;
+  regionsDirty_ = markersDirty_ = true;
   if (!sameField) rebuildGrid();
 }
 
@@ -187,9 +191,13 @@ std::vector<Field3DView::LegendEntry> Field3DView::legend() const {
 }
 
 void Field3DView::setOverlay(const FieldOverlay& o) {
-  if (sameOverlay(o, overlay_)) return;
+  // With a run playing only the markers move: the regions (most of the scene) are kept,
+  // so neither they nor their GL buffers are built again.
+  const bool regions = !sameRegionMarks(o, overlay_), markers = !sameMarkers(o, overlay_);
+  if (!regions && !markers) return;
   overlay_ = o;
-  dirty_ = true;
+  regionsDirty_ |= regions;
+  markersDirty_ |= markers;
 }
 
 void Field3DView::setTopDown(bool on) {
@@ -213,7 +221,7 @@ void Field3DView::resetCamera() {
     c->SetViewUp(0, 0, 1);
   }
   ren_->ResetCameraClippingRange();
-  dirty_ = true;
+  regionsDirty_ = markersDirty_ = true;
 }
 
 void Field3DView::orbit(double dx, double dy) {
@@ -235,18 +243,22 @@ void Field3DView::updateScene(int w, int h) {
   double pos[3];
   camera()->GetPosition(pos);
   const Eigen::Vector3d eye(pos);
-  if (dirty_ || (eye - lastEye_).norm() > 1e-6) rebuild(eye);
+  // The regions face the eye (billboards, the target's outline): a moved camera rebuilds them.
+  if (regionsDirty_ || (eye - lastEye_).norm() > 1e-6) rebuildRegions(eye);
+  if (markersDirty_) rebuildMarkers();
   lastEye_ = eye;
   ren_->ResetCameraClippingRange(-5, 5, -4, 4, -0.1, 2.5);
 }
 
-void Field3DView::rebuild(const Eigen::Vector3d& eye) {
-  dirty_ = false;
+void Field3DView::rebuildRegions(const Eigen::Vector3d& eye) {
+  regionsDirty_ = false;
+  markersDirty_ = true;  // they start with the target region's outline
+  targetLines_.clear();
   std::vector<char> hot(world_.objects.size(), 0);
   for (int i : overlay_.highlighted)
     if (i >= 0 && i < static_cast<int>(hot.size())) hot[i] = 1;
 
-  ColoredGeometry regions, outlines, ov;
+  ColoredGeometry regions, outlines;
   const auto placed = world_.placedRegions();
   for (int ri = 0; ri < static_cast<int>(placed.size()); ++ri) {
     const PlacedRegion& r = placed[ri];
@@ -299,11 +311,11 @@ void Field3DView::rebuild(const Eigen::Vector3d& eye) {
       if (n.dot(toEye) < 0) n = -n;
       std::vector<Eigen::Vector3d> front;
       for (const auto& p : quad) front.push_back(p + n * 0.006);
-      ov.polyline(front, kTarget, true);
+      targetLines_.push_back(std::move(front));
       if (!footprint.empty()) {
         std::vector<Eigen::Vector3d> fp;
         for (const auto& p : footprint) fp.push_back(p + Eigen::Vector3d(0, 0, 0.004));
-        ov.polyline(fp, kTarget, true);
+        targetLines_.push_back(std::move(fp));
       }
     }
   }
@@ -320,8 +332,12 @@ void Field3DView::rebuild(const Eigen::Vector3d& eye) {
   }
   regions.assign(regions_);
   outlines.assign(outlines_);
+}
 
-  ColoredGeometry parts;
+void Field3DView::rebuildMarkers() {
+  markersDirty_ = false;
+  ColoredGeometry ov, parts;
+  for (const auto& l : targetLines_) ov.polyline(l, kTarget, true);
   auto lifted = [](double x, double y) { return ground(x, y, 0.02); };
   if (overlay_.path.size() >= 2) {
     std::vector<Eigen::Vector3d> pl;

@@ -73,14 +73,16 @@ class Field3DView : public VtkTextureView {
   bool handleMouse(ImVec2 imagePos, ImVec2 imageSize) override;
 
  private:
-  void rebuild(const Eigen::Vector3d& eye);
+  void rebuildRegions(const Eigen::Vector3d& eye);  // regions, outlines, target lines
+  void rebuildMarkers();                            // robot, target, paths, particles, modes
   void rebuildGrid();
   int pickObject(const Eigen::Vector2d& ground) const;
 
   World world_;
   FieldOverlay overlay_;
   bool topDown_ = false;
-  bool dirty_ = true;
+  bool regionsDirty_ = true, markersDirty_ = true;
+  std::vector<std::vector<Eigen::Vector3d>> targetLines_;  // the target region's outlines (closed)
   Eigen::Vector3d lastEye_{1e9, 1e9, 1e9};
   int lastW_ = 0, lastH_ = 0;
   bool dragEnabled_ = false;
