@@ -1,9 +1,9 @@
-// ImGuiSession's partial redraw (frame_damage.hpp): the frame lives in a framebuffer of
-// the session's own, where only the damaged rectangles are cleared and drawn again (every
-// draw command clipped to the rectangle), then copied to the window's back buffer: only
-// those rectangles where the context can present them without a swap (the back buffer
-// then keeps the rest of the last frame), else the whole of it (after a swap the back
-// buffer's contents are undefined).
+// ImGuiSession's partial redraw (frame_damage.hpp): only the damaged rectangles are
+// cleared and drawn again (every draw command clipped to the rectangle) into a framebuffer
+// that keeps the last frame. Where the context can show parts of its back buffer without a
+// swap (RenderContext::presentRegions) that is the window's back buffer, and only those
+// rectangles are shown; else a framebuffer of the session's own, copied whole to the back
+// buffer (whose contents after a swap are undefined) and swapped.
 // vtk_glew.h: the GLEW that VTK links (vtk_texture_view.cpp uses it the same way).
 #include <vtk_glew.h>
 
@@ -41,8 +41,11 @@ void ImGuiSession::releaseFramebuffer() {
 bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures, bool whole) {
   ImDrawData* dd = ImGui::GetDrawData();
   const int w = ctx_.framebufferWidth(), h = ctx_.framebufferHeight();
-  if (w <= 0 || h <= 0 || !haveFramebuffers()) return false;
-  if (!fbo_ || w != fboW_ || h != fboH_) {
+  // Where the window can be shown in parts without a swap, its back buffer is never swapped
+  // and keeps the last frame itself: draw there. Else into the own framebuffer.
+  const bool direct = ctx_.canPresentRegions();
+  if (w <= 0 || h <= 0 || (!direct && !haveFramebuffers())) return false;
+  if (!direct && (!fbo_ || w != fboW_ || h != fboH_)) {
     releaseFramebuffer();
     glGenTextures(1, &fboTex_);
     glBindTexture(GL_TEXTURE_2D, fboTex_);
@@ -70,7 +73,7 @@ bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures, boo
   const std::vector<PixelRect> rects =
       keep ? frameDamage(*last_, *next, changed) : std::vector<PixelRect>{{0, 0, w, h}};
   long area = 0;
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  if (!direct) glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, w, h);
   glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], kClearColor[3]);
   // Clears `r` (unless an opaque image covers it) and draws it from command `cmd` of list `list` on.
@@ -113,16 +116,16 @@ bool ImGuiSession::drawPartial(const std::vector<unsigned>& changedTextures, boo
       dd->CmdLists[li]->CmdBuffer[ci].ClipRect =
           next->lists[static_cast<size_t>(li)].cmds[static_cast<size_t>(ci)].clip;
   glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  // The last frame presented this way left the back buffer equal to the own framebuffer
-  // outside `rects`; `keep` is false after anything else (a swapped frame, a new size).
-  const bool onlyRects = keep && !whole && ctx_.canPresentRegions();
-  const std::vector<PixelRect> copied = onlyRects ? rects : std::vector<PixelRect>{{0, 0, w, h}};
-  for (const PixelRect& r : copied)
-    glBlitFramebuffer(r.x0, h - r.y1, r.x1, h - r.y0, r.x0, h - r.y1, r.x1, h - r.y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (ctx_.canPresentRegions()) presentRects_ = copied;
+  if (direct) {
+    // `keep` is false after anything else drew into the back buffer (a frame drawn whole
+    // and swapped) or it was resized: then all of it was drawn again.
+    presentRects_ = whole ? std::vector<PixelRect>{{0, 0, w, h}} : rects;
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
   redrawShare_ = static_cast<double>(area) / (static_cast<double>(w) * h);
   last_ = std::move(next);
   return true;

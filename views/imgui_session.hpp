@@ -29,10 +29,11 @@ class ImGuiSession {
   // Shows the frame endFrame drew: a partial frame's rectangles only, where the context can
   // (RenderContext::presentRegions), else the whole back buffer (swap).
   void present();
-  // Partial redraw (frame_damage.hpp): ImGui draws into a framebuffer of its own that keeps
-  // the last frame, redraws only the rectangles that changed, and copies it to the window.
-  // Off (the default, and always with drawEveryFrame()): every drawn frame is drawn whole.
-  // The pixels are the same either way.
+  // Partial redraw (frame_damage.hpp): ImGui redraws only the rectangles that changed, into
+  // a framebuffer that keeps the last frame: the window's back buffer where the context can
+  // show those rectangles without a swap (canPresentRegions), else one of its own, copied
+  // whole to the window. Off (the default, and always with drawEveryFrame()): every drawn
+  // frame is drawn whole. The pixels are the same either way.
   void setPartialRedraw(bool on) { partial_ = on; }
   // The share of the window's pixels the last drawn frame redrew (1: all of it).
   double lastRedrawShare() const { return redrawShare_; }
@@ -71,9 +72,9 @@ class ImGuiSession {
   std::vector<char> drawn_, next_;  // the last drawn frame's draw data, and this one's
   bool partial_ = false;
   double redrawShare_ = 1.0;
-  // What present() copies to the window without a swap; none: swap. The back buffer then
-  // always holds the own framebuffer's frame: every partial frame copies into it what it
-  // redrew, and a frame drawn into the window directly (swapped) is followed by a whole one.
+  // What present() shows of the back buffer without a swap; none: swap. Set only where
+  // partial frames are drawn into the back buffer, which is then never swapped and keeps
+  // the last frame; a frame drawn whole (and swapped) is followed by a whole one.
   std::optional<std::vector<PixelRect>> presentRects_;
   std::unique_ptr<FrameRecord> last_;  // what the own framebuffer holds; null: nothing valid
   unsigned fbo_ = 0, fboTex_ = 0;

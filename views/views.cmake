@@ -19,6 +19,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   TestingRendering)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(glfw3 3.3 REQUIRED)
+find_package(X11 REQUIRED)  # the GLFW context reads its window back (RenderContext::readWindow)
 find_package(Freetype REQUIRED)
 
 find_path(CHROMAPLAN_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
@@ -78,7 +79,7 @@ target_link_libraries(chromaplan_views_shared_headers PRIVATE chromaplan_views_d
 add_library(chromaplan_views_glfw STATIC ${CMAKE_CURRENT_LIST_DIR}/backend/glfw_context.cpp)
 target_link_libraries(chromaplan_views_glfw
   PUBLIC chromaplan_views glfw OpenGL::GL
-  PRIVATE chromaplan_warnings)
+  PRIVATE X11::X11 chromaplan_warnings)
 
 add_library(chromaplan_views_osmesa STATIC ${CMAKE_CURRENT_LIST_DIR}/backend/osmesa_context.cpp)
 target_include_directories(chromaplan_views_osmesa PRIVATE ${CHROMAPLAN_OSMESA_INCLUDE_DIR})

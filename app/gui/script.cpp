@@ -4,6 +4,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -168,6 +169,16 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
       } else if (c == "screenshot" && need(2)) {
         shot = w[1];
         return true;
+      } else if (c == "expect-window-shown" && need(1)) {
+        // What the window shows now (the frames so far as presented) against the back buffer
+        // they were drawn into, color only (the window has no alpha).
+        if (!ctx_) return fail("expect-window-shown needs the window");
+        const views::RgbaImage shown = ctx_->readWindow(), drawn = ctx_->readPixels();
+        if (shown.width != drawn.width || shown.height != drawn.height) return fail("the window has another size");
+        long differ = 0;
+        for (size_t i = 0; i < shown.pixels.size(); i += 4)
+          differ += !std::equal(&shown.pixels[i], &shown.pixels[i] + 3, &drawn.pixels[i]);
+        if (differ) return fail("the window shows " + std::to_string(differ) + " pixels other than the frame drawn");
       } else if (c == "frames" && need(2)) {
         wait_ = std::max(0L, integer(w[1]) - 1);
         return true;

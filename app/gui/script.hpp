@@ -17,6 +17,8 @@
 //   correct COLOR|remove (the selection: add to COLOR, or remove from the map; one undo step)
 //   expect-label X Y COLOR|none | expect-label-not X Y COLOR|none (the pixel in the shown map)
 //   expect-corrections N | expect-table-colors A,B,... | expect-table-count COLOR N|- (the Colors table)
+//   expect-window-shown (the window system shows the last frame drawn, pixel for pixel:
+//                        every redrawn rectangle was presented)
 //   export-current-frame on|off | expect-export-current-frame on|off (Export's "current frame")
 //   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
 //   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)

@@ -197,7 +197,8 @@ elseif(CHECK STREQUAL "export-final")
   endif()
 elseif(CHECK STREQUAL "partial-redraw")
   # Partial redraw is exact: the same bytes as the frame drawn whole into the same
-  # framebuffer; one run frame later the picture differs (so this check can fail).
+  # framebuffer (the script checks the window shows them: expect-window-shown); one run
+  # frame later the picture differs (so this check can fail).
   foreach(shot partial full moved)
     if(NOT EXISTS "${OUTDIR}/${NAME}_${shot}.png")
       message(FATAL_ERROR "no screenshot ${OUTDIR}/${NAME}_${shot}.png")

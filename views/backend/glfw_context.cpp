@@ -24,6 +24,7 @@
 // From glfw3native.h, which needs the Xrandr headers for nothing used here.
 extern "C" {
 Display* glfwGetX11Display(void);
+Window glfwGetX11Window(GLFWwindow* window);
 GLXWindow glfwGetGLXWindow(GLFWwindow* window);
 }
 
@@ -125,6 +126,48 @@ class GlfwContext final : public RenderContext {
     return sx > 0 ? sx : 1.0f;
   }
   void* nativeWindow() const override { return win_; }
+  RgbaImage readWindow() const override {
+    glFinish();
+    Display* d = glfwGetX11Display();
+    XSync(d, False);
+    // A window partly off the screen cannot be read (BadMatch): report it, do not exit.
+    static bool failed;
+    failed = false;
+    auto* previous = XSetErrorHandler([](Display*, XErrorEvent*) {
+      failed = true;
+      return 0;
+    });
+    XImage* im = XGetImage(d, glfwGetX11Window(win_), 0, 0, static_cast<unsigned>(framebufferWidth()),
+                           static_cast<unsigned>(framebufferHeight()), AllPlanes, ZPixmap);
+    XSync(d, False);
+    XSetErrorHandler(previous);
+    if (!im || failed) {
+      if (im) XDestroyImage(im);
+      throw std::runtime_error("cannot read the window's pixels (XGetImage)");
+    }
+    RgbaImage img;
+    img.width = im->width;
+    img.height = im->height;
+    img.pixels.resize(static_cast<size_t>(img.width) * img.height * 4);
+    // A channel from its mask: shifted down to the mask's lowest bit, 8 bits wide.
+    auto channel = [](unsigned long px, unsigned long mask) {
+      if (!mask) return uint8_t{0};
+      int shift = 0;
+      while (!((mask >> shift) & 1)) ++shift;
+      return static_cast<uint8_t>(((px & mask) >> shift) & 0xff);
+    };
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const unsigned long px = XGetPixel(im, x, y);
+        uint8_t* o = &img.pixels[(static_cast<size_t>(y) * img.width + x) * 4];
+        o[0] = channel(px, im->red_mask);
+        o[1] = channel(px, im->green_mask);
+        o[2] = channel(px, im->blue_mask);
+        o[3] = 255;
+      }
+    XDestroyImage(im);
+    return img;
+  }
   int windowIconCount() const override { return iconSizes_; }
   void injectKey(int key, bool down) override {
     if (down)

@@ -82,6 +82,10 @@ class RenderContext {
 
   // Reads the default framebuffer's back buffer (glReadPixels), flipped to top-down.
   RgbaImage readPixels() const;
+  // What the window system shows in the window now (X11: XGetImage), which after
+  // presentRegions differs from the back buffer if a rectangle was left out; readPixels()
+  // where there is no window. Throws std::runtime_error if it cannot be read.
+  virtual RgbaImage readWindow() const { return readPixels(); }
 };
 
 // Implemented in chromaplan_views_glfw (backend/glfw_context.cpp). Throws std::runtime_error.
