@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
             wb.statusMessage = std::string("snapshot failed: ") + e.what();
           }
         }
-        if (drew) session.present();
+        if (drew && !(script && script->takeSkipPresent())) session.present();
         if (bench &&
             !bench->endFrame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
                              cp::gui::FrameBenchmark::cpuNow() - cpu0, vtkRenders() - rendersBefore, drew,

@@ -384,6 +384,8 @@ bool Script::step(views::Workbench& wb, std::string& shot) {
         if (!ok) return fail("VTK views rendered " + std::to_string(n) + " times since mark-renders, expected " + w[1]);
       } else if (c == "render-every-frame" && need(2)) {
         views::setDrawEveryFrame(w[1] == "on");
+      } else if (c == "skip-present" && need(1)) {
+        skipPresent_ = true;  // expect-window-shown's negative twin
       } else if (c == "menu" && w.size() >= 2) {
         // A menu item by its path ("File/Open run log"): the same action as clicking it.
         std::string err;

@@ -18,7 +18,8 @@
 //   expect-label X Y COLOR|none | expect-label-not X Y COLOR|none (the pixel in the shown map)
 //   expect-corrections N | expect-table-colors A,B,... | expect-table-count COLOR N|- (the Colors table)
 //   expect-window-shown (the window system shows the last frame drawn, pixel for pixel:
-//                        every redrawn rectangle was presented)
+//                        every redrawn rectangle was presented) | skip-present (the next
+//                        frame drawn is not presented: the check's negative twin)
 //   export-current-frame on|off | expect-export-current-frame on|off (Export's "current frame")
 //   expect-ui-font FILE|bitmap (the TTF's file name, or ImGui's bitmap font) | expect-window-icon
 //   expect-data-dir DIR (where assets/ and worlds/ were found: views/asset_paths.hpp)
@@ -36,6 +37,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cp::views {
@@ -60,6 +62,8 @@ class Script {
   bool step(views::Workbench& wb, std::string& screenshotPath);
   bool failed() const { return failed_; }
   bool quit() const { return quit_; }
+  // skip-present: the next frame drawn is not presented (the window keeps the one before).
+  bool takeSkipPresent() { return std::exchange(skipPresent_, false); }
   const std::string& error() const { return error_; }
 
  private:
@@ -81,7 +85,7 @@ class Script {
   std::string waitTitle_;
   double waitUntil_ = 0;
   int signals_ = 0;
-  bool failed_ = false, quit_ = false;
+  bool failed_ = false, quit_ = false, skipPresent_ = false;
   std::string error_;
 };
 

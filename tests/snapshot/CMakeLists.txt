@@ -228,6 +228,8 @@ if(CHROMAPLAN_XVFB_RUN)
   chromaplan_add_gui_test(gui_render_on_demand none)
   # ... and a drawn frame redraws only what changed, to the same pixels as a whole redraw.
   chromaplan_add_gui_test(gui_partial_redraw partial-redraw)
+  # ... and its window check fails when a drawn frame is not presented.
+  chromaplan_add_gui_test(gui_window_shown_negative window-not-shown)
   chromaplan_add_gui_test(gui_bad_number script-error)
   # Issue 11 fixes: Ctrl+Q, shortcuts vs. dialogs, a missing world, stale runs, window size
   # and UI scale. Arguments with @OUTDIR@ are substituted by run_gui_test.cmake.

@@ -1,7 +1,7 @@
 # Runs chromaplan-gui under Xvfb with a script (invoked by ctest through `cmake -P`).
 # Variables: GUI, CHROMAPLAN (the CLI), SCRIPT_IN (template, @OUTDIR@/@SOURCE_DIR@ substituted), OUTDIR, SOURCE_DIR,
 #            NAME, CHECK (none|moved-json|screenshot|run|benchmark|script-error|ui-scale-ini|corrections|
-#            recent-ini|export-final|export-frame-ini|partial-redraw|xdotool: real X events, tests/snapshot/xdotool_driver.sh),
+#            recent-ini|export-final|export-frame-ini|partial-redraw|window-not-shown|xdotool: real X events, tests/snapshot/xdotool_driver.sh),
 #            ARGS (more arguments, "|"-separated, @OUTDIR@/@SOURCE_DIR@ substituted), SIZE (default 1600x900).
 set(script "${OUTDIR}/${NAME}.script")
 configure_file("${SCRIPT_IN}" "${script}" @ONLY)
@@ -73,6 +73,12 @@ endfunction()
 if(CHECK STREQUAL "script-error")
   if(NOT rc EQUAL 1 OR NOT err MATCHES "${NAME}.script:3: '2x' is not a number")
     message(FATAL_ERROR "expected exit 1 and the bad number named, got exit ${rc}")
+  endif()
+  return()
+endif()
+if(CHECK STREQUAL "window-not-shown")
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "the window shows [1-9][0-9]* pixels other than the frame drawn")
+    message(FATAL_ERROR "expected exit 1 from expect-window-shown after skip-present, got exit ${rc}: ${err}")
   endif()
   return()
 endif()
