@@ -9,18 +9,54 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "chromaplan/color/color_model.hpp"
 
 namespace cp::color {
 
+// The table's storage: calloc'd, and value-initialisation (the table's only size-setting
+// construction) leaves calloc's zeros as they are. A 2 MB table's pages are then touched only
+// where something writes: a planner holds five maps (three only for relearning), and zeroing
+// them all up front cost a third of a learning run (page faults; tests/bench/bench_learning_run).
+template <class T>
+struct ZeroedAllocator {
+  using value_type = T;
+  ZeroedAllocator() = default;
+  template <class U>
+  ZeroedAllocator(const ZeroedAllocator<U>&) noexcept {}
+  T* allocate(size_t n) {
+    if (void* p = std::calloc(n, sizeof(T))) return static_cast<T*>(p);
+    throw std::bad_alloc();
+  }
+  void deallocate(T* p, size_t) noexcept { std::free(p); }
+  template <class U>
+  void construct(U*) noexcept {}  // calloc's memory is already zero
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+  template <class U>
+  bool operator==(const ZeroedAllocator<U>&) const noexcept {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const ZeroedAllocator<U>&) const noexcept {
+    return false;
+  }
+};
+
 class ColorMap {
  public:
   static constexpr int kSide = 128;
   static constexpr size_t kCells = size_t{1} << 21;  // 2,097,152
 
-  ColorMap() : table_(kCells, 0) {}
+  // Every cell 0 (unknown); the table is never resized, so the no-op construct() above only
+  // ever sees calloc'd memory.
+  ColorMap() : table_(kCells) {}
 
   static size_t index(uint8_t y, uint8_t cb, uint8_t cr) {
     return (size_t{y} >> 1 << 14) | (size_t{cb} >> 1 << 7) | (size_t{cr} >> 1);
@@ -42,7 +78,7 @@ class ColorMap {
   bool operator!=(const ColorMap& o) const { return !(*this == o); }
 
  private:
-  std::vector<uint8_t> table_;
+  std::vector<uint8_t, ZeroedAllocator<uint8_t>> table_;
 };
 
 // Fast rebuild (UpdateColorMap): separable per-axis tables

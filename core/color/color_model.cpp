@@ -103,17 +103,20 @@ double ColorModelSet::marginalVariance(Label label, int ch) const {
 }
 
 double ColorModelSet::mahalanobis2(Label label, double y, double cb, double cr) const {
-  const ColorModel& m = at(label);
-  const double x[3] = {y, cb, cr};
-  const std::array<double, 3> v = intensityRay(label);
-  double q = 0, l = 0, vv = 0;
+  return Mahalanobis2(*this, label)(y, cb, cr);
+}
+
+Mahalanobis2::Mahalanobis2(const ColorModelSet& set, Label label) {
+  const ColorModel& m = set.at(label);
+  const std::array<double, 3> v = set.intensityRay(label);
+  double vv = 0;
   for (int c = 0; c < 3; ++c) {
-    const double d = x[c] - m.stats.mean(c), var = variance(label, c);
-    q += d * d / var;
-    l += d * v[c] / var;
-    vv += v[c] * v[c] / var;
+    mean_[c] = m.stats.mean(c);
+    var_[c] = set.variance(label, c);
+    ray_[c] = v[c];
+    vv += v[c] * v[c] / var_[c];
   }
-  return q - l * l / (1 + vv);
+  rayDenominator_ = 1 + vv;
 }
 
 Rgb defaultDisplayColor(const std::string& name) {

@@ -82,6 +82,28 @@ class ColorModelSet {
   std::vector<ColorModel> colors_;
 };
 
+// ColorModelSet::mahalanobis2() of one color with its per-color constants (mean, floored
+// variance, intensity ray, 1 + v'D^-1 v) taken once, for loops over pixels: the same
+// arithmetic in the same order, so bit-identical to it (which is defined through it).
+class Mahalanobis2 {
+ public:
+  Mahalanobis2(const ColorModelSet& set, Label label);
+  double operator()(double y, double cb, double cr) const {
+    const double x[3] = {y, cb, cr};
+    double q = 0, l = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = x[c] - mean_[c];
+      q += d * d / var_[c];
+      l += d * ray_[c] / var_[c];
+    }
+    return q - l * l / rayDenominator_;
+  }
+
+ private:
+  double mean_[3], var_[3], ray_[3];
+  double rayDenominator_;  // 1 + v'D^-1 v
+};
+
 // Throws InputError unless `name` is non-empty, valid UTF-8 and free of control
 // characters (NUL would truncate it in C readers such as CMVision).
 void checkColorName(const std::string& name);

@@ -14,10 +14,10 @@ void checkImageAndMask(const cv::Mat& ycbcr, const cv::Mat& mask) {
 LearnResult learnGaussParams(ColorModelSet& set, Label label, const cv::Mat& ycbcr, const cv::Mat& mask,
                              const LearnOptions& opts) {
   checkImageAndMask(ycbcr, mask);
-  set.at(label);  // range check
-  std::vector<Label> others;
+  set.at(label);                     // range check
+  std::vector<Mahalanobis2> others;  // the per-color constants once, not per pixel
   for (size_t k = 1; k <= set.size(); ++k)
-    if (k != label && set.inMap(static_cast<Label>(k))) others.push_back(static_cast<Label>(k));
+    if (k != label && set.inMap(static_cast<Label>(k))) others.emplace_back(set, static_cast<Label>(k));
   const double t2 = opts.otherColorDistance * opts.otherColorDistance;
 
   LearnResult res;
@@ -30,8 +30,8 @@ LearnResult learnGaussParams(ColorModelSet& set, Label label, const cv::Mat& ycb
       ++res.candidate;
       const uint8_t* px = p + 3 * x;
       bool far = true;
-      for (Label o : others)
-        if (set.mahalanobis2(o, px[0], px[1], px[2]) < t2) {
+      for (const Mahalanobis2& d2 : others)
+        if (d2(px[0], px[1], px[2]) < t2) {
           far = false;
           break;
         }

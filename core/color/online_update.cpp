@@ -35,6 +35,7 @@ GaussStats gatePixels(const ColorModelSet& set, Label label, const cv::Mat& ycbc
   const double g2 = gate * gate;
   GaussStats batch;
   int64_t n = 0;
+  const Mahalanobis2 d2(set, label);
   for (int y = 0; y < ycbcr.rows; ++y) {
     const uint8_t* p = ycbcr.ptr<uint8_t>(y);
     const uint8_t* m = mask.ptr<uint8_t>(y);
@@ -42,7 +43,7 @@ GaussStats gatePixels(const ColorModelSet& set, Label label, const cv::Mat& ycbc
       if (!m[x]) continue;
       ++n;
       const uint8_t* px = p + 3 * x;
-      if (set.mahalanobis2(label, px[0], px[1], px[2]) <= g2) batch.add(px[0], px[1], px[2]);
+      if (d2(px[0], px[1], px[2]) <= g2) batch.add(px[0], px[1], px[2]);
     }
   }
   if (gated) *gated = static_cast<int64_t>(batch.count());

@@ -2,8 +2,11 @@
 // Eq. 2 over all 2,097,152 cells, for several random model sets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <vector>
 
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/synthetic.hpp"
@@ -50,6 +53,29 @@ TEST(ColorMap, IndexFormula) {
   EXPECT_EQ(ColorMap::index(255, 255, 255), ColorMap::kCells - 1);
   EXPECT_EQ(ColorMap::index(3, 5, 7), (1u << 14) | (2u << 7) | 3u);
   EXPECT_EQ(ColorMap::index(200, 17, 90), ColorMap::cellIndex(100, 8, 45));
+}
+
+// The table's storage is calloc'd and not zeroed again (color_map.hpp): a new map is all
+// unknown even where freed maps full of labels were, and copies carry every cell.
+TEST(ColorMap, NewMapIsAllUnknownWhereFreedLabelledMapsWere) {
+  for (int round = 0; round < 4; ++round) {
+    {
+      std::vector<ColorMap> used(3);
+      for (ColorMap& m : used) std::fill(m.data(), m.data() + ColorMap::kCells, uint8_t{7});
+    }
+    std::vector<ColorMap> fresh(3);
+    for (const ColorMap& m : fresh)
+      EXPECT_EQ(std::count(m.data(), m.data() + ColorMap::kCells, uint8_t{0}),
+                static_cast<std::ptrdiff_t>(ColorMap::kCells));
+    fresh[0].cell(1, 2, 3) = 5;
+    fresh[0].cell(127, 127, 127) = 9;
+    const ColorMap copy = fresh[0];
+    EXPECT_EQ(copy, fresh[0]);
+    EXPECT_EQ(copy.cell(127, 127, 127), 9);
+    EXPECT_NE(copy, fresh[1]);
+    fresh[1] = copy;
+    EXPECT_EQ(fresh[1], fresh[0]);
+  }
 }
 
 TEST(ColorMap, EqualsReferenceOverAllCellsForRandomSets) {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -104,6 +105,36 @@ TEST(LearningRun, DISABLED_LearntMapSegmentsFreshViewsOfTheGoals) {
       EXPECT_GE(ok, 0.8 * n) << "seed " << seed << ", " << v.color << ": " << ok << " of " << n << " pixels";
     }
   }
+}
+
+// Same seed, same run, whatever the heap held before: a member or buffer read before it is
+// written (the kind of bug suspected when the session-9 merge seemed to change a known-start
+// log) would pick up the poisoned bytes freed between the two runs, or the other heap layout.
+TEST(LearningRun, KnownStartRunDoesNotDependOnWhatTheHeapHeld) {
+  const cp::World w = defaultWorld();
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 20611;  // a development seed of session 10
+  const cp::LearnRunResult a = cp::runLearning(w, opt);
+  {
+    // Poison freed memory of many sizes (small chunks to whole maps), then free it for reuse.
+    std::vector<std::vector<unsigned char>> junk;
+    for (size_t n = 8; n <= (size_t{1} << 22); n = n * 3 / 2 + 8)
+      junk.emplace_back(n, static_cast<unsigned char>(0xA5));
+  }
+  std::vector<std::vector<double>> held;  // and a different heap shape during the run
+  for (int i = 0; i < 64; ++i) held.emplace_back(static_cast<size_t>(37 * i + 5), -1.0e300);
+  const cp::LearnRunResult b = cp::runLearning(w, opt);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t i = 0; i < a.trajectory.size(); ++i) {
+    const cp::TrajectoryPoint &p = a.trajectory[i], &q = b.trajectory[i];
+    ASSERT_TRUE(p.estimate.x == q.estimate.x && p.estimate.y == q.estimate.y && p.estimate.theta == q.estimate.theta &&
+                p.truth.x == q.truth.x && p.truth.y == q.truth.y && p.truth.theta == q.truth.theta)
+        << "the runs part at t = " << p.t << " s";
+  }
+  ASSERT_EQ(a.colors.size(), b.colors.size());
+  for (size_t c = 0; c < a.colors.size(); ++c)
+    EXPECT_EQ(a.colors[c].pixelsAccepted, b.colors[c].pixelsAccepted) << a.colors[c].name;
+  EXPECT_TRUE(a.map == b.map);
 }
 
 TEST(LearningRun, ReplayOfTheLogReproducesTheColorMapExactly) {
