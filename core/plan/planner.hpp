@@ -22,6 +22,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "chromaplan/color/color_map.hpp"
@@ -280,6 +281,13 @@ class Planner {
   const std::vector<ColorProgress>& progress() const { return progress_; }
   const color::ColorModelSet& models() const { return models_; }
   const color::ColorMap& map() const { return map_; }
+  // The run is over: its map leaves the planner without a 2 MB copy (a tenth of a learning
+  // run's CPU); the planner keeps an all-unknown map.
+  color::ColorMap takeMap() {
+    color::ColorMap out;
+    std::swap(out, map_);
+    return out;
+  }
   const ParticleFilter& localization() const { return loc_.filter(); }
   const Observations& lastObservations() const { return loc_.lastObservations(); }
   const cv::Mat& lastSegmentation() const { return loc_.lastSegmentation(); }

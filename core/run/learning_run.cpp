@@ -63,7 +63,8 @@ bool endOfStep(LearnRunResult& res, const Frame& f, const Planner& planner,
   return false;
 }
 
-void finish(LearnRunResult& res, const Planner& p) {
+// Last use of the planner: takes its map.
+void finish(LearnRunResult& res, Planner& p) {
   res.colors = p.progress();
   for (auto& c : res.colors)
     if (!c.learnt && c.failure.empty())
@@ -72,7 +73,7 @@ void finish(LearnRunResult& res, const Planner& p) {
   res.relearns = p.relearns();
   res.refinements = p.refineLog();
   res.models = p.models();
-  res.map = p.map();
+  res.map = p.takeMap();
   res.recoveries = p.state().recoveries;
   res.relocalizations = p.state().relocalizations;
   res.finalEstimate = p.localization().estimate();
