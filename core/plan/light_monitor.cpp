@@ -1,6 +1,7 @@
 #include "chromaplan/plan/light_monitor.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace cp {
@@ -8,7 +9,7 @@ namespace cp {
 bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence) {
   // A frame diverges when every armed color with enough pixels is mostly outside:
   // a change of light moves all colors at once, a pose error or a shadow only some.
-  int64_t pixels = 0, outside = 0;
+  int64_t pixels = 0, outside = 0, largest = 0;
   int armed = 0, diverging = 0;
   bool darker = false, brighter = false;
   std::vector<const ColorEvidence*> counted;
@@ -18,25 +19,44 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     while (k < names_.size() && names_[k] != e.color) ++k;
     if (k == names_.size()) {
       names_.push_back(e.color);
-      lastCalm_.push_back(-1e9);
+      base_.emplace_back();
     }
-    const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
-    const double ratio = std::max(1.0, e.sumY / static_cast<double>(e.pixels) - 16.0) / std::max(1.0, e.modelY - 16.0);
-    const bool off = share >= opt_.alarmFraction || ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio;
+    Baseline& b = base_[k];
+    const double n = static_cast<double>(e.pixels);
+    const double share = static_cast<double>(e.outside) / n;
+    const double sat = static_cast<double>(e.saturated) / n;
+    const double ratio = std::max(1.0, e.sumY / n - 16.0) / std::max(1.0, e.modelY - 16.0);
+    const double luma = std::max(1.0, e.sumY / n - 16.0);
+    const double cb = (e.sumCb / n - 128.0) / luma, cr = (e.sumCr / n - 128.0) / luma;
+    const bool tinted = b.set && std::hypot(cb - b.cb, cr - b.cr) >= opt_.chromaShift;
+    const bool moved = !b.set || share >= b.outside + opt_.calmMargin;
+    const bool saturating = b.set && sat >= b.saturated + opt_.saturationMargin;
+    const bool off = (share >= opt_.alarmFraction && moved) ||
+                     ((ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio) && moved) || saturating || tinted;
     // Brighter and darker at once is no change of light (a pose error, a far shadowed
     // part of the field): within 5% of its model a color agrees with either.
-    darker |= ratio < 0.95;
-    brighter |= ratio > 1.05;
-    const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
-    if (share < opt_.calmFraction) lastCalm_[k] = t;
+    darker |= ratio < 0.95 && !saturating;
+    brighter |= ratio > 1.05 || saturating;
+    const bool wasArmed = t - b.lastCalm <= opt_.calmWindow;
+    if (share < opt_.calmFraction && !off) {
+      b.lastCalm = t;
+      const double a = b.set ? opt_.baselineRate : 1.0;
+      b.outside += a * (share - b.outside);
+      b.saturated += a * (sat - b.saturated);
+      b.cb += a * (cb - b.cb);
+      b.cr += a * (cr - b.cr);
+      b.set = true;
+    }
     if (!wasArmed) continue;
     ++armed;
     diverging += off;
     pixels += e.pixels;
     outside += e.outside;
+    largest = std::max(largest, e.pixels);
     counted.push_back(&e);
   }
-  if (armed < std::max(1, opt_.minColors) || pixels < opt_.minPixels)
+  if ((armed < std::max(1, opt_.minColors) && (armed < 1 || largest < opt_.singleColorPixels)) ||
+      pixels < opt_.minPixels)
     return false;  // no evidence: the run neither grows nor ends
   lastFraction_ = static_cast<double>(outside) / static_cast<double>(pixels);
   if (diverging < armed || (darker && brighter)) {
@@ -55,10 +75,15 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
   trigger_ = buf;
   bool first = true;
   for (const ColorEvidence* e : counted) {
+    const double n = static_cast<double>(e->pixels);
     std::snprintf(buf, sizeof buf, "%s%s %.0f%% outside, Y x%.2f", first ? "" : ", ", e->color.c_str(),
-                  100.0 * static_cast<double>(e->outside) / static_cast<double>(e->pixels),
-                  std::max(1.0, e->sumY / static_cast<double>(e->pixels) - 16.0) / std::max(1.0, e->modelY - 16.0));
+                  100.0 * static_cast<double>(e->outside) / n,
+                  std::max(1.0, e->sumY / n - 16.0) / std::max(1.0, e->modelY - 16.0));
     trigger_ += buf;
+    if (e->saturated > 0) {
+      std::snprintf(buf, sizeof buf, ", %.0f%% saturated", 100.0 * static_cast<double>(e->saturated) / n);
+      trigger_ += buf;
+    }
     first = false;
   }
   trigger_ += ")";
@@ -67,7 +92,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
 
 void LightMonitor::reset() {
   names_.clear();
-  lastCalm_.clear();
+  base_.clear();
   runStart_ = -1;
   runFrames_ = 0;
   raised_ = false;

@@ -4,6 +4,11 @@
 // colors were learnt in, most are inside; when the light changes, most fall
 // outside at once, for every color. A sustained run of such frames - not one
 // blurred or badly localized frame - raises the alarm.
+//
+// Light is not even over a field (lamps, gradients, views from far away), so a
+// color is also compared with its own calm baseline: the share outside and the
+// share saturated it showed in its recent calm frames. A color diverges only
+// when it moved away from that baseline, not merely from its model.
 #pragma once
 
 #include <cstdint>
@@ -22,13 +27,31 @@ struct LightMonitorOptions {
   int minColors = 2;            // armed colors a frame needs: one color alone may just be a shadow
   double calmFraction = 0.3;    // a color whose share outside is below this matched its regions
   double calmWindow = 10.0;     // robot seconds a calm frame keeps its color armed
+  // A darker or brighter mean alone is not enough: the share outside must also be this much above the
+  // color's calm level (light that varies over a field changes the mean, but pixels stay in their color).
+  double calmMargin = 0.15;
+  // Brighter light saturates white: a share of pixels at or above saturationY this much above the
+  // color's calm level is a brighter scene, even if the saturated pixels stay inside the color.
+  double saturationMargin = 0.25;
+  int saturationY = 250;
+  // A warmer or colder light tints every color: its chroma relative to its luma, (Cb-128)/(Y-16) and
+  // (Cr-128)/(Y-16), which dimming leaves alone, this far from the color's calm level.
+  double chromaShift = 0.08;
+  // The carpet is almost always in view: one armed color with this many pixels is evidence on its own.
+  int singleColorPixels = 2000;
+  double baselineRate = 0.2;  // weight of each calm frame in a color's calm baseline
+  // Beyond a well-localized pose (2x the planner's localizedSd), up to this many times it,
+  // only the carpet is sampled: it lies under the robot wherever it stands.
+  double carpetSlack = 5.0;
 };
 
 struct ColorEvidence {
   std::string color;
   int64_t pixels = 0, outside = 0;
-  double sumY = 0;    // of the sampled pixels
-  double modelY = 0;  // the color's learnt mean Y
+  double sumY = 0;              // of the sampled pixels
+  double modelY = 0;            // the color's learnt mean Y
+  int64_t saturated = 0;        // sampled pixels at or above LightMonitorOptions::saturationY
+  double sumCb = 0, sumCr = 0;  // of the sampled pixels
 };
 
 class LightMonitor {
@@ -44,8 +67,15 @@ class LightMonitor {
  private:
   LightMonitorOptions opt_;
   std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
-  std::vector<double> lastCalm_;    // robot time each color last matched its regions
-  double runStart_ = -1;            // first diverging frame of the current run; -1: none
+  struct Baseline {
+    double lastCalm = -1e9;  // robot time the color last matched its regions
+    double outside = 0;      // its share outside and share saturated in calm frames (moving averages)
+    double saturated = 0;
+    double cb = 0, cr = 0;  // calm chroma relative to luma
+    bool set = false;
+  };
+  std::vector<Baseline> base_;  // per entry of names_
+  double runStart_ = -1;        // first diverging frame of the current run; -1: none
   int runFrames_ = 0;
   bool raised_ = false;  // the current run already raised its alarm
   double lastFraction_ = 0;

@@ -41,15 +41,25 @@ void Planner::observeKnownRegions(const Tick& t) {
   const bool detect = opt_.detectLightChange && opt_.watchTime > 0;
   if (!t.haveImage || state_.relearning || (!opt_.refine && !detect)) return;
   const bool confident = localizedWell(1.0);
-  if (!confident && !(detect && localizedWell(2.0))) return;
+  // Away from a good fix the monitor still sees the carpet: it is under the
+  // robot wherever it stands, so its projection holds at a loose estimate.
+  const bool carpetOnly = detect && !localizedWell(2.0);
+  if (!confident && !(detect && localizedWell(opt_.lightMonitor.carpetSlack))) return;
   std::vector<bool> known(world_.colors.size(), false);
   for (const auto& p : progress_) known[p.colorIndex] = p.learnt && p.valid && models_.inMap(labelOf(p.colorIndex));
   if (std::none_of(known.begin(), known.end(), [](bool k) { return k; })) return;
   const Eigen::Matrix3d c = loc_.filter().covariance();
   const PoseUncertainty est{t.est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))),
                             std::sqrt(std::max(0.0, c(2, 2)))};
-  const std::vector<KnownRegionSample> samples =
+  std::vector<KnownRegionSample> samples =
       knownRegionSamples(world_, opt_.robot.camera, opt_.robot.head, t.frame.head, est, known, opt_.knownRegions);
+  if (carpetOnly)
+    samples.erase(std::remove_if(samples.begin(), samples.end(),
+                                 [&](const KnownRegionSample& s) {
+                                   return world_.objects[regions_[s.regionIndex].objectIndex].kind !=
+                                          ObjectKind::Carpet;
+                                 }),
+                  samples.end());
   if (samples.empty()) return;
   if (confident)
     for (const auto& s : samples) ++regionEvidence_[s.regionIndex];
@@ -69,7 +79,10 @@ void Planner::observeKnownRegions(const Tick& t) {
           if (!m[x]) continue;
           ++e.pixels;
           e.sumY += p[3 * x];
+          e.sumCb += p[3 * x + 1];
+          e.sumCr += p[3 * x + 2];
           e.outside += models_.mahalanobis2(label, p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
+          e.saturated += p[3 * x] >= opt_.lightMonitor.saturationY;
         }
       }
     }

@@ -103,26 +103,77 @@ TEST(LightMonitor, NeedsASustainedRunOfDivergingFrames) {
   EXPECT_FALSE(m.observe(4.5, bad));  // once per run
 }
 
-TEST(LightMonitor, ADarkerSceneDivergesEvenInsideTheBound) {
-  cp::LightMonitor m;
-  // Few pixels outside 3.5 sigma, but every color 45% darker (Y above black).
-  auto ev = [](double factor) {
-    return std::vector<cp::ColorEvidence>{{"green", 1000, 50, 1000 * (16 + 80 * factor), 96},
-                                          {"white", 300, 20, 300 * (16 + 180 * factor), 196}};
+TEST(LightMonitor, ADarkerSceneDivergesOnlyWhenPixelsLeaveTheirColors) {
+  // Every color 45% darker (Y above black). With the share outside at its calm level
+  // that is light varying over the field (a lamp's edge, a far end); once the share
+  // outside rises above its calm level it is a change of light.
+  auto ev = [](double factor, int64_t greenOut, int64_t whiteOut) {
+    return std::vector<cp::ColorEvidence>{{"green", 1000, greenOut, 1000 * (16 + 80 * factor), 96},
+                                          {"white", 300, whiteOut, 300 * (16 + 180 * factor), 196}};
   };
-  EXPECT_FALSE(m.observe(0, ev(1.0)));
+  cp::LightMonitor m;
+  EXPECT_FALSE(m.observe(0, ev(1.0, 50, 20)));
   bool raised = false;
-  for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, ev(0.55));
+  for (double t = 0.3; t < 3; t += 0.3) raised = raised || m.observe(t, ev(0.55, 50, 20));
+  EXPECT_FALSE(raised) << m.trigger();
+  for (double t = 3; t < 5; t += 0.3) raised = raised || m.observe(t, ev(0.55, 250, 80));
   EXPECT_TRUE(raised);
   EXPECT_NE(m.trigger().find("Y x0.55"), std::string::npos) << m.trigger();
   // One color darker and another brighter is no change of light.
   cp::LightMonitor mixed;
-  EXPECT_FALSE(mixed.observe(0, ev(1.0)));
-  const std::vector<cp::ColorEvidence> opposite{{"green", 1000, 50, 1000 * (16 + 80 * 0.6), 96},
-                                                {"white", 300, 20, 300 * (16 + 180 * 1.5), 196}};
+  EXPECT_FALSE(mixed.observe(0, ev(1.0, 50, 20)));
+  const std::vector<cp::ColorEvidence> opposite{{"green", 1000, 300, 1000 * (16 + 80 * 0.6), 96},
+                                                {"white", 300, 100, 300 * (16 + 180 * 1.5), 196}};
   bool mixedRaised = false;
   for (double t = 0.3; t < 2; t += 0.3) mixedRaised = mixedRaised || mixed.observe(t, opposite);
   EXPECT_FALSE(mixedRaised);
+}
+
+TEST(LightMonitor, AColorFarFromItsModelIsJudgedAgainstItsOwnCalmLevel) {
+  // White seen from far away is 25% outside even in calm light (mixed pixels at thin
+  // lines): that is its calm level, and 38% outside is no change.
+  cp::LightMonitor m;
+  const std::vector<cp::ColorEvidence> calm{{"green", 1000, 20}, {"white", 400, 100}};
+  const std::vector<cp::ColorEvidence> farther{{"green", 1000, 460}, {"white", 400, 150}};
+  const std::vector<cp::ColorEvidence> changed{{"green", 1000, 700}, {"white", 400, 360}};
+  for (double t = 0; t < 2; t += 0.3) EXPECT_FALSE(m.observe(t, calm));
+  bool raised = false;
+  for (double t = 2; t < 4; t += 0.3) raised = raised || m.observe(t, farther);
+  EXPECT_FALSE(raised) << m.trigger();
+  for (double t = 4; t < 6; t += 0.3) raised = raised || m.observe(t, changed);
+  EXPECT_TRUE(raised);
+}
+
+TEST(LightMonitor, TheCarpetAloneIsEvidenceAndSaturationIsBrighter) {
+  // A large region of one color - the carpet, nearly always in view - is enough.
+  cp::LightMonitor m;
+  const std::vector<cp::ColorEvidence> calm{{"green", 5000, 50, 5000 * (16 + 80.0), 96}};
+  const std::vector<cp::ColorEvidence> dark{{"green", 5000, 4000, 5000 * (16 + 40.0), 96}};
+  EXPECT_FALSE(m.observe(0, calm));
+  bool raised = false;
+  for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, dark);
+  EXPECT_TRUE(raised);
+  // A small one is not.
+  cp::LightMonitor small;
+  EXPECT_FALSE(small.observe(0, {{"green", 1000, 10, 1000 * 96.0, 96}}));
+  bool smallRaised = false;
+  for (double t = 0.3; t < 2; t += 0.3)
+    smallRaised = smallRaised || small.observe(t, {{"green", 1000, 800, 1000 * 56.0, 96}});
+  EXPECT_FALSE(smallRaised);
+  // Brighter light: white saturates and stays inside its color, green gets brighter
+  // with more pixels outside. Both brighter: a change.
+  cp::LightMonitor bright;
+  cp::ColorEvidence w{"white", 400, 10, 400 * 216.0, 216};
+  cp::ColorEvidence g{"green", 1000, 20, 1000 * 96.0, 96};
+  EXPECT_FALSE(bright.observe(0, {g, w}));
+  w.saturated = 300;
+  w.sumY = 400 * 245.0;
+  g.outside = 500;
+  g.sumY = 1000 * 120.0;
+  bool brightRaised = false;
+  for (double t = 0.3; t < 2; t += 0.3) brightRaised = brightRaised || bright.observe(t, {g, w});
+  EXPECT_TRUE(brightRaised);
+  EXPECT_NE(bright.trigger().find("75% saturated"), std::string::npos) << bright.trigger();
 }
 
 TEST(LightMonitor, OneColorOffIsNoChangeOfLight) {
