@@ -11,7 +11,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
   // a change of light moves all colors at once, a pose error or a shadow only some.
   int64_t pixels = 0, outside = 0, largest = 0;
   int armed = 0, diverging = 0;
-  bool darker = false, brighter = false;
+  bool darker = false, brighter = false, step = true;
   std::vector<const ColorEvidence*> counted;
   for (const auto& e : evidence) {
     if (e.pixels < opt_.minPixels / 3 || e.pixels == 0) continue;
@@ -28,9 +28,11 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     const double ratio = std::max(1.0, e.sumY / n - 16.0) / std::max(1.0, e.modelY - 16.0);
     const double luma = std::max(1.0, e.sumY / n - 16.0);
     const double cb = (e.sumCb / n - 128.0) / luma, cr = (e.sumCr / n - 128.0) / luma;
-    const bool tinted = b.set && std::hypot(cb - b.cb, cr - b.cr) >= opt_.chromaShift;
-    const bool moved = !b.set || share >= b.outside + opt_.calmMargin;
-    const bool saturating = b.set && sat >= b.saturated + opt_.saturationMargin;
+    const bool trusted = b.frames >= opt_.baselineFrames;
+    const bool moved = !trusted || share >= b.outside + opt_.calmMargin;
+    const bool tinted =
+        trusted && std::hypot(cb - b.cb, cr - b.cr) >= opt_.chromaShift && share >= b.outside + opt_.calmMargin / 3;
+    const bool saturating = trusted && sat >= b.saturated + opt_.saturationMargin;
     const bool off = (share >= opt_.alarmFraction && moved) ||
                      ((ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio) && moved) || saturating || tinted;
     // Brighter and darker at once is no change of light (a pose error, a far shadowed
@@ -38,21 +40,22 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     darker |= ratio < 0.95 && !saturating;
     brighter |= ratio > 1.05 || saturating;
     const bool wasArmed = t - b.lastCalm <= opt_.calmWindow;
+    const bool calmJustBefore = t - b.lastCalm <= opt_.stepWindow;
     if (share < opt_.calmFraction && !off) {
       b.lastCalm = t;
-      const double a = b.set ? opt_.baselineRate : 1.0;
+      const double a = std::max(opt_.baselineRate, 1.0 / ++b.frames);
       b.outside += a * (share - b.outside);
       b.saturated += a * (sat - b.saturated);
       b.cb += a * (cb - b.cb);
       b.cr += a * (cr - b.cr);
-      b.set = true;
     }
     if (!wasArmed) continue;
     ++armed;
     diverging += off;
     pixels += e.pixels;
     outside += e.outside;
-    largest = std::max(largest, e.pixels);
+    if (e.carpet) largest = std::max(largest, e.pixels);
+    step &= calmJustBefore;
     counted.push_back(&e);
   }
   if ((armed < std::max(1, opt_.minColors) && (armed < 1 || largest < opt_.singleColorPixels)) ||
@@ -65,7 +68,19 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     raised_ = false;
     return false;
   }
-  if (runStart_ < 0) runStart_ = t;
+  if (runStart_ < 0) {
+    runStart_ = t;
+    runStep_ = step;
+  }
+  // One color alone must also change at once: light that varies over the field
+  // (a gradient, a lamp) changes the carpet gradually as the robot walks and looks
+  // around, a change of light from one frame to the next.
+  if (armed < opt_.minColors && !runStep_) {
+    runStart_ = -1;
+    runFrames_ = 0;
+    raised_ = false;
+    return false;
+  }
   ++runFrames_;
   if (raised_ || runFrames_ < opt_.minFrames || t - runStart_ < opt_.sustain) return false;
   raised_ = true;

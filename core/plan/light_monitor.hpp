@@ -35,11 +35,17 @@ struct LightMonitorOptions {
   double saturationMargin = 0.25;
   int saturationY = 250;
   // A warmer or colder light tints every color: its chroma relative to its luma, (Cb-128)/(Y-16) and
-  // (Cr-128)/(Y-16), which dimming leaves alone, this far from the color's calm level.
+  // (Cr-128)/(Y-16), which dimming leaves alone, this far from the color's calm level, with the share
+  // outside up by at least a third of calmMargin (a tint that leaves every pixel inside is no change).
   double chromaShift = 0.08;
-  // The carpet is almost always in view: one armed color with this many pixels is evidence on its own.
+  // The carpet is almost always in view: one armed color with this many carpet pixels is evidence on
+  // its own (a goal or a beacon alone may be in a shadow).
   int singleColorPixels = 2000;
   double baselineRate = 0.2;  // weight of each calm frame in a color's calm baseline
+  // A run of diverging frames with one color alone counts only if it began within this many robot
+  // seconds of that color's last calm frame.
+  double stepWindow = 0.7;
+  int baselineFrames = 5;  // calm frames before a baseline is trusted; until then only the model counts
   // Beyond a well-localized pose (2x the planner's localizedSd), up to this many times it,
   // only the carpet is sampled: it lies under the robot wherever it stands.
   double carpetSlack = 5.0;
@@ -52,6 +58,7 @@ struct ColorEvidence {
   double modelY = 0;            // the color's learnt mean Y
   int64_t saturated = 0;        // sampled pixels at or above LightMonitorOptions::saturationY
   double sumCb = 0, sumCr = 0;  // of the sampled pixels
+  bool carpet = false;          // some of them are the carpet's
 };
 
 class LightMonitor {
@@ -72,12 +79,13 @@ class LightMonitor {
     double outside = 0;      // its share outside and share saturated in calm frames (moving averages)
     double saturated = 0;
     double cb = 0, cr = 0;  // calm chroma relative to luma
-    bool set = false;
+    int frames = 0;         // calm frames averaged so far
   };
   std::vector<Baseline> base_;  // per entry of names_
   double runStart_ = -1;        // first diverging frame of the current run; -1: none
   int runFrames_ = 0;
-  bool raised_ = false;  // the current run already raised its alarm
+  bool runStep_ = false;  // the current run began right after a calm frame of every color in it
+  bool raised_ = false;   // the current run already raised its alarm
   double lastFraction_ = 0;
   std::string trigger_;
 };

@@ -72,6 +72,7 @@ void Planner::observeKnownRegions(const Tick& t) {
       e.color = world_.colors[s.colorIndex].name;
       const color::Label label = labelOf(s.colorIndex);
       e.modelY = models_.at(label).stats.mean(0);
+      e.carpet |= world_.objects[regions_[s.regionIndex].objectIndex].kind == ObjectKind::Carpet;
       for (int y = 0; y < s.mask.rows; ++y) {
         const uint8_t* m = s.mask.ptr<uint8_t>(y);
         const uint8_t* p = t.frame.image.ptr<uint8_t>(y);

@@ -76,6 +76,16 @@ Outcome run(const cp::World& w, uint64_t seed, std::optional<double> changeAfter
   return o;
 }
 
+// Evidence with a neutral mean chroma (Cb = Cr = 128) unless tinted.
+cp::ColorEvidence evidence(const char* color, int64_t pixels, int64_t outside, double y, double modelY,
+                           bool carpet = false, double cb = 128, double cr = 128) {
+  cp::ColorEvidence e{color, pixels, outside, static_cast<double>(pixels) * y, modelY};
+  e.sumCb = static_cast<double>(pixels) * cb;
+  e.sumCr = static_cast<double>(pixels) * cr;
+  e.carpet = carpet;
+  return e;
+}
+
 cp::World generated(int index) {
   return cp::generateWorld(86420, index).world;
 }
@@ -108,8 +118,8 @@ TEST(LightMonitor, ADarkerSceneDivergesOnlyWhenPixelsLeaveTheirColors) {
   // that is light varying over the field (a lamp's edge, a far end); once the share
   // outside rises above its calm level it is a change of light.
   auto ev = [](double factor, int64_t greenOut, int64_t whiteOut) {
-    return std::vector<cp::ColorEvidence>{{"green", 1000, greenOut, 1000 * (16 + 80 * factor), 96},
-                                          {"white", 300, whiteOut, 300 * (16 + 180 * factor), 196}};
+    return std::vector<cp::ColorEvidence>{evidence("green", 1000, greenOut, 16 + 80 * factor, 96),
+                                          evidence("white", 300, whiteOut, 16 + 180 * factor, 196)};
   };
   cp::LightMonitor m;
   EXPECT_FALSE(m.observe(0, ev(1.0, 50, 20)));
@@ -122,8 +132,8 @@ TEST(LightMonitor, ADarkerSceneDivergesOnlyWhenPixelsLeaveTheirColors) {
   // One color darker and another brighter is no change of light.
   cp::LightMonitor mixed;
   EXPECT_FALSE(mixed.observe(0, ev(1.0, 50, 20)));
-  const std::vector<cp::ColorEvidence> opposite{{"green", 1000, 300, 1000 * (16 + 80 * 0.6), 96},
-                                                {"white", 300, 100, 300 * (16 + 180 * 1.5), 196}};
+  const std::vector<cp::ColorEvidence> opposite{evidence("green", 1000, 300, 16 + 80 * 0.6, 96),
+                                                evidence("white", 300, 100, 16 + 180 * 1.5, 196)};
   bool mixedRaised = false;
   for (double t = 0.3; t < 2; t += 0.3) mixedRaised = mixedRaised || mixed.observe(t, opposite);
   EXPECT_FALSE(mixedRaised);
@@ -144,36 +154,62 @@ TEST(LightMonitor, AColorFarFromItsModelIsJudgedAgainstItsOwnCalmLevel) {
   EXPECT_TRUE(raised);
 }
 
-TEST(LightMonitor, TheCarpetAloneIsEvidenceAndSaturationIsBrighter) {
-  // A large region of one color - the carpet, nearly always in view - is enough.
+TEST(LightMonitor, TheCarpetAloneIsEvidence) {
+  // A large carpet region - nearly always in view - is enough on its own.
   cp::LightMonitor m;
-  const std::vector<cp::ColorEvidence> calm{{"green", 5000, 50, 5000 * (16 + 80.0), 96}};
-  const std::vector<cp::ColorEvidence> dark{{"green", 5000, 4000, 5000 * (16 + 40.0), 96}};
-  EXPECT_FALSE(m.observe(0, calm));
+  EXPECT_FALSE(m.observe(0, {evidence("green", 5000, 50, 96, 96, true)}));
   bool raised = false;
-  for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, dark);
+  for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, {evidence("green", 5000, 4000, 56, 96, true)});
   EXPECT_TRUE(raised);
-  // A small one is not.
-  cp::LightMonitor small;
-  EXPECT_FALSE(small.observe(0, {{"green", 1000, 10, 1000 * 96.0, 96}}));
-  bool smallRaised = false;
-  for (double t = 0.3; t < 2; t += 0.3)
-    smallRaised = smallRaised || small.observe(t, {{"green", 1000, 800, 1000 * 56.0, 96}});
-  EXPECT_FALSE(smallRaised);
+  // A small carpet region is not, nor a large goal (it may be in a shadow).
+  for (const cp::ColorEvidence& calm :
+       {evidence("green", 1000, 10, 96, 96, true), evidence("yellow", 5000, 10, 150, 150)}) {
+    cp::LightMonitor one;
+    EXPECT_FALSE(one.observe(0, {calm}));
+    cp::ColorEvidence off = calm;
+    off.outside = calm.pixels * 4 / 5;
+    off.sumY = static_cast<double>(calm.pixels) * 0.6 * calm.modelY;
+    bool oneRaised = false;
+    for (double t = 0.3; t < 2; t += 0.3) oneRaised = oneRaised || one.observe(t, {off});
+    EXPECT_FALSE(oneRaised) << calm.color;
+  }
+}
+
+TEST(LightMonitor, SaturationIsABrighterScene) {
   // Brighter light: white saturates and stays inside its color, green gets brighter
   // with more pixels outside. Both brighter: a change.
   cp::LightMonitor bright;
-  cp::ColorEvidence w{"white", 400, 10, 400 * 216.0, 216};
-  cp::ColorEvidence g{"green", 1000, 20, 1000 * 96.0, 96};
+  cp::ColorEvidence w = evidence("white", 400, 10, 216, 216);
+  cp::ColorEvidence g = evidence("green", 1000, 20, 96, 96);
   EXPECT_FALSE(bright.observe(0, {g, w}));
   w.saturated = 300;
   w.sumY = 400 * 245.0;
+  w.sumCb = w.sumCr = 400 * 128.0;
   g.outside = 500;
   g.sumY = 1000 * 120.0;
-  bool brightRaised = false;
-  for (double t = 0.3; t < 2; t += 0.3) brightRaised = brightRaised || bright.observe(t, {g, w});
-  EXPECT_TRUE(brightRaised);
+  bool raised = false;
+  for (double t = 0.3; t < 2; t += 0.3) raised = raised || bright.observe(t, {g, w});
+  EXPECT_TRUE(raised);
   EXPECT_NE(bright.trigger().find("75% saturated"), std::string::npos) << bright.trigger();
+}
+
+TEST(LightMonitor, AWarmerLightTintsEveryColor) {
+  // Warmer light: Cb falls and Cr rises relative to Y, with most pixels still inside.
+  cp::LightMonitor m;
+  EXPECT_FALSE(m.observe(
+      0, {evidence("green", 5000, 50, 96, 96, true, 114, 105), evidence("white", 400, 10, 200, 200, false, 128, 128)}));
+  bool raised = false;
+  for (double t = 0.3; t < 2; t += 0.3)
+    raised = raised || m.observe(t, {evidence("green", 5000, 400, 90, 96, true, 106, 110),
+                                     evidence("white", 400, 40, 190, 200, false, 110, 140)});
+  EXPECT_TRUE(raised);
+  // The same light with only a slight tint (a lamp's edge) is no change.
+  cp::LightMonitor slight;
+  EXPECT_FALSE(slight.observe(0, {evidence("green", 5000, 50, 96, 96, true, 114, 105)}));
+  bool slightRaised = false;
+  for (double t = 0.3; t < 2; t += 0.3)
+    slightRaised = slightRaised || slight.observe(t, {evidence("green", 5000, 100, 96, 96, true, 112, 107)});
+  EXPECT_FALSE(slightRaised);
 }
 
 TEST(LightMonitor, OneColorOffIsNoChangeOfLight) {
