@@ -122,7 +122,7 @@ TEST(LightMonitor, ADarkerSceneDivergesOnlyWhenPixelsLeaveTheirColors) {
                                           evidence("white", 300, whiteOut, 16 + 180 * factor, 196)};
   };
   cp::LightMonitor m;
-  EXPECT_FALSE(m.observe(0, ev(1.0, 50, 20)));
+  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(m.observe(t, ev(1.0, 50, 20)));  // 5 calm frames: a baseline
   bool raised = false;
   for (double t = 0.3; t < 3; t += 0.3) raised = raised || m.observe(t, ev(0.55, 50, 20));
   EXPECT_FALSE(raised) << m.trigger();
@@ -181,7 +181,7 @@ TEST(LightMonitor, SaturationIsABrighterScene) {
   cp::LightMonitor bright;
   cp::ColorEvidence w = evidence("white", 400, 10, 216, 216);
   cp::ColorEvidence g = evidence("green", 1000, 20, 96, 96);
-  EXPECT_FALSE(bright.observe(0, {g, w}));
+  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(bright.observe(t, {g, w}));
   w.saturated = 300;
   w.sumY = 400 * 245.0;
   w.sumCb = w.sumCr = 400 * 128.0;
@@ -196,8 +196,9 @@ TEST(LightMonitor, SaturationIsABrighterScene) {
 TEST(LightMonitor, AWarmerLightTintsEveryColor) {
   // Warmer light: Cb falls and Cr rises relative to Y, with most pixels still inside.
   cp::LightMonitor m;
-  EXPECT_FALSE(m.observe(
-      0, {evidence("green", 5000, 50, 96, 96, true, 114, 105), evidence("white", 400, 10, 200, 200, false, 128, 128)}));
+  for (double t = -1.5; t <= 0; t += 0.3)
+    EXPECT_FALSE(m.observe(t, {evidence("green", 5000, 50, 96, 96, true, 114, 105),
+                               evidence("white", 400, 10, 200, 200, false, 128, 128)}));
   bool raised = false;
   for (double t = 0.3; t < 2; t += 0.3)
     raised = raised || m.observe(t, {evidence("green", 5000, 400, 90, 96, true, 106, 110),
@@ -205,7 +206,8 @@ TEST(LightMonitor, AWarmerLightTintsEveryColor) {
   EXPECT_TRUE(raised);
   // The same light with only a slight tint (a lamp's edge) is no change.
   cp::LightMonitor slight;
-  EXPECT_FALSE(slight.observe(0, {evidence("green", 5000, 50, 96, 96, true, 114, 105)}));
+  for (double t = -1.5; t <= 0; t += 0.3)
+    EXPECT_FALSE(slight.observe(t, {evidence("green", 5000, 50, 96, 96, true, 114, 105)}));
   bool slightRaised = false;
   for (double t = 0.3; t < 2; t += 0.3)
     slightRaised = slightRaised || slight.observe(t, {evidence("green", 5000, 100, 96, 96, true, 112, 107)});
