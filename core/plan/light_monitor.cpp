@@ -30,21 +30,35 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     const double cb = (e.sumCb / n - 128.0) / luma, cr = (e.sumCr / n - 128.0) / luma;
     const bool trusted = b.frames >= opt_.baselineFrames;
     const bool moved = !trusted || share >= b.outside + opt_.calmMargin;
-    const bool tinted =
-        trusted && std::hypot(cb - b.cb, cr - b.cr) >= opt_.chromaShift && share >= b.outside + opt_.calmMargin / 3;
+    const bool chromaMoved = trusted && std::hypot(cb - b.cb, cr - b.cr) >= opt_.chromaShift;
+    const bool tinted = chromaMoved && share >= b.outside + opt_.calmMargin / 3;
     const bool saturating = trusted && sat >= b.saturated + opt_.saturationMargin;
-    const bool off = (share >= opt_.alarmFraction && moved) ||
-                     ((ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio) && moved) || saturating || tinted;
+    // With intensity-ray models a dimmer light keeps most pixels inside their colors,
+    // so the Y ratio must also count without pixels leaving them - but only for a step:
+    // right after a calm frame and in the same view (about as many pixels), Y off its
+    // calm level by lumaRatio and the chroma relative to luma moved by chromaShift with
+    // it. A darker view of another part of the field (fewer, farther pixels) is light
+    // varying over the field.
+    const double rel = ratio / b.ratio;
+    const bool lumaStep = rel >= opt_.lumaRatio || rel <= 1.0 / opt_.lumaRatio;
+    const bool calmJustBefore = t - b.lastCalm <= opt_.stepWindow;
+    const bool sameView = calmJustBefore && e.pixels <= 2 * b.lastPixels && 2 * e.pixels >= b.lastPixels;
+    if (sameView && lumaStep && chromaMoved) b.stepped = true;
+    const bool darkOrBright =
+        ((ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio) && moved) || (b.stepped && lumaStep);
+    const bool off = (share >= opt_.alarmFraction && moved) || darkOrBright || saturating || tinted;
     // Brighter and darker at once is no change of light (a pose error, a far shadowed
     // part of the field): within 5% of its model a color agrees with either.
     darker |= ratio < 0.95 && !saturating;
     brighter |= ratio > 1.05 || saturating;
     const bool wasArmed = t - b.lastCalm <= opt_.calmWindow;
-    const bool calmJustBefore = t - b.lastCalm <= opt_.stepWindow;
     if (share < opt_.calmFraction && !off) {
       b.lastCalm = t;
+      b.lastPixels = e.pixels;
+      b.stepped = false;
       const double a = std::max(opt_.baselineRate, 1.0 / ++b.frames);
       b.outside += a * (share - b.outside);
+      b.ratio += a * (ratio - b.ratio);
       b.saturated += a * (sat - b.saturated);
       b.cb += a * (cb - b.cb);
       b.cr += a * (cr - b.cr);

@@ -76,10 +76,13 @@ class LightMonitor {
   std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
   struct Baseline {
     double lastCalm = -1e9;  // robot time the color last matched its regions
-    double outside = 0;      // its share outside and share saturated in calm frames (moving averages)
+    double outside = 0;      // its share outside, Y ratio and share saturated in calm frames (moving averages)
+    double ratio = 1;
     double saturated = 0;
-    double cb = 0, cr = 0;  // calm chroma relative to luma
-    int frames = 0;         // calm frames averaged so far
+    double cb = 0, cr = 0;   // calm chroma relative to luma
+    int frames = 0;          // calm frames averaged so far
+    int64_t lastPixels = 0;  // sampled pixels in the last calm frame
+    bool stepped = false;    // Y and chroma stepped off the calm level in the same view since then
   };
   std::vector<Baseline> base_;  // per entry of names_
   double runStart_ = -1;        // first diverging frame of the current run; -1: none

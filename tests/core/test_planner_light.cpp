@@ -139,6 +139,33 @@ TEST(LightMonitor, ADarkerSceneDivergesOnlyWhenPixelsLeaveTheirColors) {
   EXPECT_FALSE(mixedRaised);
 }
 
+TEST(LightMonitor, ADarkerAndTintedStepInTheSameViewDivergesWithPixelsInside) {
+  // Intensity-ray models keep the dimmed carpet inside green (0-1% outside) while white
+  // leaves its color. The carpet's step of Y (x0.57) and of chroma relative to luma
+  // (chroma x0.8, as the planner test dims) in the same view right after a calm frame
+  // is a change; the same darker, tinted carpet in other views (a twentieth of the
+  // pixels: a far, shadowed patch) between views of the calm carpet is not.
+  auto ev = [](double factor, double chroma, int64_t greenPixels, int64_t whiteOut) {
+    return std::vector<cp::ColorEvidence>{
+        evidence("green", greenPixels, 0, 16 + 80 * factor, 96, true, 128 - 14 * chroma, 128 - 23 * chroma),
+        evidence("white", 300, whiteOut, 16 + 180 * factor, 196)};
+  };
+  cp::LightMonitor step;
+  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(step.observe(t, ev(1.0, 1.0, 16000, 3)));
+  bool raised = false;
+  for (double t = 0.3; t < 2; t += 0.3) raised = raised || step.observe(t, ev(0.57, 0.8, 16000, 60));
+  EXPECT_TRUE(raised);
+  cp::LightMonitor elsewhere;
+  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(elsewhere.observe(t, ev(1.0, 1.0, 16000, 3)));
+  bool elsewhereRaised = false;
+  for (double t = 0.3; t < 4; t += 0.3) {
+    elsewhereRaised = elsewhereRaised || elsewhere.observe(t, ev(0.57, 0.8, 800, 60));
+    t += 0.3;
+    elsewhereRaised = elsewhereRaised || elsewhere.observe(t, ev(1.0, 1.0, 16000, 3));
+  }
+  EXPECT_FALSE(elsewhereRaised) << elsewhere.trigger();
+}
+
 TEST(LightMonitor, AColorFarFromItsModelIsJudgedAgainstItsOwnCalmLevel) {
   // White seen from far away is 25% outside even in calm light (mixed pixels at thin
   // lines): that is its calm level, and 38% outside is no change.
@@ -290,10 +317,9 @@ TEST(PlannerLight, NoAlarmOnGeneratedWorldZero) {
   expectNoAlarm(0, 4100, &updates);
 }
 
-// Regression of session 9's monitor (calm baselines): world 1 (seed 5201) passed
-// before and its dimming is now not detected; not yet examined
-// (docs/results/illumination-change.md). Enable when it is detected again.
-TEST(PlannerLight, DISABLED_DimmingAfterLearningIsDetectedAndRelearntWithoutLosingTheMap) {
+// With intensity-ray models the dimmed carpet stays inside green (0-1% outside at
+// Y x0.57), so this dimming is told by the Y and chroma step in the same view.
+TEST(PlannerLight, DimmingAfterLearningIsDetectedAndRelearntWithoutLosingTheMap) {
   int detected = 0, all = 0;
   for (int i = 0; i < 3; ++i) {
     const Outcome o = run(generated(i), 5200 + i, 3.0);
