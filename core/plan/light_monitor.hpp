@@ -73,7 +73,7 @@ class LightMonitor {
 
  private:
   LightMonitorOptions opt_;
-  std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
+  std::vector<std::string> names_;  // colors seen so far, index into base_
   struct Baseline {
     double lastCalm = -1e9;  // robot time the color last matched its regions
     double outside = 0;      // its share outside, Y ratio and share saturated in calm frames (moving averages)
