@@ -41,25 +41,15 @@ void Planner::observeKnownRegions(const Tick& t) {
   const bool detect = opt_.detectLightChange && opt_.watchTime > 0;
   if (!t.haveImage || state_.relearning || (!opt_.refine && !detect)) return;
   const bool confident = localizedWell(1.0);
-  // Away from a good fix the monitor still sees the carpet: it is under the
-  // robot wherever it stands, so its projection holds at a loose estimate.
-  const bool carpetOnly = detect && !localizedWell(2.0);
-  if (!confident && !(detect && localizedWell(opt_.lightMonitor.carpetSlack))) return;
+  if (!confident && !(detect && localizedWell(2.0))) return;
   std::vector<bool> known(world_.colors.size(), false);
   for (const auto& p : progress_) known[p.colorIndex] = p.learnt && p.valid && models_.inMap(labelOf(p.colorIndex));
   if (std::none_of(known.begin(), known.end(), [](bool k) { return k; })) return;
   const Eigen::Matrix3d c = loc_.filter().covariance();
   const PoseUncertainty est{t.est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))),
                             std::sqrt(std::max(0.0, c(2, 2)))};
-  std::vector<KnownRegionSample> samples =
+  const std::vector<KnownRegionSample> samples =
       knownRegionSamples(world_, opt_.robot.camera, opt_.robot.head, t.frame.head, est, known, opt_.knownRegions);
-  if (carpetOnly)
-    samples.erase(std::remove_if(samples.begin(), samples.end(),
-                                 [&](const KnownRegionSample& s) {
-                                   return world_.objects[regions_[s.regionIndex].objectIndex].kind !=
-                                          ObjectKind::Carpet;
-                                 }),
-                  samples.end());
   if (samples.empty()) return;
   if (confident)
     for (const auto& s : samples) ++regionEvidence_[s.regionIndex];
@@ -72,7 +62,6 @@ void Planner::observeKnownRegions(const Tick& t) {
       e.color = world_.colors[s.colorIndex].name;
       const color::Label label = labelOf(s.colorIndex);
       e.modelY = models_.at(label).stats.mean(0);
-      e.carpet |= world_.objects[regions_[s.regionIndex].objectIndex].kind == ObjectKind::Carpet;
       for (int y = 0; y < s.mask.rows; ++y) {
         const uint8_t* m = s.mask.ptr<uint8_t>(y);
         const uint8_t* p = t.frame.image.ptr<uint8_t>(y);
@@ -80,10 +69,7 @@ void Planner::observeKnownRegions(const Tick& t) {
           if (!m[x]) continue;
           ++e.pixels;
           e.sumY += p[3 * x];
-          e.sumCb += p[3 * x + 1];
-          e.sumCr += p[3 * x + 2];
           e.outside += models_.mahalanobis2(label, p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
-          e.saturated += p[3 * x] >= opt_.lightMonitor.saturationY;
         }
       }
     }

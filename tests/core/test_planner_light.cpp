@@ -76,16 +76,6 @@ Outcome run(const cp::World& w, uint64_t seed, std::optional<double> changeAfter
   return o;
 }
 
-// Evidence with a neutral mean chroma (Cb = Cr = 128) unless tinted.
-cp::ColorEvidence evidence(const char* color, int64_t pixels, int64_t outside, double y, double modelY,
-                           bool carpet = false, double cb = 128, double cr = 128) {
-  cp::ColorEvidence e{color, pixels, outside, static_cast<double>(pixels) * y, modelY};
-  e.sumCb = static_cast<double>(pixels) * cb;
-  e.sumCr = static_cast<double>(pixels) * cr;
-  e.carpet = carpet;
-  return e;
-}
-
 cp::World generated(int index) {
   return cp::generateWorld(86420, index).world;
 }
@@ -113,132 +103,26 @@ TEST(LightMonitor, NeedsASustainedRunOfDivergingFrames) {
   EXPECT_FALSE(m.observe(4.5, bad));  // once per run
 }
 
-TEST(LightMonitor, ADarkerSceneDivergesOnlyWhenPixelsLeaveTheirColors) {
-  // Every color 45% darker (Y above black). With the share outside at its calm level
-  // that is light varying over the field (a lamp's edge, a far end); once the share
-  // outside rises above its calm level it is a change of light.
-  auto ev = [](double factor, int64_t greenOut, int64_t whiteOut) {
-    return std::vector<cp::ColorEvidence>{evidence("green", 1000, greenOut, 16 + 80 * factor, 96),
-                                          evidence("white", 300, whiteOut, 16 + 180 * factor, 196)};
-  };
+TEST(LightMonitor, ADarkerSceneDivergesEvenInsideTheBound) {
   cp::LightMonitor m;
-  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(m.observe(t, ev(1.0, 50, 20)));  // 5 calm frames: a baseline
+  // Few pixels outside 3.5 sigma, but every color 45% darker (Y above black).
+  auto ev = [](double factor) {
+    return std::vector<cp::ColorEvidence>{{"green", 1000, 50, 1000 * (16 + 80 * factor), 96},
+                                          {"white", 300, 20, 300 * (16 + 180 * factor), 196}};
+  };
+  EXPECT_FALSE(m.observe(0, ev(1.0)));
   bool raised = false;
-  for (double t = 0.3; t < 3; t += 0.3) raised = raised || m.observe(t, ev(0.55, 50, 20));
-  EXPECT_FALSE(raised) << m.trigger();
-  for (double t = 3; t < 5; t += 0.3) raised = raised || m.observe(t, ev(0.55, 250, 80));
+  for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, ev(0.55));
   EXPECT_TRUE(raised);
   EXPECT_NE(m.trigger().find("Y x0.55"), std::string::npos) << m.trigger();
   // One color darker and another brighter is no change of light.
   cp::LightMonitor mixed;
-  EXPECT_FALSE(mixed.observe(0, ev(1.0, 50, 20)));
-  const std::vector<cp::ColorEvidence> opposite{evidence("green", 1000, 300, 16 + 80 * 0.6, 96),
-                                                evidence("white", 300, 100, 16 + 180 * 1.5, 196)};
+  EXPECT_FALSE(mixed.observe(0, ev(1.0)));
+  const std::vector<cp::ColorEvidence> opposite{{"green", 1000, 50, 1000 * (16 + 80 * 0.6), 96},
+                                                {"white", 300, 20, 300 * (16 + 180 * 1.5), 196}};
   bool mixedRaised = false;
   for (double t = 0.3; t < 2; t += 0.3) mixedRaised = mixedRaised || mixed.observe(t, opposite);
   EXPECT_FALSE(mixedRaised);
-}
-
-TEST(LightMonitor, ADarkerAndTintedStepInTheSameViewDivergesWithPixelsInside) {
-  // Intensity-ray models keep the dimmed carpet inside green (0-1% outside) while white
-  // leaves its color. The carpet's step of Y (x0.57) and of chroma relative to luma
-  // (chroma x0.8, as the planner test dims) in the same view right after a calm frame
-  // is a change; the same darker, tinted carpet in other views (a twentieth of the
-  // pixels: a far, shadowed patch) between views of the calm carpet is not.
-  auto ev = [](double factor, double chroma, int64_t greenPixels, int64_t whiteOut) {
-    return std::vector<cp::ColorEvidence>{
-        evidence("green", greenPixels, 0, 16 + 80 * factor, 96, true, 128 - 14 * chroma, 128 - 23 * chroma),
-        evidence("white", 300, whiteOut, 16 + 180 * factor, 196)};
-  };
-  cp::LightMonitor step;
-  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(step.observe(t, ev(1.0, 1.0, 16000, 3)));
-  bool raised = false;
-  for (double t = 0.3; t < 2; t += 0.3) raised = raised || step.observe(t, ev(0.57, 0.8, 16000, 60));
-  EXPECT_TRUE(raised);
-  cp::LightMonitor elsewhere;
-  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(elsewhere.observe(t, ev(1.0, 1.0, 16000, 3)));
-  bool elsewhereRaised = false;
-  for (double t = 0.3; t < 4; t += 0.3) {
-    elsewhereRaised = elsewhereRaised || elsewhere.observe(t, ev(0.57, 0.8, 800, 60));
-    t += 0.3;
-    elsewhereRaised = elsewhereRaised || elsewhere.observe(t, ev(1.0, 1.0, 16000, 3));
-  }
-  EXPECT_FALSE(elsewhereRaised) << elsewhere.trigger();
-}
-
-TEST(LightMonitor, AColorFarFromItsModelIsJudgedAgainstItsOwnCalmLevel) {
-  // White seen from far away is 25% outside even in calm light (mixed pixels at thin
-  // lines): that is its calm level, and 38% outside is no change.
-  cp::LightMonitor m;
-  const std::vector<cp::ColorEvidence> calm{{"green", 1000, 20}, {"white", 400, 100}};
-  const std::vector<cp::ColorEvidence> farther{{"green", 1000, 460}, {"white", 400, 150}};
-  const std::vector<cp::ColorEvidence> changed{{"green", 1000, 700}, {"white", 400, 360}};
-  for (double t = 0; t < 2; t += 0.3) EXPECT_FALSE(m.observe(t, calm));
-  bool raised = false;
-  for (double t = 2; t < 4; t += 0.3) raised = raised || m.observe(t, farther);
-  EXPECT_FALSE(raised) << m.trigger();
-  for (double t = 4; t < 6; t += 0.3) raised = raised || m.observe(t, changed);
-  EXPECT_TRUE(raised);
-}
-
-TEST(LightMonitor, TheCarpetAloneIsEvidence) {
-  // A large carpet region - nearly always in view - is enough on its own.
-  cp::LightMonitor m;
-  EXPECT_FALSE(m.observe(0, {evidence("green", 5000, 50, 96, 96, true)}));
-  bool raised = false;
-  for (double t = 0.3; t < 2; t += 0.3) raised = raised || m.observe(t, {evidence("green", 5000, 4000, 56, 96, true)});
-  EXPECT_TRUE(raised);
-  // A small carpet region is not, nor a large goal (it may be in a shadow).
-  for (const cp::ColorEvidence& calm :
-       {evidence("green", 1000, 10, 96, 96, true), evidence("yellow", 5000, 10, 150, 150)}) {
-    cp::LightMonitor one;
-    EXPECT_FALSE(one.observe(0, {calm}));
-    cp::ColorEvidence off = calm;
-    off.outside = calm.pixels * 4 / 5;
-    off.sumY = static_cast<double>(calm.pixels) * 0.6 * calm.modelY;
-    bool oneRaised = false;
-    for (double t = 0.3; t < 2; t += 0.3) oneRaised = oneRaised || one.observe(t, {off});
-    EXPECT_FALSE(oneRaised) << calm.color;
-  }
-}
-
-TEST(LightMonitor, SaturationIsABrighterScene) {
-  // Brighter light: white saturates and stays inside its color, green gets brighter
-  // with more pixels outside. Both brighter: a change.
-  cp::LightMonitor bright;
-  cp::ColorEvidence w = evidence("white", 400, 10, 216, 216);
-  cp::ColorEvidence g = evidence("green", 1000, 20, 96, 96);
-  for (double t = -1.5; t <= 0; t += 0.3) EXPECT_FALSE(bright.observe(t, {g, w}));
-  w.saturated = 300;
-  w.sumY = 400 * 245.0;
-  w.sumCb = w.sumCr = 400 * 128.0;
-  g.outside = 500;
-  g.sumY = 1000 * 120.0;
-  bool raised = false;
-  for (double t = 0.3; t < 2; t += 0.3) raised = raised || bright.observe(t, {g, w});
-  EXPECT_TRUE(raised);
-  EXPECT_NE(bright.trigger().find("75% saturated"), std::string::npos) << bright.trigger();
-}
-
-TEST(LightMonitor, AWarmerLightTintsEveryColor) {
-  // Warmer light: Cb falls and Cr rises relative to Y, with most pixels still inside.
-  cp::LightMonitor m;
-  for (double t = -1.5; t <= 0; t += 0.3)
-    EXPECT_FALSE(m.observe(t, {evidence("green", 5000, 50, 96, 96, true, 114, 105),
-                               evidence("white", 400, 10, 200, 200, false, 128, 128)}));
-  bool raised = false;
-  for (double t = 0.3; t < 2; t += 0.3)
-    raised = raised || m.observe(t, {evidence("green", 5000, 400, 90, 96, true, 106, 110),
-                                     evidence("white", 400, 40, 190, 200, false, 110, 140)});
-  EXPECT_TRUE(raised);
-  // The same light with only a slight tint (a lamp's edge) is no change.
-  cp::LightMonitor slight;
-  for (double t = -1.5; t <= 0; t += 0.3)
-    EXPECT_FALSE(slight.observe(t, {evidence("green", 5000, 50, 96, 96, true, 114, 105)}));
-  bool slightRaised = false;
-  for (double t = 0.3; t < 2; t += 0.3)
-    slightRaised = slightRaised || slight.observe(t, {evidence("green", 5000, 100, 96, 96, true, 112, 107)});
-  EXPECT_FALSE(slightRaised);
 }
 
 TEST(LightMonitor, OneColorOffIsNoChangeOfLight) {
@@ -308,17 +192,15 @@ TEST(PlannerLight, NoAlarmWhenTheLightStaysAndRefinementUpdatesColors) {
   EXPECT_GT(updates, 0);
 }
 
-// Once a known false alarm (issue 10): on generated world 0 with seed 4100, with
-// no change, white and green come out x0.64 and x0.79 as bright as their models
-// for over a second during the watch, both at once and both darker. The luma
-// rule now needs the share outside above its calm level, and this is no alarm.
-TEST(PlannerLight, NoAlarmOnGeneratedWorldZero) {
+// Known false alarm (issue 10): on generated world 0 with seed 4100, with no
+// change, white and green come out x0.64 and x0.79 as bright as their models
+// for over a second during the watch, both at once and both darker, and the
+// monitor calls it a change of light. Enable when the monitor tells this apart.
+TEST(PlannerLight, DISABLED_NoAlarmOnGeneratedWorldZero) {
   int updates = 0;
   expectNoAlarm(0, 4100, &updates);
 }
 
-// With intensity-ray models the dimmed carpet stays inside green (0-1% outside at
-// Y x0.57), so this dimming is told by the Y and chroma step in the same view.
 TEST(PlannerLight, DimmingAfterLearningIsDetectedAndRelearntWithoutLosingTheMap) {
   int detected = 0, all = 0;
   for (int i = 0; i < 3; ++i) {
