@@ -62,6 +62,7 @@ void Planner::observeKnownRegions(const Tick& t) {
       e.color = world_.colors[s.colorIndex].name;
       const color::Label label = labelOf(s.colorIndex);
       e.modelY = models_.at(label).stats.mean(0);
+      const color::Mahalanobis2 d2(models_, label);  // the color's constants once, not per pixel
       for (int y = 0; y < s.mask.rows; ++y) {
         const uint8_t* m = s.mask.ptr<uint8_t>(y);
         const uint8_t* p = t.frame.image.ptr<uint8_t>(y);
@@ -69,7 +70,7 @@ void Planner::observeKnownRegions(const Tick& t) {
           if (!m[x]) continue;
           ++e.pixels;
           e.sumY += p[3 * x];
-          e.outside += models_.mahalanobis2(label, p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
+          e.outside += d2(p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
         }
       }
     }
