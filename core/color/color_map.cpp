@@ -13,6 +13,20 @@ double unknownBound2(const ModelParams& p) {
   return p.unknownBound * p.unknownBound;
 }
 
+void ColorMap::clear() {
+  if (anyWhere_) {
+    std::fill(table_.begin(), table_.end(), 0);
+  } else {
+    for (size_t w = 0; w < rowsWritten_.size(); ++w)
+      for (uint64_t bits = rowsWritten_[w]; bits; bits &= bits - 1) {
+        const size_t r = w * 64 + static_cast<size_t>(__builtin_ctzll(bits));
+        std::memset(table_.data() + r * kSide, 0, kSide);
+      }
+  }
+  rowsWritten_.fill(0);
+  anyWhere_ = false;
+}
+
 namespace {
 
 // A color's Gaussian for map building: covariance D + v v^T (see ModelParams::intensitySpread).
@@ -97,7 +111,6 @@ void buildColorMap(const ColorModelSet& set, ColorMap& map) {
   std::array<Label, N> lab;
   std::array<int, kMaxColors> cand;
   std::array<double, kMaxColors> partial, partialRay;
-  uint8_t* out = map.data();
 
   for (int iy = 0; iy < N; ++iy) {
     for (int icb = 0; icb < N; ++icb) {
@@ -135,8 +148,7 @@ void buildColorMap(const ColorModelSet& set, ColorMap& map) {
           lab[i] = take ? t.label : lab[i];
         }
       }
-      std::memcpy(out + ColorMap::cellIndex(iy, icb, rowLo), lab.data() + rowLo,
-                  static_cast<size_t>(rowHi - rowLo + 1));
+      std::memcpy(map.row(iy, icb) + rowLo, lab.data() + rowLo, static_cast<size_t>(rowHi - rowLo + 1));
     }
   }
 }

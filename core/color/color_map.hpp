@@ -7,6 +7,7 @@
 // else 0. Exact ties go to the lowest label.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -68,17 +69,36 @@ class ColorMap {
   static double cellCentre(int i) { return 2.0 * i + 0.5; }
 
   Label lookup(uint8_t y, uint8_t cb, uint8_t cr) const { return table_[index(y, cb, cr)]; }
-  Label& cell(int iy, int icb, int icr) { return table_[cellIndex(iy, icb, icr)]; }
+  // Writable access (cell, data) may write anywhere: the next clear() zeros the whole table.
+  Label& cell(int iy, int icb, int icr) {
+    anyWhere_ = true;
+    return table_[cellIndex(iy, icb, icr)];
+  }
   Label cell(int iy, int icb, int icr) const { return table_[cellIndex(iy, icb, icr)]; }
+  // The kSide cells (iy, icb, 0..kSide-1) for writing; only this row is marked as written.
+  uint8_t* row(int iy, int icb) {
+    const size_t start = cellIndex(iy, icb, 0), r = start / kSide;
+    rowsWritten_[r / 64] |= uint64_t{1} << (r % 64);
+    return table_.data() + start;
+  }
 
-  uint8_t* data() { return table_.data(); }
+  uint8_t* data() {
+    anyWhere_ = true;
+    return table_.data();
+  }
   const uint8_t* data() const { return table_.data(); }
-  void clear() { std::fill(table_.begin(), table_.end(), 0); }
+  // Every cell 0. Zeros only the rows written through row() since the last clear, unless
+  // cell() or data() gave write access: the planner rebuilds its maps many times a run,
+  // and a whole 2 MB fill each time (plus first-touch page faults of calloc'd pages
+  // nothing else writes) cost about a twentieth of a learning run.
+  void clear();
   bool operator==(const ColorMap& o) const { return table_ == o.table_; }
   bool operator!=(const ColorMap& o) const { return !(*this == o); }
 
  private:
   std::vector<uint8_t, ZeroedAllocator<uint8_t>> table_;
+  std::array<uint64_t, kSide * kSide / 64> rowsWritten_{};  // one bit per (iy, icb) row
+  bool anyWhere_ = false;
 };
 
 // Fast rebuild (UpdateColorMap): separable per-axis tables

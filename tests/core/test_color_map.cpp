@@ -78,6 +78,32 @@ TEST(ColorMap, NewMapIsAllUnknownWhereFreedLabelledMapsWere) {
   }
 }
 
+// clear() zeros only the rows row() wrote, unless cell() or data() gave write access
+// (color_map.hpp): a map rebuilt in place must equal a fresh build whatever it held before.
+TEST(ColorMap, RebuildInPlaceEqualsFreshBuild) {
+  const ColorModelSet a = randomModelSet(5, 31), b = randomModelSet(3, 32);
+  ColorMap freshB;
+  buildColorMap(b, freshB);
+  ColorMap m;
+  buildColorMap(a, m);
+  ASSERT_NE(m, freshB);
+  buildColorMap(b, m);  // a's rows that b leaves alone must be zero again
+  EXPECT_EQ(m, freshB);
+  ASSERT_EQ(freshB.cell(0, 0, 0), 0);  // a row far from every color: b writes nothing there
+  m.cell(0, 0, 0) = 3;
+  buildColorMap(b, m);
+  EXPECT_EQ(m, freshB);
+  std::fill(m.data(), m.data() + ColorMap::kCells, uint8_t{9});
+  buildColorMap(b, m);
+  EXPECT_EQ(m, freshB);
+  // A copy carries what was written: clearing it clears those rows too.
+  m.row(0, 1)[2] = 4;
+  ColorMap copy = m;
+  copy.clear();
+  EXPECT_EQ(std::count(copy.data(), copy.data() + ColorMap::kCells, uint8_t{0}),
+            static_cast<std::ptrdiff_t>(ColorMap::kCells));
+}
+
 TEST(ColorMap, EqualsReferenceOverAllCellsForRandomSets) {
   const struct {
     int n;
