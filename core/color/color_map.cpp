@@ -5,12 +5,41 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
+#if defined(__unix__)
+#include <sys/mman.h>
+#endif
 
 namespace cp::color {
 
 double unknownBound2(const ModelParams& p) {
   if (!(p.unknownBound > 0) || !std::isfinite(p.unknownBound)) return std::numeric_limits<double>::infinity();
   return p.unknownBound * p.unknownBound;
+}
+
+// Blocks from this size on are mapped (a ColorMap's table); smaller ones, rare, come from calloc.
+constexpr size_t kMapMin = size_t{1} << 20;
+
+void* allocateZeroed(size_t bytes) {
+#if defined(__unix__)
+  if (bytes >= kMapMin) {
+    void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return p;
+  }
+#endif
+  if (void* p = std::calloc(bytes, 1)) return p;
+  throw std::bad_alloc();
+}
+
+void freeZeroed(void* p, size_t bytes) noexcept {
+#if defined(__unix__)
+  if (bytes >= kMapMin) {
+    munmap(p, bytes);
+    return;
+  }
+#endif
+  std::free(p);
 }
 
 void ColorMap::clear() {

@@ -10,7 +10,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <new>
 #include <utility>
 #include <vector>
@@ -19,10 +18,18 @@
 
 namespace cp::color {
 
-// The table's storage: calloc'd, and value-initialisation (the table's only size-setting
-// construction) leaves calloc's zeros as they are. A 2 MB table's pages are then touched only
-// where something writes: a planner holds five maps (three only for relearning), and zeroing
-// them all up front cost a third of a learning run (page faults; tests/bench/bench_learning_run).
+// Zero-filled memory whose pages the system supplies on first touch (anonymous mmap where
+// there is one, else calloc); freed with the same size. calloc alone is not enough: once a
+// 2 MB block has been freed, glibc raises its mmap threshold and serves later callocs from
+// the heap, zeroing all of it (10 MB per planner, a few percent of a learning run).
+void* allocateZeroed(size_t bytes);
+void freeZeroed(void* p, size_t bytes) noexcept;
+
+// The table's storage: zero pages from allocateZeroed, and value-initialisation (the table's
+// only size-setting construction) leaves them as they are. A 2 MB table's pages are then
+// touched only where something writes: a planner holds five maps (three only for relearning),
+// and zeroing them all up front cost a third of a learning run (page faults;
+// tests/bench/bench_learning_run).
 template <class T>
 struct ZeroedAllocator {
   using value_type = T;
@@ -30,12 +37,12 @@ struct ZeroedAllocator {
   template <class U>
   ZeroedAllocator(const ZeroedAllocator<U>&) noexcept {}
   T* allocate(size_t n) {
-    if (void* p = std::calloc(n, sizeof(T))) return static_cast<T*>(p);
-    throw std::bad_alloc();
+    if (n > SIZE_MAX / sizeof(T)) throw std::bad_alloc();
+    return static_cast<T*>(allocateZeroed(n * sizeof(T)));
   }
-  void deallocate(T* p, size_t) noexcept { std::free(p); }
+  void deallocate(T* p, size_t n) noexcept { freeZeroed(p, n * sizeof(T)); }
   template <class U>
-  void construct(U*) noexcept {}  // calloc's memory is already zero
+  void construct(U*) noexcept {}  // allocateZeroed's memory is already zero
   template <class U, class... A>
   void construct(U* p, A&&... a) {
     ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
@@ -56,7 +63,7 @@ class ColorMap {
   static constexpr size_t kCells = size_t{1} << 21;  // 2,097,152
 
   // Every cell 0 (unknown); the table is never resized, so the no-op construct() above only
-  // ever sees calloc'd memory.
+  // ever sees allocateZeroed's memory.
   ColorMap() : table_(kCells) {}
 
   static size_t index(uint8_t y, uint8_t cb, uint8_t cr) {
@@ -89,7 +96,7 @@ class ColorMap {
   const uint8_t* data() const { return table_.data(); }
   // Every cell 0. Zeros only the rows written through row() since the last clear, unless
   // cell() or data() gave write access: the planner rebuilds its maps many times a run,
-  // and a whole 2 MB fill each time (plus first-touch page faults of calloc'd pages
+  // and a whole 2 MB fill each time (plus first-touch page faults of zero pages
   // nothing else writes) cost about a twentieth of a learning run.
   void clear();
   bool operator==(const ColorMap& o) const { return table_ == o.table_; }
