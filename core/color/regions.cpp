@@ -95,6 +95,7 @@ std::vector<Region> findRegions(const cv::Mat& labels, int connectivity) {
       reg.label = r.label;
       reg.x = r.x0;
       reg.y = r.row;
+      reg.firstX = r.x0;
       reg.width = 0;   // used as max x until finalised
       reg.height = 0;  // used as max y
       out.push_back(reg);

@@ -16,6 +16,7 @@ struct Region {
   int x = 0, y = 0, width = 0, height = 0;  // bounding box (inclusive extent = width x height)
   int64_t area = 0;                         // pixel count
   double cx = 0, cy = 0;                    // centroid (mean pixel x, y)
+  int firstX = 0;                           // column of the first pixel (in row y): a seed inside
 };
 
 // connectivity 8 (default, like cv::connectedComponents) or 4. Regions are

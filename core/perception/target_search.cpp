@@ -20,6 +20,31 @@ double scoreCandidate(const cv::Rect& box, int area, const cv::Rect& eb, int exp
   return std::sqrt(sw * sh) * std::sqrt(fill) * shift;
 }
 
+namespace {
+
+// The value floodFill paints the chosen part with (any value a binary mask does not hold).
+constexpr int kPartValue = 128;
+
+// Index of the one part larger than every other of a mask whose parts all hold one value
+// (then findRegions' parts are the mask's 8-connected components); -1 on a tie for the
+// largest or a mask of several values.
+int largestPart(const std::vector<color::Region>& parts) {
+  int best = 0;
+  bool tie = false;
+  for (size_t k = 1; k < parts.size(); ++k) {
+    if (parts[k].label != parts[0].label) return -1;
+    if (parts[k].area > parts[best].area) {
+      best = static_cast<int>(k);
+      tie = false;
+    } else if (parts[k].area == parts[best].area) {
+      tie = true;
+    }
+  }
+  return tie || parts[0].label == kPartValue ? -1 : best;
+}
+
+}  // namespace
+
 CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabels, const cv::Mat& expectedMask,
                                  const TargetSearchOptions& opt) {
   CandidateRegion out;
@@ -32,8 +57,18 @@ CandidateRegion findTargetRegion(const cv::Mat& ycbcr, const cv::Mat& knownLabel
   // against its largest visible part, which is what one homogeneous fill can find.
   cv::Mat expectedPart = expectedMask;
   // Usually the expected region is one piece: the run-length count is much cheaper
-  // than connected-component labelling (and single-threaded).
-  if (color::findRegions(expectedMask).size() > 1) {
+  // than connected-component labelling (and single-threaded). When it is not, the one
+  // largest part is filled from its first pixel; OpenCV's labelling (multi-threaded, a
+  // few percent of a learning run) only breaks ties, which need its label order.
+  const std::vector<color::Region> parts = color::findRegions(expectedMask);
+  const int largest = parts.size() > 1 ? largestPart(parts) : -1;
+  if (largest >= 0) {
+    const color::Region& p = parts[largest];
+    cv::Mat filled = expectedMask.clone();
+    cv::floodFill(filled, cv::Point(p.firstX, p.y), kPartValue, nullptr, 0, 0, 8);
+    expectedPart = filled == kPartValue;
+    out.expectedArea = static_cast<int>(p.area);
+  } else if (parts.size() > 1) {
     cv::Mat cc, stats, centroids;
     const int n = cv::connectedComponentsWithStats(expectedMask, cc, stats, centroids, 8, CV_32S);
     int best = 1;
