@@ -144,3 +144,36 @@ TEST(TargetSearch, FindsANarrowRegionShiftedSidewaysWithinTheSearchRadius) {
   // With the default radius the same shift is too far.
   EXPECT_FALSE(cp::findTargetRegion(ycc, none, expected, cp::TargetSearchOptions{}).found);
 }
+
+// A split expected mask is matched against its largest 8-connected part, the one
+// OpenCV's labelling picks (the lowest label on a tie of areas).
+TEST(TargetSearch, SplitExpectedMaskIsMatchedAgainstItsLargestPart) {
+  const cv::Mat ycc(160, 208, CV_8UC3, cv::Scalar(120, 128, 128));
+  const cv::Mat none(ycc.size(), CV_8UC1, cv::Scalar(0));
+  auto largest = [](const cv::Mat& mask, int* area) {
+    cv::Mat cc, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(mask, cc, stats, centroids, 8, CV_32S);
+    int best = 1;
+    for (int k = 2; k < n; ++k)
+      if (stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = k;
+    *area = stats.at<int>(best, cv::CC_STAT_AREA);
+    return cv::boundingRect(cc == best);
+  };
+  cv::Mat split(ycc.size(), CV_8UC1, cv::Scalar(0));
+  split(cv::Rect(20, 30, 30, 20)).setTo(255);   // 600 px ...
+  split(cv::Rect(50, 50, 10, 10)).setTo(255);   // ... and 100 touching it diagonally: one part
+  split(cv::Rect(120, 20, 40, 16)).setTo(255);  // 640 px, the second largest
+  cv::Mat tie(ycc.size(), CV_8UC1, cv::Scalar(0));
+  tie(cv::Rect(150, 100, 20, 20)).setTo(255);
+  tie(cv::Rect(30, 101, 20, 20)).setTo(255);  // the same area, first in raster order of rows below
+  for (const cv::Mat& mask : {split, tie}) {
+    int area = 0;
+    const cv::Rect box = largest(mask, &area);
+    const cp::CandidateRegion c = cp::findTargetRegion(ycc, none, mask, cp::TargetSearchOptions{});
+    EXPECT_EQ(c.expectedArea, area);
+    EXPECT_EQ(c.expectedBox, box);
+  }
+  int area = 0;
+  EXPECT_EQ(largest(split, &area), cv::Rect(20, 30, 40, 30));
+  EXPECT_EQ(area, 700);
+}
