@@ -253,10 +253,11 @@ bool ParticleFilter::update(const Observations& obs) {
       explains = explains && q <= gate2;
     }
     explainedBy[i] = explains;
-    // Ground points in the robot frame, scored against a distance field at this pose.
+    // Ground points in the robot frame, scored against a distance field at this pose (its
+    // rotation once per particle: line and carpet-edge points share it).
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
     auto pointsLogLik = [&](const std::vector<Eigen::Vector2d>& q, const std::vector<double>& invSigma2,
                             const std::vector<float>& field) {
-      const double c = std::cos(p.theta), s = std::sin(p.theta);
       double sum = 0;
       for (size_t k = 0; k < q.size(); ++k) {
         const double d = gridDistance(field, p.x + c * q[k].x() - s * q[k].y(), p.y + s * q[k].x() + c * q[k].y());
