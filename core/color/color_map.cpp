@@ -19,9 +19,27 @@ double unknownBound2(const ModelParams& p) {
 
 // Blocks from this size on are mapped (a ColorMap's table); smaller ones, rare, come from calloc.
 constexpr size_t kMapMin = size_t{1} << 20;
+// A huge page: a mapped block of whole huge pages is aligned to them and advised to use them.
+constexpr size_t kHugePage = size_t{2} << 20;
 
 void* allocateZeroed(size_t bytes) {
 #if defined(__unix__)
+  if (bytes >= kMapMin && bytes % kHugePage == 0) {
+    // One zeroed 2 MB page on first touch instead of up to 512 small-page faults (dear on
+    // virtual machines), and one TLB entry for segmentation's scattered table reads.
+    // Mapped with a huge page of slack, then trimmed to the aligned block.
+    const size_t span = bytes + kHugePage;
+    void* raw = mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    char* const lo = static_cast<char*>(raw);
+    char* const p = lo + (kHugePage - reinterpret_cast<uintptr_t>(lo) % kHugePage) % kHugePage;
+    if (p > lo) munmap(lo, static_cast<size_t>(p - lo));
+    if (p + bytes < lo + span) munmap(p + bytes, static_cast<size_t>(lo + span - (p + bytes)));
+#if defined(MADV_HUGEPAGE)
+    madvise(p, bytes, MADV_HUGEPAGE);  // advice only: small pages if the system has none
+#endif
+    return p;
+  }
   if (bytes >= kMapMin) {
     void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
