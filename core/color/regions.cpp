@@ -1,5 +1,6 @@
 #include "chromaplan/color/regions.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 namespace cp::color {
@@ -35,6 +36,23 @@ void unite(std::vector<Run>& runs, int a, int b) {
     runs[a].parent = b;
 }
 
+// The first column from e on (at most cols) whose label is not l. Eight labels per step
+// where the byte order allows: the byte-by-byte scan was half of findRegions, which runs
+// on every image a learning run segments.
+int runEnd(const uint8_t* p, int e, int cols, uint8_t l) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  const uint64_t pattern = 0x0101010101010101ull * l;
+  for (; e + 8 <= cols; e += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + e, sizeof w);
+    // The lowest differing byte is the first differing label (little-endian).
+    if (const uint64_t diff = w ^ pattern) return e + __builtin_ctzll(diff) / 8;
+  }
+#endif
+  while (e < cols && p[e] == l) ++e;
+  return e;
+}
+
 }  // namespace
 
 std::vector<Region> findRegions(const cv::Mat& labels, int connectivity) {
@@ -52,8 +70,7 @@ std::vector<Region> findRegions(const cv::Mat& labels, int connectivity) {
     int x = 0;
     while (x < labels.cols) {
       const uint8_t l = p[x];
-      int e = x + 1;
-      while (e < labels.cols && p[e] == l) ++e;
+      const int e = runEnd(p, x + 1, labels.cols, l);
       if (l != 0) runs.push_back({y, x, e - 1, l, static_cast<int>(runs.size())});
       x = e;
     }

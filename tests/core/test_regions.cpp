@@ -83,6 +83,24 @@ TEST(Regions, StructuredImagesEqualOpenCv) {
   expectSame(s, "shapes");
 }
 
+// Runs of every length from 1 to 24 at every offset, in rows as narrow as one pixel and
+// both sides of a multiple of eight (runs are scanned eight labels at a time); each
+// region's firstX is a pixel of it in its top row.
+TEST(Regions, RunsOfEveryLengthAndOffsetEqualOpenCv) {
+  for (int w : {1, 7, 8, 9, 16, 17, 37, 64}) {
+    cv::Mat labels(48, w, CV_8UC1);
+    for (int y = 0; y < labels.rows; ++y) {
+      const int len = y % 24 + 1, shift = y / 2;
+      for (int x = 0; x < w; ++x) labels.at<uint8_t>(y, x) = static_cast<uint8_t>((x + shift) / len % 3);
+    }
+    expectSame(labels, "width " + std::to_string(w));
+    for (const Region& r : findRegions(labels)) {
+      EXPECT_EQ(labels.at<uint8_t>(r.y, r.firstX), r.label);
+      EXPECT_GE(r.firstX, r.x);
+    }
+  }
+}
+
 TEST(Regions, EdgeCasesAndOrder) {
   EXPECT_TRUE(findRegions(cv::Mat(5, 5, CV_8UC1, cv::Scalar(0))).empty());
   auto full = findRegions(cv::Mat(5, 7, CV_8UC1, cv::Scalar(4)));
