@@ -811,8 +811,16 @@ WalkCommand Planner::validate(const Tick& t) {
   if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
   const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
   color::ColorModelSet& set = learnSet();
-  const bool ok =
+  bool ok =
       set.at(label).stats.count() > 0 && color::isValid(learnMap(), t.frame.image, core, label, opt_.validFraction);
+  // Unknown start: a model alike another learnt color's was learnt from that color's surface
+  // (the region was not where the mode in use put it); it is not kept.
+  const int alike = ok && opt_.unknownStart ? learntAlike(set, state_.colorIndex) : -1;
+  ok = ok && alike < 0;
+  const std::string why = alike < 0 ? "the expected region is not labelled with the learnt color"
+                                    : "the learnt model is alike " + world_.colors[alike].name +
+                                          "'s: learnt from a surface of that color, not where the mode in use "
+                                          "puts the region";
   if (ok) {
     set.at(label).valid = true;
     finishColor(true, "", t.now);
@@ -824,9 +832,10 @@ WalkCommand Planner::validate(const Tick& t) {
     rebuildMap(t.now);
     if (state_.validationRetries < opt_.maxValidationRetries) {
       ++state_.validationRetries;
-      enter(PlannerPhase::Search, "Valid() failed: removed from the map, searching again");
+      enter(PlannerPhase::Search, alike < 0 ? "Valid() failed: removed from the map, searching again"
+                                            : "Valid() failed: " + why + "; removed from the map, searching again");
     } else {
-      finishColor(false, "Valid() failed: the expected region is not labelled with the learnt color", t.now);
+      finishColor(false, "Valid() failed: " + why, t.now);
     }
   }
   return t.look(state_.targetHead);

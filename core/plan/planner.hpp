@@ -363,6 +363,9 @@ class Planner {
   void bootstrapFailed(const std::string& why, double now);
   void takeFix(const Tick& t, const std::vector<PoseMode>& modes);
   void hypothesesAfterLearning(int colorIndex, int region);
+  // Unknown start: another learnt color whose model in `set` is alike color c's (-1: none). A
+  // color learnt alike another came from that color's surface (a region a wrong mode put there).
+  int learntAlike(const color::ColorModelSet& set, int c) const;
   // Unknown start: whether a hypothesis other than the chosen mode is still alive, and whether
   // every alive one puts a region of the same color where it maps region `ri` (a color learnt
   // there is right whichever mode is the truth).

@@ -716,6 +716,14 @@ int hypothesisJoiningLearntColors(const World& w, const color::ColorModelSet& mo
 }
 }  // namespace
 
+int Planner::learntAlike(const color::ColorModelSet& set, int c) const {
+  for (const auto& p : progress_)
+    if (p.colorIndex != c && p.learnt && set.at(labelOf(p.colorIndex)).stats.count() > 0 &&
+        sameLearntColor(set, c, p.colorIndex))
+      return p.colorIndex;
+  return -1;
+}
+
 void Planner::hypothesesAfterLearning(int c, int region) {
   if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;

@@ -269,3 +269,35 @@ TEST(UnknownStart, FloorAndLineColorsComeFromTheWorldModelNotTheirNames) {
   const cp::World home = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/home_room.json");
   EXPECT_NE(cp::Planner::unknownStartProblem(home).find("no field lines"), std::string::npos);
 }
+
+TEST(UnknownStart, AColorLearntFromAnotherLearntColorsSurfaceIsNotKept) {
+  // A generated world (development seeds of session 11: worlds 91823, eval 17389, trial of
+  // gen_91823_6) whose fix is the mirror of the truth: the chosen mode puts the yellow goal where
+  // the robot in fact sees carpet, and the base code learnt "yellow" from the carpet (Valid()
+  // passed on its second try) and kept it to the end. A color learnt alike another learnt color
+  // came from that color's surface; it must not be kept.
+  // Through its file, as `worlds generate` writes it and eval reads it.
+  const fs::path file = scratch("alike") / "gen_91823_6.json";
+  cp::saveWorld(cp::generateWorld(91823, 6).world, file.string());
+  cp::World w = cp::loadWorld(file.string());
+  w.start = cp::Pose2{-3.1485509229350885, 2.7789490955192337, 1.0792961796400773};
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 886724790809066521ull;
+  opt.planner.unknownStart = true;
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  ASSERT_TRUE(r.unknownStart);
+  int learnt = 0;
+  for (const auto& a : r.colors) {
+    if (!a.learnt) continue;
+    ++learnt;
+    const cp::color::GaussStats& x = r.models.at(static_cast<cp::color::Label>(a.colorIndex + 1)).stats;
+    for (const auto& b : r.colors) {
+      if (!b.learnt || b.colorIndex <= a.colorIndex) continue;
+      const cp::color::GaussStats& y = r.models.at(static_cast<cp::color::Label>(b.colorIndex + 1)).stats;
+      const bool alike =
+          std::hypot(x.mean(1) - y.mean(1), x.mean(2) - y.mean(2)) <= 12 && std::abs(x.mean(0) - y.mean(0)) <= 40;
+      EXPECT_FALSE(alike) << a.name << " and " << b.name << " were both kept, learnt alike";
+    }
+  }
+  EXPECT_GE(learnt, 2);  // the floor and the lines at least
+}
