@@ -93,6 +93,10 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
     loc_.filter().reset(world_.start, 0.02, 0.02);
   }
   learntRegion_.assign(world_.colors.size(), -1);
+  labelled_.assign(world_.colors.size(), 0);
+  labelledOnRegion_.assign(world_.colors.size(), 0);
+  recheckRelearnt_.assign(world_.colors.size(), false);
+  contradictedObject_.assign(world_.colors.size(), -1);
   pending_.resize(world_.colors.size());
   lastRefine_.assign(world_.colors.size(), -1e9);
   regionEvidence_.assign(regions_.size(), 0);
@@ -134,6 +138,8 @@ double Planner::clearance() const {
 
 bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& known) const {
   if (invariantOnly_ && !regionModeInvariant(ri)) return false;
+  // Relearning a contradicted color: not from the object the pose in use got wrong.
+  if (contradictedObject_[colorIndex] >= 0 && regions_[ri].objectIndex == contradictedObject_[colorIndex]) return false;
   return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
 }
 
@@ -480,6 +486,7 @@ WalkCommand Planner::step(const Frame& frame) {
   if (state_.phase == PlannerPhase::Bootstrap) return bootstrapStep(t);
   if (!noViewChecked_ && reportNoView(t.now, opt_.unknownStart ? t.est : world_.start)) return t.hold();
   observeKnownRegions(t);
+  if (opt_.unknownStart && t.haveImage) countLabelPrecision(t);
   if (!boot_.hypotheses.empty() && t.haveImage) scoreHypotheses(t);
   endOfTurnTest(t.now);
   if (checkLost(t)) return relocalize(t);
@@ -637,6 +644,8 @@ void Planner::endOfTurnTest(double now) {
 
 bool Planner::selectColor(const Tick& t) {
   const double now = t.now;
+  // Unknown start: before each choice, a color whose labels contradict the pose in use is forgotten.
+  if (opt_.unknownStart && forgetContradictedColors(now)) return false;
   if (state_.queue.empty()) {
     invariantOnly_ = false;
     endOfQueue(now);

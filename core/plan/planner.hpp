@@ -230,6 +230,16 @@ struct ModeSwitch {
   std::vector<std::string> relearnt;    // colors forgotten and queued again
 };
 
+// Unknown start: a color learnt after the fix whose labels, judged at the end of the queue,
+// fall mostly where the model under the pose in use puts no region of that color.
+struct ColorContradiction {
+  double t = 0;
+  std::string color;
+  int64_t pixels = 0;     // labelled with the color while well localized
+  double onRegion = 0;    // share of them on (or next to) a modelled region of the color
+  bool relearnt = false;  // forgotten and queued again (else forgotten: it had been relearnt once)
+};
+
 struct BootstrapState {
   int stage = 0;  // 0 floor color, 1 line color, 2 global localization, 3 settling modes, 4 done
   int views = 0;  // floor headings looked at / line-scan images used
@@ -247,6 +257,7 @@ struct BootstrapState {
   std::string note;
   std::vector<ModeHypothesis> hypotheses;
   std::vector<ModeSwitch> switches;
+  std::vector<ColorContradiction> contradicted;
   int64_t learntFloorPixels = 0, learntLinePixels = 0;
   int64_t chosenAgree = 0, chosenDisagree = 0;  // the chosen mode's pixel evidence since the fix or last switch
   // Global localization: line and wall points of the scan, in the robot frame where it began.
@@ -366,6 +377,11 @@ class Planner {
   // Unknown start: another learnt color whose model in `set` is alike color c's (-1: none). A
   // color learnt alike another came from that color's surface (a region a wrong mode put there).
   int learntAlike(const color::ColorModelSet& set, int c) const;
+  // Unknown start: per color learnt since the fix, the pixels labelled with it and those on a
+  // modelled region of it (counted while well localized); at the end of the queue a color
+  // mostly elsewhere is forgotten and relearnt once (returns whether any was queued again).
+  void countLabelPrecision(const Tick& t);
+  bool forgetContradictedColors(double now);
   // Unknown start: whether a hypothesis other than the chosen mode is still alive, and whether
   // every alive one puts a region of the same color where it maps region `ri` (a color learnt
   // there is right whichever mode is the truth).
@@ -435,6 +451,9 @@ class Planner {
   std::vector<std::pair<cv::Mat, cv::Mat>> bootViews_;       // images and candidate masks of the stage
   std::vector<std::array<double, 6>> floorStats_;            // per floor view: mean Y Cb Cr, sd Y Cb Cr
   std::vector<std::pair<Pose2, HeadAngles>> lineViewPoses_;  // per line-scan view: robot in the scan frame, head
+  std::vector<int64_t> labelled_, labelledOnRegion_;           // per palette color: countLabelPrecision()
+  std::vector<bool> recheckRelearnt_;                          // per palette color: requeued once by it
+  std::vector<int> contradictedObject_;  // per palette color: the object it was learnt from when contradicted
   std::vector<int> learntRegion_;                            // per palette color: region learnt from after the fix
   // While the modes are unsettled, targets are chosen among mode-invariant regions first.
   bool invariantOnly_ = false;

@@ -724,6 +724,98 @@ int Planner::learntAlike(const color::ColorModelSet& set, int c) const {
   return -1;
 }
 
+namespace {
+constexpr int64_t kContradictionPixels = 2000;  // labelled pixels before a color's labels are judged
+constexpr double kContradictionShare = 0.3;     // below this share on its own regions: contradicted
+
+// Colors learnt after the fix (the floor and line colors are learnt without a pose).
+bool learntUnderAMode(const World& w, int c) {
+  return c != firstColorOf(w, ObjectKind::Carpet) && c != firstColorOf(w, ObjectKind::Line);
+}
+}  // namespace
+
+void Planner::countLabelPrecision(const Tick& t) {
+  if (boot_.stage < 4 || state_.phase == PlannerPhase::Learn || state_.phase == PlannerPhase::Validate ||
+      state_.phase == PlannerPhase::Relocalize || !localizedWell(2.0))
+    return;
+  const cv::Mat& seg = loc_.lastSegmentation();
+  if (seg.empty()) return;
+  std::vector<int> colors;
+  for (const auto& p : progress_)
+    if (p.learnt && learntUnderAMode(world_, p.colorIndex)) colors.push_back(p.colorIndex);
+  if (colors.empty()) return;
+  const auto& rc = opt_.robot;
+  const ModelProjection mp = projectModel(
+      world_, Camera(rc.camera, CameraPose::fromRobot(t.est, t.frame.head, rc.head)), /*includeClutter=*/true);
+  cv::Mat predicted(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));  // labelled color + 1 the model shows
+  for (int y = 0; y < predicted.rows; ++y)
+    for (int x = 0; x < predicted.cols; ++x) {
+      const int id = mp.regionIds.at<uint16_t>(y, x);
+      if (id == 0) continue;
+      const PlacedRegion& r = regions_[id - 1];
+      if (world_.objects[r.objectIndex].labelled()) predicted.at<uint8_t>(y, x) = static_cast<uint8_t>(r.colorIndex + 1);
+    }
+  // Next to a region of the color counts as on it: a small pose error moves the projection.
+  const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7));
+  for (int c : colors) {
+    const cv::Mat labelled = seg == c + 1;
+    const int n = cv::countNonZero(labelled);
+    if (n == 0) continue;
+    cv::Mat on;
+    cv::dilate(predicted == c + 1, on, k);
+    labelled_[c] += n;
+    labelledOnRegion_[c] += cv::countNonZero(labelled & on);
+  }
+}
+
+bool Planner::forgetContradictedColors(double now) {
+  bool requeued = false, forgot = false;
+  std::string event;
+  for (auto& p : progress_) {
+    const int c = p.colorIndex;
+    if (!p.learnt || !learntUnderAMode(world_, c) || labelled_[c] < kContradictionPixels) continue;
+    const double share = static_cast<double>(labelledOnRegion_[c]) / static_cast<double>(labelled_[c]);
+    if (share >= kContradictionShare) continue;
+    // Its labels are mostly where the pose in use puts no region of it: it was learnt from
+    // another surface (a wrong mode's region, or a region that was not where it was modelled).
+    ColorContradiction cc;
+    cc.t = now;
+    cc.color = p.name;
+    cc.pixels = labelled_[c];
+    cc.onRegion = share;
+    cc.relearnt = !recheckRelearnt_[c];
+    boot_.contradicted.push_back(cc);
+    const color::Label label = labelOf(c);
+    models_.at(label).stats = color::GaussStats();
+    models_.at(label).enabled = false;
+    models_.at(label).valid = false;
+    p.learnt = p.valid = false;
+    if (learntRegion_[c] >= 0) contradictedObject_[c] = regions_[learntRegion_[c]].objectIndex;
+    learntRegion_[c] = -1;
+    for (auto& h : boot_.hypotheses) h.relabel[c] = -1;
+    labelled_[c] = labelledOnRegion_[c] = 0;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s forgotten: %.0f%% of its %lld labelled pixels lie on a modelled %s region",
+                  p.name.c_str(), 100 * share, static_cast<long long>(cc.pixels), p.name.c_str());
+    event += (event.empty() ? "" : "; ") + std::string(buf);
+    forgot = true;
+    if (cc.relearnt) {
+      recheckRelearnt_[c] = true;
+      p.gaveUp = false;
+      p.failure = "learnt from another surface: relearning";
+      state_.queue.push_back(c);
+      requeued = true;
+    } else {
+      p.gaveUp = true;
+      p.failure = std::string(buf) + " (after relearning it once): not kept";
+    }
+  }
+  if (!forgot) return false;
+  rebuildMap(now);
+  state_.lastEvent = "unknown start: " + event + (requeued ? "; relearning" : "");
+  return requeued;
+}
+
 void Planner::hypothesesAfterLearning(int c, int region) {
   if (region < 0 || boot_.stage < 4) return;
   learntRegion_[c] = region;
@@ -974,6 +1066,9 @@ void Planner::switchHypothesis(size_t hi, double now, const std::string& why) {
     if (!k.alive) hyps.push_back(k);  // kept for the report
   boot_.hypotheses = hyps;
   boot_.chosenAgree = boot_.chosenDisagree = 0;
+  // The labels were judged under the old mode.
+  std::fill(labelled_.begin(), labelled_.end(), 0);
+  std::fill(labelledOnRegion_.begin(), labelledOnRegion_.end(), 0);
   boot_.switches.push_back(sw);
   boot_.settledAt = -1;
   noteSettled(now);

@@ -97,6 +97,14 @@ nlohmann::json unknownStartJson(const LearnRunResult& r) {
   for (const auto& s : b.switches)
     sw.push_back({{"t", s.t}, {"why", s.why}, {"relabelled", s.relabelled}, {"relearnt", s.relearnt}});
   j["mode_switches"] = sw;
+  nlohmann::json cc = nlohmann::json::array();
+  for (const auto& c : b.contradicted)
+    cc.push_back({{"t", c.t},
+                  {"color", c.color},
+                  {"labelled_pixels", c.pixels},
+                  {"share_on_its_regions", c.onRegion},
+                  {"relearnt", c.relearnt}});
+  j["colors_contradicted"] = cc;
   return j;
 }
 
@@ -136,6 +144,11 @@ std::string unknownStartSection(const LearnRunResult& r) {
     for (const auto& x : s.relearnt) md << " Relearnt " << x << ".";
     md << "\n";
   }
+  for (const auto& c : b.contradicted)
+    md << std::setprecision(1) << "- **color contradicted** at " << c.t << " s: " << c.pixels << " pixels labelled "
+       << c.color << ", " << std::setprecision(0) << 100 * c.onRegion << "% of them on a modelled " << c.color
+       << " region under the pose in use: forgotten"
+       << (c.relearnt ? " and relearnt" : " (it had been relearnt once): not kept") << "\n";
   if (o.ambiguous)
     md << "- **ambiguous**: at the end another pose still explains everything learnt, so no single pose is "
           "claimed; the estimate is the chosen mode's, and the colors are reported under it\n";
