@@ -451,10 +451,10 @@ class Planner {
   std::vector<std::pair<cv::Mat, cv::Mat>> bootViews_;       // images and candidate masks of the stage
   std::vector<std::array<double, 6>> floorStats_;            // per floor view: mean Y Cb Cr, sd Y Cb Cr
   std::vector<std::pair<Pose2, HeadAngles>> lineViewPoses_;  // per line-scan view: robot in the scan frame, head
-  std::vector<int64_t> labelled_, labelledOnRegion_;           // per palette color: countLabelPrecision()
-  std::vector<bool> recheckRelearnt_;                          // per palette color: requeued once by it
+  std::vector<int64_t> labelled_, labelledOnRegion_;         // per palette color: countLabelPrecision()
+  std::vector<bool> recheckRelearnt_;                        // per palette color: requeued once by it
   std::vector<int> contradictedObject_;  // per palette color: the object it was learnt from when contradicted
-  std::vector<int> learntRegion_;                            // per palette color: region learnt from after the fix
+  std::vector<int> learntRegion_;        // per palette color: region learnt from after the fix
   // While the modes are unsettled, targets are chosen among mode-invariant regions first.
   bool invariantOnly_ = false;
 };

@@ -753,7 +753,8 @@ void Planner::countLabelPrecision(const Tick& t) {
       const int id = mp.regionIds.at<uint16_t>(y, x);
       if (id == 0) continue;
       const PlacedRegion& r = regions_[id - 1];
-      if (world_.objects[r.objectIndex].labelled()) predicted.at<uint8_t>(y, x) = static_cast<uint8_t>(r.colorIndex + 1);
+      if (world_.objects[r.objectIndex].labelled())
+        predicted.at<uint8_t>(y, x) = static_cast<uint8_t>(r.colorIndex + 1);
     }
   // Next to a region of the color counts as on it: a small pose error moves the projection.
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7));

@@ -301,3 +301,34 @@ TEST(UnknownStart, AColorLearntFromAnotherLearntColorsSurfaceIsNotKept) {
   }
   EXPECT_GE(learnt, 2);  // the floor and the lines at least
 }
+
+TEST(UnknownStart, AColorWhoseLabelsContradictThePoseInUseIsForgottenNotKept) {
+  // Development trial gen_91823_3 (worlds 91823, eval 17389): the fix is the mirror of the truth
+  // and the settling turn drops the true mode, so the run goes on in the mirror: "blue" is learnt
+  // from the yellow goal. Base kept it to the end. Its labels then fall mostly where the pose in
+  // use has no blue region (the beacons are not mirrored): it must be forgotten, reported, and
+  // not learnt again from the same goal.
+  const fs::path file = scratch("contradicted") / "gen_91823_3.json";
+  cp::saveWorld(cp::generateWorld(91823, 3).world, file.string());
+  cp::World w = cp::loadWorld(file.string());
+  w.start = cp::Pose2{-0.47878942827881676, 0.39152580673362625, -2.8955054129048534};
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 8482868520719455591ull;
+  opt.planner.unknownStart = true;
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  ASSERT_TRUE(r.unknownStart);
+  ASSERT_TRUE(cp::fixOutcome(r).finalWrongMode);  // the scenario: the run ends in the mirror mode
+  bool blueContradicted = false;
+  for (const auto& c : r.bootstrap.contradicted) {
+    blueContradicted |= c.color == "blue";
+    EXPECT_LT(c.onRegion, 0.3) << c.color;
+    EXPECT_GE(c.pixels, 2000) << c.color;
+  }
+  EXPECT_TRUE(blueContradicted);
+  for (const auto& c : r.colors)
+    if (c.name == "blue") {
+      EXPECT_FALSE(c.learnt) << "blue, learnt from the yellow goal under the mirror mode, was kept";
+    }
+  EXPECT_NE(cp::unknownStartSection(r).find("color contradicted"), std::string::npos);
+  EXPECT_FALSE(cp::unknownStartJson(r).at("colors_contradicted").empty());
+}
