@@ -93,6 +93,10 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
     loc_.filter().reset(world_.start, 0.02, 0.02);
   }
   learntRegion_.assign(world_.colors.size(), -1);
+  labelled_.assign(world_.colors.size(), 0);
+  labelledOnRegion_.assign(world_.colors.size(), 0);
+  recheckRelearnt_.assign(world_.colors.size(), false);
+  contradictedObject_.assign(world_.colors.size(), -1);
   pending_.resize(world_.colors.size());
   lastRefine_.assign(world_.colors.size(), -1e9);
   regionEvidence_.assign(regions_.size(), 0);
@@ -134,6 +138,8 @@ double Planner::clearance() const {
 
 bool Planner::regionLearnable(int ri, int colorIndex, const std::vector<bool>& known) const {
   if (invariantOnly_ && !regionModeInvariant(ri)) return false;
+  // Relearning a contradicted color: not from the object the pose in use got wrong.
+  if (contradictedObject_[colorIndex] >= 0 && regions_[ri].objectIndex == contradictedObject_[colorIndex]) return false;
   return cp::regionLearnable(world_, regions_, ri, colorIndex, known);
 }
 
@@ -480,6 +486,7 @@ WalkCommand Planner::step(const Frame& frame) {
   if (state_.phase == PlannerPhase::Bootstrap) return bootstrapStep(t);
   if (!noViewChecked_ && reportNoView(t.now, opt_.unknownStart ? t.est : world_.start)) return t.hold();
   observeKnownRegions(t);
+  if (opt_.unknownStart && t.haveImage) countLabelPrecision(t);
   if (!boot_.hypotheses.empty() && t.haveImage) scoreHypotheses(t);
   endOfTurnTest(t.now);
   if (checkLost(t)) return relocalize(t);
@@ -637,6 +644,8 @@ void Planner::endOfTurnTest(double now) {
 
 bool Planner::selectColor(const Tick& t) {
   const double now = t.now;
+  // Unknown start: before each choice, a color whose labels contradict the pose in use is forgotten.
+  if (opt_.unknownStart && forgetContradictedColors(now)) return false;
   if (state_.queue.empty()) {
     invariantOnly_ = false;
     endOfQueue(now);
@@ -811,8 +820,16 @@ WalkCommand Planner::validate(const Tick& t) {
   if (cv::countNonZero(core) == 0) core = again.found ? again.mask : lastExpected_;
   const color::Label label = static_cast<color::Label>(state_.colorIndex + 1);
   color::ColorModelSet& set = learnSet();
-  const bool ok =
+  bool ok =
       set.at(label).stats.count() > 0 && color::isValid(learnMap(), t.frame.image, core, label, opt_.validFraction);
+  // Unknown start: a model alike another learnt color's was learnt from that color's surface
+  // (the region was not where the mode in use put it); it is not kept.
+  const int alike = ok && opt_.unknownStart ? learntAlike(set, state_.colorIndex) : -1;
+  ok = ok && alike < 0;
+  const std::string why = alike < 0 ? "the expected region is not labelled with the learnt color"
+                                    : "the learnt model is alike " + world_.colors[alike].name +
+                                          "'s: learnt from a surface of that color, not where the mode in use "
+                                          "puts the region";
   if (ok) {
     set.at(label).valid = true;
     finishColor(true, "", t.now);
@@ -824,9 +841,10 @@ WalkCommand Planner::validate(const Tick& t) {
     rebuildMap(t.now);
     if (state_.validationRetries < opt_.maxValidationRetries) {
       ++state_.validationRetries;
-      enter(PlannerPhase::Search, "Valid() failed: removed from the map, searching again");
+      enter(PlannerPhase::Search, alike < 0 ? "Valid() failed: removed from the map, searching again"
+                                            : "Valid() failed: " + why + "; removed from the map, searching again");
     } else {
-      finishColor(false, "Valid() failed: the expected region is not labelled with the learnt color", t.now);
+      finishColor(false, "Valid() failed: " + why, t.now);
     }
   }
   return t.look(state_.targetHead);

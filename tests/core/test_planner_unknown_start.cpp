@@ -269,3 +269,66 @@ TEST(UnknownStart, FloorAndLineColorsComeFromTheWorldModelNotTheirNames) {
   const cp::World home = cp::loadWorld(std::string(CHROMAPLAN_SOURCE_DIR) + "/worlds/home_room.json");
   EXPECT_NE(cp::Planner::unknownStartProblem(home).find("no field lines"), std::string::npos);
 }
+
+TEST(UnknownStart, AColorLearntFromAnotherLearntColorsSurfaceIsNotKept) {
+  // A generated world (development seeds of session 11: worlds 91823, eval 17389, trial of
+  // gen_91823_6) whose fix is the mirror of the truth: the chosen mode puts the yellow goal where
+  // the robot in fact sees carpet, and the base code learnt "yellow" from the carpet (Valid()
+  // passed on its second try) and kept it to the end. A color learnt alike another learnt color
+  // came from that color's surface; it must not be kept.
+  // Through its file, as `worlds generate` writes it and eval reads it.
+  const fs::path file = scratch("alike") / "gen_91823_6.json";
+  cp::saveWorld(cp::generateWorld(91823, 6).world, file.string());
+  cp::World w = cp::loadWorld(file.string());
+  w.start = cp::Pose2{-3.1485509229350885, 2.7789490955192337, 1.0792961796400773};
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 886724790809066521ull;
+  opt.planner.unknownStart = true;
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  ASSERT_TRUE(r.unknownStart);
+  int learnt = 0;
+  for (const auto& a : r.colors) {
+    if (!a.learnt) continue;
+    ++learnt;
+    const cp::color::GaussStats& x = r.models.at(static_cast<cp::color::Label>(a.colorIndex + 1)).stats;
+    for (const auto& b : r.colors) {
+      if (!b.learnt || b.colorIndex <= a.colorIndex) continue;
+      const cp::color::GaussStats& y = r.models.at(static_cast<cp::color::Label>(b.colorIndex + 1)).stats;
+      const bool alike =
+          std::hypot(x.mean(1) - y.mean(1), x.mean(2) - y.mean(2)) <= 12 && std::abs(x.mean(0) - y.mean(0)) <= 40;
+      EXPECT_FALSE(alike) << a.name << " and " << b.name << " were both kept, learnt alike";
+    }
+  }
+  EXPECT_GE(learnt, 2);  // the floor and the lines at least
+}
+
+TEST(UnknownStart, AColorWhoseLabelsContradictThePoseInUseIsForgottenNotKept) {
+  // Development trial gen_91823_3 (worlds 91823, eval 17389): the fix is the mirror of the truth
+  // and the settling turn drops the true mode, so the run goes on in the mirror: "blue" is learnt
+  // from the yellow goal. Base kept it to the end. Its labels then fall mostly where the pose in
+  // use has no blue region (the beacons are not mirrored): it must be forgotten, reported, and
+  // not learnt again from the same goal.
+  const fs::path file = scratch("contradicted") / "gen_91823_3.json";
+  cp::saveWorld(cp::generateWorld(91823, 3).world, file.string());
+  cp::World w = cp::loadWorld(file.string());
+  w.start = cp::Pose2{-0.47878942827881676, 0.39152580673362625, -2.8955054129048534};
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 8482868520719455591ull;
+  opt.planner.unknownStart = true;
+  const cp::LearnRunResult r = cp::runLearning(w, opt);
+  ASSERT_TRUE(r.unknownStart);
+  ASSERT_TRUE(cp::fixOutcome(r).finalWrongMode);  // the scenario: the run ends in the mirror mode
+  bool blueContradicted = false;
+  for (const auto& c : r.bootstrap.contradicted) {
+    blueContradicted |= c.color == "blue";
+    EXPECT_LT(c.onRegion, 0.3) << c.color;
+    EXPECT_GE(c.pixels, 2000) << c.color;
+  }
+  EXPECT_TRUE(blueContradicted);
+  for (const auto& c : r.colors)
+    if (c.name == "blue") {
+      EXPECT_FALSE(c.learnt) << "blue, learnt from the yellow goal under the mirror mode, was kept";
+    }
+  EXPECT_NE(cp::unknownStartSection(r).find("color contradicted"), std::string::npos);
+  EXPECT_FALSE(cp::unknownStartJson(r).at("colors_contradicted").empty());
+}
