@@ -78,6 +78,10 @@ Options:
                        seen later at a well-localized pose (geometry-gated, with
                        forgetting; with --watch, the robot also visits the
                        regions seen least)
+  --no-background-model
+                       the paper's map: do not leave unknown the color cells that
+                       the background (what the world model shows as nothing
+                       modelled, e.g. the room beyond the walls) claims
   --max-time SEC       robot-time budget (default 420)
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
@@ -177,7 +181,8 @@ int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(argv,
                      {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
                       "illumination-change", "watch"},
-                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement", "unknown-start"});
+                     {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement", "unknown-start",
+                      "no-background-model"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -212,6 +217,7 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
   opt.planner.refine = args.has("color-refinement");
+  opt.planner.backgroundModel = !args.has("no-background-model");
   opt.planner.unknownStart = args.has("unknown-start");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);
   opt.planner.debugDir = args.getOr("debug-dir", "");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -117,6 +118,10 @@ Mahalanobis2::Mahalanobis2(const ColorModelSet& set, Label label) {
     vv += v[c] * v[c] / var_[c];
   }
   rayDenominator_ = 1 + vv;
+}
+
+double Mahalanobis2::logNorm() const {
+  return -1.5 * std::log(2.0 * M_PI) - 0.5 * (std::log(var_[0] * var_[1] * var_[2]) + std::log(rayDenominator_));
 }
 
 Rgb defaultDisplayColor(const std::string& name) {

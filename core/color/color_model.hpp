@@ -98,6 +98,9 @@ class Mahalanobis2 {
     }
     return q - l * l / rayDenominator_;
   }
+  // log of the Gaussian's normalising constant, -1.5 log(2 pi) - 0.5 log det(D + v v^T)
+  // (det = prod(D) (1 + v'D^-1 v)): the log density is logNorm() - d^2 / 2.
+  double logNorm() const;
 
  private:
   double mean_[3], var_[3], ray_[3];

@@ -1,6 +1,7 @@
 #include "chromaplan/perception/known_regions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "chromaplan/perception/model_projection.hpp"
@@ -49,6 +50,26 @@ std::vector<KnownRegionSample> knownRegionSamples(const World& world, const Came
     if (s.pixels >= opt.minPixels) out.push_back(std::move(s));
   }
   return out;
+}
+
+cv::Mat backgroundSamples(const World& world, const CameraIntrinsics& intrinsics, const HeadGeometry& geometry,
+                          const HeadAngles& head, const PoseUncertainty& estimate, const KnownRegionOptions& opt) {
+  const Camera camera(intrinsics, CameraPose::fromRobot(estimate.pose, head, geometry));
+  // Clutter is left out of the projection: its pixels carry no label, so they are background too.
+  const ModelProjection mp = projectModel(world, camera, /*includeClutter=*/false);
+  cv::Mat m = (mp.regionIds == 0) & belowHorizonMask(camera);
+  // One projection and an erosion instead of knownRegionSamples' seven projections: this runs
+  // on every sampled frame. Below the horizon the background is mostly a thin strip over the
+  // walls, so the erosion is directional: the heading's spread (and the position's, seen from
+  // 1 m) moves the upright edges of goals, beacons and clutter sideways, while rows move only
+  // by the head's jitter, which minErode + 1 covers.
+  const double sdPos = std::hypot(estimate.sdX, estimate.sdY);
+  const int mx = opt.minErode + static_cast<int>(std::ceil(opt.sigmas * (estimate.sdTheta + sdPos) * intrinsics.fx()));
+  const int my = opt.minErode + 1;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * mx + 1, 2 * my + 1));
+  cv::erode(m, m, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (cv::countNonZero(m) < opt.minPixels) return {};
+  return m;
 }
 
 }  // namespace cp

@@ -39,4 +39,13 @@ std::vector<KnownRegionSample> knownRegionSamples(const World& world, const Came
                                                   const PoseUncertainty& estimate, const std::vector<bool>& known,
                                                   const KnownRegionOptions& opt = {});
 
+// Pixels below the horizon that the world model shows as nothing modelled (the
+// room beyond the walls, clutter: none of the labelled colors) at the estimate.
+// The mask is eroded sideways by opt.minErode plus `sigmas` x the heading's spread
+// (and the position's, seen from 1 m) in pixels, and by opt.minErode + 1 rows, so
+// that a pixel near an object's or wall's edge is not counted when the pose is off
+// by its spread. CV_8UC1, 255 where a pixel is background; empty if none is.
+cv::Mat backgroundSamples(const World& world, const CameraIntrinsics& intrinsics, const HeadGeometry& geometry,
+                          const HeadAngles& head, const PoseUncertainty& estimate, const KnownRegionOptions& opt = {});
+
 }  // namespace cp

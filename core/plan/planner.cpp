@@ -345,6 +345,7 @@ void Planner::rebuildMap(double now) {
     // The new light's colors where they claim a cell; the old map elsewhere, for the
     // colors not relearnt yet (localization still needs them).
     color::buildColorMap(work_, workMap_);
+    clearBackground(work_, workMap_);
     color::overlayMap(workMap_, oldMap_, relearnt_, map_);
     color::ColorModelSet strict = work_;
     strict.params.unknownBound = std::min(opt_.searchBlockBound, work_.params.unknownBound);
@@ -356,6 +357,7 @@ void Planner::rebuildMap(double now) {
     return;
   }
   color::buildColorMap(models_, map_);
+  clearBackground(models_, map_);
   // A stricter map marks the pixels the target search must not enter: the
   // learnt map's wider bound would otherwise let known colors claim the edges of
   // a still-unknown region and fragment it.
@@ -480,6 +482,7 @@ WalkCommand Planner::step(const Frame& frame) {
   if (state_.phase == PlannerPhase::Bootstrap) return bootstrapStep(t);
   if (!noViewChecked_ && reportNoView(t.now, opt_.unknownStart ? t.est : world_.start)) return t.hold();
   observeKnownRegions(t);
+  observeBackground(t);
   if (!boot_.hypotheses.empty() && t.haveImage) scoreHypotheses(t);
   endOfTurnTest(t.now);
   if (checkLost(t)) return relocalize(t);

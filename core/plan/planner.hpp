@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "chromaplan/color/background_model.hpp"
 #include "chromaplan/color/color_map.hpp"
 #include "chromaplan/color/color_model.hpp"
 #include "chromaplan/color/learn.hpp"
@@ -111,6 +112,17 @@ struct PlannerOptions {
   // alone (docs/results/color-refinement.md); `--color-refinement` turns it on.
   bool refine = false;
   double refineInterval = 2.0;
+  // Beyond the paper: pixels the world model shows as nothing modelled (the room, clutter)
+  // are sampled at a well-localized pose every backgroundInterval robot seconds, and the
+  // learnt map leaves unknown the cells where that background is denser than the color
+  // the Gaussians give them (color/background_model.hpp, docs/color-maps.md).
+  bool backgroundModel = true;
+  double backgroundInterval = 0.5;
+  double backgroundSlack = 2.0;  // sampled while the spread is within this x localizedSd / localizedHeadingSd
+  // A frame whose sampled pixels the strict map gives a learnt color more than this often is
+  // left out (the estimate has put the room where that color stands).
+  double backgroundClaimedShare = 0.25;
+  color::BackgroundOptions background;
   double localizedSd = 0.08, localizedHeadingSd = 0.06;
   color::OnlineUpdateOptions refineUpdate;
   KnownRegionOptions knownRegions;
@@ -388,8 +400,14 @@ class Planner {
   // --- Beyond the paper: refinement, the light monitor, relearning (planner_watch.cpp) ---
   // The estimate's spread is within `slack` x localizedSd / localizedHeadingSd.
   bool localizedWell(double slack) const;
+  // The estimate and the filter's spread around it.
+  PoseUncertainty poseUncertainty(const Pose2& est) const;
   // Samples known regions at the estimate; feeds refinement and the light monitor.
   void observeKnownRegions(const Tick& t);
+  // Samples the background at the estimate (see PlannerOptions::backgroundModel).
+  void observeBackground(const Tick& t);
+  // Clears the cells the background claims from a map built from `set`.
+  void clearBackground(const color::ColorModelSet& set, color::ColorMap& map) const;
   void refine(const Tick& t, const std::vector<KnownRegionSample>& samples);
   void startRelearn(double now, const std::string& trigger);
   // The queue is empty: closes a relearning episode, then Watch or Done.
@@ -423,6 +441,8 @@ class Planner {
   std::vector<int> regionEvidence_;         // frames each placed region was sampled in
   std::vector<RefineUpdate> refineLog_;
   std::vector<RelearnEpisode> relearns_;
+  color::BackgroundModel background_;     // under the current light (cleared when relearning starts)
+  double lastBackground_ = -1e9;          // robot time of the last background sample
   color::ColorModelSet work_;             // relearning: models learnt under the new light
   color::ColorMap workMap_;               // map of work_ alone (Valid() of relearnt colors)
   color::ColorMap oldMap_, oldBlockMap_;  // the maps in use when the change was detected

@@ -30,6 +30,45 @@ bool Planner::localizedWell(double slack) const {
          std::sqrt(std::max(0.0, c(2, 2))) <= slack * opt_.localizedHeadingSd;
 }
 
+PoseUncertainty Planner::poseUncertainty(const Pose2& est) const {
+  const Eigen::Matrix3d c = loc_.filter().covariance();
+  return {est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))), std::sqrt(std::max(0.0, c(2, 2)))};
+}
+
+void Planner::observeBackground(const Tick& t) {
+  if (!opt_.backgroundModel || !t.haveImage || t.now - lastBackground_ < opt_.backgroundInterval) return;
+  // The erosion follows the spread, so a looser estimate than refinement's still gives clean
+  // samples (fewer of them).
+  if (!localizedWell(opt_.backgroundSlack)) return;
+  lastBackground_ = t.now;
+  cv::Mat m = backgroundSamples(world_, opt_.robot.camera, opt_.robot.head, t.frame.head, poseUncertainty(t.est),
+                                opt_.knownRegions);
+  if (m.empty()) return;
+  // A pixel that the single-view Gaussians (the strict map, no intensity ray) give a learnt
+  // color is no evidence against that color: it is most likely the color itself. When many
+  // are, the filter is confident but wrong (the room projected onto the carpet), and the
+  // whole frame is left out.
+  int64_t n = 0, claimed = 0;
+  for (int y = 0; y < m.rows; ++y) {
+    uint8_t* mk = m.ptr<uint8_t>(y);
+    const uint8_t* p = t.frame.image.ptr<uint8_t>(y);
+    for (int x = 0; x < m.cols; ++x) {
+      if (!mk[x]) continue;
+      ++n;
+      if (blockMap_.lookup(p[3 * x], p[3 * x + 1], p[3 * x + 2]) != 0) {
+        ++claimed;
+        mk[x] = 0;
+      }
+    }
+  }
+  if (static_cast<double>(claimed) > opt_.backgroundClaimedShare * static_cast<double>(n)) return;
+  background_.add(t.frame.image, m, opt_.background.stride);
+}
+
+void Planner::clearBackground(const color::ColorModelSet& set, color::ColorMap& map) const {
+  if (opt_.backgroundModel) color::clearBackgroundCells(set, background_, opt_.background, map);
+}
+
 std::vector<bool> Planner::learningKnown() const {
   if (state_.relearning) return relearnt_;
   return knownColors();
@@ -45,11 +84,8 @@ void Planner::observeKnownRegions(const Tick& t) {
   std::vector<bool> known(world_.colors.size(), false);
   for (const auto& p : progress_) known[p.colorIndex] = p.learnt && p.valid && models_.inMap(labelOf(p.colorIndex));
   if (std::none_of(known.begin(), known.end(), [](bool k) { return k; })) return;
-  const Eigen::Matrix3d c = loc_.filter().covariance();
-  const PoseUncertainty est{t.est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))),
-                            std::sqrt(std::max(0.0, c(2, 2)))};
-  const std::vector<KnownRegionSample> samples =
-      knownRegionSamples(world_, opt_.robot.camera, opt_.robot.head, t.frame.head, est, known, opt_.knownRegions);
+  const std::vector<KnownRegionSample> samples = knownRegionSamples(
+      world_, opt_.robot.camera, opt_.robot.head, t.frame.head, poseUncertainty(t.est), known, opt_.knownRegions);
   if (samples.empty()) return;
   if (confident)
     for (const auto& s : samples) ++regionEvidence_[s.regionIndex];
@@ -111,6 +147,7 @@ void Planner::refine(const Tick& t, const std::vector<KnownRegionSample>& sample
   tentative.at(label).stats = color::updatedStats(models_.at(label).stats, pending_[best], opt_.refineUpdate);
   color::ColorMap tentativeMap;
   color::buildColorMap(tentative, tentativeMap);
+  clearBackground(tentative, tentativeMap);
   // Validation: the color's own regions in this frame must still come out in it,
   // and no other known color in view may lose its regions to the update.
   // A region that already fails (a thin line of mixed pixels) may still take an
@@ -154,6 +191,10 @@ void Planner::startRelearn(double now, const std::string& trigger) {
   e.detectedAt = now;
   e.trigger = trigger;
   relearns_.push_back(e);
+  // The room looks different under the new light too: its old samples would claim the
+  // cells a dimmed color moves into.
+  background_.clear();
+  lastBackground_ = -1e9;
   // A turn in progress is abandoned: its pixels were seen under two lights.
   if (state_.colorIndex >= 0) {
     ColorProgress& p = current();

@@ -75,12 +75,15 @@ TEST(PlannerRecovery, MidRunKidnapOnAGeneratedWorld) {
   expectLearnsDespiteKidnap(cp::generateWorld(880017, 2).world, 3, 20.0);
 }
 
-// Kidnapped again and again: every `period` s from `from` s on, 1 m and 60 degrees
+// Kidnapped again and again: every `period` s once `*armed` is set, 1 m and 60 degrees
 // away as kidnapAt does, so the filter is lost nearly all the time.
-std::function<std::optional<cp::Pose2>(const cp::Frame&)> kidnapEvery(const cp::World& w, double from, double period,
+std::function<std::optional<cp::Pose2>(const cp::Frame&)> kidnapEvery(const cp::World& w,
+                                                                      std::shared_ptr<const bool> armed, double period,
                                                                       int* count) {
-  auto next = std::make_shared<double>(from);
+  auto next = std::make_shared<double>(-1.0);
   return [=](const cp::Frame& f) -> std::optional<cp::Pose2> {
+    if (!*armed) return std::nullopt;
+    if (*next < 0) *next = f.timestamp;
     if (f.timestamp < *next) return std::nullopt;
     bool done = false;
     const std::optional<cp::Pose2> p = kidnapAt(w, 0.0, &done)(f);
@@ -100,7 +103,15 @@ TEST(PlannerRecovery, RepeatedRelocalizationsCannotKeepATurnAlive) {
   cp::LearnRunOptions opt;
   opt.sim.seed = 2;
   int kidnaps = 0;
-  opt.kidnap = kidnapEvery(w, 3.0, 4.0, &kidnaps);
+  // The kidnaps begin once a landmark color is known (more than the carpet and the lines):
+  // only then can the planner re-localize, so every kidnap can start an episode whichever
+  // path the robot took until then.
+  auto armed = std::make_shared<bool>(false);
+  opt.onFrame = [armed](const cp::Frame&, const cp::Planner& p) {
+    const std::vector<bool> known = p.knownColors();
+    *armed = *armed || std::count(known.begin(), known.end(), true) >= 3;
+  };
+  opt.kidnap = kidnapEvery(w, armed, 4.0, &kidnaps);
   const cp::LearnRunResult r = cp::runLearning(w, opt);
   printRun(r);
   std::printf("  %d kidnaps\n", kidnaps);
