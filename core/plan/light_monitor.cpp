@@ -19,16 +19,26 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     if (k == names_.size()) {
       names_.push_back(e.color);
       lastCalm_.push_back(-1e9);
+      calmLevel_.push_back(0);
     }
     const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
-    const double ratio = std::max(1.0, e.sumY / static_cast<double>(e.pixels) - 16.0) / std::max(1.0, e.modelY - 16.0);
-    const bool off = share >= opt_.alarmFraction || ratio >= opt_.lumaRatio || ratio <= 1.0 / opt_.lumaRatio;
+    const double toModel =
+        std::max(1.0, e.sumY / static_cast<double>(e.pixels) - 16.0) / std::max(1.0, e.modelY - 16.0);
+    const double ratio = calmLevel_[k] > 0 ? toModel / calmLevel_[k] : toModel;
+    // Off its calm level and off its model alike: a change of light moves the color away from
+    // both, a far, dimmer part of the field only from where the robot last looked.
+    const auto offBy = [&](double r) { return r >= opt_.lumaRatio || r <= 1.0 / opt_.lumaRatio; };
+    const bool lumaOff = offBy(ratio) && offBy(toModel);
+    const bool off = share >= opt_.alarmFraction || lumaOff;
     // Brighter and darker at once is no change of light (a pose error, a far shadowed
-    // part of the field): within 5% of its model a color agrees with either.
+    // part of the field): within 5% of its calm level a color agrees with either.
     darker |= ratio < 0.95;
     brighter |= ratio > 1.05;
     const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
-    if (share < opt_.calmFraction) lastCalm_[k] = t;
+    if (share < opt_.calmFraction && (!lumaOff || calmLevel_[k] <= 0)) {
+      lastCalm_[k] = t;
+      calmLevel_[k] = calmLevel_[k] > 0 ? calmLevel_[k] + opt_.calmLevelWeight * (toModel - calmLevel_[k]) : toModel;
+    }
     if (!wasArmed) continue;
     ++armed;
     diverging += off;
@@ -68,6 +78,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
 void LightMonitor::reset() {
   names_.clear();
   lastCalm_.clear();
+  calmLevel_.clear();
   runStart_ = -1;
   runFrames_ = 0;
   raised_ = false;

@@ -15,13 +15,19 @@ namespace cp {
 struct LightMonitorOptions {
   double outsideBound = 3.5;    // Mahalanobis distance beyond which a pixel is "outside" its color
   double alarmFraction = 0.45;  // a color diverges when this share of its sampled pixels is outside,
-  double lumaRatio = 1.25;      // or when their mean Y (above black, 16) is this factor off its model's
-  double sustain = 1.0;         // robot seconds of diverging frames, with no calm frame between
-  int minFrames = 3;            // and at least this many of them
-  int minPixels = 150;          // a frame with fewer sampled pixels is no evidence either way
-  int minColors = 2;            // armed colors a frame needs: one color alone may just be a shadow
-  double calmFraction = 0.3;    // a color whose share outside is below this matched its regions
-  double calmWindow = 10.0;     // robot seconds a calm frame keeps its color armed
+  double lumaRatio = 1.25;      // or when their mean Y (above black, 16) is this factor off its calm level
+  // The calm level: the ratio of the color's mean Y to its model's on calm frames, a running
+  // mean with this weight per frame. Lines seen far away are darker than the wall white was
+  // learnt from, every time; a change of light moves the ratio from where it was, so that is
+  // what is compared (a step of light is a step of the ratio; a slow walk through a lit
+  // field's gradient moves the calm level along with it).
+  double calmLevelWeight = 0.05;
+  double sustain = 1.0;       // robot seconds of diverging frames, with no calm frame between
+  int minFrames = 3;          // and at least this many of them
+  int minPixels = 150;        // a frame with fewer sampled pixels is no evidence either way
+  int minColors = 2;          // armed colors a frame needs: one color alone may just be a shadow
+  double calmFraction = 0.3;  // a color whose share outside is below this matched its regions
+  double calmWindow = 10.0;   // robot seconds a calm frame keeps its color armed
 };
 
 struct ColorEvidence {
@@ -45,6 +51,7 @@ class LightMonitor {
   LightMonitorOptions opt_;
   std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
   std::vector<double> lastCalm_;    // robot time each color last matched its regions
+  std::vector<double> calmLevel_;   // each color's calm ratio of mean Y to its model's (0: none yet)
   double runStart_ = -1;            // first diverging frame of the current run; -1: none
   int runFrames_ = 0;
   bool raised_ = false;  // the current run already raised its alarm

@@ -125,6 +125,24 @@ TEST(LightMonitor, ADarkerSceneDivergesEvenInsideTheBound) {
   EXPECT_FALSE(mixedRaised);
 }
 
+TEST(LightMonitor, AColorAlwaysDarkerThanItsModelIsJudgedFromItsCalmLevel) {
+  // Lines are darker than the wall white was learnt from, every time (Y x0.55 of the model,
+  // few pixels outside the ray's bound); green matches. That is no change of light, however
+  // long it lasts; a step from there is.
+  auto ev = [](double white, double green) {
+    return std::vector<cp::ColorEvidence>{{"green", 1000, 50, 1000 * (16 + 80 * green), 96},
+                                          {"white", 300, 20, 300 * (16 + 180 * white), 196}};
+  };
+  cp::LightMonitor m;
+  for (double t = 0; t < 20; t += 0.3) EXPECT_FALSE(m.observe(t, ev(0.55, 1.0))) << t;
+  // A far, dimmer part of the field: green darker, the lines no darker than they always were
+  // (judged against white's model, both would be off, and that was a false alarm).
+  for (double t = 20; t < 23; t += 0.3) EXPECT_FALSE(m.observe(t, ev(0.55, 0.75))) << t;
+  bool raised = false;
+  for (double t = 23; t < 26; t += 0.3) raised = raised || m.observe(t, ev(0.3, 0.55));
+  EXPECT_TRUE(raised);
+}
+
 TEST(LightMonitor, OneColorOffIsNoChangeOfLight) {
   cp::LightMonitor m;
   const std::vector<cp::ColorEvidence> calm{{"green", 1000, 50}, {"yellow", 300, 20}};
@@ -192,11 +210,11 @@ TEST(PlannerLight, NoAlarmWhenTheLightStaysAndRefinementUpdatesColors) {
   EXPECT_GT(updates, 0);
 }
 
-// Known false alarm (issue 10): on generated world 0 with seed 4100, with no
+// Once a false alarm (issue 10): on generated world 0 with seed 4100, with no
 // change, white and green come out x0.64 and x0.79 as bright as their models
-// for over a second during the watch, both at once and both darker, and the
-// monitor calls it a change of light. Enable when the monitor tells this apart.
-TEST(PlannerLight, DISABLED_NoAlarmOnGeneratedWorldZero) {
+// for over a second during the watch, both at once and both darker. The monitor
+// now compares a color with its calm level as well as with its model.
+TEST(PlannerLight, NoAlarmOnGeneratedWorldZero) {
   int updates = 0;
   expectNoAlarm(0, 4100, &updates);
 }
