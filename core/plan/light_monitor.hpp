@@ -15,7 +15,7 @@ namespace cp {
 struct LightMonitorOptions {
   double outsideBound = 3.5;    // Mahalanobis distance beyond which a pixel is "outside" its color
   double alarmFraction = 0.45;  // a color diverges when this share of its sampled pixels is outside,
-  double lumaRatio = 1.25;      // or when their mean Y (above black, 16) is this factor off its calm level
+  double lumaRatio = 1.25;  // or when their mean Y (above black, 16) is this factor off its model and its calm level
   // The calm level: the ratio of the color's mean Y to its model's on calm frames, a running
   // mean with this weight per frame. Lines seen far away are darker than the wall white was
   // learnt from, every time; a change of light moves the ratio from where it was, so that is

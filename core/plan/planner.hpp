@@ -119,8 +119,8 @@ struct PlannerOptions {
   bool backgroundModel = true;
   double backgroundInterval = 0.5;
   double backgroundSlack = 2.0;  // sampled while the spread is within this x localizedSd / localizedHeadingSd
-  // A frame whose sampled pixels the strict map gives a learnt color more than this often is
-  // left out (the estimate has put the room where that color stands).
+  // A frame whose sampled pixels the strict map gives the floor's color more than this often
+  // is left out (the estimate has put the room where the carpet is).
   double backgroundClaimedShare = 0.25;
   color::BackgroundOptions background;
   double localizedSd = 0.08, localizedHeadingSd = 0.06;
@@ -284,6 +284,10 @@ struct BootstrapState {
   double walkUntil = -1;  // walking to a new place to scan from (no lines near)
   double fixFit = 0;      // share of the scan's points the chosen pose explains
 };
+
+// Palette index of the first region of the first object of this kind (-1: none), e.g.
+// the floor color of ObjectKind::Carpet.
+int firstColorOf(const World& w, ObjectKind kind);
 
 class Planner {
  public:

@@ -43,12 +43,6 @@ constexpr int64_t kHypothesisRatio = 2;
 constexpr double kSettleTime =
     12;  // robot seconds at most turning in place to settle the modes (then settled while learning)
 
-int firstColorOf(const World& w, ObjectKind kind) {
-  for (const auto& o : w.objects)
-    if (o.kind == kind && !o.regions.empty()) return o.regions.front().colorIndex;
-  return -1;
-}
-
 double lineWidth(const World& w) {
   double best = 1e9;
   for (const auto& o : w.objects)
@@ -81,6 +75,12 @@ bool geometrySymmetric(const ParticleFilter& pf, const World& w, const PlaneTran
 }
 
 }  // namespace
+
+int firstColorOf(const World& w, ObjectKind kind) {
+  for (const auto& o : w.objects)
+    if (o.kind == kind && !o.regions.empty()) return o.regions.front().colorIndex;
+  return -1;
+}
 
 std::string Planner::unknownStartProblem(const World& world) {
   const int floor = firstColorOf(world, ObjectKind::Carpet), line = firstColorOf(world, ObjectKind::Line);

@@ -46,22 +46,24 @@ void Planner::observeBackground(const Tick& t) {
   if (m.empty()) return;
   // A pixel that the single-view Gaussians (the strict map, no intensity ray) give a learnt
   // color is no evidence against that color: it is most likely the color itself. When many
-  // are, the filter is confident but wrong (the room projected onto the carpet), and the
-  // whole frame is left out.
-  int64_t n = 0, claimed = 0;
+  // of them are the floor's color, the filter is confident but wrong (the room projected onto
+  // the carpet), and the whole frame is left out. Only the floor counts for that: where
+  // white's own Gaussian already reaches the room's grey, those pixels say nothing of the pose.
+  const int floor = firstColorOf(world_, ObjectKind::Carpet);
+  int64_t n = 0, onFloor = 0;
   for (int y = 0; y < m.rows; ++y) {
     uint8_t* mk = m.ptr<uint8_t>(y);
     const uint8_t* p = t.frame.image.ptr<uint8_t>(y);
     for (int x = 0; x < m.cols; ++x) {
       if (!mk[x]) continue;
       ++n;
-      if (blockMap_.lookup(p[3 * x], p[3 * x + 1], p[3 * x + 2]) != 0) {
-        ++claimed;
-        mk[x] = 0;
-      }
+      const color::Label l = blockMap_.lookup(p[3 * x], p[3 * x + 1], p[3 * x + 2]);
+      if (l == 0) continue;
+      mk[x] = 0;
+      onFloor += l == labelOf(floor);
     }
   }
-  if (static_cast<double>(claimed) > opt_.backgroundClaimedShare * static_cast<double>(n)) return;
+  if (static_cast<double>(onFloor) > opt_.backgroundClaimedShare * static_cast<double>(n)) return;
   background_.add(t.frame.image, m, opt_.background.stride);
 }
 
