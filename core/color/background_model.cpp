@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 namespace cp::color {
 
@@ -60,12 +61,14 @@ int64_t clearBackgroundCells(const ColorModelSet& set, const BackgroundModel& bg
         for (int iy = by * n; iy < (by + 1) * n; ++iy)
           for (int icb = bcb * n; icb < (bcb + 1) * n; ++icb)
             for (int icr = bcr * n; icr < (bcr + 1) * n; ++icr) {
-              Label& cell = map.cell(iy, icb, icr);
+              // Read through the const table and write through row(): a non-zero cell's row
+              // was written by the build already, so the next clear() stays a partial one.
+              const Label cell = std::as_const(map).cell(iy, icb, icr);
               if (cell == 0 || cell > set.size() || !d2[cell]) continue;
               const double y = ColorMap::cellCentre(iy), cb = ColorMap::cellCentre(icb), cr = ColorMap::cellCentre(icr);
               if (logF <= logNorm[cell] - 0.5 * (*d2[cell])(y, cb, cr)) continue;
               if ((*core[cell])(y, cb, cr) > protect2) {
-                cell = 0;
+                map.row(iy, icb)[icr] = 0;
                 ++cleared;
               }
             }

@@ -103,10 +103,19 @@ int ModelProjection::visibleArea(int regionIndex) const {
 cv::Mat belowHorizonMask(const Camera& camera) {
   const auto& k = camera.intrinsics();
   cv::Mat m(k.height, k.width, CV_8UC1, cv::Scalar(0));
-  // A pixel is below the horizon if its ray points downwards.
-  for (int y = 0; y < k.height; ++y)
-    for (int x = 0; x < k.width; ++x)
-      if (camera.ray(x + 0.5, y + 0.5).z() < 0) m.at<uint8_t>(y, x) = 255;
+  // A pixel is below the horizon if its ray points downwards. Camera::ray() arithmetic with
+  // the intrinsics taken once (fx() and fy() are a tan() each, per pixel they were a seventh
+  // of a learning run's CPU once the planner sampled the background); the normalisation is
+  // left out, as it does not change the sign.
+  const double fx = k.fx(), fy = k.fy(), cx = k.cx(), cy = k.cy();
+  const Eigen::Matrix3d& R = camera.pose().R;
+  for (int y = 0; y < k.height; ++y) {
+    uint8_t* row = m.ptr<uint8_t>(y);
+    for (int x = 0; x < k.width; ++x) {
+      const Eigen::Vector3d dc((x + 0.5 - cx) / fx, (y + 0.5 - cy) / fy, 1.0);
+      if ((R * dc).z() < 0) row[x] = 255;
+    }
+  }
   return m;
 }
 
