@@ -78,10 +78,10 @@ Options:
                        seen later at a well-localized pose (geometry-gated, with
                        forgetting; with --watch, the robot also visits the
                        regions seen least)
-  --no-background-model
-                       the paper's map: do not leave unknown the color cells that
-                       the background (what the world model shows as nothing
-                       modelled, e.g. the room beyond the walls) claims
+  --background-model   beyond the paper: leave unknown the color cells that the
+                       background claims (what the world model shows as nothing
+                       modelled, e.g. the room beyond the walls, sampled at a
+                       well-localized pose; docs/planner.md). Off by default
   --max-time SEC       robot-time budget (default 420)
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
@@ -182,7 +182,7 @@ int run(const std::vector<std::string>& argv) {
                      {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
                       "illumination-change", "watch"},
                      {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement", "unknown-start",
-                      "no-background-model"});
+                      "background-model"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -217,7 +217,7 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
   opt.planner.refine = args.has("color-refinement");
-  opt.planner.backgroundModel = !args.has("no-background-model");
+  opt.planner.backgroundModel = args.has("background-model");
   opt.planner.unknownStart = args.has("unknown-start");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);
   opt.planner.debugDir = args.getOr("debug-dir", "");

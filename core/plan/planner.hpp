@@ -116,7 +116,7 @@ struct PlannerOptions {
   // are sampled at a well-localized pose every backgroundInterval robot seconds, and the
   // learnt map leaves unknown the cells where that background is denser than the color
   // the Gaussians give them (color/background_model.hpp, docs/color-maps.md).
-  bool backgroundModel = true;
+  bool backgroundModel = false;
   double backgroundInterval = 0.5;
   double backgroundSlack = 2.0;  // sampled while the spread is within this x localizedSd / localizedHeadingSd
   // A frame whose sampled pixels the strict map gives the floor's color more than this often
