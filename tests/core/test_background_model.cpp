@@ -8,6 +8,7 @@
 #include "chromaplan/color/background_model.hpp"
 #include "chromaplan/perception/known_regions.hpp"
 #include "chromaplan/robot/robot.hpp"
+#include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
 #include "chromaplan/world/world_generator.hpp"
 
@@ -131,4 +132,32 @@ TEST(BackgroundModel, NeverClearsTheCoreOfAColorAsItWasSeen) {
   cp::color::ColorMap unprotected = map;
   cp::color::clearBackgroundCells(set, bg, opt, unprotected);
   EXPECT_EQ(unprotected.lookup(200, 128, 128), 0);
+}
+
+TEST(BackgroundModel, APlannedRunsMapIsItsGaussiansMapWithCellsCleared) {
+  // The option end to end on a generated world (not a bundled one): the run's final map is
+  // the map of its own learnt Gaussians with some cells left unknown, never relabelled.
+  // (Whether every color is still learnt is measured by eval, not asserted here: on this
+  // world yellow is not found with the model on; docs/results/README.md.)
+  const cp::World w = cp::generateWorld(52041, 1).world;
+  cp::LearnRunOptions on;
+  on.sim.seed = 7;
+  on.planner.backgroundModel = true;
+  const cp::LearnRunResult r = cp::runLearning(w, on);
+  cp::color::ColorMap plain;
+  cp::color::buildColorMap(r.models, plain);
+  int64_t cleared = 0, relabelled = 0;
+  for (size_t c = 0; c < cp::color::ColorMap::kCells; ++c) {
+    const uint8_t got = r.map.data()[c], gauss = plain.data()[c];
+    cleared += got == 0 && gauss != 0;
+    relabelled += got != 0 && got != gauss;
+  }
+  EXPECT_GT(cleared, 0) << "the background model cleared nothing";
+  EXPECT_EQ(relabelled, 0);
+  cp::LearnRunOptions off = on;
+  off.planner.backgroundModel = false;
+  const cp::LearnRunResult o = cp::runLearning(w, off);
+  cp::color::ColorMap plainOff;
+  cp::color::buildColorMap(o.models, plainOff);
+  EXPECT_TRUE(o.map == plainOff) << "without the model the map is its Gaussians' map";
 }
