@@ -62,6 +62,17 @@ std::string segCell(const MapScore& m) {
 std::string recallCell(const MapScore& m) {
   return m.scored() ? pct(m.meanRecall()) : "n/a";
 }
+// "unknown 12.0%, yellow 0.4%": where a color's true pixels went, as shares of its true
+// pixels, largest first (at most three; "none" if the map labelled them all).
+std::string missedCell(const ColorScore& c) {
+  std::vector<std::pair<int64_t, std::string>> v;
+  for (const auto& [label, n] : c.missedAs) v.emplace_back(-n, label);
+  std::sort(v.begin(), v.end());
+  std::string out;
+  for (size_t i = 0; i < v.size() && i < 3; ++i)
+    out += (i ? ", " : "") + v[i].second + " " + pct(static_cast<double>(-v[i].first) / c.truth);
+  return out.empty() ? "none" : out;
+}
 
 // Everything the report sums over a set of trials (one configuration, or all).
 struct Tally {
@@ -353,8 +364,10 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
 
   if (all.segL.scored()) {
     md << "\n## Per-color recall and precision (pooled over all scored pixels)\n\n";
-    md << "| color | scored pixels | learnt recall | learnt precision | HLabel recall | HLabel precision | Gaussian "
-          "recall | Gaussian precision |\n|---|---|---|---|---|---|---|---|\n";
+    md << "The learnt map's misses are its true pixels labelled otherwise, by label (unknown: label 0), as shares "
+          "of the color's true pixels.\n\n";
+    md << "| color | scored pixels | learnt recall | learnt precision | learnt misses as | HLabel recall | HLabel "
+          "precision | Gaussian recall | Gaussian precision |\n|---|---|---|---|---|---|---|---|---|\n";
     auto find = [](const MapScore& m, const std::string& name) -> const ColorScore* {
       for (const auto& c : m.colors)
         if (c.color == name) return &c;
@@ -364,8 +377,8 @@ std::string evaluationReport(const std::vector<TrialResult>& trials, const EvalO
       const ColorScore* h = find(all.segH, c.color);
       const ColorScore* g = find(all.segS, c.color);
       md << "| " << c.color << " | " << c.truth << " | " << pct(c.recall()) << " | " << pct(c.precision()) << " | "
-         << (h ? pct(h->recall()) : "n/a") << " | " << (h ? pct(h->precision()) : "n/a") << " | "
-         << (g ? pct(g->recall()) : "n/a") << " | " << (g ? pct(g->precision()) : "n/a") << " |\n";
+         << missedCell(c) << " | " << (h ? pct(h->recall()) : "n/a") << " | " << (h ? pct(h->precision()) : "n/a")
+         << " | " << (g ? pct(g->recall()) : "n/a") << " | " << (g ? pct(g->precision()) : "n/a") << " |\n";
     }
   }
 

@@ -351,7 +351,8 @@ nlohmann::json scoreJson(const MapScore& m) {
                       {"truth", c.truth},
                       {"predicted", c.predicted},
                       {"correct", c.correct},
-                      {"false_from", c.falseFrom}});
+                      {"false_from", c.falseFrom},
+                      {"missed_as", c.missedAs}});
   return {{"pixels", m.pixels}, {"correct", m.correct}, {"colors", colors}};
 }
 MapScore scoreFromJson(const nlohmann::json& j) {
@@ -366,6 +367,8 @@ MapScore scoreFromJson(const nlohmann::json& j) {
     s.correct = c.at("correct").get<int64_t>();
     if (c.contains("false_from"))  // absent in files written before it existed
       s.falseFrom = c.at("false_from").get<std::map<std::string, int64_t>>();
+    if (c.contains("missed_as"))  // the same
+      s.missedAs = c.at("missed_as").get<std::map<std::string, int64_t>>();
   }
   return m;
 }

@@ -34,6 +34,7 @@ void MapScore::add(const MapScore& o) {
     it->predicted += c.predicted;
     it->correct += c.correct;
     for (const auto& [truth, n] : c.falseFrom) it->falseFrom[truth] += n;
+    for (const auto& [label, n] : c.missedAs) it->missedAs[label] += n;
   }
   pixels += o.pixels;
   correct += o.correct;
@@ -47,8 +48,8 @@ MapScore scoreMap(const World& world, const color::ColorMap& map, const std::vec
     slot[world.colorIndex(name) + 1] = static_cast<int>(s.colors.size());
     s.colors.emplace_back().color = name;
   }
-  // falseBy[slot][true label]: counted per label, named once at the end.
-  std::vector<std::vector<int64_t>> falseBy(s.colors.size(), std::vector<int64_t>(256, 0));
+  // falseBy[slot][true label], missedBy[slot][predicted label]: counted per label, named once at the end.
+  std::vector<std::vector<int64_t>> falseBy(s.colors.size(), std::vector<int64_t>(256, 0)), missedBy = falseBy;
   cv::Mat pred;
   for (const auto& f : frames) {
     color::segment(map, f.image, pred);
@@ -62,16 +63,19 @@ MapScore scoreMap(const World& world, const color::ColorMap& map, const std::vec
         const bool same = p[x] == g[x];
         s.correct += same;
         const int sg = g[x] < slot.size() ? slot[g[x]] : -1, sp = p[x] < slot.size() ? slot[p[x]] : -1;
-        if (sg >= 0) ++s.colors[sg].truth, s.colors[sg].correct += same;
+        if (sg >= 0) ++s.colors[sg].truth, s.colors[sg].correct += same, missedBy[sg][p[x]] += !same;
         if (sp >= 0) ++s.colors[sp].predicted, falseBy[sp][g[x]] += !same;
       }
     }
   }
+  auto name = [&](size_t l, const char* none) {
+    return l == 0 || l > world.colors.size() ? std::string(none) : world.colors[l - 1].name;
+  };
   for (size_t k = 0; k < s.colors.size(); ++k)
-    for (size_t l = 0; l < 256; ++l)
-      if (falseBy[k][l])
-        s.colors[k].falseFrom[l == 0 || l > world.colors.size() ? "background" : world.colors[l - 1].name] +=
-            falseBy[k][l];
+    for (size_t l = 0; l < 256; ++l) {
+      if (falseBy[k][l]) s.colors[k].falseFrom[name(l, "background")] += falseBy[k][l];
+      if (missedBy[k][l]) s.colors[k].missedAs[name(l, "unknown")] += missedBy[k][l];
+    }
   return s;
 }
 

@@ -42,6 +42,9 @@ struct ColorScore {
   // The predicted pixels that are not this color, by what they truly are (a palette
   // color's name, or "background"): what a precision below the check consists of.
   std::map<std::string, int64_t> falseFrom;
+  // The true pixels the map does not label with this color, by what it labels them (a
+  // palette color's name, or "unknown" for label 0): what a recall below the check consists of.
+  std::map<std::string, int64_t> missedAs;
   double recall() const { return truth ? static_cast<double>(correct) / truth : 0.0; }
   double precision() const { return predicted ? static_cast<double>(correct) / predicted : 0.0; }
 };

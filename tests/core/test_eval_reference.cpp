@@ -71,20 +71,29 @@ TEST(EvalMapScore, KnownLutGivesKnownRecallAndPrecision) {
   EXPECT_EQ(scoreOf(s, "white").falseFrom, (std::map<std::string, int64_t>{{"yellow", 10}}));
   EXPECT_EQ(scoreOf(s, "yellow").falseFrom, (std::map<std::string, int64_t>{{"background", 100}}));
   EXPECT_TRUE(scoreOf(s, "green").falseFrom.empty());
+  // Where the misses went: yellow's 110 true pixels, 100 left unknown and 10 called white;
+  // white's 10 that the map would call green lie outside the ROI and do not count.
+  EXPECT_EQ(scoreOf(s, "yellow").missedAs, (std::map<std::string, int64_t>{{"unknown", 100}, {"white", 10}}));
+  EXPECT_EQ(scoreOf(s, "white").truth, 100);
+  EXPECT_TRUE(scoreOf(s, "white").missedAs.empty());
+  EXPECT_TRUE(scoreOf(s, "green").missedAs.empty());
+  MapScore pooled = s;
+  pooled.add(s);
+  EXPECT_EQ(scoreOf(pooled, "yellow").missedAs, (std::map<std::string, int64_t>{{"unknown", 200}, {"white", 20}}));
 }
 
 TEST(EvalMapScore, CheckNeedsEightyPercentOverFiveHundredPixels) {
   MapScore s;
   s.pixels = 5000;
-  s.colors = {{"green", 1000, 1000, 900, {}}, {"white", 500, 500, 400, {}}, {"pink", 499, 499, 499, {}}};
+  s.colors = {{"green", 1000, 1000, 900, {}, {}}, {"white", 500, 500, 400, {}, {}}, {"pink", 499, 499, 499, {}, {}}};
   const auto k = checkColors(s);
   EXPECT_EQ(k[0].verdict, ColorCheck::Verdict::Pass);
   EXPECT_EQ(k[1].verdict, ColorCheck::Verdict::Pass);  // exactly 80% over exactly 500
   EXPECT_EQ(k[2].verdict, ColorCheck::Verdict::Unchecked);
   EXPECT_EQ(checkOutcome(s), CheckOutcome::Unchecked) << "too few pixels never passes silently";
-  s.colors[2] = {"pink", 600, 1000, 590, {}};  // recall 98%, precision 59%
+  s.colors[2] = {"pink", 600, 1000, 590, {}, {}};  // recall 98%, precision 59%
   EXPECT_EQ(checkOutcome(s), CheckOutcome::NotVerified);
-  s.colors[2] = {"pink", 600, 600, 590, {}};
+  s.colors[2] = {"pink", 600, 600, 590, {}, {}};
   EXPECT_EQ(checkOutcome(s), CheckOutcome::Verified);
   EXPECT_EQ(checkOutcome(MapScore{}), CheckOutcome::NotScored);
 }
@@ -265,10 +274,12 @@ TEST(EvalResultsFile, RoundTripsAndRefusesVersionOne) {
   t.honesty = {100, 0, 2};
   t.locHLabel.ex = {0.01, 0.02};
   t.segHLabel.pixels = 10;
-  t.segHLabel.colors = {{"pink", 3, 4, 2, {}}};
+  t.segHLabel.colors = {{"pink", 3, 4, 2, {{"background", 2}}, {{"unknown", 1}}}};
   EvalOptions opt;
   const nlohmann::json j = trialsToJson({t}, opt);
   EXPECT_EQ(trialsToJson(trialsFromJson(j, "x.json"), opt), j);
+  EXPECT_EQ(trialsFromJson(j, "x.json")[0].segHLabel.colors[0].missedAs,
+            (std::map<std::string, int64_t>{{"unknown", 1}}));
   nlohmann::json v1 = j;
   v1["version"] = 1;
   try {
