@@ -25,7 +25,7 @@ constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 1
                        [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
                        [--watch SECONDS] [--shard i/N] [--no-localization]
                        [--no-baseline] [--color-refinement] [--unknown-start]
-                       [--background-model] [--quiet]
+                       [--background-model] [--chroma-floor] [--quiet]
                        --json OUT.json [--report OUT.md] [--force]
        chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
@@ -46,6 +46,8 @@ overlapping something solid).
 well-localized pose (beyond the paper; see `chromaplan learn --help`).
 --background-model: the learnt map leaves unknown the cells that the background
 claims (beyond the paper, off by default; see `chromaplan learn --help`).
+--chroma-floor: the learnt colors' variance is floored at 16 (sd 4) in every channel
+(beyond the paper, off by default; see `chromaplan learn --help`).
 --unknown-start: the planner is not told the start (beyond the paper, see
 `chromaplan learn --help`); each trial's robot is put at a legal pose drawn
 uniformly over the carpet from the trial's seed. Every world needs a carpet and
@@ -167,7 +169,8 @@ int merge(const std::vector<std::string>& files, const cp::cli::Args& args) {
 int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(
       argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change", "watch"},
-      {"no-localization", "no-baseline", "force", "quiet", "color-refinement", "unknown-start", "background-model"});
+      {"no-localization", "no-baseline", "force", "quiet", "color-refinement", "unknown-start", "background-model",
+       "chroma-floor"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -190,6 +193,7 @@ int run(const std::vector<std::string>& argv) {
   opt.withoutRecovery = !args.has("no-baseline");
   opt.run.planner.refine = args.has("color-refinement");
   opt.run.planner.backgroundModel = args.has("background-model");
+  if (args.has("chroma-floor")) opt.run.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
   if (opt.trials < 1 || opt.jobs < 1) throw cp::cli::UsageError("--trials and --jobs must be at least 1");
   if (auto s = args.get("shard")) {
     const cp::ShardSpec shard = cp::parseShard(*s);

@@ -82,6 +82,12 @@ Options:
                        background claims (what the world model shows as nothing
                        modelled, e.g. the room beyond the walls, sampled at a
                        well-localized pose; docs/planner.md). Off by default
+  --chroma-floor       beyond the paper: floor the learnt colors' variance at 16
+                       (sd 4) in every channel instead of 2.25: colors learnt from
+                       one centred view then also label their surfaces towards the
+                       image corners, which the camera's vignetting darkens and
+                       shifts towards blue; they also claim more of the room
+                       (docs/results/landmark-recall.md). Off by default
   --max-time SEC       robot-time budget (default 420)
   --no-log             do not write run.cplog
   --frames N           camera mode: frames to read (default 60)
@@ -182,7 +188,7 @@ int run(const std::vector<std::string>& argv) {
                      {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
                       "illumination-change", "watch"},
                      {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement", "unknown-start",
-                      "background-model"});
+                      "background-model", "chroma-floor"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -218,6 +224,7 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.recovery = !args.has("no-recovery");
   opt.planner.refine = args.has("color-refinement");
   opt.planner.backgroundModel = args.has("background-model");
+  if (args.has("chroma-floor")) opt.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
   opt.planner.unknownStart = args.has("unknown-start");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);
   opt.planner.debugDir = args.getOr("debug-dir", "");

@@ -84,6 +84,7 @@ Planner::Planner(const World& world, const PlannerOptions& opt, uint64_t seed)
   // Model labels equal ground-truth labels: every palette color, in palette order.
   for (const auto& c : world_.colors) models_.add(c.name, toRgb(c.display));
   models_.params.lumaVarianceFloor = opt_.lumaVarianceFloor;
+  models_.params.varianceFloor = opt_.varianceFloor;
   models_.params.unknownBound = opt_.unknownBound;
   models_.params.intensitySpread = opt_.intensitySpread;
   if (opt_.unknownStart) {

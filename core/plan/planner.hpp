@@ -88,6 +88,17 @@ struct PlannerOptions {
   double viewBonus = 0.3;
   // Y variance floor of learnt colors (see color::ModelParams::lumaVarianceFloor).
   double lumaVarianceFloor = 64;
+  // Variance floor of every channel of learnt colors (color::ModelParams::varianceFloor; in
+  // effect Cb and Cr, as Y's floor is higher). Default: the paper's 2.25 (sd 1.5).
+  // kChromaVarianceFloor (`--chroma-floor`, beyond the paper): 16 = sd 4. The learning view
+  // centres the target region, so its chroma spread is the sensor noise alone (sd 2.5);
+  // elsewhere in the image the camera's vignetting makes the same surface darker and up to 10
+  // code values bluer. A beacon band seen off-centre, as the robot sees it while walking with
+  // its head sweeping, then fell outside its own Gaussian: pink kept 99% precision but left a
+  // quarter of its pixels unknown. The floor recovers most of them, but widens every color
+  // towards the room and each other: off by default (docs/results/landmark-recall.md).
+  static constexpr double kChromaVarianceFloor = 16;
+  double varianceFloor = 2.25;
   // Relative sd of the light's intensity between the view a color is learnt from and the
   // views it is labelled in (see color::ModelParams::intensitySpread). A color learnt from
   // one standing view sees one light; 0 keeps the single-view Gaussian.
