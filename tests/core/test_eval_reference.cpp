@@ -82,6 +82,21 @@ TEST(EvalMapScore, KnownLutGivesKnownRecallAndPrecision) {
   EXPECT_EQ(scoreOf(pooled, "yellow").missedAs, (std::map<std::string, int64_t>{{"unknown", 200}, {"white", 20}}));
 }
 
+TEST(EvalReport, PerColorTableSaysWhatTheMissesWereLabelled) {
+  TrialResult t;
+  t.world = "w";
+  t.segLearnt.pixels = 1100;
+  t.segLearnt.correct = 970;
+  t.segLearnt.colors = {{"pink", 200, 140, 140, {}, {{"unknown", 50}, {"white", 10}}},
+                        {"green", 800, 730, 730, {}, {{"unknown", 70}}},
+                        {"blue", 100, 100, 100, {}, {}}};
+  const std::string md = evaluationReport({t}, EvalOptions{});
+  // Largest first, as shares of the color's true pixels; "none" when nothing was missed.
+  EXPECT_NE(md.find("| pink | 200 | 70.0% | 100.0% | unknown 25.0%, white 5.0% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| green | 800 | 91.2% | 100.0% | unknown 8.8% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| blue | 100 | 100.0% | 100.0% | none |"), std::string::npos) << md;
+}
+
 TEST(EvalMapScore, CheckNeedsEightyPercentOverFiveHundredPixels) {
   MapScore s;
   s.pixels = 5000;
