@@ -1,8 +1,11 @@
 #include "chromaplan/run/learning_run.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "chromaplan/stream/log_source.hpp"
 #include "chromaplan/stream/run_log.hpp"
@@ -106,6 +109,12 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
       meta.extra["illumination_schedule"] = formatIlluminationSchedule(src.illuminationSchedule());
     meta.extra["recovery"] = po.recovery ? "on" : "off";
     if (po.unknownStart) meta.extra["unknown_start"] = "on";  // absent in known-start logs (unchanged)
+    // Absent at the default, so logs without --chroma-floor are unchanged.
+    if (po.varianceFloor != PlannerOptions{}.varianceFloor) {
+      std::ostringstream v;
+      v << std::setprecision(17) << po.varianceFloor;
+      meta.extra["variance_floor"] = v.str();
+    }
     meta.extra["kind"] = "learning-run";
     log = std::make_unique<RunLogWriter>(opt.logPath, meta);
   }
@@ -188,6 +197,17 @@ LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::strin
     if (v != "on" && v != "off") throw InputError(source + ": metadata: bad unknown_start '" + v + "' (on or off)");
     out.unknownStart = v == "on";
   }
+  if (extra.contains("variance_floor")) {
+    const std::string v = text("variance_floor");
+    size_t used = 0;
+    try {
+      out.varianceFloor = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v.size() || !(out.varianceFloor > 0) || !std::isfinite(out.varianceFloor))
+      throw InputError(source + ": metadata: bad variance_floor '" + v + "' (a positive number)");
+  }
   return out;
 }
 
@@ -199,6 +219,7 @@ LearnRunResult replayLearning(const World& world, const std::string& logPath, co
   PlannerOptions po = opt.planner;
   po.recovery = opt.recovery.value_or(logged.recovery);
   po.unknownStart = logged.unknownStart;
+  po.varianceFloor = logged.varianceFloor;
   Planner planner(world, po, opt.seed.value_or(logged.seed));
   auto loggedEvent = [&] {
     if (opt.onLoggedEvent && !src.eventsBeforeLastFrame().empty())

@@ -76,6 +76,9 @@ struct LoggedRunSettings {
   uint64_t seed = 1;
   bool recovery = true;
   bool unknownStart = false;  // "unknown_start": "on" (absent: off)
+  // "variance_floor" (written only when the run's PlannerOptions::varianceFloor is not the
+  // default, as with --chroma-floor; absent: the default).
+  double varianceFloor = PlannerOptions{}.varianceFloor;
 };
 // Throws InputError naming `source` on an ill-formed value.
 LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::string& source);
@@ -84,7 +87,8 @@ struct ReplayOptions {
   PlannerOptions planner;                        // recovery is taken from the log unless overridden below
   std::optional<uint64_t> seed;                  // default: the log's seed
   std::optional<bool> recovery;                  // default: the log's recovery setting
-                                                 // (the log's unknown-start setting is always used)
+                                                 // (the log's unknown-start setting and variance
+                                                 // floor are always used)
   const std::atomic<bool>* interrupt = nullptr;  // as for a live run
   // Called after every planner step, as in a live run.
   std::function<void(const Frame&, const Planner&)> onFrame;

@@ -6,12 +6,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "chromaplan/color/segment.hpp"
 #include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "chromaplan/util/math.hpp"
 #include "chromaplan/world/collision.hpp"
 #include "chromaplan/world/world_generator.hpp"
@@ -98,6 +101,40 @@ TEST(LandmarkRecall, PinkLearntFromABeaconBandLabelsItsBandsOffCentreInFreshView
     ++checked;
   }
   EXPECT_GE(checked, 2) << "too few runs learnt pink to check anything";
+}
+
+// The floor is part of what a replay needs: a run with it records it in the log's metadata
+// and its replay uses it (absent at the default, so other logs are unchanged).
+TEST(LandmarkRecall, ARunWithTheChromaFloorLogsItAndItsReplayReproducesTheMap) {
+  const cp::World w = cp::generateWorld(31627, 0).world;
+  const std::filesystem::path dir = std::filesystem::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_landmark_recall";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  cp::LearnRunOptions opt;
+  opt.sim.seed = 5;
+  opt.maxRobotTime = 15;
+  opt.logPath = (dir / "floor.cplog").string();
+  opt.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
+  const cp::LearnRunResult live = cp::runLearning(w, opt);
+  EXPECT_DOUBLE_EQ(live.models.params.varianceFloor, 16);
+  const cp::LoggedRunSettings s = cp::loggedRunSettings(cp::LogSource(opt.logPath).metadata(), opt.logPath);
+  EXPECT_DOUBLE_EQ(s.varianceFloor, 16);
+  const cp::LearnRunResult again = cp::replayLearning(w, opt.logPath, cp::ReplayOptions{});
+  EXPECT_DOUBLE_EQ(again.models.params.varianceFloor, 16);
+  EXPECT_TRUE(live.map == again.map);
+
+  cp::LearnRunOptions plain = opt;
+  plain.planner.varianceFloor = cp::PlannerOptions{}.varianceFloor;
+  plain.logPath = (dir / "plain.cplog").string();
+  cp::runLearning(w, plain);
+  EXPECT_FALSE(cp::LogSource(plain.logPath).metadata().extra.contains("variance_floor"));
+
+  cp::RunLogMetadata m;
+  EXPECT_DOUBLE_EQ(cp::loggedRunSettings(m, "x.cplog").varianceFloor, 2.25);
+  for (const char* bad : {"", "0", "-4", "abc", "16x", "nan", "inf"}) {
+    m.extra["variance_floor"] = bad;
+    EXPECT_THROW(cp::loggedRunSettings(m, "x.cplog"), cp::InputError) << bad;
+  }
 }
 
 }  // namespace
