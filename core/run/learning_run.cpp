@@ -175,16 +175,20 @@ LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::strin
     const auto& v = extra.at(key);
     return v.is_string() ? v.get<std::string>() : v.dump();
   };
-  if (extra.contains("seed")) {
-    const std::string v = text("seed");
+  // The whole of `v` read by `convert` (std::stoull, std::stod), or false.
+  auto whole = [](const std::string& v, auto convert, auto& to) {
     size_t used = 0;
     try {
-      out.seed = std::stoull(v, &used);
+      to = convert(v, &used);
     } catch (const std::exception&) {
-      used = 0;
+      return false;
     }
-    if (used == 0 || used != v.size() || v.front() == '-')
-      throw InputError(source + ": metadata: bad seed '" + v + "'");
+    return used != 0 && used == v.size();
+  };
+  if (extra.contains("seed")) {
+    const std::string v = text("seed");
+    const auto read = [](const std::string& t, size_t* used) { return std::stoull(t, used); };
+    if (!whole(v, read, out.seed) || v.front() == '-') throw InputError(source + ": metadata: bad seed '" + v + "'");
   }
   if (extra.contains("recovery")) {
     const std::string v = text("recovery");
@@ -199,13 +203,8 @@ LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::strin
   }
   if (extra.contains("variance_floor")) {
     const std::string v = text("variance_floor");
-    size_t used = 0;
-    try {
-      out.varianceFloor = std::stod(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != v.size() || !(out.varianceFloor > 0) || !std::isfinite(out.varianceFloor))
+    const auto read = [](const std::string& t, size_t* used) { return std::stod(t, used); };
+    if (!whole(v, read, out.varianceFloor) || !(out.varianceFloor > 0) || !std::isfinite(out.varianceFloor))
       throw InputError(source + ": metadata: bad variance_floor '" + v + "' (a positive number)");
   }
   return out;
