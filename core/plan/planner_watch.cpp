@@ -109,6 +109,8 @@ void Planner::observeKnownRegions(const Tick& t) {
           ++e.pixels;
           e.sumY += p[3 * x];
           e.outside += d2(p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
+          const color::Label l = blockMap_.lookup(p[3 * x], p[3 * x + 1], p[3 * x + 2]);
+          e.otherColor += l != 0 && l != label;
         }
       }
     }
@@ -253,6 +255,10 @@ void Planner::endOfQueue(double now) {
     monitor_.reset();
     rebuildMap(now);  // the models in use, all of them, under the usual rules again
   }
+  // Every valid color matched its region under the light it was learnt or relearnt in; the
+  // monitor judges them from here on, until their calm window passes without a calm frame.
+  for (const auto& p : progress_)
+    if (p.learnt && p.valid) monitor_.arm(p.name);
   if (state_.watchUntil < 0) state_.watchUntil = now + opt_.watchTime;
   if (!mapBuilt_) rebuildMap(now);  // the final map exists even if nothing was learnt
   if (now < state_.watchUntil) {

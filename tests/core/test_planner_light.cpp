@@ -161,6 +161,39 @@ TEST(LightMonitor, OneColorOffIsNoChangeOfLight) {
   EXPECT_FALSE(lateRaised);
 }
 
+// A change of light soon after learning, before the robot looked at known regions again:
+// the colors were armed by their learning, and the first frames are all darker than the
+// models. Those frames are not where the colors "always are" (no calm level from them).
+TEST(LightMonitor, ColorsArmedByLearningJudgeTheFirstFramesAfterIt) {
+  const std::vector<cp::ColorEvidence> dark{{"green", 1000, 50, 1000 * (16 + 80 * 0.55), 96},
+                                            {"white", 300, 20, 300 * (16 + 180 * 0.55), 196}};
+  cp::LightMonitor armed;
+  armed.arm("green");
+  armed.arm("white");
+  bool raised = false;
+  for (double t = 30; t < 32; t += 0.3) raised = raised || armed.observe(t, dark);  // the window starts when seen
+  EXPECT_TRUE(raised);
+  // Never armed (no calm frame, no learning): no evidence however long it lasts.
+  cp::LightMonitor unarmed;
+  for (double t = 30; t < 40; t += 0.3) EXPECT_FALSE(unarmed.observe(t, dark)) << t;
+}
+
+// A frame whose regions show other learnt colors is a pose error: it neither raises the
+// alarm nor ends a run that a change of light began.
+TEST(LightMonitor, AFrameShowingOtherLearntColorsIsAPoseErrorNotALightChange) {
+  const std::vector<cp::ColorEvidence> calm{{"green", 1000, 50}, {"white", 300, 20}};
+  std::vector<cp::ColorEvidence> misplaced{{"green", 1000, 800}, {"white", 300, 290}};
+  misplaced[1].otherColor = 200;  // the carpet where a line should be
+  cp::LightMonitor m;
+  EXPECT_FALSE(m.observe(0, calm));
+  for (double t = 0.3; t < 5; t += 0.3) EXPECT_FALSE(m.observe(t, misplaced)) << t;
+  // The same frames without the other color are a change of light.
+  misplaced[1].otherColor = 0;
+  bool raised = false;
+  for (double t = 5; t < 7; t += 0.3) raised = raised || m.observe(t, misplaced);
+  EXPECT_TRUE(raised);
+}
+
 TEST(OnlineUpdate, ForgetsOldViewsAndWeighsEachBatchAtMostTheRest) {
   cp::color::GaussStats old = cp::color::GaussStats::fromMoments(200000, {100, 110, 120}, {64, 16, 16});
   cp::color::GaussStats batch = cp::color::GaussStats::fromMoments(500000, {110, 110, 120}, {64, 16, 16});
