@@ -39,8 +39,8 @@ struct LightMonitorOptions {
 struct ColorEvidence {
   std::string color;
   int64_t pixels = 0, outside = 0;
-  double sumY = 0;    // of the sampled pixels
-  double modelY = 0;  // the color's learnt mean Y
+  double sumY = 0;         // of the sampled pixels
+  double modelY = 0;       // the color's learnt mean Y
   int64_t otherColor = 0;  // sampled pixels that the strict map gives another learnt color
 };
 
@@ -70,7 +70,7 @@ class LightMonitor {
   double lastFraction_ = 0;
   std::string trigger_;
 
-  size_t indexOf(const std::string& color);  // adds a color not seen yet
+  size_t indexOf(const std::string& color);      // adds a color not seen yet
   static constexpr double kArmedUnseen = 1e300;  // lastCalm_ of a color armed but not seen since
 };
 
