@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 namespace cp {
 
-bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence) {
+bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence, int place) {
   // A frame diverges when every armed color with enough pixels is mostly outside:
   // a change of light moves all colors at once, a pose error or a shadow only some.
   for (const auto& e : evidence)
@@ -36,7 +37,17 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     const size_t k = indexOf(e.color);
     const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
     const double toModel = toModelOf(e);
-    const double ratio = calmLevel_[k] > 0 ? toModel / calmLevel_[k] : toModel;
+    std::map<int, double>& levels = calmLevels_[k];
+    const auto here = levels.find(place);
+    const double level = here != levels.end() ? here->second : 0;
+    // Calm elsewhere but never here: under uneven light (a gradient, a lamp) a new place is no
+    // evidence until it has a calm level of its own. It takes one from this frame unless every
+    // color is off its model the same way.
+    if (level <= 0 && !levels.empty()) {
+      if (share < opt_.calmFraction && !sameWayOff) levels[place] = toModel;
+      continue;
+    }
+    const double ratio = level > 0 ? toModel / level : toModel;
     // Off its calm level and off its model alike: a change of light moves the color away from
     // both, a far, dimmer part of the field only from where the robot last looked.
     const bool lumaOff = offBy(ratio) && offBy(toModel);
@@ -47,9 +58,9 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence)
     brighter |= ratio > 1.05;
     if (lastCalm_[k] == kArmedUnseen) lastCalm_[k] = t;  // armed by learning: the window starts now
     const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
-    if (share < opt_.calmFraction && (!lumaOff || (calmLevel_[k] <= 0 && !sameWayOff))) {
+    if (share < opt_.calmFraction && (!lumaOff || (level <= 0 && !sameWayOff))) {
       lastCalm_[k] = t;
-      calmLevel_[k] = calmLevel_[k] > 0 ? calmLevel_[k] + opt_.calmLevelWeight * (toModel - calmLevel_[k]) : toModel;
+      levels[place] = level > 0 ? level + opt_.calmLevelWeight * (toModel - level) : toModel;
     }
     if (!wasArmed) continue;
     ++armed;
@@ -93,7 +104,7 @@ size_t LightMonitor::indexOf(const std::string& color) {
   if (k == names_.size()) {
     names_.push_back(color);
     lastCalm_.push_back(-1e9);
-    calmLevel_.push_back(0);
+    calmLevels_.emplace_back();
   }
   return k;
 }
@@ -106,7 +117,7 @@ void LightMonitor::arm(const std::string& color) {
 void LightMonitor::reset() {
   names_.clear();
   lastCalm_.clear();
-  calmLevel_.clear();
+  calmLevels_.clear();
   runStart_ = -1;
   runFrames_ = 0;
   raised_ = false;

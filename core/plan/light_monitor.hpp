@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,9 @@ class LightMonitor {
  public:
   explicit LightMonitor(const LightMonitorOptions& opt = {}) : opt_(opt) {}
   // One frame's evidence; returns true when the alarm is raised (once per run of frames).
-  bool observe(double t, const std::vector<ColorEvidence>& evidence);
+  // `place` keys the calm levels: where the robot looks (the planner uses a cell of the
+  // field), so that a color is judged against how bright it was there before.
+  bool observe(double t, const std::vector<ColorEvidence>& evidence, int place = 0);
   void reset();  // forget the current run (after relearning, the models are new)
   // A color learnt (or relearnt) from its region matched it: it is armed, and its calm window
   // starts when it is next seen, its calm level still to be measured. Without this, a change
@@ -61,10 +64,10 @@ class LightMonitor {
 
  private:
   LightMonitorOptions opt_;
-  std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
-  std::vector<double> lastCalm_;    // robot time each color last matched its regions
-  std::vector<double> calmLevel_;   // each color's calm ratio of mean Y to its model's (0: none yet)
-  double runStart_ = -1;            // first diverging frame of the current run; -1: none
+  std::vector<std::string> names_;                 // colors seen so far, index into lastCalm_
+  std::vector<double> lastCalm_;                   // robot time each color last matched its regions
+  std::vector<std::map<int, double>> calmLevels_;  // per color and place: the calm ratio of mean Y to its model's
+  double runStart_ = -1;                           // first diverging frame of the current run; -1: none
   int runFrames_ = 0;
   bool raised_ = false;  // the current run already raised its alarm
   double lastFraction_ = 0;

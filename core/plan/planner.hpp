@@ -123,6 +123,9 @@ struct PlannerOptions {
   // is left out (the estimate has put the room where the carpet is).
   double backgroundClaimedShare = 0.25;
   color::BackgroundOptions background;
+  // The light monitor keeps each color's calm level per square cell of this size (m) around
+  // the point the head looks at, this far ahead of the robot (m).
+  double lightCellSize = 1.5, lightCellLookAhead = 1.2;
   double localizedSd = 0.08, localizedHeadingSd = 0.06;
   color::OnlineUpdateOptions refineUpdate;
   KnownRegionOptions knownRegions;
@@ -425,6 +428,7 @@ class Planner {
   bool localizedWell(double slack) const;
   // The estimate and the filter's spread around it.
   PoseUncertainty poseUncertainty(const Pose2& est) const;
+  int viewedCell(const Tick& t) const;  // the light monitor's place for this frame
   // Samples known regions at the estimate; feeds refinement and the light monitor.
   void observeKnownRegions(const Tick& t);
   // Samples the background at the estimate (see PlannerOptions::backgroundModel).
