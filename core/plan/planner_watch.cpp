@@ -35,6 +35,15 @@ PoseUncertainty Planner::poseUncertainty(const Pose2& est) const {
   return {est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))), std::sqrt(std::max(0.0, c(2, 2)))};
 }
 
+int Planner::viewedCell(const Tick& t) const {
+  // The ground point the head looks towards, a little ahead: light differs across a field
+  // (gradients, lamps), so the monitor keeps a color's calm level per cell of the field.
+  const double a = t.est.theta + t.frame.head.pan, d = opt_.lightCellLookAhead, s = opt_.lightCellSize;
+  const int cx = static_cast<int>(std::floor((t.est.x + d * std::cos(a)) / s));
+  const int cy = static_cast<int>(std::floor((t.est.y + d * std::sin(a)) / s));
+  return (cx + 1000) * 2000 + (cy + 1000);
+}
+
 void Planner::observeBackground(const Tick& t) {
   if (!opt_.backgroundModel || !t.haveImage || t.now - lastBackground_ < opt_.backgroundInterval) return;
   // The erosion follows the spread, so a looser estimate than refinement's still gives clean
@@ -109,10 +118,12 @@ void Planner::observeKnownRegions(const Tick& t) {
           ++e.pixels;
           e.sumY += p[3 * x];
           e.outside += d2(p[3 * x], p[3 * x + 1], p[3 * x + 2]) > b2;
+          const color::Label l = blockMap_.lookup(p[3 * x], p[3 * x + 1], p[3 * x + 2]);
+          e.otherColor += l != 0 && l != label;
         }
       }
     }
-    if (monitor_.observe(t.now, ev)) {
+    if (monitor_.observe(t.now, ev, viewedCell(t))) {
       startRelearn(t.now, monitor_.trigger());
       return;
     }
@@ -253,6 +264,10 @@ void Planner::endOfQueue(double now) {
     monitor_.reset();
     rebuildMap(now);  // the models in use, all of them, under the usual rules again
   }
+  // Every valid color matched its region under the light it was learnt or relearnt in; the
+  // monitor judges them from here on, until their calm window passes without a calm frame.
+  for (const auto& p : progress_)
+    if (p.learnt && p.valid) monitor_.arm(p.name);
   if (state_.watchUntil < 0) state_.watchUntil = now + opt_.watchTime;
   if (!mapBuilt_) rebuildMap(now);  // the final map exists even if nothing was learnt
   if (now < state_.watchUntil) {
