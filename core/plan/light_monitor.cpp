@@ -6,7 +6,7 @@
 
 namespace cp {
 
-bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence, int place) {
+bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence, LightPlace place) {
   // A frame diverges when every armed color with enough pixels is mostly outside:
   // a change of light moves all colors at once, a pose error or a shadow only some.
   for (const auto& e : evidence)
@@ -37,12 +37,12 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence,
     const size_t k = indexOf(e.color);
     const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
     const double toModel = toModelOf(e);
-    std::map<int, double>& levels = calmLevels_[k];
+    std::map<LightPlace, double>& levels = calmLevels_[k];
     const auto here = levels.find(place);
-    const double level = here != levels.end() ? here->second : 0;
-    // Calm elsewhere but never here: under uneven light (a gradient, a lamp) a new place is no
-    // evidence until it has a calm level of its own. It takes one from this frame unless every
-    // color is off its model the same way.
+    const double level = here != levels.end() ? here->second : neighbourLevel(levels, place);
+    // Calm elsewhere but never here or next to here: under uneven light (a gradient, a lamp) a
+    // far place is no evidence until it has a calm level of its own. It takes one from this
+    // frame unless every color is off its model the same way.
     if (level <= 0 && !levels.empty()) {
       if (share < opt_.calmFraction && !sameWayOff) levels[place] = toModel;
       continue;
@@ -96,6 +96,19 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence,
   }
   trigger_ += ")";
   return true;
+}
+
+double LightMonitor::neighbourLevel(const std::map<LightPlace, double>& levels, LightPlace place) {
+  double sum = 0;
+  int n = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy) {
+      const auto it = levels.find({place.x + dx, place.y + dy});
+      if (it == levels.end()) continue;
+      sum += it->second;
+      ++n;
+    }
+  return n > 0 ? sum / n : 0;
 }
 
 size_t LightMonitor::indexOf(const std::string& color) {

@@ -428,7 +428,7 @@ class Planner {
   bool localizedWell(double slack) const;
   // The estimate and the filter's spread around it.
   PoseUncertainty poseUncertainty(const Pose2& est) const;
-  int viewedCell(const Tick& t) const;  // the light monitor's place for this frame
+  LightPlace viewedCell(const Tick& t) const;  // the light monitor's place for this frame
   // Samples known regions at the estimate; feeds refinement and the light monitor.
   void observeKnownRegions(const Tick& t);
   // Samples the background at the estimate (see PlannerOptions::backgroundModel).

@@ -35,13 +35,12 @@ PoseUncertainty Planner::poseUncertainty(const Pose2& est) const {
   return {est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))), std::sqrt(std::max(0.0, c(2, 2)))};
 }
 
-int Planner::viewedCell(const Tick& t) const {
+LightPlace Planner::viewedCell(const Tick& t) const {
   // The ground point the head looks towards, a little ahead: light differs across a field
   // (gradients, lamps), so the monitor keeps a color's calm level per cell of the field.
   const double a = t.est.theta + t.frame.head.pan, d = opt_.lightCellLookAhead, s = opt_.lightCellSize;
-  const int cx = static_cast<int>(std::floor((t.est.x + d * std::cos(a)) / s));
-  const int cy = static_cast<int>(std::floor((t.est.y + d * std::sin(a)) / s));
-  return (cx + 1000) * 2000 + (cy + 1000);
+  return {static_cast<int>(std::floor((t.est.x + d * std::cos(a)) / s)),
+          static_cast<int>(std::floor((t.est.y + d * std::sin(a)) / s))};
 }
 
 void Planner::observeBackground(const Tick& t) {

@@ -202,13 +202,20 @@ TEST(LightMonitor, ADarkerPartOfTheFieldIsJudgedByItsOwnCalmLevel) {
     return std::vector<cp::ColorEvidence>{{"green", 1000, 50, 1000 * (16 + 80 * factor), 96},
                                           {"white", 300, 20, 300 * (16 + 180 * factor), 196}};
   };
-  const int nearEnd = 1, farEnd = 2;
+  const cp::LightPlace nearEnd{0, 0}, farEnd{3, 0};
   cp::LightMonitor m;
   for (double t = 0; t < 3; t += 0.3) EXPECT_FALSE(m.observe(t, ev(1.0), nearEnd)) << t;
   for (double t = 3; t < 8; t += 0.3) EXPECT_FALSE(m.observe(t, ev(0.6), farEnd)) << t;
   bool raised = false;
   for (double t = 8; t < 10; t += 0.3) raised = raised || m.observe(t, ev(0.6), nearEnd);
   EXPECT_TRUE(raised);
+  // A cell next to one with a calm level borrows it: the head's sweep crosses cells all the
+  // time, and a change seen just beside where the colors were calm is still a change.
+  cp::LightMonitor beside;
+  for (double t = 0; t < 3; t += 0.3) EXPECT_FALSE(beside.observe(t, ev(1.0), nearEnd)) << t;
+  bool besideRaised = false;
+  for (double t = 3; t < 5; t += 0.3) besideRaised = besideRaised || beside.observe(t, ev(0.6), {1, -1});
+  EXPECT_TRUE(besideRaised);
 }
 
 TEST(OnlineUpdate, ForgetsOldViewsAndWeighsEachBatchAtMostTheRest) {
