@@ -75,7 +75,13 @@ Scene buildScene(const World& world, const Illumination& light, const SimulatorC
   // The room: floor beyond the carpet, a 24-sided wall prism and a ceiling.
   if (cfg.clutter) {
     const int n = 24;
-    const double R = cfg.roomRadius, H = cfg.roomHeight;
+    // The room is never smaller than what stands in it: its inradius (cos(pi/n) of R) keeps a
+    // metre beyond the walls' corners and half a metre beyond every object, so a large field
+    // (generated ones reach 9 x 6 m) does not have room walls standing on its carpet.
+    double need =
+        std::hypot(world.field.length / 2 + world.field.border, world.field.width / 2 + world.field.border) + 1.0;
+    for (const WorldObject& o : world.objects) need = std::max(need, std::hypot(o.pose.x, o.pose.y) + 0.5);
+    const double R = std::max(cfg.roomRadius, need / std::cos(kPi / n)), H = cfg.roomHeight;
     Prim floor, ceil;
     floor.nv = ceil.nv = n;
     floor.normal = ceil.normal = Eigen::Vector3d(0, 0, 1);
