@@ -6,11 +6,14 @@
 // generated ones (seed 880017), never tuned on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <set>
+#include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -69,6 +72,8 @@ struct KidnapResult {
   bool noticed = false;             // lost() after the kidnap
   double twoSeen = -1;              // first time after the kidnap that two known landmarks had been sighted
   double recovered = -1;            // from then on the error stayed within 10 cm and 5 degrees for 2 s
+  double cleared = -1;              // after the kidnap, the first time the filter stopped calling itself lost
+  bool clearedWrong = false;        // ... while its estimate was more than 30 cm or 10 degrees off
   double finalXY = 0, finalTh = 0;  // at the end of the walk, for the record
 };
 
@@ -106,20 +111,36 @@ KidnapResult runKidnap(const cp::World& w, uint64_t seed) {
     if (std::getenv("CP_KIDNAP_TRACE") && std::strtoull(std::getenv("CP_KIDNAP_TRACE"), nullptr, 10) == seed) {
       const cp::Pose2 e = pf.estimate(), g = robot.truePose();
       std::printf(
-          "t %5.2f true %5.2f %5.2f %6.1f est %5.2f %5.2f %6.1f lm %zu expl %.2f ess %.0f lost %d sus %d sight %d\n", t,
-          g.x, g.y, g.theta / kDeg, e.x, e.y, e.theta / kDeg, obs.landmarks.size(), pf.explainedFraction(),
-          pf.effectiveSampleSize(), pf.lost(), pf.suspect(), pf.sightings().distinct());
+          "t %5.2f true %5.2f %5.2f %6.1f est %5.2f %5.2f %6.1f lm %zu expl %.2f ess %.0f lost %d sus %d sight %d "
+          "sd %.2f m %.2f rad\n",
+          t, g.x, g.y, g.theta / kDeg, e.x, e.y, e.theta / kDeg, obs.landmarks.size(), pf.explainedFraction(),
+          pf.effectiveSampleSize(), pf.lost(), pf.suspect(), pf.sightings().distinct(),
+          std::sqrt(pf.covariance()(0, 0) + pf.covariance()(1, 1)), std::sqrt(pf.covariance()(2, 2)));
       for (const auto& o : obs.landmarks) {
-        double b = 0, d = 0;
-        if (o.objectIndex >= 0) cp::ParticleFilter::predictLandmark(cp::landmarkPoint(w, o.objectIndex), g, &b, &d);
-        std::printf("    obj %d (%zu cand) b %.1f (true %.1f, sd %.1f) d %.2f (true %.2f sd %.2f) clipped %d\n",
-                    o.objectIndex, o.candidates.size(), o.bearing / kDeg, b / kDeg, o.sigmaBearing / kDeg, o.distance,
-                    d, o.sigmaDistance, o.clipped);
+        // From the true pose, the candidate that predicts the observation best.
+        double b = 0, d = 0, best = 1e300;
+        int obj = -1;
+        for (int c : o.candidates) {
+          double cb = 0, cd = 0;
+          cp::ParticleFilter::predictLandmark(cp::landmarkPoint(w, c), g, &cb, &cd);
+          const double q = std::pow(cp::wrapAngle(o.bearing - cb) / o.sigmaBearing, 2) +
+                           std::pow((o.distance - cd) / o.sigmaDistance, 2);
+          if (q < best) std::tie(best, obj, b, d) = std::tie(q, c, cb, cd);
+        }
+        std::printf(
+            "    obj %d (%zu cand, true %d) b %.1f (true %.1f, sd %.1f) d %.2f (true %.2f sd %.2f) q %.1f clipped %d\n",
+            o.objectIndex, o.candidates.size(), obj, o.bearing / kDeg, b / kDeg, o.sigmaBearing / kDeg, o.distance, d,
+            o.sigmaDistance, best, o.clipped);
       }
     }
     if (!r.kidnapped) {
       r.lostBefore = r.lostBefore || pf.lost();
       continue;
+    }
+    if (r.noticed && !pf.lost() && r.cleared < 0) {
+      r.cleared = t;
+      const cp::Pose2 e = pf.estimate(), g = robot.truePose();
+      r.clearedWrong = std::hypot(e.x - g.x, e.y - g.y) > 0.3 || std::abs(cp::wrapAngle(e.theta - g.theta)) > 10 * kDeg;
     }
     r.noticed = r.noticed || pf.lost();
     for (const auto& o : obs.landmarks)
@@ -163,6 +184,51 @@ TEST(LocalizationKidnap, DefaultWorldRelocalizesWithinTenSeconds) {
 
 TEST(LocalizationKidnap, GeneratedWorldsRelocalizeWithinTenSeconds) {
   for (int i = 0; i < 4; ++i) expectRecovers(cp::generateWorld(880017, i).world, 10 + i);
+}
+
+// Measurement on dev worlds, not a check: CP_KIDNAP_SWEEP="worldSeed count runSeed" runs the
+// kidnap walk on generated worlds 0..count-1 (run seed runSeed + i) and prints each and the
+// median / worst re-localization time after two landmarks were seen. Skipped without it.
+TEST(LocalizationKidnap, DevWorldSweep) {
+  const char* env = std::getenv("CP_KIDNAP_SWEEP");
+  unsigned long long worldSeed = 0, runSeed = 0;
+  int count = 0;
+  if (!env || std::sscanf(env, "%llu %d %llu", &worldSeed, &count, &runSeed) != 3) GTEST_SKIP();
+  std::vector<double> times;    // after two landmarks were seen; never re-localized: +inf
+  std::vector<double> cleared;  // lost() ended, after two landmarks were seen; never: +inf
+  int falseAlarms = 0, unnoticed = 0, skipped = 0, clearedWrong = 0;
+  for (int i = 0; i < count; ++i) {
+    const cp::World w = cp::generateWorld(worldSeed, i).world;
+    const KidnapResult r = runKidnap(w, runSeed + i);
+    if (!r.kidnapped || r.twoSeen < 0) {
+      ++skipped;
+      continue;
+    }
+    falseAlarms += r.lostBefore;
+    unnoticed += !r.noticed;
+    clearedWrong += r.clearedWrong;
+    times.push_back(r.recovered >= 0 ? r.recovered - r.twoSeen : HUGE_VAL);
+    if (r.noticed) cleared.push_back(r.cleared >= 0 ? r.cleared - r.twoSeen : HUGE_VAL);
+    const auto since = [&](double t) { return t >= 0 ? std::to_string(t - r.twoSeen).substr(0, 5) + " s" : "never"; };
+    std::printf(
+        "  %-16s seed %llu: noticed %d, false alarm %d, two seen %.1f s after the kidnap; from then: "
+        "re-localized %s, lost() ended %s; final %.1f cm / %.1f deg\n",
+        w.name.c_str(), runSeed + i, r.noticed, r.lostBefore, r.twoSeen - kKidnapAt, since(r.recovered).c_str(),
+        since(r.cleared).c_str(), 100 * r.finalXY, r.finalTh / kDeg);
+  }
+  std::sort(times.begin(), times.end());
+  std::sort(cleared.begin(), cleared.end());
+  if (!cleared.empty())
+    std::printf("sweep: lost() ended after two landmarks were seen: median %.1f s, worst %.1f s (%zu noticed)\n",
+                cleared[cleared.size() / 2], cleared.back(), cleared.size());
+  ASSERT_FALSE(times.empty());
+  int within10 = 0;
+  for (double t : times) within10 += t <= 10.0;
+  std::printf(
+      "sweep: %zu runs (%d skipped), median %.1f s, worst %.1f s, within 10 s %d, never %d, false alarms %d, "
+      "unnoticed %d, lost() ended at a wrong pose %d\n",
+      times.size(), skipped, times[times.size() / 2], times.back(), within10,
+      static_cast<int>(std::count(times.begin(), times.end(), HUGE_VAL)), falseAlarms, unnoticed, clearedWrong);
 }
 
 TEST(LocalizationKidnap, NoFalseAlarmWithoutAKidnap) {
