@@ -241,18 +241,27 @@ bool ParticleFilter::update(const Observations& obs) {
   }
   std::vector<double> lw(particles_.size()), lik(particles_.size());
   std::vector<char> explainedBy(particles_.size(), 0);
+  // Per landmark: the prior weight of the particles that explain it.
+  std::vector<double> lmExplained(lms.size(), 0.0);
   const double gate2 = opt_.gateSigma * opt_.gateSigma;
+  // A real robot often sees one landmark it cannot place (a misread or clipped far goal, an
+  // ambiguous beacon): in an image of three or more, a particle that explains all but one
+  // of them still explains the image.
+  const size_t allowedMisses = lms.size() >= 3 ? 1 : 0;
   double maxLw = -1e300;
   for (size_t i = 0; i < particles_.size(); ++i) {
     const Pose2& p = particles_[i].pose;
     double ll = 0;
-    bool explains = true;
-    for (const auto* o : lms) {
+    size_t misses = 0;
+    for (size_t k = 0; k < lms.size(); ++k) {
       double q = 0;
-      ll += landmarkLogLik(*o, p, &q);
-      explains = explains && q <= gate2;
+      ll += landmarkLogLik(*lms[k], p, &q);
+      if (q <= gate2)
+        lmExplained[k] += particles_[i].weight;
+      else
+        ++misses;
     }
-    explainedBy[i] = explains;
+    explainedBy[i] = misses <= allowedMisses;
     // Ground points in the robot frame, scored against a distance field at this pose (its
     // rotation once per particle: line and carpet-edge points share it).
     const double c = std::cos(p.theta), s = std::sin(p.theta);
@@ -290,7 +299,13 @@ bool ParticleFilter::update(const Observations& obs) {
   if (wSlow_ <= 0) wSlow_ = wFast_ = avg;
   wSlow_ += opt_.alphaSlow * (avg - wSlow_);
   wFast_ += opt_.alphaFast * (avg - wFast_);
-  memory_.add(obs);
+  // A landmark the weight that explains this image does not explain is an outlier: it must
+  // not seed the sensor reset's pairs and rings.
+  std::vector<bool> outlier(obs.landmarks.size(), false);
+  if (explained >= opt_.recoveredExplained)
+    for (size_t k = 0; k < lms.size(); ++k)
+      if (lmExplained[k] <= opt_.lostExplained) outlier[static_cast<size_t>(lms[k] - obs.landmarks.data())] = true;
+  memory_.add(obs, outlier);
   checkDivergence(explained, effectiveSampleSize(), !lms.empty(), before);
   if (lost_ && !lms.empty()) {
     sensorReset();
@@ -353,9 +368,20 @@ void ParticleFilter::sensorReset() {
     poses = drawSensorPoses(memory_.sightings(), landmarkPts_, static_cast<int>(std::floor(opt_.lostRingFraction * n)),
                             bounds, rng_);
   if (poses.empty()) return;
+  // The drawn poses enter down-weighted (injectWeight, as injected particles do): the next
+  // image that confirms one makes it take over, but until then the estimate stays with the
+  // particles the landmarks confirmed. At full weight, half of the cloud re-drawn from every
+  // pair hypothesis (each association of an ambiguous beacon, far sightings with metres of
+  // distance noise) dragged the estimate onto wrong draws on every image while lost.
+  for (auto& p : particles_) p.weight = 1.0;
   const size_t stride = std::max<size_t>(1, n / poses.size());
-  for (size_t k = 0; k < poses.size() && k * stride < n; ++k) particles_[k * stride].pose = poses[k];
-  for (auto& p : particles_) p.weight = 1.0 / n;
+  for (size_t k = 0; k < poses.size() && k * stride < n; ++k) {
+    particles_[k * stride].pose = poses[k];
+    particles_[k * stride].weight = opt_.injectWeight;
+  }
+  double sum = 0;
+  for (const auto& p : particles_) sum += p.weight;
+  for (auto& p : particles_) p.weight /= sum;
   sensorResets_ += static_cast<int>(poses.size());
   estimate_.reset();
 }

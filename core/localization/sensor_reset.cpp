@@ -27,10 +27,11 @@ struct PairHypothesis {
 
 }  // namespace
 
-void SightingMemory::add(const Observations& obs) {
+void SightingMemory::add(const Observations& obs, const std::vector<bool>& ignore) {
   for (auto& s : sightings_) ++s.age;
-  for (const auto& o : obs.landmarks) {
-    if (o.objectIndex < 0 && o.candidates.empty()) continue;
+  for (size_t i = 0; i < obs.landmarks.size(); ++i) {
+    const LandmarkObservation& o = obs.landmarks[i];
+    if ((i < ignore.size() && ignore[i]) || (o.objectIndex < 0 && o.candidates.empty())) continue;
     // A clipped object's distance is only a bound: it cannot place the robot.
     if (!(o.sigmaDistance < 0.5 * o.distance + 0.2)) continue;
     LandmarkSighting s;

@@ -32,8 +32,8 @@ class SightingMemory {
   static constexpr double kMaxMoved = 1.0, kMaxTurned = 1.2;
 
   // Ages the kept sightings and adds the usable landmarks of one image (a new sighting
-  // of an object replaces the older one).
-  void add(const Observations& obs);
+  // of an object replaces the older one), except those `ignore` marks (by landmark index).
+  void add(const Observations& obs, const std::vector<bool>& ignore = {});
   // Re-expresses every sighting in the robot frame after the motion `odo`.
   void move(const OdometryDelta& odo);
   const std::vector<LandmarkSighting>& sightings() const { return sightings_; }

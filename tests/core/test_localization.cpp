@@ -227,6 +227,52 @@ TEST(Localization, AmbiguousGoalUsesNearestCandidate) {
   EXPECT_LT(std::abs(cp::wrapAngle(b - o.bearing)), 5 * kDeg);
 }
 
+TEST(Localization, OneUnexplainedLandmarkAmongAgreeingOnesNeitherLosesNorResetsTheFilter) {
+  // The filter sits at the truth; every image shows the four beacons where they are and the
+  // yellow goal 45 degrees and a metre from where it is (a misread, as a clipped goal at close
+  // range gives). Before, no particle explained "every landmark", so after three such images
+  // the filter called itself lost and drew poses from pairs with the misread goal.
+  const cp::World w = defaultWorld();
+  cp::ParticleFilter pf(w, {}, 12);
+  const cp::Pose2 truth{0.3, -0.2, 0.4};
+  pf.reset(truth, 0.02, 0.02);
+  cp::Observations obs;
+  int beacons = 0;
+  for (size_t i = 0; i < w.objects.size(); ++i) {
+    const bool goal = w.objects[i].id == "goal_yellow";
+    if (!goal && w.objects[i].kind != cp::ObjectKind::Beacon) continue;
+    cp::LandmarkObservation o;
+    o.objectIndex = static_cast<int>(i);
+    o.candidates = {o.objectIndex};
+    o.kind = w.objects[i].kind;
+    cp::ParticleFilter::predictLandmark(cp::landmarkPoint(w, o.objectIndex), truth, &o.bearing, &o.distance);
+    if (goal) {
+      o.bearing += 45 * kDeg;
+      o.distance -= 1.0;
+    } else {
+      ++beacons;
+    }
+    o.sigmaBearing = 0.03;
+    o.sigmaDistance = 0.05 * o.distance + 0.02;
+    obs.landmarks.push_back(o);
+  }
+  ASSERT_EQ(beacons, 4);
+  for (int k = 0; k < 6; ++k) {
+    pf.predict(cp::OdometryDelta{0.001, 0, 0});
+    pf.predict(cp::OdometryDelta{-0.001, 0, 0});
+    ASSERT_TRUE(pf.update(obs));
+    EXPECT_FALSE(pf.lost()) << "image " << k << ": " << pf.lostReason();
+    EXPECT_GE(pf.explainedFraction(), 0.6) << "image " << k;
+  }
+  EXPECT_EQ(pf.lostEpisodes(), 0);
+  EXPECT_EQ(pf.sensorResets(), 0);
+  // The misread goal is kept out of the sightings that a sensor reset would draw from.
+  EXPECT_EQ(pf.sightings().distinct(), beacons);
+  const cp::Pose2 e = pf.estimate();
+  EXPECT_LT(dist(e, truth), 0.05);
+  EXPECT_LT(angErr(e, truth), 2 * kDeg);
+}
+
 TEST(Localization, RelocalizeSpreadsOverTheCarpet) {
   const cp::World w = defaultWorld();
   cp::ParticleFilter pf(w, {}, 9);
