@@ -368,16 +368,20 @@ void ParticleFilter::sensorReset() {
     poses = drawSensorPoses(memory_.sightings(), landmarkPts_, static_cast<int>(std::floor(opt_.lostRingFraction * n)),
                             bounds, rng_);
   if (poses.empty()) return;
-  // The drawn poses enter down-weighted (injectWeight, as injected particles do): the next
-  // image that confirms one makes it take over, but until then the estimate stays with the
+  // When most of the weight explained this image (explained_, set by checkDivergence), the
+  // drawn poses enter down-weighted (injectWeight, as injected particles do): the next image
+  // that confirms one makes it take over, but until then the estimate stays with the
   // particles the landmarks confirmed. At full weight, half of the cloud re-drawn from every
   // pair hypothesis (each association of an ambiguous beacon, far sightings with metres of
-  // distance noise) dragged the estimate onto wrong draws on every image while lost.
+  // distance noise) dragged the estimate onto wrong draws on every image while lost. When
+  // the weight does not explain the image (after a kidnap, relocalize()), they enter at full
+  // weight: down-weighted there, a planned run relocalized 22 times instead of 3.
+  const bool confirmed = explained_ >= opt_.recoveredExplained;
   for (auto& p : particles_) p.weight = 1.0;
   const size_t stride = std::max<size_t>(1, n / poses.size());
   for (size_t k = 0; k < poses.size() && k * stride < n; ++k) {
     particles_[k * stride].pose = poses[k];
-    particles_[k * stride].weight = opt_.injectWeight;
+    particles_[k * stride].weight = confirmed ? opt_.injectWeight : 1.0;
   }
   double sum = 0;
   for (const auto& p : particles_) sum += p.weight;
