@@ -124,8 +124,10 @@ struct PlannerOptions {
   double backgroundClaimedShare = 0.25;
   color::BackgroundOptions background;
   // The light monitor keeps each color's calm level per square cell of this size (m) around
-  // the point the head looks at, this far ahead of the robot (m).
-  double lightCellSize = 1.5, lightCellLookAhead = 1.2;
+  // the point the head looks at, this far ahead of the robot (m). 0: one calm level per color
+  // for the whole field, the default: on 12 generated worlds 1.5 m cells raised a gradient
+  // false alarm and missed two changes that one level caught (docs/results/illumination-change.md).
+  double lightCellSize = 0, lightCellLookAhead = 1.2;
   double localizedSd = 0.08, localizedHeadingSd = 0.06;
   color::OnlineUpdateOptions refineUpdate;
   KnownRegionOptions knownRegions;

@@ -38,6 +38,7 @@ PoseUncertainty Planner::poseUncertainty(const Pose2& est) const {
 LightPlace Planner::viewedCell(const Tick& t) const {
   // The ground point the head looks towards, a little ahead: light differs across a field
   // (gradients, lamps), so the monitor keeps a color's calm level per cell of the field.
+  if (opt_.lightCellSize <= 0) return {};
   const double a = t.est.theta + t.frame.head.pan, d = opt_.lightCellLookAhead, s = opt_.lightCellSize;
   return {static_cast<int>(std::floor((t.est.x + d * std::cos(a)) / s)),
           static_cast<int>(std::floor((t.est.y + d * std::sin(a)) / s))};
