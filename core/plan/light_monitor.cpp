@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 
 namespace cp {
 
-bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence, LightPlace place) {
+bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence) {
   // A frame diverges when every armed color with enough pixels is mostly outside:
   // a change of light moves all colors at once, a pose error or a shadow only some.
   for (const auto& e : evidence)
@@ -37,16 +36,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence,
     const size_t k = indexOf(e.color);
     const double share = static_cast<double>(e.outside) / static_cast<double>(e.pixels);
     const double toModel = toModelOf(e);
-    std::map<LightPlace, double>& levels = calmLevels_[k];
-    const auto here = levels.find(place);
-    const double level = here != levels.end() ? here->second : neighbourLevel(levels, place);
-    // Calm elsewhere but never here or next to here: under uneven light (a gradient, a lamp) a
-    // far place is no evidence until it has a calm level of its own. It takes one from this
-    // frame unless every color is off its model the same way.
-    if (level <= 0 && !levels.empty()) {
-      if (share < opt_.calmFraction && !sameWayOff) levels[place] = toModel;
-      continue;
-    }
+    double& level = calmLevel_[k];
     const double ratio = level > 0 ? toModel / level : toModel;
     // Off its calm level and off its model alike: a change of light moves the color away from
     // both, a far, dimmer part of the field only from where the robot last looked.
@@ -60,7 +50,7 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence,
     const bool wasArmed = t - lastCalm_[k] <= opt_.calmWindow;
     if (share < opt_.calmFraction && (!lumaOff || (level <= 0 && !sameWayOff))) {
       lastCalm_[k] = t;
-      levels[place] = level > 0 ? level + opt_.calmLevelWeight * (toModel - level) : toModel;
+      level = level > 0 ? level + opt_.calmLevelWeight * (toModel - level) : toModel;
     }
     if (!wasArmed) continue;
     ++armed;
@@ -98,26 +88,13 @@ bool LightMonitor::observe(double t, const std::vector<ColorEvidence>& evidence,
   return true;
 }
 
-double LightMonitor::neighbourLevel(const std::map<LightPlace, double>& levels, LightPlace place) {
-  double sum = 0;
-  int n = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy) {
-      const auto it = levels.find({place.x + dx, place.y + dy});
-      if (it == levels.end()) continue;
-      sum += it->second;
-      ++n;
-    }
-  return n > 0 ? sum / n : 0;
-}
-
 size_t LightMonitor::indexOf(const std::string& color) {
   size_t k = 0;
   while (k < names_.size() && names_[k] != color) ++k;
   if (k == names_.size()) {
     names_.push_back(color);
     lastCalm_.push_back(-1e9);
-    calmLevels_.emplace_back();
+    calmLevel_.push_back(0);
   }
   return k;
 }
@@ -130,7 +107,7 @@ void LightMonitor::arm(const std::string& color) {
 void LightMonitor::reset() {
   names_.clear();
   lastCalm_.clear();
-  calmLevels_.clear();
+  calmLevel_.clear();
   runStart_ = -1;
   runFrames_ = 0;
   raised_ = false;

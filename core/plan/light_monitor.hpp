@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -37,13 +36,6 @@ struct LightMonitorOptions {
   double otherColorFraction = 0.25;
 };
 
-// A cell of the field (integer coordinates); the monitor keeps calm levels per cell and
-// lets a cell without one borrow its neighbours' (light varies smoothly over a field).
-struct LightPlace {
-  int x = 0, y = 0;
-  bool operator<(const LightPlace& o) const { return x != o.x ? x < o.x : y < o.y; }
-};
-
 struct ColorEvidence {
   std::string color;
   int64_t pixels = 0, outside = 0;
@@ -56,9 +48,7 @@ class LightMonitor {
  public:
   explicit LightMonitor(const LightMonitorOptions& opt = {}) : opt_(opt) {}
   // One frame's evidence; returns true when the alarm is raised (once per run of frames).
-  // `place` keys the calm levels: the cell of the field the robot looks at, so that a color
-  // is judged against how bright it was there (or next to it) before.
-  bool observe(double t, const std::vector<ColorEvidence>& evidence, LightPlace place = {});
+  bool observe(double t, const std::vector<ColorEvidence>& evidence);
   void reset();  // forget the current run (after relearning, the models are new)
   // A color learnt (or relearnt) from its region matched it: it is armed, and its calm window
   // starts when it is next seen, its calm level still to be measured. Without this, a change
@@ -73,17 +63,14 @@ class LightMonitor {
   LightMonitorOptions opt_;
   std::vector<std::string> names_;  // colors seen so far, index into lastCalm_
   std::vector<double> lastCalm_;    // robot time each color last matched its regions
-  std::vector<std::map<LightPlace, double>>
-      calmLevels_;        // per color and place: the calm ratio of mean Y to its model's
-  double runStart_ = -1;  // first diverging frame of the current run; -1: none
+  std::vector<double> calmLevel_;   // each color's calm ratio of mean Y to its model's (0: none yet)
+  double runStart_ = -1;            // first diverging frame of the current run; -1: none
   int runFrames_ = 0;
   bool raised_ = false;  // the current run already raised its alarm
   double lastFraction_ = 0;
   std::string trigger_;
 
-  size_t indexOf(const std::string& color);  // adds a color not seen yet
-  // The mean calm level of the cells around `place` (0: none has one).
-  static double neighbourLevel(const std::map<LightPlace, double>& levels, LightPlace place);
+  size_t indexOf(const std::string& color);      // adds a color not seen yet
   static constexpr double kArmedUnseen = 1e300;  // lastCalm_ of a color armed but not seen since
 };
 

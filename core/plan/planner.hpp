@@ -134,11 +134,6 @@ struct PlannerOptions {
   // is left out (the estimate has put the room where the carpet is).
   double backgroundClaimedShare = 0.25;
   color::BackgroundOptions background;
-  // The light monitor keeps each color's calm level per square cell of this size (m) around
-  // the point the head looks at, this far ahead of the robot (m). 0: one calm level per color
-  // for the whole field, the default: on 12 generated worlds 1.5 m cells raised a gradient
-  // false alarm and missed two changes that one level caught (docs/results/illumination-change.md).
-  double lightCellSize = 0, lightCellLookAhead = 1.2;
   double localizedSd = 0.08, localizedHeadingSd = 0.06;
   color::OnlineUpdateOptions refineUpdate;
   KnownRegionOptions knownRegions;
@@ -441,7 +436,6 @@ class Planner {
   bool localizedWell(double slack) const;
   // The estimate and the filter's spread around it.
   PoseUncertainty poseUncertainty(const Pose2& est) const;
-  LightPlace viewedCell(const Tick& t) const;  // the light monitor's place for this frame
   // Samples known regions at the estimate; feeds refinement and the light monitor.
   void observeKnownRegions(const Tick& t);
   // Samples the background at the estimate (see PlannerOptions::backgroundModel).

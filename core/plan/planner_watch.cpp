@@ -35,15 +35,6 @@ PoseUncertainty Planner::poseUncertainty(const Pose2& est) const {
   return {est, std::sqrt(std::max(0.0, c(0, 0))), std::sqrt(std::max(0.0, c(1, 1))), std::sqrt(std::max(0.0, c(2, 2)))};
 }
 
-LightPlace Planner::viewedCell(const Tick& t) const {
-  // The ground point the head looks towards, a little ahead: light differs across a field
-  // (gradients, lamps), so the monitor keeps a color's calm level per cell of the field.
-  if (opt_.lightCellSize <= 0) return {};
-  const double a = t.est.theta + t.frame.head.pan, d = opt_.lightCellLookAhead, s = opt_.lightCellSize;
-  return {static_cast<int>(std::floor((t.est.x + d * std::cos(a)) / s)),
-          static_cast<int>(std::floor((t.est.y + d * std::sin(a)) / s))};
-}
-
 void Planner::observeBackground(const Tick& t) {
   if (!opt_.backgroundModel || !t.haveImage || t.now - lastBackground_ < opt_.backgroundInterval) return;
   // The erosion follows the spread, so a looser estimate than refinement's still gives clean
@@ -123,7 +114,7 @@ void Planner::observeKnownRegions(const Tick& t) {
         }
       }
     }
-    if (monitor_.observe(t.now, ev, viewedCell(t))) {
+    if (monitor_.observe(t.now, ev)) {
       startRelearn(t.now, monitor_.trigger());
       return;
     }

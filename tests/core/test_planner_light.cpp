@@ -194,30 +194,6 @@ TEST(LightMonitor, AFrameShowingOtherLearntColorsIsAPoseErrorNotALightChange) {
   EXPECT_TRUE(raised);
 }
 
-// Gradient light: the far end of the field is darker for every color, every time. Judged by
-// how bright the colors were where the robot looks now, that is no change; the same dimming
-// where they were calm before is.
-TEST(LightMonitor, ADarkerPartOfTheFieldIsJudgedByItsOwnCalmLevel) {
-  auto ev = [](double factor) {
-    return std::vector<cp::ColorEvidence>{{"green", 1000, 50, 1000 * (16 + 80 * factor), 96},
-                                          {"white", 300, 20, 300 * (16 + 180 * factor), 196}};
-  };
-  const cp::LightPlace nearEnd{0, 0}, farEnd{3, 0};
-  cp::LightMonitor m;
-  for (double t = 0; t < 3; t += 0.3) EXPECT_FALSE(m.observe(t, ev(1.0), nearEnd)) << t;
-  for (double t = 3; t < 8; t += 0.3) EXPECT_FALSE(m.observe(t, ev(0.6), farEnd)) << t;
-  bool raised = false;
-  for (double t = 8; t < 10; t += 0.3) raised = raised || m.observe(t, ev(0.6), nearEnd);
-  EXPECT_TRUE(raised);
-  // A cell next to one with a calm level borrows it: the head's sweep crosses cells all the
-  // time, and a change seen just beside where the colors were calm is still a change.
-  cp::LightMonitor beside;
-  for (double t = 0; t < 3; t += 0.3) EXPECT_FALSE(beside.observe(t, ev(1.0), nearEnd)) << t;
-  bool besideRaised = false;
-  for (double t = 3; t < 5; t += 0.3) besideRaised = besideRaised || beside.observe(t, ev(0.6), {1, -1});
-  EXPECT_TRUE(besideRaised);
-}
-
 TEST(OnlineUpdate, ForgetsOldViewsAndWeighsEachBatchAtMostTheRest) {
   cp::color::GaussStats old = cp::color::GaussStats::fromMoments(200000, {100, 110, 120}, {64, 16, 16});
   cp::color::GaussStats batch = cp::color::GaussStats::fromMoments(500000, {110, 110, 120}, {64, 16, 16});
