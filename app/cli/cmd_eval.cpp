@@ -25,7 +25,7 @@ constexpr const char* kHelp = R"(usage: chromaplan eval WORLD|DIR... [--trials 1
                        [--illumination NAME] [--illumination-change T:NAME[:RAMP]]...
                        [--watch SECONDS] [--shard i/N] [--no-localization]
                        [--no-baseline] [--color-refinement] [--unknown-start]
-                       [--background-model] [--chroma-floor] [--quiet]
+                       [--no-background-model] [--chroma-floor] [--quiet]
                        --json OUT.json [--report OUT.md] [--force]
        chromaplan eval merge SHARD.json... --json OUT.json [--report OUT.md] [--force]
 
@@ -44,8 +44,9 @@ overlapping something solid).
 
 --color-refinement refines learnt colors from known regions seen later at a
 well-localized pose (beyond the paper; see `chromaplan learn --help`).
---background-model: the learnt map leaves unknown the cells that the background
-claims (beyond the paper, off by default; see `chromaplan learn --help`).
+--no-background-model: the paper's map, without the background model (beyond the
+paper and on by default: the learnt map leaves unknown the cells that the background
+claims; see `chromaplan learn --help`). --background-model is still accepted.
 --chroma-floor: the learnt colors' variance is floored at 16 (sd 4) in every channel
 (beyond the paper, off by default; see `chromaplan learn --help`).
 --unknown-start: the planner is not told the start (beyond the paper, see
@@ -170,7 +171,7 @@ int run(const std::vector<std::string>& argv) {
   cp::cli::Args args(
       argv, {"trials", "jobs", "seed", "illumination", "shard", "json", "report", "illumination-change", "watch"},
       {"no-localization", "no-baseline", "force", "quiet", "color-refinement", "unknown-start", "background-model",
-       "chroma-floor"});
+       "no-background-model", "chroma-floor"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -192,7 +193,9 @@ int run(const std::vector<std::string>& argv) {
   opt.measureLocalization = !args.has("no-localization");
   opt.withoutRecovery = !args.has("no-baseline");
   opt.run.planner.refine = args.has("color-refinement");
-  opt.run.planner.backgroundModel = args.has("background-model");
+  if (args.has("background-model") && args.has("no-background-model"))
+    throw cp::cli::UsageError("--background-model and --no-background-model contradict each other");
+  opt.run.planner.backgroundModel = !args.has("no-background-model");
   if (args.has("chroma-floor")) opt.run.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
   if (opt.trials < 1 || opt.jobs < 1) throw cp::cli::UsageError("--trials and --jobs must be at least 1");
   if (auto s = args.get("shard")) {

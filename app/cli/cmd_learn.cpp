@@ -78,10 +78,13 @@ Options:
                        seen later at a well-localized pose (geometry-gated, with
                        forgetting; with --watch, the robot also visits the
                        regions seen least)
-  --background-model   beyond the paper: leave unknown the color cells that the
-                       background claims (what the world model shows as nothing
-                       modelled, e.g. the room beyond the walls, sampled at a
-                       well-localized pose; docs/planner.md). Off by default
+  --no-background-model  the paper's map: do not leave unknown the color cells
+                       that the background claims. By default (beyond the paper)
+                       what the world model shows as nothing modelled (the room
+                       beyond the walls, sampled at a well-localized pose) is
+                       counted, and the learnt map leaves unknown the cells where
+                       it is denser than the color (docs/planner.md).
+                       --background-model (the default) is still accepted
   --chroma-floor       beyond the paper: floor the learnt colors' variance at 16
                        (sd 4) in every channel instead of 2.25: colors learnt from
                        one centred view then also label their surfaces towards the
@@ -188,7 +191,7 @@ int run(const std::vector<std::string>& argv) {
                      {"illumination", "seed", "out", "max-time", "camera", "camera-pose", "frames", "debug-dir",
                       "illumination-change", "watch"},
                      {"no-recovery", "force", "quiet", "no-log", "no-refine", "color-refinement", "unknown-start",
-                      "background-model", "chroma-floor"});
+                      "background-model", "no-background-model", "chroma-floor"});
   if (args.wantsHelp()) {
     std::cout << kHelp;
     return cp::cli::kOk;
@@ -223,7 +226,9 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
   opt.planner.refine = args.has("color-refinement");
-  opt.planner.backgroundModel = args.has("background-model");
+  if (args.has("background-model") && args.has("no-background-model"))
+    throw cp::cli::UsageError("--background-model and --no-background-model contradict each other");
+  opt.planner.backgroundModel = !args.has("no-background-model");
   if (args.has("chroma-floor")) opt.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
   opt.planner.unknownStart = args.has("unknown-start");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);

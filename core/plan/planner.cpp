@@ -684,6 +684,7 @@ bool Planner::selectColor(const Tick& t) {
     if (world_.colorIndex(world_.schedule.colors[i]) == c) state_.timeLimit = world_.schedule.timeLimit[i];
   state_.rotation = 0;
   state_.searchFailures = 0;
+  state_.contextRejections = 0;
   state_.validationRetries = 0;
   state_.learnCount = 0;
   state_.targetRegion = choice.region;
@@ -768,6 +769,27 @@ WalkCommand Planner::search(const Tick& t) {
   lastExpected_ = expectedMask(t.frame.head);
   state_.candidate = findTargetRegion(t.frame.image, lastBlock_, lastExpected_, searchOptions());
   if (!opt_.debugDir.empty()) dumpSearch(t.frame);
+  if (state_.candidate.found && opt_.contextShare > 0) {
+    const ContextAgreement ca = contextAgreement(t);
+    if (ca.pixels >= opt_.contextMinPixels && ca.share() < opt_.contextShare) {
+      const std::string why = "the learnt colors around the candidate are not where the model puts them (" +
+                              std::to_string(static_cast<int>(std::lround(100 * ca.share()))) + "% of " +
+                              std::to_string(ca.pixels) + " px agree)";
+      state_.candidate = CandidateRegion{};
+      state_.candidate.reason = why;
+      // Once, it is a failed search like any other. Again in the same turn, the estimate
+      // is confidently wrong (a right pose would show those colors), and widening the
+      // cloud around it has not helped: search the whole carpet.
+      if (++state_.contextRejections > 1 && opt_.recovery && landmarksKnown(t.known) &&
+          t.now >= state_.relocalizeBlockedUntil) {
+        ++state_.searchFailures;
+        ++state_.recoveries;
+        loc_.filter().relocalize();
+        startRelocalize(t.now, why);
+        return t.look(state_.targetHead);
+      }
+    }
+  }
   if (state_.candidate.found) {
     enter(PlannerPhase::Learn,
           "target region found (score " + std::to_string(state_.candidate.score).substr(0, 4) + ")");

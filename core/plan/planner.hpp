@@ -60,6 +60,11 @@ enum class PlannerPhase {
 };
 const char* toString(PlannerPhase p);
 
+// The map label of palette color `colorIndex` (label 0 is unknown).
+inline color::Label labelOf(int colorIndex) {
+  return static_cast<color::Label>(colorIndex + 1);
+}
+
 struct PlannerOptions {
   bool recovery = true;            // beyond the paper: see the header comment
   double mapUpdateInterval = 5.0;  // UpdateColorMap period while learning (robot seconds)
@@ -127,7 +132,7 @@ struct PlannerOptions {
   // are sampled at a well-localized pose every backgroundInterval robot seconds, and the
   // learnt map leaves unknown the cells where that background is denser than the color
   // the Gaussians give them (color/background_model.hpp, docs/color-maps.md).
-  bool backgroundModel = false;
+  bool backgroundModel = true;
   double backgroundInterval = 0.5;
   double backgroundSlack = 2.0;  // sampled while the spread is within this x localizedSd / localizedHeadingSd
   // A frame whose sampled pixels the strict map gives the floor's color more than this often
@@ -139,6 +144,11 @@ struct PlannerOptions {
   KnownRegionOptions knownRegions;
   LightMonitorOptions lightMonitor;
   TargetSearchOptions search;
+  // Beyond the paper: a found candidate is learnt only if, moved by its offset from the
+  // projection, the learnt colors in a ring around the target show their own colors in at
+  // least this share of at least contextMinPixels pixels (planner_context.cpp). 0: off.
+  double contextShare = 0.5;
+  int contextMinPixels = 200;
   color::LearnOptions learn;
   ParticleFilterOptions localization;
   // Beyond the paper (issue 13): the start pose is unknown. The planner ignores the
@@ -205,6 +215,7 @@ struct PlannerState {
   double rotateTarget = 0;  // rotation at which the current rotate step ends
   int phaseFrames = 0;      // frames spent in the current phase
   int searchFailures = 0;
+  int contextRejections = 0;  // candidates refused by the context check this turn
   int learnCount = 0;
   int validationRetries = 0;
   double lastMapUpdate = -1e9;
@@ -420,6 +431,13 @@ class Planner {
   bool learnPixels(int colorIndex, const std::vector<std::pair<cv::Mat, cv::Mat>>& views, double now, int64_t* pixels);
   TargetSearchOptions searchOptions() const;
   cv::Mat blockingOthers() const;
+  // Pixels of the learnt colors' regions around the target (planner_context.cpp) and how
+  // many of them the map gives their own color: a wrong estimate puts them elsewhere.
+  struct ContextAgreement {
+    int pixels = 0, agreeing = 0;
+    double share() const { return pixels ? static_cast<double>(agreeing) / pixels : 1.0; }
+  };
+  ContextAgreement contextAgreement(const Tick& t) const;
 
   void enter(PlannerPhase p, const std::string& event);
   void finishColor(bool success, const std::string& why, double now);

@@ -56,10 +56,6 @@ Pose2 sinceFix(const Pose2& atFix, const Pose2& odometry) {
   return compose(atFix, OdometryDelta{odometry.x, odometry.y, odometry.theta});
 }
 
-color::Label labelOf(int c) {
-  return static_cast<color::Label>(c + 1);
-}
-
 // Whether the lines and walls look the same from `T(p)` as from p over the carpet.
 bool geometrySymmetric(const ParticleFilter& pf, const World& w, const PlaneTransform& T) {
   double halfX = w.field.length / 2, halfY = w.field.width / 2;

@@ -12,12 +12,6 @@
 
 namespace cp {
 
-namespace {
-color::Label labelOf(int colorIndex) {
-  return static_cast<color::Label>(colorIndex + 1);
-}
-}  // namespace
-
 bool Planner::localizedWell(double slack) const {
   // Refinement needs a confident estimate. The light monitor (slack > 1) also
   // listens when the filter has just called itself lost or suspect: a change of

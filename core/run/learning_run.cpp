@@ -115,6 +115,7 @@ LearnRunResult runLearning(const World& world, const LearnRunOptions& opt) {
       v << std::setprecision(17) << po.varianceFloor;
       meta.extra["variance_floor"] = v.str();
     }
+    meta.extra["background_model"] = po.backgroundModel ? "on" : "off";
     meta.extra["kind"] = "learning-run";
     log = std::make_unique<RunLogWriter>(opt.logPath, meta);
   }
@@ -207,6 +208,11 @@ LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::strin
     if (!whole(v, read, out.varianceFloor) || !(out.varianceFloor > 0) || !std::isfinite(out.varianceFloor))
       throw InputError(source + ": metadata: bad variance_floor '" + v + "' (a positive number)");
   }
+  if (extra.contains("background_model")) {
+    const std::string v = text("background_model");
+    if (v != "on" && v != "off") throw InputError(source + ": metadata: bad background_model '" + v + "' (on or off)");
+    out.backgroundModel = v == "on";
+  }
   return out;
 }
 
@@ -219,6 +225,7 @@ LearnRunResult replayLearning(const World& world, const std::string& logPath, co
   po.recovery = opt.recovery.value_or(logged.recovery);
   po.unknownStart = logged.unknownStart;
   po.varianceFloor = logged.varianceFloor;
+  po.backgroundModel = logged.backgroundModel;
   Planner planner(world, po, opt.seed.value_or(logged.seed));
   auto loggedEvent = [&] {
     if (opt.onLoggedEvent && !src.eventsBeforeLastFrame().empty())

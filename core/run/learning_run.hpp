@@ -79,6 +79,9 @@ struct LoggedRunSettings {
   // "variance_floor" (written only when the run's PlannerOptions::varianceFloor is not the
   // default, as with --chroma-floor; absent: the default).
   double varianceFloor = PlannerOptions{}.varianceFloor;
+  // "background_model": "on" / "off". Absent: off, as every run was before the key existed
+  // (the background model was off by default then).
+  bool backgroundModel = false;
 };
 // Throws InputError naming `source` on an ill-formed value.
 LoggedRunSettings loggedRunSettings(const RunLogMetadata& meta, const std::string& source);
@@ -87,8 +90,8 @@ struct ReplayOptions {
   PlannerOptions planner;                        // recovery is taken from the log unless overridden below
   std::optional<uint64_t> seed;                  // default: the log's seed
   std::optional<bool> recovery;                  // default: the log's recovery setting
-                                                 // (the log's unknown-start setting and variance
-                                                 // floor are always used)
+                                                 // (the log's unknown-start setting, variance
+                                                 // floor and background model are always used)
   const std::atomic<bool>* interrupt = nullptr;  // as for a live run
   // Called after every planner step, as in a live run.
   std::function<void(const Frame&, const Planner&)> onFrame;

@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "chromaplan/color/background_model.hpp"
 #include "chromaplan/perception/known_regions.hpp"
 #include "chromaplan/robot/robot.hpp"
 #include "chromaplan/run/learning_run.hpp"
 #include "chromaplan/sim/camera_simulator.hpp"
+#include "chromaplan/stream/log_source.hpp"
+#include "chromaplan/util/errors.hpp"
 #include "chromaplan/world/world_generator.hpp"
 
 namespace {
@@ -160,4 +164,40 @@ TEST(BackgroundModel, APlannedRunsMapIsItsGaussiansMapWithCellsCleared) {
   cp::color::ColorMap plainOff;
   cp::color::buildColorMap(o.models, plainOff);
   EXPECT_TRUE(o.map == plainOff) << "without the model the map is its Gaussians' map";
+}
+
+// Whether the model was on is part of what a replay needs: a run records it in the log's
+// metadata either way, a replay follows the log (a log without the key was made with it
+// off, the default before session 13), and an ill-formed value is an error naming the log.
+TEST(BackgroundModel, TheLogSaysWhetherItWasOnAndTheReplayFollowsIt) {
+  const cp::World w = cp::generateWorld(52041, 1).world;
+  const std::filesystem::path dir = std::filesystem::path(CHROMAPLAN_TEST_BINARY_DIR) / "tmp_background_log";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (bool on : {true, false}) {
+    cp::LearnRunOptions opt;
+    opt.sim.seed = 7;
+    opt.maxRobotTime = 20;
+    opt.planner.backgroundModel = on;
+    opt.logPath = (dir / (on ? "on.cplog" : "off.cplog")).string();
+    const cp::LearnRunResult live = cp::runLearning(w, opt);
+    const cp::RunLogMetadata meta = cp::LogSource(opt.logPath).metadata();
+    ASSERT_TRUE(meta.extra.contains("background_model"));
+    EXPECT_EQ(cp::loggedRunSettings(meta, opt.logPath).backgroundModel, on);
+    cp::ReplayOptions ro;
+    ro.planner.backgroundModel = !on;  // the log, not the caller's default, decides
+    const cp::LearnRunResult again = cp::replayLearning(w, opt.logPath, ro);
+    EXPECT_TRUE(live.map == again.map) << (on ? "on" : "off");
+  }
+  cp::RunLogMetadata m;
+  EXPECT_FALSE(cp::loggedRunSettings(m, "x.cplog").backgroundModel);
+  for (const char* bad : {"", "yes", "1", "ON"}) {
+    m.extra["background_model"] = bad;
+    try {
+      cp::loggedRunSettings(m, "x.cplog");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const cp::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("x.cplog: metadata: bad background_model"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -131,4 +131,15 @@ TEST(CliGuards, AStrayArgumentIsNamed) {
   EXPECT_NE(m.err.find("missing IMAGE"), std::string::npos) << m.err;
 }
 
+TEST(CliGuards, BackgroundModelOnAndOffTogetherIsBadInputAndStartsNothing) {
+  for (const std::string& cmd : {"learn " + q(kWorld) + " --out " + q(base() / "bg"),
+                                 "eval " + q(kWorld) + " --trials 1 --json " + q(base() / "bg.json")}) {
+    const cp::test::CliResult r = run(cmd + " --background-model --no-background-model");
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find("--background-model and --no-background-model contradict"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(base() / "bg"));
+  EXPECT_FALSE(fs::exists(base() / "bg.json"));
+}
+
 }  // namespace
