@@ -17,6 +17,7 @@
 #include "chromaplan/world/world_io.hpp"
 #include "cli/command.hpp"
 #include "cli/light_options.hpp"
+#include "cli/model_options.hpp"
 #include "common/args.hpp"
 
 namespace {
@@ -193,9 +194,7 @@ int run(const std::vector<std::string>& argv) {
   opt.measureLocalization = !args.has("no-localization");
   opt.withoutRecovery = !args.has("no-baseline");
   opt.run.planner.refine = args.has("color-refinement");
-  if (args.has("background-model") && args.has("no-background-model"))
-    throw cp::cli::UsageError("--background-model and --no-background-model contradict each other");
-  opt.run.planner.backgroundModel = !args.has("no-background-model");
+  opt.run.planner.backgroundModel = cp::cli::backgroundModelOption(args);
   if (args.has("chroma-floor")) opt.run.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
   if (opt.trials < 1 || opt.jobs < 1) throw cp::cli::UsageError("--trials and --jobs must be at least 1");
   if (auto s = args.get("shard")) {

@@ -21,6 +21,7 @@
 #include "chromaplan/world/world_io.hpp"
 #include "cli/command.hpp"
 #include "cli/light_options.hpp"
+#include "cli/model_options.hpp"
 #include "common/args.hpp"
 
 namespace {
@@ -226,9 +227,7 @@ int run(const std::vector<std::string>& argv) {
   opt.planner.watchTime = cp::cli::watchSeconds(args).value_or(cp::watchTimeFor(schedule));
   opt.planner.recovery = !args.has("no-recovery");
   opt.planner.refine = args.has("color-refinement");
-  if (args.has("background-model") && args.has("no-background-model"))
-    throw cp::cli::UsageError("--background-model and --no-background-model contradict each other");
-  opt.planner.backgroundModel = !args.has("no-background-model");
+  opt.planner.backgroundModel = cp::cli::backgroundModelOption(args);
   if (args.has("chroma-floor")) opt.planner.varianceFloor = cp::PlannerOptions::kChromaVarianceFloor;
   opt.planner.unknownStart = args.has("unknown-start");
   opt.maxRobotTime = args.getDouble("max-time", 420 + opt.planner.watchTime);

@@ -382,19 +382,25 @@ cv::Mat Planner::expectedMask(const HeadAngles& head, cv::Mat* all) const {
   ModelProjection mp = projectModel(world_, estimatedCamera(head));
   if (all) *all = mp.regionIds;
   const PlacedRegion& r = regions_[state_.targetRegion];
-  if (world_.objects[r.objectIndex].kind == ObjectKind::Carpet) return mp.maskOfColor(r.colorIndex);
-  // Other regions of the same object and color (a goal's panels) belong to the same target.
-  cv::Mat m(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));
-  for (size_t i = 0; i < regions_.size(); ++i)
-    if (regions_[i].objectIndex == r.objectIndex && regions_[i].colorIndex == r.colorIndex)
-      m.setTo(255, mp.maskOfRegion(static_cast<int>(i)));
-  if (!opt_.recovery) return m;
+  cv::Mat m = targetMask(mp);
+  if (world_.objects[r.objectIndex].kind == ObjectKind::Carpet || !opt_.recovery) return m;
   const cv::Point shift = knownPartShift(mp);
   if (shift == cv::Point(0, 0)) return m;
   cv::Mat moved;
   const cv::Mat T = (cv::Mat_<double>(2, 3) << 1, 0, shift.x, 0, 1, shift.y);
   cv::warpAffine(m, moved, T, m.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
   return moved;
+}
+
+cv::Mat Planner::targetMask(const ModelProjection& mp) const {
+  const PlacedRegion& r = regions_[state_.targetRegion];
+  if (world_.objects[r.objectIndex].kind == ObjectKind::Carpet) return mp.maskOfColor(r.colorIndex);
+  // Other regions of the same object and color (a goal's panels) belong to the same target.
+  cv::Mat m(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));
+  for (size_t i = 0; i < regions_.size(); ++i)
+    if (regions_[i].objectIndex == r.objectIndex && regions_[i].colorIndex == r.colorIndex)
+      m.setTo(255, mp.maskOfRegion(static_cast<int>(i)));
+  return m;
 }
 
 cv::Point Planner::knownPartShift(const ModelProjection& mp) const {

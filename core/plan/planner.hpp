@@ -446,6 +446,9 @@ class Planner {
   void learnFrame(const Frame& frame, double now);
   void dumpSearch(const Frame& frame);
   cv::Mat expectedMask(const HeadAngles& head, cv::Mat* all = nullptr) const;
+  // The target region in `mp` (all panels of its object in its color; the carpet: every
+  // pixel of its color), unshifted.
+  cv::Mat targetMask(const ModelProjection& mp) const;
   cv::Point knownPartShift(const ModelProjection& mp) const;
   ColorProgress& current();
 

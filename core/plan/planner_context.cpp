@@ -22,13 +22,8 @@ Planner::ContextAgreement Planner::contextAgreement(const Tick& t) const {
         p.colorIndex != state_.colorIndex && p.learnt && p.valid && models_.inMap(labelOf(p.colorIndex));
   if (std::none_of(known.begin(), known.end(), [](bool k) { return k; })) return a;
   const ModelProjection mp = projectModel(world_, estimatedCamera(t.frame.head), /*includeClutter=*/true);
-  // The target as projected (all its panels), unshifted.
-  const PlacedRegion& target = regions_[state_.targetRegion];
-  cv::Mat targetMask(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));
-  for (size_t i = 0; i < regions_.size(); ++i)
-    if (regions_[i].objectIndex == target.objectIndex && regions_[i].colorIndex == target.colorIndex)
-      targetMask.setTo(255, mp.maskOfRegion(static_cast<int>(i)));
-  const cv::Rect expected = cv::boundingRect(targetMask);
+  const cv::Mat target = targetMask(mp);
+  const cv::Rect expected = cv::boundingRect(target);
   if (expected.area() == 0) return a;
   const cv::Rect& found = state_.candidate.box;
   const cv::Point shift(found.x + found.width / 2 - (expected.x + expected.width / 2),
@@ -40,8 +35,8 @@ Planner::ContextAgreement Planner::contextAgreement(const Tick& t) const {
   const int ring = std::max(6, std::min(expected.width, expected.height) / 2);
   const cv::Rect image(0, 0, mp.regionIds.cols, mp.regionIds.rows);
   cv::Mat around;
-  cv::dilate(targetMask, around, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * ring + 1, 2 * ring + 1)));
-  around.setTo(0, targetMask);
+  cv::dilate(target, around, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * ring + 1, 2 * ring + 1)));
+  around.setTo(0, target);
   // 2 px off every region's edge: blur, jitter and a residual rotation mix colors there.
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
   for (int c = 0; c < static_cast<int>(known.size()); ++c) {
@@ -49,7 +44,7 @@ Planner::ContextAgreement Planner::contextAgreement(const Tick& t) const {
     cv::Mat m(mp.regionIds.size(), CV_8UC1, cv::Scalar(0));
     for (size_t i = 0; i < mp.regions.size(); ++i)
       if (mp.regions[i].colorIndex == c && world_.objects[mp.regions[i].objectIndex].labelled())
-        m.setTo(255, mp.regionIds == static_cast<uint16_t>(i + 1));
+        m.setTo(255, mp.maskOfRegion(static_cast<int>(i)));
     cv::erode(m, m, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     const color::Label label = labelOf(c);
     m &= around;
